@@ -1,0 +1,1 @@
+//! JPL SPK type-2 ephemerides (placeholder until written).

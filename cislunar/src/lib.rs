@@ -1,0 +1,5 @@
+//! cislunar: physics and mathematics of the 6-DOF cislunar rendezvous problem
+//! (Colagrossi et al. 2021, "GNC for 6DOF rendezvous in cislunar multi-body environment").
+//! No FMI here: the FMUs and the harness both build on this crate.
+
+pub mod ephemeris;

@@ -1,0 +1,1 @@
+//! CislunarDynamics FMU (placeholder until written).
