@@ -2,4 +2,12 @@
 //! (Colagrossi et al. 2021, "GNC for 6DOF rendezvous in cislunar multi-body environment").
 //! No FMI here: the FMUs and the harness both build on this crate.
 
+pub mod attitude;
+pub mod constants;
+pub mod cr3bp;
 pub mod ephemeris;
+pub mod forces;
+pub mod frames;
+pub mod integrate;
+pub mod plant;
+pub mod relative;

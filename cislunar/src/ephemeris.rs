@@ -1,1 +1,0 @@
-//! JPL SPK type-2 ephemerides (placeholder until written).
