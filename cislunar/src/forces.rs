@@ -25,9 +25,16 @@ pub fn sunlit_fraction(r: &Vector3<f64>, r_sun: &Vector3<f64>, r_body: &Vector3<
     if db <= radius {
         return 0.0; // inside the body: no sunlight (only reached by a trajectory that crashed)
     }
-    let a = (R_SUN / ds).asin(); // apparent radius of the Sun
-    let bb = (radius / db).asin(); // apparent radius of the occulting body
-    let c = (s.dot(&b) / (ds * db)).clamp(-1.0, 1.0).acos(); // apparent separation
+    // Fast exit without trigonometry (this sits in the right-hand side): no overlap when the separation c
+    // exceeds a + b, i.e. cos c < cos(a + b) = cos a cos b − sin a sin b.
+    let cos_c = (s.dot(&b) / (ds * db)).clamp(-1.0, 1.0);
+    let (sin_a, sin_b) = (R_SUN / ds, radius / db);
+    if cos_c < (1.0 - sin_a * sin_a).sqrt() * (1.0 - sin_b * sin_b).sqrt() - sin_a * sin_b {
+        return 1.0;
+    }
+    let a = sin_a.asin(); // apparent radius of the Sun
+    let bb = sin_b.asin(); // apparent radius of the occulting body
+    let c = cos_c.acos(); // apparent separation
     if c >= a + bb {
         1.0
     } else if c <= bb - a {
