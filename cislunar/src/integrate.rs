@@ -7,10 +7,11 @@
 //! §(a) have dense-output bugs). The coefficients are those of Hairer's `dop853.f`.
 
 use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
 
 /// Error-control tolerances: a step is accepted when the scaled error, with scale
 /// `atol_i + rtol·max(|y_i|, |y_new,i|)`, is ≤ 1 (Hairer's norm).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Tolerances<const N: usize> {
     pub rtol: f64,
     pub atol: SVector<f64, N>,
@@ -51,7 +52,7 @@ pub struct Stats {
 }
 
 /// Integrator settings and the step size carried between calls.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Dop853<const N: usize> {
     pub tol: Tolerances<N>,
     /// Step size to try first; 0 means "choose one" (Hairer's initial-step heuristic). Updated on return.

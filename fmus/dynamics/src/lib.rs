@@ -1,1 +1,436 @@
-//! CislunarDynamics FMU (placeholder until written).
+//! CislunarDynamics: the 6-DOF cislunar plant of target and chaser (paper §2, eqs. 1–12) as an FMI 2.0
+//! Co-Simulation model. The physics is [`cislunar::plant`]; this crate maps it to the FMU's variables
+//! (interface and conventions in this folder's readme.md) and the thin FMI adapter is `fmu.rs`.
+
+use cislunar::attitude::{from_xyzw, to_xyzw};
+use cislunar::constants::DEFAULT_EPOCH;
+use cislunar::cr3bp::{NRHO_7D, NRHO_9_2};
+use cislunar::ephemeris::{bundled_path, Ephemeris, DEFAULT_FILE_NAME};
+use cislunar::integrate::Dop853;
+use cislunar::plant::{idx, tolerances, Control, Model, Plant, Spacecraft, State, Switches, N};
+use fmi2::{Context, FmuError, FmuModel, TableBuilder, Values, Variable};
+use nalgebra::{Matrix3, Vector3, Vector4};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+#[cfg(feature = "export")]
+mod fmu;
+
+/// Value references of one spacecraft's parameters, inputs and outputs.
+#[derive(Debug, Clone)]
+struct CraftVars {
+    mass: usize,
+    inertia: [usize; 6],
+    srp_area: usize,
+    srp_cr: usize,
+    srp_cp: [usize; 3],
+    u_a: [usize; 3],
+    u_alpha: [usize; 3],
+    u_dv: [usize; 3],
+    u_dv_count: usize,
+    r: [usize; 3],
+    v: [usize; 3],
+    q: [usize; 4],
+    w: [usize; 3],
+    dv_total: usize,
+    shadow: usize,
+}
+
+/// Value references of the whole interface (positions in the variable table).
+#[derive(Debug, Clone)]
+struct Layout {
+    epoch: usize,
+    model: usize,
+    ephemeris_file: usize,
+    enable: [usize; 5],
+    rtol: usize,
+    atol: [usize; 4],
+    target_orbit: usize,
+    target_r0: [usize; 3],
+    target_v0: [usize; 3],
+    target_q0: [usize; 4],
+    target_w0: [usize; 3],
+    chaser_init_frame: usize,
+    chaser_x0_lvlh: [usize; 3],
+    chaser_v0_lvlh: [usize; 3],
+    chaser_r0: [usize; 3],
+    chaser_v0: [usize; 3],
+    chaser_att_init: usize,
+    chaser_q0: [usize; 4],
+    chaser_w0: [usize; 3],
+    crafts: [CraftVars; 2],
+    rel_x: [usize; 3],
+    rel_xdot: [usize; 3],
+    rel_x_lvlh: [usize; 3],
+    rel_v_lvlh: [usize; 3],
+    rel_dq: [usize; 4],
+    rel_dw: [usize; 3],
+    rel_range: usize,
+    rel_range_rate: usize,
+    h_ctrl: [usize; 3],
+    h_ctrl_total: usize,
+    earth_r: [usize; 3],
+    sun_r: [usize; 3],
+}
+
+const TARGET: usize = 0;
+const CHASER: usize = 1;
+
+/// Box inertia `m (b² + c², a² + c², a² + b²)/12` as (xx, yy, zz, xy, xz, yz).
+fn box_inertia(m: f64, a: f64, b: f64, c: f64) -> [f64; 6] {
+    [m * (b * b + c * c) / 12.0, m * (a * a + c * c) / 12.0, m * (a * a + b * b) / 12.0, 0.0, 0.0, 0.0]
+}
+
+fn craft_params(t: &mut TableBuilder, name: &str, mass: f64, inertia: [f64; 6], area: f64, cp_z: f64) -> (usize, [usize; 6], usize, usize, [usize; 3]) {
+    let mass_vr = t.param_real(&format!("{name}.mass"), mass, Some("kg"), "mass");
+    let inertia_vr = ["xx", "yy", "zz", "xy", "xz", "yz"]
+        .iter()
+        .zip(inertia)
+        .map(|(c, j)| t.param_real(&format!("{name}.inertia.{c}"), j, Some("kg.m2"), &format!("inertia tensor component J_{c}, body axes")))
+        .collect::<Vec<_>>()
+        .try_into()
+        .expect("six components");
+    let area_vr = t.param_real(&format!("{name}.srp.area"), area, Some("m2"), "cannonball SRP area");
+    let cr_vr = t.param_real(&format!("{name}.srp.cr"), 1.3, None, "SRP reflectivity coefficient C_R");
+    let cp_vr = t.param_reals(&format!("{name}.srp.cp"), [0.0, 0.0, cp_z], Some("m"), "centre of pressure relative to the centre of mass, body axes");
+    (mass_vr, inertia_vr, area_vr, cr_vr, cp_vr)
+}
+
+fn craft_io(t: &mut TableBuilder, name: &str) -> ([usize; 3], [usize; 3], [usize; 3], usize) {
+    let a = t.input_reals(&format!("{name}.u.a"), [0.0; 3], Some("m/s2"), "control acceleration, MCI axes (held over the step)");
+    let alpha = t.input_reals(&format!("{name}.u.alpha"), [0.0; 3], Some("rad/s2"), "control angular acceleration, body axes (held over the step)");
+    let dv = t.input_reals(&format!("{name}.u.dv"), [0.0; 3], Some("m/s"), "impulsive velocity change, MCI axes, applied when u.dv_count changes");
+    let count = t.input_integer(&format!("{name}.u.dv_count"), 0, "impulse counter: each change applies u.dv at the start of the next step");
+    (a, alpha, dv, count)
+}
+
+fn craft_outputs(t: &mut TableBuilder, name: &str) -> ([usize; 3], [usize; 3], [usize; 4], [usize; 3], usize, usize) {
+    (
+        t.output_reals(&format!("{name}.r"), Some("m"), "position, Moon-centred J2000"),
+        t.output_reals(&format!("{name}.v"), Some("m/s"), "velocity, Moon-centred J2000"),
+        t.output_reals(&format!("{name}.q"), None, "attitude quaternion q_IB (body to inertial), scalar last"),
+        t.output_reals(&format!("{name}.w"), Some("rad/s"), "angular velocity, body axes"),
+        t.output_real(&format!("{name}.dv_total"), Some("m/s"), "accumulated delta-v: integral of |u.a| plus sum of |u.dv|"),
+        t.output_real(&format!("{name}.shadow"), None, "sunlit fraction (1 = full Sun, 0 = umbra)"),
+    )
+}
+
+/// Builds the variable table and the layout from one description, so the two cannot drift.
+fn table() -> (Layout, Vec<Variable>) {
+    let mut t = TableBuilder::new();
+    let epoch = t.param_real("epoch", DEFAULT_EPOCH, Some("s"), "scenario epoch at t = 0, TDB seconds past J2000");
+    let model = t.param_integer("model", 3, "dynamical model: 1 CR3BP, 2 ER3BP, 3 FER4BP");
+    t.with_min_max(model, 1.0, 3.0);
+    let ephemeris_file = t.param_string("ephemeris_file", "", "SPK type-2 kernel path; empty = bundled DE421 excerpt");
+    let enable = [
+        t.param_boolean("enable.sun_gravity", true, "Sun third-body gravity (FER4BP)"),
+        t.param_boolean("enable.srp", true, "solar radiation pressure force (FER4BP)"),
+        t.param_boolean("enable.eclipse", true, "Earth and Moon shadow on SRP"),
+        t.param_boolean("enable.gravity_gradient", true, "gravity-gradient torques"),
+        t.param_boolean("enable.srp_torque", true, "SRP torque from the centre-of-pressure offset"),
+    ];
+    let rtol = t.param_real("rtol", 1e-12, None, "integrator relative tolerance");
+    let atol = [
+        t.param_real("atol.r", 1e-6, Some("m"), "integrator absolute tolerance, positions"),
+        t.param_real("atol.v", 1e-9, Some("m/s"), "integrator absolute tolerance, velocities"),
+        t.param_real("atol.q", 1e-13, None, "integrator absolute tolerance, quaternions"),
+        t.param_real("atol.w", 1e-14, Some("rad/s"), "integrator absolute tolerance, body rates"),
+    ];
+    let target_orbit = t.param_integer("target.orbit", 1, "initial target state: 1 = 9:2 NRHO apolune, 2 = 7.0 d NRHO apolune, 0 = target.r0/target.v0");
+    t.with_min_max(target_orbit, 0.0, 2.0);
+    let target_r0 = t.param_reals("target.r0", [0.0; 3], Some("m"), "initial target position, MCI (target.orbit = 0)");
+    let target_v0 = t.param_reals("target.v0", [0.0; 3], Some("m/s"), "initial target velocity, MCI (target.orbit = 0)");
+    let target_q0 = t.param_reals("target.q0", [0.0, 0.0, 0.0, 1.0], None, "initial target q_IB, scalar last");
+    let target_w0 = t.param_reals("target.w0", [0.0; 3], Some("rad/s"), "initial target body rate");
+    let tp = craft_params(&mut t, "target", 40_000.0, box_inertia(40_000.0, 4.0, 4.0, 20.0), 400.0, 0.1);
+    let chaser_init_frame = t.param_integer("chaser.init_frame", 0, "chaser initial state: 0 = relative in LVLH, 1 = MCI");
+    t.with_min_max(chaser_init_frame, 0.0, 1.0);
+    let chaser_x0_lvlh = t.param_reals("chaser.x0_lvlh", [-1000.0, 0.0, 0.0], Some("m"), "initial relative position in LVLH (V-bar, H-bar, R-bar)");
+    let chaser_v0_lvlh = t.param_reals("chaser.v0_lvlh", [0.0; 3], Some("m/s"), "initial relative velocity seen in the rotating LVLH frame");
+    let chaser_r0 = t.param_reals("chaser.r0", [0.0; 3], Some("m"), "initial chaser position, MCI (chaser.init_frame = 1)");
+    let chaser_v0 = t.param_reals("chaser.v0", [0.0; 3], Some("m/s"), "initial chaser velocity, MCI (chaser.init_frame = 1)");
+    let chaser_att_init = t.param_integer("chaser.att_init", 0, "chaser initial attitude: 0 = aligned and synchronised with the target, 1 = chaser.q0/chaser.w0");
+    t.with_min_max(chaser_att_init, 0.0, 1.0);
+    let chaser_q0 = t.param_reals("chaser.q0", [0.0, 0.0, 0.0, 1.0], None, "initial chaser q_IB, scalar last (att_init = 1)");
+    let chaser_w0 = t.param_reals("chaser.w0", [0.0; 3], Some("rad/s"), "initial chaser body rate (att_init = 1)");
+    let cp = craft_params(&mut t, "chaser", 10_000.0, box_inertia(10_000.0, 3.0, 3.0, 6.0), 50.0, 0.05);
+    let tio = craft_io(&mut t, "target");
+    let cio = craft_io(&mut t, "chaser");
+    let to = craft_outputs(&mut t, "target");
+    let co = craft_outputs(&mut t, "chaser");
+    let craft = |p: (usize, [usize; 6], usize, usize, [usize; 3]), io: ([usize; 3], [usize; 3], [usize; 3], usize), o: ([usize; 3], [usize; 3], [usize; 4], [usize; 3], usize, usize)| CraftVars {
+        mass: p.0, inertia: p.1, srp_area: p.2, srp_cr: p.3, srp_cp: p.4,
+        u_a: io.0, u_alpha: io.1, u_dv: io.2, u_dv_count: io.3,
+        r: o.0, v: o.1, q: o.2, w: o.3, dv_total: o.4, shadow: o.5,
+    };
+    let layout = Layout {
+        epoch, model, ephemeris_file, enable, rtol, atol, target_orbit, target_r0, target_v0, target_q0, target_w0,
+        chaser_init_frame, chaser_x0_lvlh, chaser_v0_lvlh, chaser_r0, chaser_v0, chaser_att_init, chaser_q0, chaser_w0,
+        crafts: [craft(tp, tio, to), craft(cp, cio, co)],
+        rel_x: t.output_reals("rel.x", Some("m"), "relative position chaser - target, MCI axes (eq. 5)"),
+        rel_xdot: t.output_reals("rel.xdot", Some("m/s"), "relative velocity, MCI axes and derivative"),
+        rel_x_lvlh: t.output_reals("rel.x_lvlh", Some("m"), "relative position in LVLH (V-bar, H-bar, R-bar)"),
+        rel_v_lvlh: t.output_reals("rel.v_lvlh", Some("m/s"), "relative velocity seen in the rotating LVLH frame"),
+        rel_dq: t.output_reals("rel.dq", None, "relative quaternion q_T^-1 q_C, scalar last (eq. 7)"),
+        rel_dw: t.output_reals("rel.dw", Some("rad/s"), "relative angular velocity in chaser axes (eq. 11)"),
+        rel_range: t.output_real("rel.range", Some("m"), "chaser-target distance"),
+        rel_range_rate: t.output_real("rel.range_rate", Some("m/s"), "time derivative of the range"),
+        h_ctrl: t.output_reals("chaser.h_ctrl", Some("N.m.s"), "integral of J u.alpha, chaser body axes"),
+        h_ctrl_total: t.output_real("chaser.h_ctrl_total", Some("N.m.s"), "angular momentum exchanged by attitude control: integral of |J u.alpha|"),
+        earth_r: t.output_reals("earth.r", Some("m"), "Earth position relative to the Moon, MCI, as used by the model"),
+        sun_r: t.output_reals("sun.r", Some("m"), "Sun position relative to the Moon, MCI (from the ephemeris)"),
+    };
+    (layout, t.finish())
+}
+
+fn layout() -> Layout {
+    table().0
+}
+
+/// The dynamics FMU model: parameters are read at initialisation; the state is integrated over each step with
+/// inputs held constant (zero-order hold).
+#[derive(Clone, Serialize, Deserialize)]
+pub struct DynamicsModel {
+    #[serde(skip, default = "layout")]
+    layout: Layout,
+    /// Rebuilt from the parameters after deserialisation (holds the loaded ephemeris).
+    #[serde(skip)]
+    plant: Option<Plant>,
+    state: State,
+    /// Integrator settings and carried step size (part of the FMU state, so restores step identically).
+    ode: Option<Dop853<N>>,
+    dv_count: [i32; 2],
+    dv_total: [f64; 2],
+    h_ctrl: Vector3<f64>,
+    h_ctrl_total: f64,
+}
+
+fn vec3(v: &Values, vrs: &[usize; 3]) -> Vector3<f64> {
+    Vector3::from(v.reals(vrs))
+}
+
+fn err(msg: impl Into<String>) -> FmuError {
+    FmuError::Error(msg.into())
+}
+
+impl DynamicsModel {
+    fn ephemeris_path(v: &Values, l: &Layout, resources: Option<&Path>) -> Result<PathBuf, FmuError> {
+        let user = v.string(l.ephemeris_file);
+        if !user.is_empty() {
+            return Ok(PathBuf::from(user));
+        }
+        match resources {
+            Some(dir) => Ok(dir.join(DEFAULT_FILE_NAME)),
+            // Linked in-process without a resources/ folder (tests, tools): the crate's own copy.
+            None => Ok(bundled_path()),
+        }
+    }
+
+    fn spacecraft(v: &Values, c: &CraftVars, name: &str) -> Result<Spacecraft, FmuError> {
+        let [xx, yy, zz, xy, xz, yz] = v.reals(&c.inertia);
+        let sc = Spacecraft {
+            mass: v.real(c.mass),
+            inertia: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
+            srp_area: v.real(c.srp_area),
+            srp_cr: v.real(c.srp_cr),
+            cp: vec3(v, &c.srp_cp),
+        };
+        sc.validate(name).map_err(err)?;
+        Ok(sc)
+    }
+
+    fn build_plant(v: &Values, l: &Layout, resources: Option<&Path>) -> Result<Plant, FmuError> {
+        let model = match v.integer(l.model) {
+            1 => Model::Cr3bp,
+            2 => Model::Er3bp,
+            3 => Model::Fer4bp,
+            m => return Err(err(format!("model = {m}: must be 1 (CR3BP), 2 (ER3BP) or 3 (FER4BP)"))),
+        };
+        let path = Self::ephemeris_path(v, l, resources)?;
+        let eph = Ephemeris::from_file(&path).map_err(|e| err(format!("ephemeris_file '{}': {e}", path.display())))?;
+        let [sun_gravity, srp, eclipse, gravity_gradient, srp_torque] = l.enable.map(|vr| v.boolean(vr));
+        let switches = Switches { sun_gravity, srp, eclipse, gravity_gradient, srp_torque };
+        let target = Self::spacecraft(v, &l.crafts[TARGET], "target")?;
+        let chaser = Self::spacecraft(v, &l.crafts[CHASER], "chaser")?;
+        let epoch = v.real(l.epoch);
+        Plant::new(model, epoch, Arc::new(eph), target, chaser, switches)
+            .map_err(|e| err(format!("epoch = {epoch} s TDB: {e} (ephemeris_file '{}')", path.display())))
+    }
+
+    fn integrator(v: &Values, l: &Layout) -> Result<Dop853<N>, FmuError> {
+        let rtol = v.real(l.rtol);
+        if !(rtol > 0.0 && rtol < 1e-2) {
+            return Err(err(format!("rtol = {rtol}: must be in (0, 1e-2)")));
+        }
+        let names = ["atol.r", "atol.v", "atol.q", "atol.w"];
+        let atol = l.atol.map(|vr| v.real(vr));
+        if let Some(i) = atol.iter().position(|a| !(*a > 0.0)) {
+            return Err(err(format!("{} = {}: must be > 0", names[i], atol[i])));
+        }
+        Ok(Dop853::new(tolerances(rtol, atol)))
+    }
+
+    fn unit_quaternion(v: &Values, vrs: &[usize; 4], name: &str) -> Result<Vector4<f64>, FmuError> {
+        let q = Vector4::from(v.reals(vrs));
+        if !(q.norm() > 1e-6) {
+            return Err(err(format!("{name} = {q:?}: quaternion norm must be > 0")));
+        }
+        Ok(to_xyzw(&from_xyzw(&q)))
+    }
+
+    /// Initial 26-state from the parameters (readme: `target.orbit`, `chaser.init_frame`, `chaser.att_init`).
+    fn initial_state(v: &Values, l: &Layout, p: &Plant) -> Result<State, FmuError> {
+        let (r_t, v_t) = match v.integer(l.target_orbit) {
+            1 => p.synodic.to_mci(0.0, &NRHO_9_2.state()),
+            2 => p.synodic.to_mci(0.0, &NRHO_7D.state()),
+            0 => {
+                let r = vec3(v, &l.target_r0);
+                if !(r.norm() > cislunar::constants::R_MOON) {
+                    return Err(err(format!("target.r0 = {r:?}: must lie outside the Moon (|r| > 1737.4 km) when target.orbit = 0")));
+                }
+                (r, vec3(v, &l.target_v0))
+            }
+            o => return Err(err(format!("target.orbit = {o}: must be 0, 1 or 2"))),
+        };
+        let mut s = State::zeros();
+        s.fixed_rows_mut::<3>(idx::R_T).copy_from(&r_t);
+        s.fixed_rows_mut::<3>(idx::V_T).copy_from(&v_t);
+        let q_t = Self::unit_quaternion(v, &l.target_q0, "target.q0")?;
+        let w_t = vec3(v, &l.target_w0);
+        s.fixed_rows_mut::<4>(idx::Q_T).copy_from(&q_t);
+        s.fixed_rows_mut::<3>(idx::W_T).copy_from(&w_t);
+        let (x, xdot) = match v.integer(l.chaser_init_frame) {
+            0 => {
+                let u_t = Control { a: vec3(v, &l.crafts[TARGET].u_a), alpha: Vector3::zeros() };
+                p.lvlh(0.0, &s, &u_t).from_lvlh(&vec3(v, &l.chaser_x0_lvlh), &vec3(v, &l.chaser_v0_lvlh))
+            }
+            1 => (vec3(v, &l.chaser_r0) - r_t, vec3(v, &l.chaser_v0) - v_t),
+            f => return Err(err(format!("chaser.init_frame = {f}: must be 0 (LVLH) or 1 (MCI)"))),
+        };
+        s.fixed_rows_mut::<3>(idx::X).copy_from(&x);
+        s.fixed_rows_mut::<3>(idx::XDOT).copy_from(&xdot);
+        let (q_c, w_c) = match v.integer(l.chaser_att_init) {
+            0 => (q_t, w_t),
+            1 => (Self::unit_quaternion(v, &l.chaser_q0, "chaser.q0")?, vec3(v, &l.chaser_w0)),
+            a => return Err(err(format!("chaser.att_init = {a}: must be 0 (aligned) or 1 (chaser.q0/w0)"))),
+        };
+        s.fixed_rows_mut::<4>(idx::Q_C).copy_from(&q_c);
+        s.fixed_rows_mut::<3>(idx::W_C).copy_from(&w_c);
+        Ok(s)
+    }
+
+    fn controls(&self, v: &Values) -> [Control; 2] {
+        self.layout.crafts.clone().map(|c| Control { a: vec3(v, &c.u_a), alpha: vec3(v, &c.u_alpha) })
+    }
+
+    fn write_outputs(&self, v: &mut Values, t: f64) {
+        let (l, p, s) = (&self.layout, self.plant.as_ref().expect("plant built at initialisation"), &self.state);
+        let [u_t, _] = self.controls(v);
+        let r_t = s.fixed_rows::<3>(idx::R_T).into_owned();
+        let x = s.fixed_rows::<3>(idx::X).into_owned();
+        let xdot = s.fixed_rows::<3>(idx::XDOT).into_owned();
+        let r_c = r_t + x;
+        let v_c = s.fixed_rows::<3>(idx::V_T) + xdot;
+        let b = p.bodies(t);
+        let rows = |i: usize| -> [f64; 3] { s.fixed_rows::<3>(i).into_owned().into() };
+        let rows4 = |i: usize| -> [f64; 4] { s.fixed_rows::<4>(i).into_owned().into() };
+        for (c, r, vel, q, w, dv) in [
+            (&l.crafts[TARGET], r_t, s.fixed_rows::<3>(idx::V_T).into_owned(), idx::Q_T, idx::W_T, self.dv_total[TARGET]),
+            (&l.crafts[CHASER], r_c, v_c, idx::Q_C, idx::W_C, self.dv_total[CHASER]),
+        ] {
+            v.set_reals(&c.r, r.into());
+            v.set_reals(&c.v, vel.into());
+            v.set_reals(&c.q, rows4(q));
+            v.set_reals(&c.w, rows(w));
+            v.set_real(c.dv_total, dv);
+            v.set_real(c.shadow, if p.switches.srp { p.sunlit(&r, &b) } else { 1.0 });
+        }
+        let rel = p.relative(t, s, &u_t);
+        v.set_reals(&l.rel_x, x.into());
+        v.set_reals(&l.rel_xdot, xdot.into());
+        v.set_reals(&l.rel_x_lvlh, rel.x_lvlh.into());
+        v.set_reals(&l.rel_v_lvlh, rel.v_lvlh.into());
+        v.set_reals(&l.rel_dq, to_xyzw(&rel.dq).into());
+        v.set_reals(&l.rel_dw, rel.dw.into());
+        v.set_real(l.rel_range, rel.range);
+        v.set_real(l.rel_range_rate, rel.range_rate);
+        v.set_reals(&l.h_ctrl, self.h_ctrl.into());
+        v.set_real(l.h_ctrl_total, self.h_ctrl_total);
+        v.set_reals(&l.earth_r, b.earth.into());
+        v.set_reals(&l.sun_r, b.sun.into());
+    }
+}
+
+impl FmuModel for DynamicsModel {
+    const MODEL_IDENTIFIER: &'static str = "CislunarDynamics";
+    const MODEL_NAME: &'static str = "CislunarDynamics";
+    const DESCRIPTION: &'static str =
+        "6-DOF coupled orbit-attitude dynamics of a target on a lunar NRHO and a chaser (CR3BP, ER3BP, FER4BP with SRP and gravity gradient), Colagrossi et al. 2021 section 2";
+    const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 86_400.0, 60.0);
+
+    fn variables() -> Vec<Variable> {
+        table().1
+    }
+
+    fn new(_resources: Option<PathBuf>) -> Self {
+        Self { layout: layout(), plant: None, state: State::zeros(), ode: None, dv_count: [0; 2], dv_total: [0.0; 2], h_ctrl: Vector3::zeros(), h_ctrl_total: 0.0 }
+    }
+
+    fn initialize(&mut self, v: &mut Values, ctx: &mut Context) -> Result<(), FmuError> {
+        let l = &self.layout;
+        let plant = Self::build_plant(v, l, ctx.resources())?;
+        self.ode = Some(Self::integrator(v, l)?);
+        self.state = Self::initial_state(v, l, &plant)?;
+        self.dv_count = l.crafts.clone().map(|c| v.integer(c.u_dv_count));
+        self.dv_total = [0.0; 2];
+        self.h_ctrl = Vector3::zeros();
+        self.h_ctrl_total = 0.0;
+        self.plant = Some(plant);
+        self.write_outputs(v, 0.0);
+        Ok(())
+    }
+
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _ctx: &mut Context) -> Result<(), FmuError> {
+        let l = self.layout.clone();
+        for (k, c) in l.crafts.iter().enumerate() {
+            let count = v.integer(c.u_dv_count);
+            if count != self.dv_count[k] {
+                let dv = vec3(v, &c.u_dv);
+                // x = r_C − r_T: a target impulse changes the target velocity and the relative velocity.
+                let mut add = |i: usize, d: Vector3<f64>| {
+                    let new = self.state.fixed_rows::<3>(i) + d;
+                    self.state.fixed_rows_mut::<3>(i).copy_from(&new);
+                };
+                if k == TARGET {
+                    add(idx::V_T, dv);
+                    add(idx::XDOT, -dv);
+                } else {
+                    add(idx::XDOT, dv);
+                }
+                self.dv_total[k] += dv.norm();
+                self.dv_count[k] = count;
+            }
+        }
+        let [u_t, u_c] = self.controls(v);
+        let plant = self.plant.as_ref().expect("plant built at initialisation");
+        let ode = self.ode.as_mut().expect("integrator built at initialisation");
+        self.state = plant
+            .propagate(ode, t, &self.state, t + h, &u_t, &u_c)
+            .map_err(|e| FmuError::Discard(format!("step from t = {t} s by h = {h} s failed: {e}")))?;
+        self.dv_total[TARGET] += u_t.a.norm() * h;
+        self.dv_total[CHASER] += u_c.a.norm() * h;
+        let dh = plant.chaser.inertia * u_c.alpha * h;
+        self.h_ctrl += dh;
+        self.h_ctrl_total += dh.norm();
+        self.write_outputs(v, t + h);
+        Ok(())
+    }
+
+    fn restored(&mut self, v: &Values, ctx: &mut Context) -> Result<(), FmuError> {
+        if self.plant.is_none() && self.ode.is_some() {
+            self.plant = Some(Self::build_plant(v, &self.layout, ctx.resources())?);
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,232 @@
+//! The dynamics model driven in-process through its variable table (the FMI calls themselves are tested in
+//! harness/tests and python-check): interface conventions, parameter validation, and the reference result.
+
+use cislunar_dynamics::DynamicsModel;
+use fmi2::{Context, FmuError, FmuModel, Values, Variable};
+
+fn vr(vars: &[Variable], name: &str) -> usize {
+    vars.iter().position(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
+}
+
+struct Sim {
+    vars: Vec<Variable>,
+    v: Values,
+    m: DynamicsModel,
+    t: f64,
+}
+
+impl Sim {
+    fn new() -> Self {
+        let vars = DynamicsModel::variables();
+        let v = Values::start::<DynamicsModel>();
+        Self { vars, v, m: DynamicsModel::new(None), t: 0.0 }
+    }
+    fn set(&mut self, name: &str, x: f64) -> &mut Self {
+        let i = vr(&self.vars, name);
+        self.v.set_real(i, x);
+        self
+    }
+    fn set_int(&mut self, name: &str, x: i32) -> &mut Self {
+        let i = vr(&self.vars, name);
+        self.v.set_integer(i, x);
+        self
+    }
+    fn get(&self, name: &str) -> f64 {
+        self.v.real(vr(&self.vars, name))
+    }
+    fn get3(&self, name: &str) -> [f64; 3] {
+        [1, 2, 3].map(|k| self.get(&format!("{name}[{k}]")))
+    }
+    fn init(&mut self) -> Result<(), FmuError> {
+        self.m.initialize(&mut self.v, &mut Context::new(None))
+    }
+    fn step(&mut self, h: f64) -> Result<(), FmuError> {
+        let r = self.m.do_step(&mut self.v, self.t, h, &mut Context::new(None));
+        if r.is_ok() {
+            self.t += h;
+        }
+        r
+    }
+}
+
+#[test]
+fn table_passes_the_layer_checks() {
+    fmi2::check_table(&DynamicsModel::variables()).unwrap();
+}
+
+#[test]
+fn checked_in_model_description_is_current() {
+    let generated = fmi2::model_description::<DynamicsModel>();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/CislunarDynamics.xml");
+    let checked_in = std::fs::read_to_string(path).unwrap_or_default();
+    assert!(generated == checked_in, "{path} is stale or missing: run `cargo xtask fmus` and commit it");
+}
+
+#[test]
+fn default_chaser_is_one_km_behind_on_vbar_and_aligned() {
+    let mut s = Sim::new();
+    s.init().unwrap();
+    let x = s.get3("rel.x_lvlh");
+    assert!((x[0] + 1000.0).abs() < 1e-9 && x[1].abs() < 1e-9 && x[2].abs() < 1e-9, "{x:?}");
+    let v = s.get3("rel.v_lvlh");
+    assert!(v.iter().all(|c| c.abs() < 1e-12), "{v:?}");
+    assert!((s.get("rel.range") - 1000.0).abs() < 1e-9);
+    assert_eq!(s.get("rel.dq[4]"), 1.0);
+    // The target starts at the 9:2 NRHO apolune: r_a = 71 222 km (astro.md §1.4).
+    let r = s.get3("target.r");
+    let rn = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
+    assert!((rn / 1e3 - 71_222.1).abs() < 1.0, "apolune radius {} km", rn / 1e3);
+}
+
+/// Eq. (7)/(11) through the interface: a chaser with a known attitude offset reports δq and δω consistent with
+/// its absolute attitude outputs.
+#[test]
+fn relative_attitude_outputs_compose_absolute_attitudes() {
+    let mut s = Sim::new();
+    s.set_int("chaser.att_init", 1);
+    let q = nalgebra::UnitQuaternion::from_euler_angles(0.1, -0.2, 0.3).into_inner().coords;
+    for k in 0..4 {
+        s.set(&format!("chaser.q0[{}]", k + 1), q[k]);
+    }
+    s.set("chaser.w0[1]", 1e-3).set("target.w0[3]", 2e-3);
+    s.init().unwrap();
+    s.step(60.0).unwrap();
+    let quat = |name: &str| {
+        let c = [1, 2, 3, 4].map(|k| s.get(&format!("{name}[{k}]")));
+        nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(c[3], c[0], c[1], c[2]))
+    };
+    let (qt, qc, dq) = (quat("target.q"), quat("chaser.q"), quat("rel.dq"));
+    assert!(((qt * dq).angle_to(&qc)).abs() < 1e-12);
+    let (wt, wc) = (nalgebra::Vector3::from(s.get3("target.w")), nalgebra::Vector3::from(s.get3("chaser.w")));
+    let dw_expected = qc.inverse() * (qc * wc - qt * wt);
+    assert!((nalgebra::Vector3::from(s.get3("rel.dw")) - dw_expected).amax() < 1e-15);
+}
+
+#[test]
+fn impulse_is_applied_once_per_counter_change() {
+    let mut s = Sim::new();
+    s.set_int("model", 3);
+    s.init().unwrap();
+    s.step(1.0).unwrap();
+    let v0 = s.get3("rel.xdot");
+    s.set("chaser.u.dv[1]", 0.05).set_int("chaser.u.dv_count", 1);
+    s.step(1.0).unwrap();
+    s.step(1.0).unwrap();
+    let v1 = s.get3("rel.xdot");
+    assert!((v1[0] - v0[0] - 0.05).abs() < 1e-6, "{v0:?} -> {v1:?}");
+    assert!((s.get("chaser.dv_total") - 0.05).abs() < 1e-15);
+}
+
+#[test]
+fn control_accumulators_integrate_held_inputs() {
+    let mut s = Sim::new();
+    s.init().unwrap();
+    s.set("chaser.u.a[2]", 3e-3).set("chaser.u.alpha[3]", 1e-4);
+    for _ in 0..10 {
+        s.step(10.0).unwrap();
+    }
+    assert!((s.get("chaser.dv_total") - 0.3).abs() < 1e-12);
+    // J_zz = 1.5e4 kg m² by default: 100 s × 1e-4 rad/s² × 1.5e4 = 150 N m s.
+    assert!((s.get("chaser.h_ctrl_total") - 150.0).abs() < 1e-9);
+    assert!((s.get("chaser.h_ctrl[3]") - 150.0).abs() < 1e-9);
+}
+
+fn init_error(f: impl FnOnce(&mut Sim)) -> String {
+    let mut s = Sim::new();
+    f(&mut s);
+    match s.init() {
+        Err(FmuError::Error(m)) => m,
+        other => panic!("expected an error, got {other:?}"),
+    }
+}
+
+#[test]
+fn bad_parameters_are_rejected_with_the_variable_named() {
+    assert!(init_error(|s| { s.set("chaser.mass", -1.0); }).contains("chaser.mass"));
+    assert!(init_error(|s| { s.set("target.mass", 0.0); }).contains("target.mass"));
+    assert!(init_error(|s| { s.set("target.inertia.xx", -5.0); }).contains("target.inertia"));
+    assert!(init_error(|s| { s.set("chaser.inertia.zz", 1e9); }).contains("chaser.inertia"));
+    assert!(init_error(|s| { s.set_int("model", 7); }).contains("model"));
+    assert!(init_error(|s| { s.set("rtol", 0.0); }).contains("rtol"));
+    assert!(init_error(|s| { s.set("atol.w", -1.0); }).contains("atol.w"));
+    assert!(init_error(|s| { s.set("target.q0[4]", 0.0); }).contains("target.q0"));
+    assert!(init_error(|s| { s.set_int("target.orbit", 0); }).contains("target.r0"));
+    let far = init_error(|s| { s.set("epoch", 3.0e9); });
+    assert!(far.contains("epoch") && far.contains("outside"), "{far}");
+}
+
+#[test]
+fn missing_or_corrupt_ephemeris_file_is_named() {
+    let vars = DynamicsModel::variables();
+    let i = vr(&vars, "ephemeris_file");
+    let mut s = Sim::new();
+    s.v.set_string(i, "/nonexistent/de440.bsp");
+    let m = match s.init() {
+        Err(FmuError::Error(m)) => m,
+        other => panic!("{other:?}"),
+    };
+    assert!(m.contains("/nonexistent/de440.bsp"), "{m}");
+    let bad = std::env::temp_dir().join(format!("corrupt-{}.bsp", std::process::id()));
+    std::fs::write(&bad, vec![7u8; 5000]).unwrap();
+    let mut s = Sim::new();
+    s.v.set_string(i, bad.to_str().unwrap());
+    let m = match s.init() {
+        Err(FmuError::Error(m)) => m,
+        other => panic!("{other:?}"),
+    };
+    std::fs::remove_file(&bad).ok();
+    assert!(m.contains("corrupt-"), "{m}");
+}
+
+#[test]
+fn step_beyond_the_ephemeris_is_discarded_and_loses_nothing() {
+    let mut s = Sim::new();
+    s.set("epoch", cislunar::ephemeris::Ephemeris::from_file(&cislunar::ephemeris::bundled_path()).unwrap().coverage().1 - 100.0);
+    s.init().unwrap();
+    let before = s.get3("target.r");
+    match s.step(1000.0) {
+        Err(FmuError::Discard(m)) => assert!(m.contains("outside") || m.contains("range"), "{m}"),
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(s.get3("target.r"), before);
+    s.step(50.0).unwrap();
+}
+
+/// Regression against the committed reference result (fmus/dynamics/reference.csv): one day of the default
+/// scenario at 1 h steps. Regenerate deliberately with `CISLUNAR_UPDATE_REFERENCE=1`.
+#[test]
+fn reference_result_regression() {
+    const COLS: [&str; 10] = ["target.r[1]", "target.r[2]", "target.r[3]", "rel.x_lvlh[1]", "rel.x_lvlh[2]", "rel.x_lvlh[3]", "target.q[1]", "target.q[4]", "chaser.w[2]", "earth.r[1]"];
+    let mut s = Sim::new();
+    s.init().unwrap();
+    let mut rows = vec![];
+    let mut row = |s: &Sim| {
+        let mut r = vec![s.t];
+        r.extend(COLS.iter().map(|c| s.get(c)));
+        r
+    };
+    rows.push(row(&s));
+    for _ in 0..24 {
+        s.step(3600.0).unwrap();
+        rows.push(row(&s));
+    }
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv");
+    if std::env::var_os("CISLUNAR_UPDATE_REFERENCE").is_some() {
+        let mut text = format!("time,{}\n", COLS.join(","));
+        for r in &rows {
+            text += &r.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(",");
+            text += "\n";
+        }
+        std::fs::write(path, text).unwrap();
+    }
+    let text = std::fs::read_to_string(path).expect("fmus/dynamics/reference.csv");
+    let reference: Vec<Vec<f64>> = text.lines().skip(1).map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    assert_eq!(reference.len(), rows.len());
+    for (a, b) in rows.iter().zip(&reference) {
+        for (k, (x, y)) in a.iter().zip(b).enumerate() {
+            // Positions to 1 mm, attitudes and rates to 1e-12: far below any physical effect, above fp noise.
+            let tol = if k == 0 { 0.0 } else if COLS[k - 1].contains(".r[") || COLS[k - 1].contains("x_lvlh") { 1e-3 } else { 1e-12 };
+            assert!((x - y).abs() <= tol, "t = {} {}: {x} vs reference {y}", a[0], if k == 0 { "time" } else { COLS[k - 1] });
+        }
+    }
+}
