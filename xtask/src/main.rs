@@ -1,1 +1,418 @@
-fn main() {}
+//! `cargo xtask <command>` (alias in .cargo/config.toml): build helper for cislunar-gnc.
+//!
+//! - `fmus`   build every FMU library and package `target/fmu/<id>.fmu`; refresh `modelDescription/<id>.xml`
+//! - `test`   `fmus`, then `cargo test --release --workspace --exclude xtask`, then pytest on `python-check`
+//! - `run`    `fmus`, then `cargo run --release -p harness -- run --name NAME [ARGS...]`
+//! - `bench`  `cargo bench --workspace --exclude xtask [ARGS...]`
+//!
+//! Child cargo commands always use the workspace's default target directory `<workspace>/target`
+//! (an inherited `CARGO_TARGET_DIR` is overridden), because the FMUs are packaged from there.
+
+use std::fmt::Write as _;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+/// One FMU to build and package.
+struct Fmu {
+    /// Cargo package whose `cdylib` (default features) exports the fmi2* functions.
+    package: &'static str,
+    /// Folder with the FMU's `readme.md` (becomes `documentation/index.html`).
+    dir: &'static str,
+    model_identifier: &'static str,
+    /// File name of the built library in `target/release/`.
+    lib: &'static str,
+    /// The modelDescription.xml text.
+    model_description: fn() -> String,
+    /// `(source path relative to the workspace root, file name under resources/)`.
+    resources: &'static [(&'static str, &'static str)],
+}
+
+const FMUS: &[Fmu] = &[Fmu {
+    package: "cislunar-dynamics",
+    dir: "fmus/dynamics",
+    model_identifier: "CislunarDynamics",
+    lib: "libcislunar_dynamics.so",
+    model_description: || fmi2::model_description::<cislunar_dynamics::DynamicsModel>(),
+    resources: &[("cislunar/data/de421_2026_2036.bsp", "de421_2026_2036.bsp")],
+}];
+
+/// The 34 FMI 2.0 Co-Simulation functions every FMU library must export.
+const FMI2_CS_FUNCTIONS: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+const LICENSE_FILES: &[&str] = &["LICENSE-MIT", "LICENSE-APACHE"];
+
+type Result<T> = std::result::Result<T, String>;
+
+const USAGE: &str = "usage: cargo xtask <command>
+  fmus                 build the FMU libraries, write target/fmu/<id>.fmu and modelDescription/<id>.xml
+  test                 fmus + cargo test --release --workspace --exclude xtask + pytest python-check
+  run [--name NAME] [ARGS...]
+                       fmus + cargo run --release -p harness -- run --name NAME [ARGS...] (NAME: default)
+  bench [ARGS...]      cargo bench --workspace --exclude xtask [ARGS...]";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("fmus") if args.len() == 1 => fmus().map(|_| ExitCode::SUCCESS),
+        Some("test") if args.len() == 1 => test(),
+        Some("run") => run(&args[1..]),
+        Some("bench") => bench(&args[1..]),
+        Some("help" | "--help" | "-h") => {
+            println!("{USAGE}");
+            Ok(ExitCode::SUCCESS)
+        }
+        _ => {
+            eprintln!("{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("xtask: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask is inside the workspace").to_path_buf()
+}
+
+fn target_dir() -> PathBuf {
+    workspace_root().join("target")
+}
+
+fn banner(stage: &str) {
+    println!("\n==> [xtask] {stage}");
+    let _ = std::io::stdout().flush();
+}
+
+/// A `cargo` command in the workspace root using `<workspace>/target`.
+fn cargo(args: &[&str]) -> Command {
+    let mut c = Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()));
+    c.args(args).current_dir(workspace_root()).env("CARGO_TARGET_DIR", target_dir());
+    c
+}
+
+/// Runs `cmd`, returning its exit code; `step` names it in errors.
+fn status(step: &str, cmd: &mut Command) -> Result<Option<i32>> {
+    let st = cmd.status().map_err(|e| format!("{step}: cannot start {:?}: {e}", cmd.get_program()))?;
+    Ok(st.code())
+}
+
+/// Runs `cmd` and requires success.
+fn checked(step: &str, cmd: &mut Command) -> Result<()> {
+    match status(step, cmd)? {
+        Some(0) => Ok(()),
+        Some(c) => Err(format!("{step}: failed with exit code {c}")),
+        None => Err(format!("{step}: killed by a signal")),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// fmus
+
+fn fmus() -> Result<()> {
+    for fmu in FMUS {
+        build_fmu(fmu)?;
+    }
+    Ok(())
+}
+
+fn build_fmu(fmu: &Fmu) -> Result<()> {
+    let id = fmu.model_identifier;
+    let root = workspace_root();
+    banner(&format!("fmus: build {} ({id})", fmu.package));
+    checked(
+        &format!("fmus: cargo build --release -p {} --lib", fmu.package),
+        &mut cargo(&["build", "--release", "-p", fmu.package, "--lib"]),
+    )?;
+
+    let lib_path = target_dir().join("release").join(fmu.lib);
+    let lib = std::fs::read(&lib_path).map_err(|e| format!("fmus: {id}: cannot read {}: {e}", lib_path.display()))?;
+    check_exports(&lib_path).map_err(|e| format!("fmus: {id}: {e}"))?;
+
+    let xml = (fmu.model_description)();
+    if !xml.contains(&format!("modelIdentifier=\"{id}\"")) {
+        return Err(format!("fmus: {id}: the generated modelDescription.xml does not declare modelIdentifier=\"{id}\""));
+    }
+    let md_file = root.join("modelDescription").join(format!("{id}.xml"));
+    write_if_changed(&md_file, xml.as_bytes()).map_err(|e| format!("fmus: {id}: {e}"))?;
+
+    let mut entries: Vec<(String, Vec<u8>)> = vec![
+        ("modelDescription.xml".into(), xml.into_bytes()),
+        (format!("binaries/linux64/{id}.so"), lib),
+    ];
+    for (src, name) in fmu.resources {
+        let p = root.join(src);
+        let data =
+            std::fs::read(&p).map_err(|e| format!("fmus: {id}: resource {} cannot be read: {e}", p.display()))?;
+        entries.push((format!("resources/{name}"), data));
+    }
+    let readme = root.join(fmu.dir).join("readme.md");
+    let text =
+        std::fs::read_to_string(&readme).map_err(|e| format!("fmus: {id}: cannot read {}: {e}", readme.display()))?;
+    entries.push(("documentation/index.html".into(), readme_html(id, &text).into_bytes()));
+    for lic in LICENSE_FILES {
+        let p = root.join(lic);
+        if p.is_file() {
+            let data = std::fs::read(&p).map_err(|e| format!("fmus: {id}: cannot read {}: {e}", p.display()))?;
+            entries.push((format!("documentation/licenses/{lic}"), data));
+        }
+    }
+
+    let bytes = fmu_zip(entries).map_err(|e| format!("fmus: {id}: writing the zip: {e}"))?;
+    let out = target_dir().join("fmu").join(format!("{id}.fmu"));
+    let changed = write_if_changed(&out, &bytes).map_err(|e| format!("fmus: {id}: {e}"))?;
+    println!(
+        "[xtask] {} {} ({} bytes){}",
+        if changed { "wrote" } else { "unchanged" },
+        out.display(),
+        bytes.len(),
+        if changed { "" } else { ", identical to the existing file" }
+    );
+    Ok(())
+}
+
+/// Loads the library and checks that it exports all 34 FMI 2.0 CS functions.
+fn check_exports(path: &Path) -> Result<()> {
+    // SAFETY: loading our own freshly built FMU library; its initialisers are Rust std's only.
+    let lib = unsafe { libloading::Library::new(path) }.map_err(|e| format!("cannot load {}: {e}", path.display()))?;
+    let missing: Vec<&str> = FMI2_CS_FUNCTIONS
+        .iter()
+        .copied()
+        // SAFETY: only the symbol's presence is checked; it is never called.
+        .filter(|name| unsafe { lib.get::<*const ()>(name.as_bytes()) }.is_err())
+        .collect();
+    if missing.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "{} does not export {} (was it built without its `export` feature?)",
+            path.display(),
+            missing.join(", ")
+        ))
+    }
+}
+
+/// Writes `data` to `path` (via a temporary file and rename) unless the file already holds
+/// exactly these bytes. Returns whether it wrote.
+fn write_if_changed(path: &Path, data: &[u8]) -> Result<bool> {
+    if std::fs::read(path).is_ok_and(|old| old == data) {
+        return Ok(false);
+    }
+    let dir = path.parent().expect("output paths have a parent");
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let tmp = dir.join(format!(".{}.tmp", path.file_name().unwrap().to_string_lossy()));
+    std::fs::write(&tmp, data).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, path).map_err(|e| format!("cannot rename {} to {}: {e}", tmp.display(), path.display()))?;
+    Ok(true)
+}
+
+/// A deterministic zip: entries sorted by name, with their parent directories, fixed
+/// timestamps (1980-01-01 00:00), fixed permissions, deflate level 9.
+fn fmu_zip(mut entries: Vec<(String, Vec<u8>)>) -> zip::result::ZipResult<Vec<u8>> {
+    use zip::write::SimpleFileOptions;
+    entries.sort_by(|a, b| a.0.cmp(&b.0));
+    let mut dirs: Vec<String> = Vec::new();
+    for (name, _) in &entries {
+        let mut acc = String::new();
+        let parts: Vec<&str> = name.split('/').collect();
+        for part in &parts[..parts.len() - 1] {
+            acc.push_str(part);
+            acc.push('/');
+            if !dirs.contains(&acc) {
+                dirs.push(acc.clone());
+            }
+        }
+    }
+    let mut all: Vec<(String, Option<Vec<u8>>)> =
+        dirs.into_iter().map(|d| (d, None)).chain(entries.into_iter().map(|(n, d)| (n, Some(d)))).collect();
+    all.sort_by(|a, b| a.0.cmp(&b.0));
+
+    let base = SimpleFileOptions::default()
+        .last_modified_time(zip::DateTime::default())
+        .large_file(false);
+    let mut w = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    for (name, data) in all {
+        match data {
+            None => w.add_directory(name.trim_end_matches('/'), base.unix_permissions(0o755))?,
+            Some(data) => {
+                let mode = if name.starts_with("binaries/") { 0o755 } else { 0o644 };
+                let opts = base
+                    .compression_method(zip::CompressionMethod::Deflated)
+                    .compression_level(Some(9))
+                    .unix_permissions(mode);
+                w.start_file(name, opts)?;
+                w.write_all(&data)?;
+            }
+        }
+    }
+    Ok(w.finish()?.into_inner())
+}
+
+/// `documentation/index.html`: the readme, HTML-escaped, in a `<pre>`.
+fn readme_html(id: &str, markdown: &str) -> String {
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{} FMU</title>\n</head>\n<body>\n<pre>\n",
+        html_escape(id)
+    );
+    s.push_str(&html_escape(markdown));
+    s.push_str("</pre>\n</body>\n</html>\n");
+    s
+}
+
+fn html_escape(t: &str) -> String {
+    let mut s = String::with_capacity(t.len());
+    for c in t.chars() {
+        match c {
+            '&' => s.push_str("&amp;"),
+            '<' => s.push_str("&lt;"),
+            '>' => s.push_str("&gt;"),
+            '"' => s.push_str("&quot;"),
+            '\'' => s.push_str("&#39;"),
+            c => s.push(c),
+        }
+    }
+    s
+}
+
+// ---------------------------------------------------------------------------------------------
+// test / run / bench
+
+fn test() -> Result<ExitCode> {
+    banner("test 1/3: fmus");
+    fmus()?;
+
+    banner("test 2/3: cargo test --release --workspace --exclude xtask");
+    checked(
+        "test: cargo test --release --workspace --exclude xtask",
+        &mut cargo(&["test", "--release", "--workspace", "--exclude", "xtask"]),
+    )?;
+
+    let root = workspace_root();
+    let venv_python = root.join("python-check/.venv/bin/python");
+    let python = if venv_python.is_file() { venv_python } else { PathBuf::from("python3") };
+    banner(&format!("test 3/3: {} -m pytest -q python-check", python.display()));
+    let step = "test: pytest python-check";
+    let mut cmd = Command::new(&python);
+    cmd.args(["-m", "pytest", "-q", "python-check"]).current_dir(&root);
+    match status(step, &mut cmd)? {
+        Some(0) => {}
+        Some(5) => return Err(format!("{step}: pytest collected no tests (exit code 5); python-check must have tests")),
+        Some(c) => return Err(format!("{step}: failed with exit code {c}")),
+        None => return Err(format!("{step}: killed by a signal")),
+    }
+    println!("\n[xtask] test: all 3 stages passed (fmus, cargo test, pytest)");
+    Ok(ExitCode::SUCCESS)
+}
+
+fn run(args: &[String]) -> Result<ExitCode> {
+    let mut name = "default".to_string();
+    let mut rest: Vec<String> = Vec::new();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        if a == "--name" {
+            name = it.next().ok_or("run: --name needs a value")?.clone();
+        } else if let Some(v) = a.strip_prefix("--name=") {
+            name = v.to_string();
+        } else {
+            rest.push(a.clone());
+        }
+    }
+    fmus()?;
+    banner(&format!("run: cargo run --release -p harness -- run --name {name}"));
+    let mut cmd = cargo(&["run", "--release", "-p", "harness", "--", "run", "--name", &name]);
+    cmd.args(&rest);
+    forward("run: cargo run --release -p harness", &mut cmd)
+}
+
+fn bench(args: &[String]) -> Result<ExitCode> {
+    banner("bench: cargo bench --workspace --exclude xtask");
+    let mut cmd = cargo(&["bench", "--workspace", "--exclude", "xtask"]);
+    cmd.args(args);
+    forward("bench: cargo bench", &mut cmd)
+}
+
+/// Runs `cmd` and returns its exit status as ours.
+fn forward(step: &str, cmd: &mut Command) -> Result<ExitCode> {
+    match status(step, cmd)? {
+        Some(0) => Ok(ExitCode::SUCCESS),
+        Some(c) => {
+            eprintln!("xtask: {step}: exit code {c}");
+            Ok(ExitCode::from(u8::try_from(c).unwrap_or(1)))
+        }
+        None => Err(format!("{step}: killed by a signal")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn zip_is_deterministic_and_sorted() {
+        let e = || {
+            vec![
+                ("resources/b.bin".to_string(), vec![1u8, 2, 3]),
+                ("modelDescription.xml".to_string(), b"<x/>".to_vec()),
+                ("binaries/linux64/M.so".to_string(), vec![0u8; 100]),
+            ]
+        };
+        let a = fmu_zip(e()).unwrap();
+        let mut rev = e();
+        rev.reverse();
+        assert_eq!(a, fmu_zip(rev).unwrap());
+        let z = zip::ZipArchive::new(std::io::Cursor::new(a)).unwrap();
+        let names: Vec<&str> = z.file_names().collect();
+        let mut sorted = names.clone();
+        sorted.sort();
+        assert_eq!(names, sorted);
+        assert!(names.contains(&"binaries/linux64/") && names.contains(&"resources/"));
+    }
+
+    #[test]
+    fn escapes_html() {
+        assert_eq!(html_escape("a<b>&\"'"), "a&lt;b&gt;&amp;&quot;&#39;");
+        assert!(readme_html("M", "x < y").contains("<pre>\nx &lt; y</pre>"));
+    }
+}

@@ -1,0 +1,284 @@
+//! The parts of an FMI 2.0 `modelDescription.xml` a Co-Simulation master needs, parsed with
+//! `roxmltree` (lenient: unknown elements and attributes are ignored).
+
+use std::collections::HashMap;
+
+use super::FmiError;
+
+/// Base type of a scalar variable. Enumerations are accessed with the Integer functions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    Enumeration,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScalarVariable {
+    pub name: String,
+    pub value_reference: u32,
+    pub ty: VarType,
+    /// `causality` attribute (default "local").
+    pub causality: String,
+    /// `variability` attribute (default "continuous").
+    pub variability: String,
+    /// `initial` attribute if given (no default applied).
+    pub initial: Option<String>,
+    /// `start` attribute of the type element, verbatim.
+    pub start: Option<String>,
+    /// `unit` of the Real element, or of its `declaredType` if the element has none.
+    pub unit: Option<String>,
+    /// `description` attribute (default "").
+    pub description: String,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelDescription {
+    pub fmi_version: String,
+    pub model_name: String,
+    /// `CoSimulation/@modelIdentifier`: the shared library is `binaries/<platform>/<id>.so`.
+    pub model_identifier: String,
+    pub guid: String,
+    pub description: String,
+    pub generation_tool: Option<String>,
+    pub variables: Vec<ScalarVariable>,
+    /// `(startTime, stopTime, stepSize)`. `Some` only when `DefaultExperiment` has both
+    /// `stopTime` and `stepSize`; `startTime` defaults to 0.
+    pub default_experiment: Option<(f64, f64, f64)>,
+    /// `DefaultExperiment/@tolerance`.
+    pub default_tolerance: Option<f64>,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub can_handle_variable_communication_step_size: bool,
+    pub can_be_instantiated_only_once_per_process: bool,
+    pub needs_execution_tool: bool,
+    pub provides_directional_derivative: bool,
+    /// `ModelStructure/Outputs`: 0-based indices into `variables`.
+    pub outputs: Vec<usize>,
+    /// `ModelStructure/InitialUnknowns`: 0-based indices into `variables`.
+    pub initial_unknowns: Vec<usize>,
+    by_name: HashMap<String, usize>,
+}
+
+impl ModelDescription {
+    /// Parses modelDescription.xml text. Only FMI 2.0 Co-Simulation descriptions are accepted.
+    pub fn parse(xml: &str) -> Result<ModelDescription, FmiError> {
+        let err = |m: String| FmiError::new("modelDescription.xml", None, m);
+        let doc = roxmltree::Document::parse(xml).map_err(|e| err(format!("not well-formed XML: {e}")))?;
+        let root = doc.root_element();
+        if root.tag_name().name() != "fmiModelDescription" {
+            return Err(err(format!("root element is <{}>, expected <fmiModelDescription>", root.tag_name().name())));
+        }
+        let req = |node: roxmltree::Node, a: &str| -> Result<String, FmiError> {
+            node.attribute(a)
+                .map(str::to_owned)
+                .ok_or_else(|| err(format!("<{}> has no `{a}` attribute", node.tag_name().name())))
+        };
+        let fmi_version = req(root, "fmiVersion")?;
+        if fmi_version != "2.0" {
+            return Err(err(format!("fmiVersion is \"{fmi_version}\", this importer handles \"2.0\" only")));
+        }
+        let model_name = req(root, "modelName")?;
+        let guid = req(root, "guid")?;
+
+        let child = |name: &str| root.children().find(|n| n.is_element() && n.tag_name().name() == name);
+        let cs = child("CoSimulation")
+            .ok_or_else(|| err("no <CoSimulation> element: not a Co-Simulation FMU".into()))?;
+        let model_identifier = req(cs, "modelIdentifier")?;
+        if model_identifier.is_empty()
+            || !model_identifier.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+            || model_identifier.starts_with(|c: char| c.is_ascii_digit())
+        {
+            return Err(err(format!("modelIdentifier \"{model_identifier}\" is not a C identifier")));
+        }
+        let flag = |name: &str| -> Result<bool, FmiError> {
+            match cs.attribute(name) {
+                None => Ok(false),
+                Some("true") | Some("1") => Ok(true),
+                Some("false") | Some("0") => Ok(false),
+                Some(v) => Err(err(format!("CoSimulation/@{name} = \"{v}\" is not a boolean"))),
+            }
+        };
+
+        let num = |node: roxmltree::Node, a: &str| -> Result<Option<f64>, FmiError> {
+            node.attribute(a)
+                .map(|v| v.trim().parse::<f64>().map_err(|_| err(format!("{}/@{a} = \"{v}\" is not a number", node.tag_name().name()))))
+                .transpose()
+        };
+        let (default_experiment, default_tolerance) = match child("DefaultExperiment") {
+            None => (None, None),
+            Some(de) => {
+                let start = num(de, "startTime")?.unwrap_or(0.0);
+                let stop = num(de, "stopTime")?;
+                let step = num(de, "stepSize")?;
+                (stop.zip(step).map(|(stop, step)| (start, stop, step)), num(de, "tolerance")?)
+            }
+        };
+
+        // Units of declared types, for variables that inherit their unit.
+        let mut type_units: HashMap<&str, &str> = HashMap::new();
+        if let Some(td) = child("TypeDefinitions") {
+            for st in td.children().filter(|n| n.is_element() && n.tag_name().name() == "SimpleType") {
+                if let (Some(name), Some(real)) =
+                    (st.attribute("name"), st.children().find(|n| n.is_element() && n.tag_name().name() == "Real"))
+                {
+                    if let Some(u) = real.attribute("unit") {
+                        type_units.insert(name, u);
+                    }
+                }
+            }
+        }
+
+        let mut variables = Vec::new();
+        let mut by_name = HashMap::new();
+        if let Some(mv) = child("ModelVariables") {
+            for sv in mv.children().filter(|n| n.is_element() && n.tag_name().name() == "ScalarVariable") {
+                let name = req(sv, "name")?;
+                let vr_text = req(sv, "valueReference")?;
+                let value_reference = vr_text
+                    .trim()
+                    .parse::<u32>()
+                    .map_err(|_| err(format!("variable `{name}`: valueReference \"{vr_text}\" is not a u32")))?;
+                let tyel = sv
+                    .children()
+                    .find(|n| n.is_element() && n.tag_name().name() != "Annotations")
+                    .ok_or_else(|| err(format!("variable `{name}` has no type element")))?;
+                let ty = match tyel.tag_name().name() {
+                    "Real" => VarType::Real,
+                    "Integer" => VarType::Integer,
+                    "Boolean" => VarType::Boolean,
+                    "String" => VarType::String,
+                    "Enumeration" => VarType::Enumeration,
+                    other => return Err(err(format!("variable `{name}` has unknown type element <{other}>"))),
+                };
+                let unit = tyel.attribute("unit").map(str::to_owned).or_else(|| {
+                    tyel.attribute("declaredType").and_then(|d| type_units.get(d)).map(|u| (*u).to_owned())
+                });
+                if by_name.insert(name.clone(), variables.len()).is_some() {
+                    return Err(err(format!("variable name `{name}` is not unique")));
+                }
+                variables.push(ScalarVariable {
+                    value_reference,
+                    ty,
+                    causality: sv.attribute("causality").unwrap_or("local").to_owned(),
+                    variability: sv.attribute("variability").unwrap_or("continuous").to_owned(),
+                    initial: sv.attribute("initial").map(str::to_owned),
+                    start: tyel.attribute("start").map(str::to_owned),
+                    unit,
+                    description: sv.attribute("description").unwrap_or("").to_owned(),
+                    name,
+                });
+            }
+        }
+
+        let mut outputs = Vec::new();
+        let mut initial_unknowns = Vec::new();
+        if let Some(ms) = child("ModelStructure") {
+            for (list_name, list) in [("Outputs", &mut outputs), ("InitialUnknowns", &mut initial_unknowns)] {
+                let Some(el) = ms.children().find(|n| n.is_element() && n.tag_name().name() == list_name) else {
+                    continue;
+                };
+                for u in el.children().filter(|n| n.is_element() && n.tag_name().name() == "Unknown") {
+                    let idx = req(u, "index")?;
+                    let i = idx.trim().parse::<usize>().ok().filter(|&i| i >= 1 && i <= variables.len()).ok_or_else(
+                        || err(format!("ModelStructure/{list_name}: index \"{idx}\" is not in 1..={}", variables.len())),
+                    )?;
+                    list.push(i - 1);
+                }
+            }
+        }
+
+        Ok(ModelDescription {
+            fmi_version,
+            model_name,
+            model_identifier,
+            guid,
+            description: root.attribute("description").unwrap_or("").to_owned(),
+            generation_tool: root.attribute("generationTool").map(str::to_owned),
+            variables,
+            default_experiment,
+            default_tolerance,
+            can_get_and_set_fmu_state: flag("canGetAndSetFMUstate")?,
+            can_serialize_fmu_state: flag("canSerializeFMUstate")?,
+            can_handle_variable_communication_step_size: flag("canHandleVariableCommunicationStepSize")?,
+            can_be_instantiated_only_once_per_process: flag("canBeInstantiatedOnlyOncePerProcess")?,
+            needs_execution_tool: flag("needsExecutionTool")?,
+            provides_directional_derivative: flag("providesDirectionalDerivative")?,
+            outputs,
+            initial_unknowns,
+            by_name,
+        })
+    }
+
+    /// The variable called `name`; the error names it.
+    pub fn variable(&self, name: &str) -> Result<&ScalarVariable, FmiError> {
+        self.by_name.get(name).map(|&i| &self.variables[i]).ok_or_else(|| {
+            FmiError::new("lookup", None, format!("model `{}` has no variable named `{name}`", self.model_name))
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{abc}" description="d" generationTool="t">
+  <CoSimulation modelIdentifier="My_Model1" canGetAndSetFMUstate="true" canSerializeFMUstate="1"
+      canHandleVariableCommunicationStepSize="true"/>
+  <UnitDefinitions><Unit name="m"/></UnitDefinitions>
+  <TypeDefinitions><SimpleType name="Len"><Real unit="m"/></SimpleType></TypeDefinitions>
+  <DefaultExperiment startTime="1" stopTime="10" stepSize="0.5" tolerance="1e-9"/>
+  <ModelVariables>
+    <ScalarVariable name="x" valueReference="0" causality="output" variability="continuous" initial="exact">
+      <Real start="1.5" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" causality="input"><Real declaredType="Len" start="0"/></ScalarVariable>
+    <ScalarVariable name="n" valueReference="0" causality="parameter" variability="fixed" description="count">
+      <Integer start="3"/><Annotations/>
+    </ScalarVariable>
+    <ScalarVariable name="b" valueReference="0" causality="parameter" variability="fixed"><Boolean start="true"/></ScalarVariable>
+    <ScalarVariable name="s" valueReference="0" causality="parameter" variability="fixed"><String start=""/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="1" dependencies=""/></Outputs></ModelStructure>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn parses_fields() {
+        let md = ModelDescription::parse(XML).unwrap();
+        assert_eq!(md.model_name, "M");
+        assert_eq!(md.model_identifier, "My_Model1");
+        assert_eq!(md.guid, "{abc}");
+        assert_eq!(md.default_experiment, Some((1.0, 10.0, 0.5)));
+        assert_eq!(md.default_tolerance, Some(1e-9));
+        assert!(md.can_get_and_set_fmu_state && md.can_serialize_fmu_state);
+        assert!(!md.can_be_instantiated_only_once_per_process);
+        assert_eq!(md.variables.len(), 5);
+        let x = md.variable("x").unwrap();
+        assert_eq!((x.ty, x.start.as_deref(), x.unit.as_deref()), (VarType::Real, Some("1.5"), Some("m")));
+        assert_eq!(md.variable("y").unwrap().unit.as_deref(), Some("m"));
+        assert_eq!(md.variable("y").unwrap().variability, "continuous");
+        let n = md.variable("n").unwrap();
+        assert_eq!((n.ty, n.description.as_str(), n.causality.as_str()), (VarType::Integer, "count", "parameter"));
+        assert_eq!(md.variable("b").unwrap().ty, VarType::Boolean);
+        assert_eq!(md.variable("s").unwrap().start.as_deref(), Some(""));
+        assert_eq!(md.outputs, vec![0]);
+        let e = md.variable("nope").unwrap_err();
+        assert!(e.to_string().contains("`nope`"), "{e}");
+    }
+
+    #[test]
+    fn rejects_bad_input() {
+        let me = XML.replace("<CoSimulation", "<ModelExchange");
+        assert!(ModelDescription::parse(&me).unwrap_err().message.contains("CoSimulation"));
+        let v3 = XML.replace("fmiVersion=\"2.0\"", "fmiVersion=\"3.0\"");
+        assert!(ModelDescription::parse(&v3).unwrap_err().message.contains("3.0"));
+        let bad_id = XML.replace("My_Model1", "../evil");
+        assert!(ModelDescription::parse(&bad_id).is_err());
+        let dup = XML.replace("name=\"y\"", "name=\"x\"");
+        assert!(ModelDescription::parse(&dup).unwrap_err().message.contains("`x`"));
+        assert!(ModelDescription::parse("<a").is_err());
+    }
+}
