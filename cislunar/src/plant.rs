@@ -10,7 +10,7 @@ use crate::attitude::{euler_rate, from_xyzw, gravity_gradient, quaternion_rate};
 use crate::constants::{GM_EARTH, GM_MOON, GM_SUN, R_EARTH, R_MOON};
 use crate::cr3bp::{SynodicMap, ER3BP_ECCENTRICITY, GM_TOTAL, MU};
 use crate::ephemeris::{Ephemeris, EphemerisError};
-use crate::forces::{point_mass, srp, sunlit_fraction, third_body};
+use crate::forces::{point_mass, srp, sunlit_fraction};
 use crate::frames::{synodic_axes, Lvlh};
 use crate::integrate::{Dop853, IntegrationError, Tolerances};
 use crate::relative::{delta_omega, delta_q};
@@ -117,6 +117,9 @@ pub struct Bodies {
     pub earth: Vector3<f64>,
     /// From the ephemeris in every model (CR3BP/ER3BP do not use it).
     pub sun: Vector3<f64>,
+    /// Acceleration of the Moon caused by the Earth (and the Sun in FER4BP): the indirect term of the
+    /// Moon-centred frame, the same for every spacecraft.
+    pub moon_accel: Vector3<f64>,
 }
 
 /// Errors of the plant.
@@ -212,7 +215,12 @@ impl Plant {
             Model::Cr3bp => self.synodic.earth_circular(t),
             Model::Er3bp => self.synodic.earth_elliptic(t, ER3BP_ECCENTRICITY),
         };
-        Bodies { earth, sun }
+        let (mu_e, _) = self.gm();
+        let mut moon_accel = point_mass(mu_e, &(-earth));
+        if self.fer4bp() && self.switches.sun_gravity {
+            moon_accel += point_mass(GM_SUN, &(-sun));
+        }
+        Bodies { earth, sun, moon_accel }
     }
 
     /// Sunlit fraction at MCI position `r` (1 when eclipses are off).
@@ -224,11 +232,13 @@ impl Plant {
     }
 
     /// Gravitational acceleration at MCI position `r` (eq. 2 with the indirect terms of the Moon-centred frame).
+    /// Each third body contributes its direct term at `r − r_b` here; `b.moon_accel` holds the indirect terms
+    /// (see [`crate::forces::third_body`] for the one-body form).
     pub fn gravity(&self, r: &Vector3<f64>, b: &Bodies) -> Vector3<f64> {
         let (mu_e, mu_m) = self.gm();
-        let mut a = point_mass(mu_m, r) + third_body(mu_e, r, &b.earth);
+        let mut a = point_mass(mu_m, r) + point_mass(mu_e, &(r - b.earth)) - b.moon_accel;
         if self.fer4bp() && self.switches.sun_gravity {
-            a += third_body(GM_SUN, r, &b.sun);
+            a += point_mass(GM_SUN, &(r - b.sun));
         }
         a
     }
@@ -247,7 +257,7 @@ impl Plant {
         let mut tau = Vector3::zeros();
         if self.switches.gravity_gradient {
             let (mu_e, mu_m) = self.gm();
-            let to_body = q.inverse();
+            let to_body = q.inverse().to_rotation_matrix();
             tau += gravity_gradient(mu_m, &(to_body * r), &sc.inertia);
             tau += gravity_gradient(mu_e, &(to_body * (r - b.earth)), &sc.inertia);
             if self.fer4bp() && self.switches.sun_gravity {
