@@ -98,8 +98,10 @@ def test_default_target_is_9_2_nrho_apolune(dynamics_dir):
 def test_llo_eclipse_vs_reference(dynamics_dir):
     """Custom MCI initial state (target.orbit = 0), 100 km LLO that crosses the Moon's
     umbra and penumbra; target A/m raised to 0.1 m2/kg.  Checks positions (< 0.1 m over
-    2 h) and the FMU's `shadow` outputs against the reference shadow function
-    evaluated at the FMU's own positions (< 1e-9)."""
+    2 h) and the FMU's `shadow` outputs against the reference shadow function in
+    extended precision evaluated at the FMU's own positions (< 5e-9: a double-precision
+    evaluation of the M&G formula itself is off by up to 1.2e-9 in this geometry,
+    see reference.dynamics.occultation_fraction_ld)."""
     sv = llo_start_values()
     res = simulate(dynamics_dir, 7200.0, 2.0, start_values=sv, output=OUT)
     t = np.asarray(res["time"], float)
@@ -109,7 +111,7 @@ def test_llo_eclipse_vs_reference(dynamics_dir):
     worst = {}
     for p in ("target", "chaser"):
         r = vec(res, f"{p}.r", 3)
-        nu_ref = np.array([D.shadow_at(tk, rk, cfg) for tk, rk in zip(t, r)])
+        nu_ref = np.array([D.shadow_at(tk, rk, cfg, extended=True) for tk, rk in zip(t, r)])
         nu = np.asarray(res[f"{p}.shadow"], float)
         worst[p] = (np.abs(nu - nu_ref).max(), t[np.abs(nu - nu_ref).argmax()])
         # the case really goes through umbra and penumbra
@@ -127,4 +129,21 @@ def test_llo_eclipse_vs_reference(dynamics_dir):
     for p, s in stats.items():
         assert s["dr"] < TOL_POS_M, msg
     for p, w in worst.items():
-        assert w[0] < 1e-9, msg
+        assert w[0] < 5e-9, msg
+
+
+def test_llo_eclipse_inside_communication_steps(dynamics_dir):
+    """The same LLO (A/m 0.01) with 60 s communication steps, so that each ~11 s
+    penumbra crossing lies inside one step, attitude dynamics with gravity gradient on
+    and SRP torque off.  Bound as above (< 0.1 m over 1 h).  The message also gives the
+    FMU's own dependence on the communication step (60 s vs 2 s run)."""
+    sv = {**llo_start_values(area=400.0), "enable.gravity_gradient": True,
+          "enable.srp_torque": False}
+    res = simulate(dynamics_dir, 3600.0, 60.0, start_values=sv, output=OUT)
+    fine = simulate(dynamics_dir, 3600.0, 2.0, start_values=sv, output=OUT)
+    _, stats = compare_translation(res, sv)
+    self_diff = np.linalg.norm(vec(res, "target.r", 3) - vec(fine, "target.r", 3)[::30], axis=1).max()
+    msg = _msg("llo-60s", stats) + f"; FMU target |r(60 s steps) - r(2 s steps)| = {self_diff:.3e} m"
+    print(msg)
+    for p, s in stats.items():
+        assert s["dr"] < TOL_POS_M, msg

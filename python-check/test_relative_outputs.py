@@ -113,7 +113,12 @@ def test_constant_controls_vs_reference(dynamics_dir):
     attitude vs the reference with the same controls; dv_total = |u.a| t;
     h_ctrl = J u.alpha t; h_ctrl_total = |J u.alpha| t."""
     names = [f"chaser.u.a[{i}]" for i in (1, 2, 3)] + [f"chaser.u.alpha[{i}]" for i in (1, 2, 3)]
-    sig = np.zeros(2, dtype=[("time", np.float64)] + [(n, np.float64) for n in names])
+    zeros = [f"{p}.u.{n}[{i}]" for p in ("chaser", "target") for n in ("a", "alpha", "dv")
+             for i in (1, 2, 3)]
+    zeros = [n for n in zeros if n not in names]
+    counters = ["chaser.u.dv_count", "target.u.dv_count"]
+    sig = np.zeros(2, dtype=[("time", np.float64)] + [(n, np.float64) for n in names + zeros]
+                   + [(n, np.int32) for n in counters])
     sig["time"] = [0.0, 3600.0]
     for i, n in enumerate(names):
         sig[n] = (list(U_A) + list(U_ALPHA))[i]

@@ -39,3 +39,48 @@ def synodic_to_mci(state, t: float, epoch: float):
     w = np.array([0.0, 0.0, n])
     C = c0(epoch)
     return C @ (Rz @ rs), C @ (Rz @ (vs + np.cross(w, rs)))
+
+
+def cr3bp_rhs(t, s, mu=MU):
+    x, y, z, vx, vy, vz = s
+    r1 = np.sqrt((x + mu) ** 2 + y ** 2 + z ** 2)
+    r2 = np.sqrt((x - 1 + mu) ** 2 + y ** 2 + z ** 2)
+    ax = 2 * vy + x - (1 - mu) * (x + mu) / r1 ** 3 - mu * (x - 1 + mu) / r2 ** 3
+    ay = -2 * vx + y - (1 - mu) * y / r1 ** 3 - mu * y / r2 ** 3
+    az = -(1 - mu) * z / r1 ** 3 - mu * z / r2 ** 3
+    return np.array([vx, vy, vz, ax, ay, az])
+
+
+def propagate_synodic(state0, t_eval_s, rtol=1e-13):
+    """Non-dimensional CR3BP propagation; t_eval in seconds; returns (n, 6) synodic."""
+    from scipy.integrate import solve_ivp
+
+    tau = np.asarray(t_eval_s, float) / TU
+    sol = solve_ivp(cr3bp_rhs, (tau[0], tau[-1]), np.asarray(state0, float), method="DOP853",
+                    t_eval=tau, rtol=rtol, atol=1e-15)
+    assert sol.success, sol.message
+    return sol.y.T
+
+
+def earth_rel_moon_model(t: float, epoch: float, e: float = 0.0) -> np.ndarray:
+    """Earth w.r.t. the Moon in CR3BP (e = 0) or ER3BP (e = 0.0549) mode.
+
+    ASSUMPTIONS (readme: "the Earth moving on a circle (CR3BP) or a Kepler ellipse of
+    e = 0.0549 (ER3BP) about the Moon ... ER3BP starts at perigee (f0 = 0)"): semi-major
+    axis LU, mean motion n = 1/TU, perigee along the ephemeris Earth direction at the
+    epoch, motion in the C0 x-y plane in the +z sense (same as the Moon about the Earth).
+    """
+    n = 1.0 / TU
+    M = n * t
+    if e == 0.0:
+        f, r = M, LU
+    else:
+        E = M
+        for _ in range(50):
+            dE = (E - e * np.sin(E) - M) / (1 - e * np.cos(E))
+            E -= dE
+            if abs(dE) < 1e-16:
+                break
+        f = 2 * np.arctan2(np.sqrt(1 + e) * np.sin(E / 2), np.sqrt(1 - e) * np.cos(E / 2))
+        r = LU * (1 - e * np.cos(E))
+    return c0(epoch) @ (-r * np.array([np.cos(f), np.sin(f), 0.0]))

@@ -190,10 +190,41 @@ def occultation_fraction(r_sc: np.ndarray, r_body: np.ndarray, r_sun: np.ndarray
     return 1.0 - area / (math.pi * a * a)
 
 
+def occultation_fraction_ld(r_sc, r_body, r_sun, radius_body) -> float:
+    """The same formula in x87 extended precision (np.longdouble, 64-bit mantissa).
+
+    With the Moon seen from low altitude (b >> a) the partial-occultation formula is
+    ill-conditioned: A is a ~1e-2 cancellation of terms b^2 acos(u) and c y with u ~ 1,
+    so a double evaluation carries ~1e-9 absolute error in nu.  This variant is the
+    reference for the FMU's `shadow` outputs.
+    """
+    LD = np.longdouble
+    r_sc, r_body, r_sun = (np.asarray(v, dtype=LD) for v in (r_sc, r_body, r_sun))
+    s = r_sc - r_body
+    d = r_sun - r_sc
+    ns = np.sqrt(s @ s)
+    nd = np.sqrt(d @ d)
+    a = np.arcsin(LD(R_SUN) / nd)
+    b = np.arcsin(min(LD(1), LD(radius_body) / ns))
+    c = np.arccos(max(LD(-1), min(LD(1), -(s @ d) / (ns * nd))))
+    if a + b <= c:
+        return 1.0
+    if c <= b - a:
+        return 0.0
+    if c <= a - b:
+        return float(1 - (b * b) / (a * a))
+    x = (c * c + a * a - b * b) / (2 * c)
+    y = np.sqrt(max(LD(0), a * a - x * x))
+    area = a * a * np.arccos(max(LD(-1), min(LD(1), x / a))) \
+        + b * b * np.arccos(max(LD(-1), min(LD(1), (c - x) / b))) - c * y
+    return float(1 - area / (np.arccos(LD(-1)) * a * a))
+
+
 def sunlit_fraction(r: np.ndarray, r_e: np.ndarray, r_s: np.ndarray,
-                    combine: str = "product") -> float:
-    nu_e = occultation_fraction(r, r_e, r_s, R_EARTH)
-    nu_m = occultation_fraction(r, np.zeros(3), r_s, R_MOON)
+                    combine: str = "product", extended: bool = False) -> float:
+    f = occultation_fraction_ld if extended else occultation_fraction
+    nu_e = f(r, r_e, r_s, R_EARTH)
+    nu_m = f(r, np.zeros(3), r_s, R_MOON)
     if combine == "product":
         return nu_e * nu_m
     if combine == "min":
@@ -357,10 +388,10 @@ def acceleration_at(t, r, sc, cfg):
     return translational_acceleration(np.asarray(r, float), r_e, r_s, sc, cfg)
 
 
-def shadow_at(t, r, cfg):
+def shadow_at(t, r, cfg, extended=False):
     eph = legacy()
     r_e, r_s = eph.earth_sun_rel_moon(cfg.epoch, t)
-    return sunlit_fraction(np.asarray(r, float), r_e, r_s, cfg.shadow_combine)
+    return sunlit_fraction(np.asarray(r, float), r_e, r_s, cfg.shadow_combine, extended)
 
 
 # --------------------------------------------------------------------------------------
