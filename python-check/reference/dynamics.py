@@ -77,9 +77,10 @@ READ_ME_DEFAULTS = {
     "atol.w": 1e-14,
     "target.orbit": 1,
     "target.mass": 40000.0,
-    "target.inertia.xx": 1.3867e6,
-    "target.inertia.yy": 1.3867e6,
-    "target.inertia.zz": 1.0667e5,
+    # readme: 40 t box of 4 x 4 x 20 m, I = m (b^2 + c^2) / 12
+    "target.inertia.xx": 40000.0 * (4.0**2 + 20.0**2) / 12.0,
+    "target.inertia.yy": 40000.0 * (4.0**2 + 20.0**2) / 12.0,
+    "target.inertia.zz": 40000.0 * (4.0**2 + 4.0**2) / 12.0,
     "target.inertia.xy": 0.0,
     "target.inertia.xz": 0.0,
     "target.inertia.yz": 0.0,
