@@ -16,25 +16,60 @@ pub fn third_body(mu: f64, r: &Vector3<f64>, r_b: &Vector3<f64>) -> Vector3<f64>
     point_mass(mu, &(r - r_b)) - point_mass(mu, &(-r_b))
 }
 
+/// Apparent geometry of the Sun and an occulting sphere seen from a spacecraft (Montenbruck & Gill §3.4.2).
+struct Occultation {
+    /// cos of the apparent separation c of the two centres.
+    cos_c: f64,
+    /// sin of the apparent radii: a (Sun) and b (occulting body).
+    sin_a: f64,
+    sin_b: f64,
+    /// The spacecraft is inside the occulting body.
+    inside: bool,
+}
+
+impl Occultation {
+    fn new(r: &Vector3<f64>, r_sun: &Vector3<f64>, r_body: &Vector3<f64>, radius: f64) -> Self {
+        let s = r_sun - r;
+        let b = r_body - r;
+        let (ds, db) = (s.norm(), b.norm());
+        let cos_c = (s.dot(&b) / (ds * db)).clamp(-1.0, 1.0);
+        Self { cos_c, sin_a: R_SUN / ds, sin_b: (radius / db).min(1.0), inside: db <= radius }
+    }
+
+    fn cos_a_cos_b(&self) -> (f64, f64) {
+        ((1.0 - self.sin_a * self.sin_a).sqrt(), (1.0 - self.sin_b * self.sin_b).sqrt())
+    }
+
+    /// Smooth functions that change sign at the shadow boundaries: [cos c − cos(a + b), cos c − cos(b − a)];
+    /// the first is positive inside the penumbra (partial or deeper), the second inside the umbra or the
+    /// annular region. Trigonometry-free, so cheap enough for event location in the right-hand side.
+    fn boundaries(&self) -> [f64; 2] {
+        let (ca, cb) = self.cos_a_cos_b();
+        let sab = self.sin_a * self.sin_b;
+        [self.cos_c - (ca * cb - sab), self.cos_c - (ca * cb + sab)]
+    }
+}
+
+/// Shadow-boundary functions of a spacecraft at `r` for an occulting sphere (see [`sunlit_fraction`]): each
+/// changes sign where the sunlit fraction stops being smooth (entering or leaving the penumbra, the umbra).
+pub fn shadow_boundaries(r: &Vector3<f64>, r_sun: &Vector3<f64>, r_body: &Vector3<f64>, radius: f64) -> [f64; 2] {
+    Occultation::new(r, r_sun, r_body, radius).boundaries()
+}
+
 /// Sunlit fraction ν ∈ [0, 1] of a spacecraft at `r` behind an occulting sphere of radius `radius` centred at
 /// `r_body`, with the Sun at `r_sun` (conical model, Montenbruck & Gill, *Satellite Orbits*, §3.4.2).
 pub fn sunlit_fraction(r: &Vector3<f64>, r_sun: &Vector3<f64>, r_body: &Vector3<f64>, radius: f64) -> f64 {
-    let s = r_sun - r;
-    let b = r_body - r;
-    let (ds, db) = (s.norm(), b.norm());
-    if db <= radius {
+    let o = Occultation::new(r, r_sun, r_body, radius);
+    if o.inside {
         return 0.0; // inside the body: no sunlight (only reached by a trajectory that crashed)
     }
-    // Fast exit without trigonometry (this sits in the right-hand side): no overlap when the separation c
-    // exceeds a + b, i.e. cos c < cos(a + b) = cos a cos b − sin a sin b.
-    let cos_c = (s.dot(&b) / (ds * db)).clamp(-1.0, 1.0);
-    let (sin_a, sin_b) = (R_SUN / ds, radius / db);
-    if cos_c < (1.0 - sin_a * sin_a).sqrt() * (1.0 - sin_b * sin_b).sqrt() - sin_a * sin_b {
+    // Fast exit without trigonometry (this sits in the right-hand side): no overlap when c > a + b.
+    if o.boundaries()[0] < 0.0 {
         return 1.0;
     }
-    let a = sin_a.asin(); // apparent radius of the Sun
-    let bb = sin_b.asin(); // apparent radius of the occulting body
-    let c = cos_c.acos(); // apparent separation
+    let a = o.sin_a.asin(); // apparent radius of the Sun
+    let bb = o.sin_b.asin(); // apparent radius of the occulting body
+    let c = o.cos_c.acos(); // apparent separation
     if c >= a + bb {
         1.0
     } else if c <= bb - a {
@@ -90,6 +125,19 @@ mod tests {
             last = nu;
         }
         assert!(last == 1.0);
+    }
+
+    #[test]
+    fn boundary_functions_change_sign_where_the_fraction_stops_being_one_or_zero() {
+        let sun = Vector3::new(AU, 0.0, 0.0);
+        let earth = Vector3::zeros();
+        for i in 0..400 {
+            let r = Vector3::new(-1.0e8, 5.0e6 + i as f64 * 1.0e4, 0.0);
+            let nu = sunlit_fraction(&r, &sun, &earth, R_EARTH);
+            let [pen, umb] = shadow_boundaries(&r, &sun, &earth, R_EARTH);
+            assert_eq!(pen < 0.0, nu == 1.0, "penumbra boundary at y = {}", r[1]);
+            assert_eq!(umb > 0.0, nu == 0.0, "umbra boundary at y = {}", r[1]);
+        }
     }
 
     #[test]

@@ -10,9 +10,9 @@ use crate::attitude::{euler_rate, from_xyzw, gravity_gradient, quaternion_rate};
 use crate::constants::{GM_EARTH, GM_MOON, GM_SUN, R_EARTH, R_MOON};
 use crate::cr3bp::{SynodicMap, ER3BP_ECCENTRICITY, GM_TOTAL, MU};
 use crate::ephemeris::{Ephemeris, EphemerisError};
-use crate::forces::{point_mass, srp, sunlit_fraction};
+use crate::forces::{point_mass, shadow_boundaries, srp, sunlit_fraction};
 use crate::frames::{synodic_axes, Lvlh};
-use crate::integrate::{Dop853, IntegrationError, Tolerances};
+use crate::integrate::{Control as Step, Dop853, IntegrationError, StepView, Tolerances};
 use crate::relative::{delta_omega, delta_q};
 use nalgebra::{Matrix3, SVector, UnitQuaternion, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
@@ -304,16 +304,83 @@ impl Plant {
     }
 
     /// Integrates the plant from `t0` to `t1` with constant controls; checks the ephemeris span first and
-    /// renormalises the quaternions at the end.
+    /// renormalises the quaternions at the end. When eclipses are modelled, the integration is restarted at
+    /// every shadow boundary (located on the dense output), where the SRP force has a kink the error
+    /// estimator would otherwise step across.
     pub fn propagate(&self, ode: &mut Dop853<N>, t0: f64, s0: &State, t1: f64, u_t: &Control, u_c: &Control) -> Result<State, PlantError> {
         self.check_span(t0, t1)?;
         let f = |t: f64, s: &State| self.derivative(t, s, u_t, u_c);
-        let (mut s, _) = ode.propagate(&f, t0, *s0, t1).map_err(PlantError::Integration)?;
+        let (mut t, mut s) = (t0, *s0);
+        loop {
+            let mut restart = None;
+            let result = ode.propagate_observed(&f, t, s, t1, |step| match self.shadow_event(step) {
+                Some(event) => {
+                    restart = Some(event);
+                    Step::Stop("shadow boundary".into())
+                }
+                None => Step::Continue,
+            });
+            match (result, restart) {
+                (Ok((y, _)), _) => {
+                    s = y;
+                    break;
+                }
+                (Err(IntegrationError::Stopped { .. }), Some((te, ye))) => (t, s) = (te, ye),
+                (Err(e), _) => return Err(PlantError::Integration(e)),
+            }
+        }
         for qi in [idx::Q_T, idx::Q_C] {
             let q = s.fixed_rows::<4>(qi).normalize();
             s.fixed_rows_mut::<4>(qi).copy_from(&q);
         }
         Ok(s)
+    }
+
+    /// Shadow-boundary functions of both spacecraft for the Earth and the Moon
+    /// ([`crate::forces::shadow_boundaries`]).
+    fn shadow_functions(&self, t: f64, s: &State) -> [f64; 8] {
+        let b = self.bodies(t);
+        let r_t = s.fixed_rows::<3>(idx::R_T).into_owned();
+        let r_c = r_t + s.fixed_rows::<3>(idx::X);
+        let mut g = [0.0; 8];
+        for (k, (r, (body, radius))) in [r_t, r_c].iter().flat_map(|r| [(b.earth, R_EARTH), (Vector3::zeros(), R_MOON)].map(|o| (r, o))).enumerate() {
+            let [pen, umb] = shadow_boundaries(r, &b.sun, &body, radius);
+            g[2 * k] = pen;
+            g[2 * k + 1] = umb;
+        }
+        g
+    }
+
+    /// The first shadow boundary crossed inside an accepted step (by bisection on its dense output), unless the
+    /// SRP force is not modelled or the crossing is the step's own start (a restart point).
+    fn shadow_event<F: Fn(f64, &State) -> State>(&self, step: &StepView<'_, N, F>) -> Option<(f64, State)> {
+        if !(self.fer4bp() && self.switches.srp && self.switches.eclipse) {
+            return None;
+        }
+        let (g0, g1) = (self.shadow_functions(step.t0, &step.y0), self.shadow_functions(step.t1, &step.y1));
+        let crossed: Vec<usize> = (0..8).filter(|&i| (g0[i] > 0.0) != (g1[i] > 0.0)).collect();
+        if crossed.is_empty() {
+            return None;
+        }
+        let dense = step.dense();
+        let mut first = step.t1;
+        for i in crossed {
+            let (mut lo, mut hi) = (step.t0, step.t1);
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if (self.shadow_functions(mid, &dense.eval(mid))[i] > 0.0) == (g0[i] > 0.0) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            first = if (hi - step.t0).abs() < (first - step.t0).abs() { hi } else { first };
+        }
+        let span = (step.t1 - step.t0).abs();
+        if (first - step.t0).abs() <= 1e-9 * span || (first - step.t1).abs() <= 1e-9 * span {
+            return None;
+        }
+        Some((first, dense.eval(first)))
     }
 
     /// The LVLH frame of the target in state `s` at time `t` (uses the target's total acceleration, control

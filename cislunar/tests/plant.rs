@@ -133,3 +133,35 @@ fn epoch_outside_ephemeris_is_reported() {
     let err = p.propagate(&mut ode(), 0.0, &s0, too_far, &Control::default(), &Control::default()).unwrap_err();
     assert!(err.to_string().contains("outside") || err.to_string().contains("range"), "{err}");
 }
+
+/// Through the Moon's shadow in a 100 km low lunar orbit: the result must not depend on where the caller's step
+/// boundaries fall relative to the shadow boundaries (the integrator restarts at each of them).
+#[test]
+fn eclipse_crossings_do_not_depend_on_the_callers_steps() {
+    let p = plant(Model::Fer4bp, Switches::default());
+    let sun = p.bodies(0.0).sun.normalize();
+    let pole = sun.cross(&Vector3::z()).normalize();
+    let r0 = 1_837_400.0;
+    let v0 = (cislunar::constants::GM_MOON / r0).sqrt();
+    let mut s0 = State::zeros();
+    // Start on the sunlit side, moving so that the shadow is entered within the first quarter orbit.
+    s0.fixed_rows_mut::<3>(idx::R_T).copy_from(&(sun * r0));
+    s0.fixed_rows_mut::<3>(idx::V_T).copy_from(&(pole.cross(&sun) * v0));
+    s0[idx::Q_T + 3] = 1.0;
+    s0[idx::X] = 50.0;
+    s0[idx::Q_C + 3] = 1.0;
+    let t1 = 7200.0;
+    let none = Control::default();
+    let one = p.propagate(&mut ode(), 0.0, &s0, t1, &none, &none).unwrap();
+    let (mut s, mut ode_many, mut min_sun) = (s0, ode(), 1.0f64);
+    for k in 0..120 {
+        s = p.propagate(&mut ode_many, k as f64 * 60.0, &s, (k + 1) as f64 * 60.0, &none, &none).unwrap();
+        let r = s.fixed_rows::<3>(idx::R_T).into_owned();
+        min_sun = min_sun.min(p.sunlit(&r, &p.bodies((k + 1) as f64 * 60.0)));
+    }
+    assert_eq!(min_sun, 0.0, "the orbit must pass through the umbra");
+    let d = (one.fixed_rows::<3>(idx::R_T) - s.fixed_rows::<3>(idx::R_T)).norm();
+    let dx = (one.fixed_rows::<3>(idx::X) - s.fixed_rows::<3>(idx::X)).norm();
+    // Both within the position tolerance atol.r = 1e-6 m (without the restarts: 3e-6 m and 2e-6 m).
+    assert!(d < 1e-6 && dx < 1e-6, "one call vs 60 s calls: target {d:e} m, relative {dx:e} m");
+}
