@@ -11,3 +11,6 @@ pub mod frames;
 pub mod integrate;
 pub mod plant;
 pub mod relative;
+pub mod variational;
+pub mod periodic;
+pub mod eigen;
