@@ -14,3 +14,4 @@ pub mod relative;
 pub mod variational;
 pub mod periodic;
 pub mod eigen;
+pub mod transition;
