@@ -29,16 +29,16 @@ def main(tol: float) -> None:
     t_jit = time.perf_counter()
     ta = hy.taylor_adaptive(sys_, s0, tol=tol)
     jit = time.perf_counter() - t_jit
-    best = float("inf")
-    for _ in range(200):
+    times = []
+    for _ in range(500):
         ta.time = 0.0
         ta.state[:] = s0
         t0 = time.perf_counter()
         ta.propagate_until(T)
-        best = min(best, time.perf_counter() - t0)
+        times.append(time.perf_counter() - t0)
     closure = np.linalg.norm(ta.state[:3] - s0[:3]) * 384400e3
-    print(f"heyoka {hy.__version__} tol {tol:g}: one 9:2 NRHO period best {best * 1e6:.1f} us "
-          f"(JIT {jit:.2f} s), closure {closure:.3e} m")
+    print(f"heyoka {hy.__version__} tol {tol:g}: one 9:2 NRHO period median {np.median(times) * 1e6:.1f} us, "
+          f"best {min(times) * 1e6:.1f} us (500 runs; JIT {jit:.2f} s), closure {closure:.3e} m")
 
 
 if __name__ == "__main__":
