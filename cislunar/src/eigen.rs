@@ -5,8 +5,8 @@
 //! at 1 and a centre pair e^{±iθ}. The directions at t = 0 are eigenvectors (null vectors of M − λI from an SVD);
 //! at time t they are `v(t) = Φ(t, 0) v(0)` — for the unstable one this is the monodromy eigenvector of the orbit
 //! started at t (Floquet). For the ephemeris orbit (quasi-periodic) the same construction is applied to the
-//! one-revolution STM between two patch points one revolution apart: its eigenvalues are then close to, but
-//! not exactly, reciprocal pairs.
+//! one-revolution STM, expressed in the instantaneous synodic frame ([`synodic_to_mci`]; see
+//! [`crate::holding::local_spectrum`]): its eigenvalues are then close to the CR3BP ones.
 
 use crate::cr3bp::SynodicMap;
 use crate::frames::Lvlh;
@@ -107,22 +107,24 @@ impl Spectrum {
         Ok(Self { eigenvalues: ev, lambda_u, unstable, lambda_s, stable, lambda_c, centre_re, centre_im, residual })
     }
 
-    /// Decomposes an SI monodromy (m, m/s) after scaling to `r_scale` (m) and `v_scale` (m/s); the returned
-    /// eigenvectors are converted back to SI (unit norm in the scaled variables).
-    pub fn new_scaled(m: &Matrix6<f64>, r_scale: f64, v_scale: f64) -> Result<Self, EigenError> {
-        let d = Vector6::new(r_scale, r_scale, r_scale, v_scale, v_scale, v_scale);
-        let ms = Matrix6::from_diagonal(&d.map(|x| 1.0 / x)) * m * Matrix6::from_diagonal(&d);
-        let mut s = Self::new(&ms)?;
-        for v in [&mut s.unstable, &mut s.stable, &mut s.centre_re, &mut s.centre_im] {
-            *v = v.component_mul(&d);
-        }
-        Ok(s)
-    }
-
     /// Angle of the centre pair, rad per period.
     pub fn centre_angle(&self) -> f64 {
         self.lambda_c.arg()
     }
+}
+
+/// Jacobian of the synodic → MCI map of [`SynodicMap`] with axes `c` at the instant considered:
+/// `δr = c LU δρ`, `δv = c (VU δρ̇ + ω × LU δρ)`, ω = ẑ/TU. Used to express the one-revolution STM of the
+/// ephemeris orbit in the instantaneous Earth–Moon synodic frame, `Φ_syn = D(t₁)⁻¹ Φ_MCI D(t₀)`: in the inertial
+/// frame the STM also carries the frame rotation over one revolution (≈ 87°), which moves the eigenvalues.
+pub fn synodic_to_mci(c: &nalgebra::Matrix3<f64>) -> Matrix6<f64> {
+    use crate::cr3bp::{LU, TU, VU};
+    let w = Vector3::new(0.0, 0.0, 1.0 / TU).cross_matrix();
+    let mut d = Matrix6::zeros();
+    d.fixed_view_mut::<3, 3>(0, 0).copy_from(&(c * LU));
+    d.fixed_view_mut::<3, 3>(3, 0).copy_from(&(c * w * LU));
+    d.fixed_view_mut::<3, 3>(3, 3).copy_from(&(c * VU));
+    d
 }
 
 /// Position and velocity parts of a direction, each as a unit vector with its magnitude, in one set of axes.

@@ -15,3 +15,5 @@ pub mod variational;
 pub mod periodic;
 pub mod eigen;
 pub mod transition;
+pub mod targeting;
+pub mod holding;

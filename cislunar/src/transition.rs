@@ -364,8 +364,8 @@ impl NodeTrajectory {
 }
 
 impl Transition {
-    /// STM over revolution `k` (patch point k·n to (k+1)·n, n = nodes per revolution), for the quasi-periodic
-    /// eigen-structure (see [`crate::eigen`]).
+    /// STM over revolution `k` (patch point k·n to (k+1)·n, n = nodes per revolution), MCI (m, m/s); map it
+    /// with [`crate::eigen::synodic_to_mci`] before an eigen-decomposition (see [`crate::holding::local_spectrum`]).
     pub fn revolution_stm(&self, k: usize) -> Option<Matrix6<f64>> {
         let n = self.config.nodes_per_rev;
         let arcs = self.stms.get(k * n..(k + 1) * n)?;

@@ -1,0 +1,197 @@
+//! Holding points of the rendezvous (paper §5.1): HP0 at 10 000 km and HP1 at 100 km on the centre direction,
+//! HP2 at 1 km on the unstable direction on the side that drifts away; keep-out sphere (KOS) 1 km, approach
+//! sphere (FAS) 200 m.
+//!
+//! The directions come from the eigen-structure of the one-revolution STM of the FER4BP target started at the
+//! placement epoch (the quasi-periodic construction of [`crate::eigen`]): Φ(t_p + T, t_p) with T the CR3BP
+//! period, expressed in the instantaneous Earth–Moon synodic frame ([`crate::eigen::synodic_to_mci`]); the
+//! eigenvectors are mapped back to MCI at t_p. A holding state is the eigenvector scaled so that its position part has the holding distance.
+//! Centre-direction sign: the position part points to −V-bar (the chaser holds behind the target).
+
+use crate::eigen::{synodic_to_mci, Spectrum};
+use crate::frames::synodic_axes;
+use crate::frames::Lvlh;
+use crate::targeting::{self, Relative};
+use crate::transition::NodeTrajectory;
+use crate::variational::{self, Augmented, Fer4bp};
+use crate::integrate::Dop853;
+use nalgebra::{Matrix6, Vector3, Vector6};
+
+/// Keep-out sphere radius, m (paper §5.1.2).
+pub const KOS: f64 = 1_000.0;
+/// Final approach sphere radius, m (paper §5.1.3).
+pub const FAS: f64 = 200.0;
+
+/// Eigen-direction a holding point sits on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum Direction {
+    Centre,
+    Unstable,
+}
+
+/// A holding point: relative state (MCI, m and m/s) at epoch `et`.
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct HoldingPoint {
+    pub et: f64,
+    pub direction: Direction,
+    pub distance: f64,
+    pub rel: [f64; 6],
+}
+
+impl HoldingPoint {
+    pub fn rel(&self) -> Vector6<f64> {
+        Vector6::from(self.rel)
+    }
+}
+
+/// Why a holding point could not be placed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum HoldingError {
+    InsideKos { distance: f64, kos: f64 },
+    Trajectory(String),
+    Eigen(String),
+}
+
+impl std::fmt::Display for HoldingError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::InsideKos { distance, kos } => write!(f, "holding point at {distance} m is inside the {kos} m keep-out sphere"),
+            Self::Trajectory(s) => write!(f, "holding point: target trajectory: {s}"),
+            Self::Eigen(s) => write!(f, "holding point: eigen-structure: {s}"),
+        }
+    }
+}
+
+impl std::error::Error for HoldingError {}
+
+/// Eigen-structure of the target's one-revolution STM at one epoch.
+#[derive(Debug, Clone)]
+pub struct LocalSpectrum {
+    pub et: f64,
+    pub target: Vector6<f64>,
+    pub spectrum: Spectrum,
+    /// Target's LVLH at `et`.
+    pub lvlh: Lvlh,
+}
+
+/// One-revolution STM of the FER4BP target at `et` (revolution length `period` s) and its eigen-structure.
+pub fn local_spectrum(traj: &NodeTrajectory, et: f64, period: f64) -> Result<LocalSpectrum, HoldingError> {
+    let target = traj.state_at(et).map_err(HoldingError::Trajectory)?;
+    let p = &traj.plant;
+    let m = Fer4bp { plant: p };
+    let f = |t: f64, y: &Augmented| m.rhs_stm(t, y);
+    let tol = variational::tolerances::<42>(1e-12, [1e-4, 1e-9], 1e30);
+    let (y, _) = Dop853::new(tol)
+        .propagate(&f, et - p.epoch, variational::pack(&target, &Matrix6::identity()), et - p.epoch + period)
+        .map_err(|e| HoldingError::Trajectory(e.to_string()))?;
+    let (_, phi) = variational::unpack(&y);
+    let axes = |t: f64| {
+        p.ephemeris.states_from_moon(p.epoch + t).map(|b| synodic_to_mci(&synodic_axes(&b.earth_r, &b.earth_v))).map_err(|e| HoldingError::Trajectory(e.to_string()))
+    };
+    let (d0, d1) = (axes(et - p.epoch)?, axes(et - p.epoch + period)?);
+    let d1_inv = d1.try_inverse().ok_or_else(|| HoldingError::Eigen("singular synodic map".into()))?;
+    let mut spectrum = Spectrum::new(&(d1_inv * phi * d0)).map_err(|e| HoldingError::Eigen(e.to_string()))?;
+    for v in [&mut spectrum.unstable, &mut spectrum.stable, &mut spectrum.centre_re, &mut spectrum.centre_im] {
+        *v = d0 * *v;
+    }
+    let r = target.fixed_rows::<3>(0).into_owned();
+    let a = p.acceleration(&r, &p.target, &p.bodies(et - p.epoch));
+    let lvlh = Lvlh::new(&r, &target.fixed_rows::<3>(3).into_owned(), &a);
+    Ok(LocalSpectrum { et, target, spectrum, lvlh })
+}
+
+/// Places a holding point at `distance` (m) on `direction` with the sign `side` (±1; for the centre direction
+/// `side` = +1 means −V-bar). Holding points inside the KOS are refused.
+pub fn place(ls: &LocalSpectrum, direction: Direction, distance: f64, side: f64) -> Result<HoldingPoint, HoldingError> {
+    if !(distance >= KOS) {
+        return Err(HoldingError::InsideKos { distance, kos: KOS });
+    }
+    let mut v = match direction {
+        Direction::Centre => ls.spectrum.centre_re,
+        Direction::Unstable => ls.spectrum.unstable,
+    };
+    let vbar: Vector3<f64> = ls.lvlh.c.row(0).transpose();
+    if direction == Direction::Centre && v.fixed_rows::<3>(0).dot(&vbar) > 0.0 {
+        v = -v;
+    }
+    let rel = v * (side.signum() * distance / v.fixed_rows::<3>(0).norm());
+    Ok(HoldingPoint { et: ls.et, direction, distance, rel: rel.into() })
+}
+
+/// Minimum and final distance (m) of a chaser left at `rel` at FMU time `t0` next to the target `target0`,
+/// over `span` seconds, sampled every `dt`.
+pub fn drift(m: &Relative, t0: f64, target0: &Vector6<f64>, rel: &Vector6<f64>, span: f64, dt: f64) -> Result<(f64, f64, Vec<(f64, Vector6<f64>)>), String> {
+    let mut y = targeting::pack(target0, rel);
+    let mut t = t0;
+    let mut min = rel.fixed_rows::<3>(0).norm();
+    let mut path = vec![(t0, *rel)];
+    while t < t0 + span {
+        let t1 = (t + dt).min(t0 + span);
+        y = targeting::propagate(m, t, &y, t1).map_err(|e| e.to_string())?;
+        t = t1;
+        let x = y.fixed_rows::<6>(6).into_owned();
+        min = min.min(x.fixed_rows::<3>(0).norm());
+        path.push((t, x));
+    }
+    let fin = y.fixed_rows::<3>(6).norm();
+    Ok((min, fin, path))
+}
+
+/// HP2: 1 km (or `distance`) on the unstable direction, on the side whose free drift over `period` s keeps the
+/// larger minimum distance (the side that drifts away). Returns the point and (min, final) distances of the
+/// chosen side.
+pub fn place_unstable_drifting_away(ls: &LocalSpectrum, m: &Relative, distance: f64, period: f64) -> Result<(HoldingPoint, f64, f64), HoldingError> {
+    let t0 = ls.et - m.target.epoch;
+    let mut best: Option<(HoldingPoint, f64, f64)> = None;
+    for side in [1.0, -1.0] {
+        let hp = place(ls, Direction::Unstable, distance, side)?;
+        let (min, fin, _) = drift(m, t0, &ls.target, &hp.rel(), period, 3600.0).map_err(HoldingError::Trajectory)?;
+        if best.as_ref().is_none_or(|b| min > b.1 + 1.0 || ((min - b.1).abs() <= 1.0 && fin > b.2)) {
+            best = Some((hp, min, fin));
+        }
+    }
+    Ok(best.expect("two sides tried"))
+}
+
+/// The apolune epoch nearest to `et` on the trajectory.
+pub fn nearest_apolune(traj: &NodeTrajectory, et: f64) -> Result<f64, HoldingError> {
+    let (_, aps) = traj.sample(86_400.0).map_err(HoldingError::Trajectory)?;
+    aps.iter()
+        .filter(|a| !a.perilune)
+        .min_by(|a, b| (a.et - et).abs().total_cmp(&(b.et - et).abs()))
+        .map(|a| a.et)
+        .ok_or_else(|| HoldingError::Trajectory("no apolune on the trajectory".into()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ephemeris::{bundled_path, Ephemeris};
+    use crate::transition::{default_chaser, fer4bp_plant, transition, Config};
+    use std::sync::Arc;
+
+    #[test]
+    fn holding_points_sit_on_their_directions_and_the_kos_is_enforced() {
+        let eph = Arc::new(Ephemeris::from_file(&bundled_path()).unwrap());
+        let tr = transition(&Config { revolutions: 6, ..Config::default() }, eph.clone()).unwrap();
+        let traj = NodeTrajectory::new(tr.nodes.clone(), eph.clone(), false).unwrap();
+        let period = tr.config.orbit.period * crate::cr3bp::TU;
+        let apo = nearest_apolune(&traj, traj.span().0 + 2.0 * period).unwrap();
+        let ls = local_spectrum(&traj, apo, period).unwrap();
+        // The ephemeris one-revolution spectrum stays close to the CR3BP one (λ_u = −2.19, astro.md §1.4).
+        assert!((ls.spectrum.lambda_u + 2.19).abs() < 0.6, "λ_u = {} {:?}", ls.spectrum.lambda_u, ls.spectrum.eigenvalues);
+        let hp1 = place(&ls, Direction::Centre, 100e3, 1.0).unwrap();
+        let x = hp1.rel();
+        assert!((x.fixed_rows::<3>(0).norm() - 100e3).abs() < 1e-6);
+        assert!(ls.lvlh.c.row(0).transpose().dot(&x.fixed_rows::<3>(0)) <= 0.0, "HP1 on −V-bar side");
+        let err = place(&ls, Direction::Unstable, 500.0, 1.0).unwrap_err();
+        assert!(err.to_string().contains("inside the 1000 m keep-out sphere"), "{err}");
+        // Linear growth of the unstable direction: after one revolution the offset is ≈ |λ_u| times larger.
+        let pc = fer4bp_plant(eph, traj.plant.epoch, default_chaser(), false).unwrap();
+        let m = Relative { target: &traj.plant, chaser: &pc };
+        let (hp2, min, fin) = place_unstable_drifting_away(&ls, &m, KOS, period).unwrap();
+        assert!(min >= KOS * 0.999, "min distance {min}");
+        let growth = fin / hp2.distance;
+        assert!((growth - ls.spectrum.lambda_u.abs()).abs() < 0.2 * ls.spectrum.lambda_u.abs(), "growth {growth} vs λ_u {}", ls.spectrum.lambda_u);
+    }
+}
