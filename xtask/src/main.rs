@@ -35,6 +35,13 @@ const FMUS: &[Fmu] = &[Fmu {
     lib: "libcislunar_dynamics.so",
     model_description: || fmi2::model_description::<cislunar_dynamics::DynamicsModel>(),
     resources: &[("cislunar/data/de421_2026_2036.bsp", "de421_2026_2036.bsp")],
+}, Fmu {
+    package: "cislunar-camera",
+    dir: "fmus/camera",
+    model_identifier: "StereoCamera",
+    lib: "libcislunar_camera.so",
+    model_description: || fmi2::model_description::<cislunar_camera::CameraModel>(),
+    resources: &[],
 }];
 
 /// The 34 FMI 2.0 Co-Simulation functions every FMU library must export.

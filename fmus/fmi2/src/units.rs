@@ -71,6 +71,12 @@ pub const UNITS: &[(&str, BaseUnit)] = &[
     ("J", b(1, 2, -2, 0)),
     ("W", b(1, 2, -3, 0)),
     ("Hz", b(0, 0, -1, 0)),
+    // Image coordinates: pixels are a count, dimensionless (StereoCamera, VisionNavigation).
+    ("px", b(0, 0, 0, 0)),
+    ("rad2", b(0, 0, 0, 2)),
+    ("rad2/s2", b(0, 0, -2, 2)),
+    ("m2/s3", b(0, 2, -3, 0)),
+    ("rad2/s3", b(0, 0, -3, 2)),
 ];
 
 /// The base unit of a known unit name.
