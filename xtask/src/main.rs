@@ -42,6 +42,13 @@ const FMUS: &[Fmu] = &[Fmu {
     lib: "libcislunar_camera.so",
     model_description: || fmi2::model_description::<cislunar_camera::CameraModel>(),
     resources: &[],
+}, Fmu {
+    package: "cislunar-navigation",
+    dir: "fmus/navigation",
+    model_identifier: "VisionNavigation",
+    lib: "libcislunar_navigation.so",
+    model_description: || fmi2::model_description::<cislunar_navigation::NavigationModel>(),
+    resources: &[],
 }];
 
 /// The 34 FMI 2.0 Co-Simulation functions every FMU library must export.

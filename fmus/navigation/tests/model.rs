@@ -1,0 +1,302 @@
+//! The navigation model through its variable table on a synthetic scenario (truth in closed form, stereo pixels
+//! from the shared pinhole model plus seeded noise): convergence, outage and recovery, flagged and outlying
+//! measurements, state restore, bad parameters.
+
+use cislunar_navigation::NavigationModel;
+use cislunar_vision::{random_markers, StereoRig, PAPER_BOX};
+use fmi2::{Context, FmuError, FmuModel, Values, Variable};
+use nalgebra::{UnitQuaternion, Vector3};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+
+fn vr(vars: &[Variable], name: &str) -> usize {
+    vars.iter().position(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
+}
+
+/// Truth: chaser closing at 5 cm/s from 80 m along its boresight, relative attitude fixed, no rotation.
+struct Truth {
+    q_c: UnitQuaternion<f64>,
+    q_t: UnitQuaternion<f64>,
+    x0: Vector3<f64>,
+    v: Vector3<f64>,
+}
+
+impl Truth {
+    fn new() -> Self {
+        let q_c = UnitQuaternion::from_euler_angles(0.3, -0.2, 0.8);
+        let q_t = q_c * UnitQuaternion::from_euler_angles(0.02, 0.01, -0.03).inverse();
+        let los = q_c * Vector3::z();
+        Self { q_c, q_t, x0: -los * 80.0, v: los * 0.05 }
+    }
+    fn x(&self, t: f64) -> Vector3<f64> {
+        self.x0 + self.v * t
+    }
+}
+
+#[derive(Clone)]
+struct Sim {
+    vars: Vec<Variable>,
+    v: Values,
+    m: NavigationModel,
+    t: f64,
+}
+
+impl Sim {
+    fn new() -> Self {
+        Self { vars: NavigationModel::variables(), v: Values::start::<NavigationModel>(), m: NavigationModel::new(None), t: 0.0 }
+    }
+    fn set(&mut self, name: &str, x: f64) -> &mut Self {
+        let i = vr(&self.vars, name);
+        self.v.set_real(i, x);
+        self
+    }
+    fn set_vec(&mut self, name: &str, x: &[f64]) -> &mut Self {
+        for (k, c) in x.iter().enumerate() {
+            self.set(&format!("{name}[{}]", k + 1), *c);
+        }
+        self
+    }
+    fn get(&self, name: &str) -> f64 {
+        self.v.real(vr(&self.vars, name))
+    }
+    fn int(&self, name: &str) -> i32 {
+        self.v.integer(vr(&self.vars, name))
+    }
+    fn init(&mut self) -> Result<(), FmuError> {
+        self.m.initialize(&mut self.v, &mut Context::new(None))
+    }
+    fn step(&mut self, h: f64) -> Result<(), FmuError> {
+        let r = self.m.do_step(&mut self.v, self.t, h, &mut Context::new(None));
+        if r.is_ok() {
+            self.t += h;
+        }
+        r
+    }
+    /// Truth inputs and the camera measurement at time `t` (pixels from `z`).
+    fn feed(&mut self, truth: &Truth, t: f64, z: &[Option<[f64; 4]>]) {
+        let dq = truth.q_t.inverse() * truth.q_c;
+        self.set_vec("chaser.q", truth.q_c.as_ref().coords.as_slice());
+        self.set_vec("truth.x", truth.x(t).as_slice());
+        self.set_vec("truth.xdot", truth.v.as_slice());
+        self.set_vec("truth.dq", dq.as_ref().coords.as_slice());
+        self.set("meas.t", t);
+        for (i, zi) in z.iter().enumerate() {
+            let valid = vr(&self.vars, &format!("meas[{}].valid", i + 1));
+            self.v.set_boolean(valid, zi.is_some());
+            for (k, c) in ["uL", "vL", "uR", "vR"].iter().enumerate() {
+                self.set(&format!("meas[{}].{c}", i + 1), zi.map_or(0.0, |p| p[k]));
+            }
+        }
+    }
+}
+
+fn rig() -> StereoRig {
+    StereoRig { f_px: 0.03 / 5.5e-6, c: [1024.0, 1024.0], size: [2048.0, 2048.0], baseline: 1.0, mount_q: UnitQuaternion::identity(), mount_r: Vector3::zeros(), fov_limit: true }
+}
+
+/// The noisy measurement of the 25 default markers (markers.seed = 1) at time t.
+fn measure(truth: &Truth, t: f64, rng: &mut ChaCha8Rng) -> Vec<Option<[f64; 4]>> {
+    let markers = random_markers(25, 1, PAPER_BOX.0, PAPER_BOX.1);
+    let r_tc = cislunar::relative::target_to_chaser(&(truth.q_t.inverse() * truth.q_c));
+    let a_ci = truth.q_c.inverse().to_rotation_matrix().into_inner();
+    let r = rig();
+    markers
+        .iter()
+        .map(|p| {
+            let n: [f64; 4] = std::array::from_fn(|_| StandardNormal.sample(rng));
+            r.measure(&StereoRig::rho_body(&r_tc, &a_ci, &truth.x(t), p)).map(|z| std::array::from_fn(|k| z[k] + n[k]))
+        })
+        .collect()
+}
+
+/// A filter started 1 m / 0.1 m/s / 0.5° off the truth.
+fn started(truth: &Truth) -> Sim {
+    let mut s = Sim::new();
+    let x0 = truth.x(0.0) + Vector3::new(0.8, -0.6, 0.5);
+    let dq = (truth.q_t.inverse() * truth.q_c) * UnitQuaternion::from_euler_angles(0.005, -0.004, 0.006);
+    s.set_vec("init.x", x0.as_slice()).set_vec("init.xdot", (truth.v + Vector3::new(0.1, -0.05, 0.08)).as_slice());
+    s.set_vec("init.dq", dq.as_ref().coords.as_slice());
+    s.init().unwrap();
+    s
+}
+
+fn all_finite(s: &Sim) -> bool {
+    s.vars.iter().enumerate().filter(|(_, v)| v.ty == fmi2::VarType::Real && !v.name.starts_with("marker[") && !v.name.starts_with("meas[")).all(|(i, _)| s.v.real(i).is_finite())
+}
+
+#[test]
+fn table_passes_the_layer_checks() {
+    fmi2::check_model::<NavigationModel>().unwrap();
+}
+
+#[test]
+fn checked_in_model_description_is_current() {
+    let generated = fmi2::model_description::<NavigationModel>();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/VisionNavigation.xml");
+    let checked_in = std::fs::read_to_string(path).unwrap_or_default();
+    assert!(generated == checked_in, "{path} is stale or missing: run `cargo xtask fmus` and commit it");
+}
+
+#[test]
+fn converges_and_is_consistent_on_a_closing_approach() {
+    let truth = Truth::new();
+    let mut s = started(&truth);
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let (mut nees, mut n) = (0.0, 0);
+    for k in 1..=300 {
+        let t = k as f64;
+        let z = measure(&truth, t, &mut rng);
+        s.feed(&truth, t, &z);
+        s.step(1.0).unwrap();
+        assert_eq!(s.int("markers.used") + s.int("markers.gated"), 25);
+        if k > 100 {
+            nees += s.get("nees");
+            n += 1;
+        }
+    }
+    let (rho, theta) = (s.get("err.rho"), s.get("err.theta"));
+    // At 65 m one frame gives a depth sigma of z²√2σ/(f b)/√25 ≈ 0.22 m; 300 frames of a constant-velocity
+    // fit bring it well below that.
+    assert!(rho < 0.1, "e_rho {rho} m");
+    assert!(theta < 0.2f64.to_radians(), "e_theta {} deg", theta.to_degrees());
+    // Mean NEES of 200 correlated samples of a 12-dof statistic: loosely around 12.
+    let mean = nees / n as f64;
+    assert!(mean > 3.0 && mean < 40.0, "mean NEES {mean}");
+    assert!(all_finite(&s));
+}
+
+#[test]
+fn predicts_through_a_30_s_outage_and_recovers() {
+    let truth = Truth::new();
+    let mut s = started(&truth);
+    let mut rng = ChaCha8Rng::seed_from_u64(12);
+    for k in 1..=100 {
+        let z = measure(&truth, k as f64, &mut rng);
+        s.feed(&truth, k as f64, &z);
+        s.step(1.0).unwrap();
+    }
+    let sigma_before = s.get("sigma.xdot[1]");
+    let rho_before = s.get("err.rho");
+    for k in 101..=130 {
+        s.feed(&truth, k as f64, &[None; 25]);
+        s.step(1.0).unwrap();
+        assert_eq!((s.int("markers.used"), s.int("markers.invalid")), (0, 25));
+        assert!(all_finite(&s));
+    }
+    assert!(s.get("sigma.xdot[1]") > sigma_before, "covariance grows without markers");
+    for k in 131..=160 {
+        let z = measure(&truth, k as f64, &mut rng);
+        s.feed(&truth, k as f64, &z);
+        s.step(1.0).unwrap();
+        assert_eq!(s.int("markers.used"), 25, "all markers accepted again at t = {k}");
+    }
+    assert!(s.get("err.rho") < 2.0 * rho_before.max(0.05), "e_rho {} after recovery vs {rho_before} before", s.get("err.rho"));
+    assert!(all_finite(&s));
+}
+
+#[test]
+fn nan_and_outlier_measurements_are_flagged_and_ignored() {
+    let truth = Truth::new();
+    let mut s = started(&truth);
+    let mut rng = ChaCha8Rng::seed_from_u64(13);
+    for k in 1..=50 {
+        let z = measure(&truth, k as f64, &mut rng);
+        s.feed(&truth, k as f64, &z);
+        s.step(1.0).unwrap();
+    }
+    let mut z = measure(&truth, 51.0, &mut rng);
+    z[3] = Some([f64::NAN, 1.0, 2.0, 3.0]);
+    if let Some(p) = z[7].as_mut() {
+        p[0] += 80.0; // an 80 px outlier
+    }
+    s.feed(&truth, 51.0, &z);
+    s.step(1.0).unwrap();
+    assert_eq!((s.int("markers.invalid"), s.int("markers.gated"), s.int("markers.used")), (1, 1, 23));
+    assert!(all_finite(&s));
+    assert!(s.get("err.rho") < 1.0);
+}
+
+#[test]
+fn a_stale_measurement_is_not_reused() {
+    let truth = Truth::new();
+    let mut s = started(&truth);
+    let mut rng = ChaCha8Rng::seed_from_u64(14);
+    let z = measure(&truth, 1.0, &mut rng);
+    s.feed(&truth, 1.0, &z);
+    s.step(1.0).unwrap();
+    assert_eq!(s.int("markers.used"), 25);
+    s.step(1.0).unwrap(); // same tag 1.0 at t = 2
+    assert_eq!(s.int("markers.used"), 0);
+    assert_eq!(s.get("update.t"), 1.0);
+}
+
+#[test]
+fn restored_state_replays_bit_identically() {
+    let truth = Truth::new();
+    let mut s = started(&truth);
+    let mut rng = ChaCha8Rng::seed_from_u64(15);
+    let zs: Vec<_> = (1..=10).map(|k| measure(&truth, k as f64, &mut rng)).collect();
+    for k in 1..=5 {
+        s.feed(&truth, k as f64, &zs[k - 1]);
+        s.step(1.0).unwrap();
+    }
+    let bytes = postcard::to_allocvec(&s.m).unwrap();
+    let mut copy = s.clone();
+    copy.m = postcard::from_bytes(&bytes).unwrap();
+    for k in 6..=10 {
+        s.feed(&truth, k as f64, &zs[k - 1]);
+        copy.feed(&truth, k as f64, &zs[k - 1]);
+        s.step(1.0).unwrap();
+        copy.step(1.0).unwrap();
+        for c in 1..=3 {
+            assert_eq!(s.get(&format!("est.x[{c}]")).to_bits(), copy.get(&format!("est.x[{c}]")).to_bits());
+        }
+    }
+}
+
+fn init_error(f: impl FnOnce(&mut Sim)) -> String {
+    let mut s = Sim::new();
+    f(&mut s);
+    match s.init() {
+        Err(FmuError::Error(m)) => m,
+        other => panic!("expected an error, got {other:?}"),
+    }
+}
+
+#[test]
+fn bad_parameters_are_rejected_with_the_variable_named() {
+    let int = |s: &mut Sim, n: &str, x: i32| {
+        let i = vr(&s.vars, n);
+        s.v.set_integer(i, x);
+    };
+    assert!(init_error(|s| int(s, "markers.count", 65)).contains("markers.count"));
+    assert!(init_error(|s| { s.set("baseline", 0.0); }).contains("baseline"));
+    assert!(init_error(|s| { s.set("focal_length", 0.0); }).contains("focal_length"));
+    assert!(init_error(|s| { s.set("sigma_pix", 0.0); }).contains("sigma_pix"));
+    assert!(init_error(|s| { s.set("P0.var_x[2]", -1.0); }).contains("P0.var_x[2]"));
+    assert!(init_error(|s| { s.set("Q.acc", f64::NAN); }).contains("Q.acc"));
+    assert!(init_error(|s| { s.set("target.inertia.xx", -1.0); }).contains("target.inertia"));
+    assert!(init_error(|s| { s.set_vec("init.dq", &[0.0; 4]); }).contains("init.dq"));
+    let dir = std::env::temp_dir().join(format!("nav-markers-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.txt");
+    std::fs::write(&bad, "0 0\n").unwrap();
+    let m = init_error(|s| {
+        let i = vr(&s.vars, "markers.file");
+        s.v.set_string(i, bad.to_str().unwrap());
+        int(s, "markers.count", 1);
+    });
+    assert!(m.contains("markers.file") && m.contains("line 1"), "{m}");
+}
+
+#[test]
+fn non_finite_onboard_input_discards_the_step_naming_it() {
+    let truth = Truth::new();
+    let mut s = started(&truth);
+    s.set("chaser.w[3]", f64::INFINITY);
+    match s.step(1.0) {
+        Err(FmuError::Discard(m)) => assert!(m.contains("chaser.w[3]"), "{m}"),
+        other => panic!("{other:?}"),
+    }
+}
