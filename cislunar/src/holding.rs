@@ -100,6 +100,27 @@ pub fn local_spectrum(traj: &NodeTrajectory, et: f64, period: f64) -> Result<Loc
     Ok(LocalSpectrum { et, target, spectrum, lvlh })
 }
 
+/// The directions of `ls` carried by the STM to epoch `et` (`v(t) = Φ(t, t_ls) v(t_ls)`, paper §2.3): at
+/// epochs where the one-revolution STM has lost its centre pair (the ephemeris orbit is only quasi-periodic)
+/// the directions of a nearby apolune are carried instead of recomputed.
+pub fn carry(traj: &NodeTrajectory, ls: &LocalSpectrum, et: f64) -> Result<LocalSpectrum, HoldingError> {
+    let p = &traj.plant;
+    let m = Fer4bp { plant: p };
+    let f = |t: f64, y: &Augmented| m.rhs_stm(t, y);
+    let tol = variational::tolerances::<42>(1e-12, [1e-4, 1e-9], 1e30);
+    let (y, _) = Dop853::new(tol)
+        .propagate(&f, ls.et - p.epoch, variational::pack(&ls.target, &Matrix6::identity()), et - p.epoch)
+        .map_err(|e| HoldingError::Trajectory(e.to_string()))?;
+    let (target, phi) = variational::unpack(&y);
+    let mut spectrum = ls.spectrum.clone();
+    for v in [&mut spectrum.unstable, &mut spectrum.stable, &mut spectrum.centre_re, &mut spectrum.centre_im] {
+        *v = phi * *v;
+    }
+    let r = target.fixed_rows::<3>(0).into_owned();
+    let a = p.acceleration(&r, &p.target, &p.bodies(et - p.epoch));
+    Ok(LocalSpectrum { et, target, spectrum, lvlh: Lvlh::new(&r, &target.fixed_rows::<3>(3).into_owned(), &a) })
+}
+
 /// Places a holding point at `distance` (m) on `direction` with the sign `side` (±1; for the centre direction
 /// `side` = +1 means −V-bar). Holding points inside the KOS are refused.
 pub fn place(ls: &LocalSpectrum, direction: Direction, distance: f64, side: f64) -> Result<HoldingPoint, HoldingError> {

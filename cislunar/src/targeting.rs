@@ -114,12 +114,15 @@ impl std::error::Error for TargetingError {}
 pub fn two_impulse(m: &Relative, t0: f64, target0: &Vector6<f64>, rel0: &Vector6<f64>, t1: f64, rel1: &Vector6<f64>, tol: f64) -> Result<Transfer, TargetingError> {
     let mut dv = Vector3::<f64>::zeros();
     let mut miss = f64::INFINITY;
-    for it in 0..25 {
+    let shoot = |dv: &Vector3<f64>| {
         let mut start = *rel0;
         for i in 0..3 {
             start[3 + i] += dv[i];
         }
-        let (y1, phi) = propagate_stm(m, t0, &pack(target0, &start), t1).map_err(|error| TargetingError::Integration { error, miss })?;
+        propagate_stm(m, t0, &pack(target0, &start), t1)
+    };
+    let (mut y1, mut phi) = shoot(&dv).map_err(|error| TargetingError::Integration { error, miss })?;
+    for it in 0..25 {
         let err = Vector3::new(y1[6], y1[7], y1[8]) - rel1.fixed_rows::<3>(0);
         miss = err.norm();
         if miss < tol {
@@ -128,7 +131,19 @@ pub fn two_impulse(m: &Relative, t0: f64, target0: &Vector6<f64>, rel0: &Vector6
         }
         let rv: Matrix3<f64> = phi.fixed_view::<3, 3>(0, 3).into_owned();
         let Some(inv) = rv.try_inverse() else { break };
-        dv -= inv * err;
+        // Damped Newton: halve the step until the miss decreases.
+        let step = inv * err;
+        let mut k = 1.0;
+        loop {
+            let trial = dv - step * k;
+            let (y, p) = shoot(&trial).map_err(|error| TargetingError::Integration { error, miss })?;
+            let new_miss = (Vector3::new(y[6], y[7], y[8]) - rel1.fixed_rows::<3>(0)).norm();
+            if new_miss < miss || k < 1e-3 {
+                (dv, y1, phi) = (trial, y, p);
+                break;
+            }
+            k *= 0.5;
+        }
     }
     Err(TargetingError::NotConverged { iterations: 25, miss })
 }

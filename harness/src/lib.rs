@@ -9,3 +9,4 @@ pub mod fmi;
 pub mod orbit_run;
 pub mod plot;
 pub mod results;
+pub mod design;

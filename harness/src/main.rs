@@ -32,6 +32,11 @@ enum Command {
         #[arg(long, default_value_t = 600.0)]
         step: f64,
     },
+    /// Mission design (paper §2.3–2.4, §5.1.1–5.1.2): NRHO, eigen-structure, model comparison, transfers.
+    Design {
+        #[command(subcommand)]
+        what: harness::design::cli::Design,
+    },
 }
 
 fn default_fmu_dir() -> PathBuf {
@@ -41,6 +46,7 @@ fn default_fmu_dir() -> PathBuf {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
+        Command::Design { what } => harness::design::cli::main(what, &cli.runs_dir),
         Command::Run { name, periods, step } => {
             if !(periods > 0.0 && step > 0.0) {
                 eprintln!("error: --periods and --step must be > 0 (got {periods}, {step})");

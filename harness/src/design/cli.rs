@@ -1,0 +1,162 @@
+//! The `harness design …` subcommand group (clap) and its dispatch.
+
+use super::far_range::FarRange;
+use super::nrho::Nrho;
+use super::{orbit, Error};
+use cislunar::transition::Config;
+use clap::{Args, Subcommand};
+use std::path::Path;
+use std::process::ExitCode;
+
+/// Target-orbit options shared by the design subcommands.
+#[derive(Args, Debug, Clone)]
+pub struct OrbitArgs {
+    /// Run name: results go to `<runs-dir>/<name>/` (default: the subcommand name).
+    #[arg(long)]
+    pub name: Option<String>,
+    /// CR3BP seed orbit: 9:2 (default, astro.md §1.4) or 7d (the literal-reading variant).
+    #[arg(long, default_value = "9:2")]
+    pub orbit: String,
+    /// Revolutions of the ephemeris transition (≥ 6).
+    #[arg(long, default_value_t = 12)]
+    pub revs: usize,
+    /// Epoch of the CR3BP apolune mapped into the ephemeris, TDB seconds past J2000 (default 2027-01-01).
+    #[arg(long, default_value_t = cislunar::constants::DEFAULT_EPOCH)]
+    pub epoch: f64,
+    /// Include cannonball SRP (with eclipses) in the FER4BP model.
+    #[arg(long)]
+    pub srp: bool,
+}
+
+impl OrbitArgs {
+    pub fn config(&self) -> Result<Config, Error> {
+        if self.revs < 6 {
+            return Err(format!("--revs {} : the transition needs at least 6 revolutions", self.revs).into());
+        }
+        Ok(Config { orbit: orbit(&self.orbit)?, revolutions: self.revs, epoch: self.epoch, srp: self.srp, ..Config::default() })
+    }
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Design {
+    /// CR3BP and FER4BP target orbits (corrector, continuation, ephemeris transition).
+    Nrho {
+        #[command(flatten)]
+        o: OrbitArgs,
+        /// Period to continue the CR3BP family to, days (default: the chosen orbit's period).
+        #[arg(long)]
+        period_days: Option<f64>,
+    },
+    /// Paper Fig. 2: unstable eigenvector along the orbit and monodromy eigenvalues.
+    Eigen {
+        #[command(flatten)]
+        o: OrbitArgs,
+        #[arg(long, default_value_t = 36)]
+        samples: usize,
+    },
+    /// Paper Fig. 3: CR3BP / ER3BP / FER4BP relative and absolute differences over 1 h.
+    CompareModels {
+        #[command(flatten)]
+        o: OrbitArgs,
+    },
+    /// Paper Fig. 6–7: HP0 → HP1 ΔV map and HP0-burn Monte Carlo.
+    FarRange {
+        #[command(flatten)]
+        o: OrbitArgs,
+        #[arg(long, default_value_t = 1000)]
+        runs: usize,
+        #[arg(long, default_value_t = 2021)]
+        seed: u64,
+        /// HP1 locations, days before aposelene (comma separated).
+        #[arg(long, value_delimiter = ',', default_value = "0,0.5,1,1.5,2,2.5,3")]
+        days_before: Vec<f64>,
+        /// TOFs, days (comma separated).
+        #[arg(long, value_delimiter = ',', default_value = "1.5,2,2.5,3,3.5")]
+        tofs: Vec<f64>,
+        /// Nominal Monte Carlo transfer (default off the ridge where HP0 falls on perilune, d + TOF ≈ T/2).
+        #[arg(long, default_value_t = 2.0)]
+        nominal_days_before: f64,
+        #[arg(long, default_value_t = 3.0)]
+        nominal_tof: f64,
+    },
+    /// Paper Fig. 9 / Table 1: HP1 → HP2 two-impulse transfer.
+    CloseRange {
+        #[command(flatten)]
+        o: OrbitArgs,
+        #[arg(long, default_value_t = 20.0)]
+        tof_h: f64,
+    },
+    /// Paper Fig. 8: passive safety from HP2 and along HP1 → HP2 with a missed braking burn.
+    Safety {
+        #[command(flatten)]
+        o: OrbitArgs,
+        #[arg(long, default_value_t = 20.0)]
+        tof_h: f64,
+    },
+}
+
+fn dispatch(d: Design, runs: &Path) -> Result<String, Error> {
+    let start = std::time::Instant::now();
+    let name = |o: &OrbitArgs, default: &str| o.name.clone().unwrap_or_else(|| default.to_string());
+    let json = |v: &dyn erased::Json| v.json();
+    let (n, text) = match d {
+        Design::Nrho { o, period_days } => {
+            let orbit = orbit(&o.orbit)?;
+            let p = period_days.unwrap_or(orbit.period * cislunar::cr3bp::TU / 86_400.0);
+            let n = name(&o, "nrho");
+            (n.clone(), json(&super::nrho::run(&Nrho { orbit, period_days: p, transition: o.config()? }, runs, &n)?))
+        }
+        Design::Eigen { o, samples } => {
+            if samples < 2 || samples % 2 == 1 {
+                return Err(format!("--samples {samples}: must be even and ≥ 2 (perilune at the middle sample)").into());
+            }
+            let n = name(&o, "eigen");
+            let cfg = o.config()?;
+            (n.clone(), json(&super::eigen::run(&cfg.orbit, &cfg, samples, runs, &n)?))
+        }
+        Design::CompareModels { o } => {
+            let n = name(&o, "compare-models");
+            (n.clone(), json(&super::compare_models::run(&o.config()?, runs, &n)?))
+        }
+        Design::FarRange { o, runs: r, seed, days_before, tofs, nominal_days_before, nominal_tof } => {
+            let n = name(&o, "far-range");
+            let cfg = FarRange { transition: o.config()?, days_before, tofs, nominal_days_before, nominal_tof, runs: r, seed, sigma: 0.005 };
+            (n.clone(), json(&super::far_range::run(&cfg, runs, &n)?))
+        }
+        Design::CloseRange { o, tof_h } => {
+            let n = name(&o, "close-range");
+            (n.clone(), json(&super::close_range::run(&o.config()?, tof_h, runs, &n)?))
+        }
+        Design::Safety { o, tof_h } => {
+            let n = name(&o, "safety");
+            (n.clone(), json(&super::safety::run(&o.config()?, tof_h, runs, &n)?))
+        }
+    };
+    Ok(format!("{text}\nwrote {}/ in {:.2} s", runs.join(n).display(), start.elapsed().as_secs_f64()))
+}
+
+mod erased {
+    /// Object-safe JSON rendering of the summaries.
+    pub trait Json {
+        fn json(&self) -> String;
+    }
+    impl<T: serde::Serialize> Json for T {
+        fn json(&self) -> String {
+            serde_json::to_string_pretty(self).unwrap_or_default()
+        }
+    }
+}
+
+/// Runs one design subcommand; errors are printed with their cause and give a failure exit code.
+pub fn main(d: Design, runs: &Path) -> ExitCode {
+    match dispatch(d, runs) {
+        Ok(s) => {
+            println!("{s}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: design: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,193 @@
+//! `harness design far-range`: paper §5.1.1 — HP0 (10 000 km) → HP1 (100 km), both on the centre direction.
+//! Fig. 6: ΔV of the two-impulse FER4BP transfer against the HP1 location (days before aposelene) and the TOF.
+//! Fig. 7: Monte Carlo of the nominal transfer with a 0.5 % (1σ) magnitude error on the HP0 burn: dispersion
+//! at the nominal arrival time, angle of its principal axis to the relative velocity, signed along-track
+//! histogram. Seeded per run (ChaCha8, `seed_from_u64(seed)` + `set_stream(run)`), parallel (rayon),
+//! reduced in run order, so one or N threads give identical results.
+
+use super::figs::{self, Line};
+use super::{out_dir, write_summary, Error, Target};
+use crate::results::CsvWriter;
+use cislunar::constants::DAY;
+use cislunar::holding::{place, Direction};
+use cislunar::targeting::{self, two_impulse, Transfer};
+use cislunar::transition::Config;
+use nalgebra::{Matrix3, SymmetricEigen, Vector3, Vector6};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use rayon::prelude::*;
+use std::path::Path;
+
+/// Settings.
+#[derive(Debug, Clone)]
+pub struct FarRange {
+    pub transition: Config,
+    /// Grid of HP1 locations (days before aposelene) and TOFs (days).
+    pub days_before: Vec<f64>,
+    pub tofs: Vec<f64>,
+    /// Nominal transfer of the Monte Carlo.
+    pub nominal_days_before: f64,
+    pub nominal_tof: f64,
+    pub runs: usize,
+    pub seed: u64,
+    /// 1σ relative magnitude error of the HP0 burn.
+    pub sigma: f64,
+}
+
+/// Key numbers.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct FarRangeSummary {
+    pub grid: Vec<(f64, f64, f64)>,
+    pub failed_cells: Vec<String>,
+    pub nominal: Transfer,
+    pub runs: usize,
+    pub seed: u64,
+    /// Standard deviations along the principal axes of the arrival dispersion (m), largest first.
+    pub dispersion_sigmas_m: [f64; 3],
+    /// Angle between the principal axis and the nominal relative velocity at arrival (LVLH), deg.
+    pub principal_axis_to_velocity_deg: f64,
+    /// The same angle with the inertial-derivative relative velocity ẋ (LVLH axes), deg.
+    pub principal_axis_to_inertial_velocity_deg: f64,
+    pub along_track_mean_m: f64,
+    pub along_track_std_m: f64,
+    pub wall_time_s: f64,
+}
+
+struct Case {
+    t0: f64,
+    t1: f64,
+    target0: Vector6<f64>,
+    hp0: Vector6<f64>,
+    hp1: Vector6<f64>,
+}
+
+fn case(target: &Target, apo: f64, days_before: f64, tof: f64) -> Result<Case, Error> {
+    let et1 = apo - days_before * DAY;
+    let et0 = et1 - tof * DAY;
+    let hp0 = place(&target.spectrum(et0)?, Direction::Centre, 10_000e3, 1.0)?.rel();
+    let hp1 = place(&target.spectrum(et1)?, Direction::Centre, 100e3, 1.0)?.rel();
+    Ok(Case { t0: target.t(et0), t1: target.t(et1), target0: target.traj.state_at(et0)?, hp0, hp1 })
+}
+
+fn solve(target: &Target, c: &Case) -> Result<Transfer, Error> {
+    Ok(two_impulse(&target.relative(), c.t0, &c.target0, &c.hp0, c.t1, &c.hp1, 1e-2)?)
+}
+
+/// Runs the subcommand.
+pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummary, Error> {
+    let start = std::time::Instant::now();
+    let dir = out_dir(runs_dir, name)?;
+    let target = Target::build(&cfg.transition)?;
+    let longest = cfg.tofs.iter().chain([&cfg.nominal_tof]).fold(0.0_f64, |a, b| a.max(*b))
+        + cfg.days_before.iter().chain([&cfg.nominal_days_before]).fold(0.0_f64, |a, b| a.max(*b));
+    // The first apolune late enough for the longest transfer to start on the trajectory.
+    let apo = target.apolune((longest * DAY / target.period).ceil() + 1.0)?;
+    let cells: Vec<(f64, f64)> = cfg.days_before.iter().flat_map(|d| cfg.tofs.iter().map(move |t| (*d, *t))).collect();
+    // A cell whose transfer does not converge is kept as NaN with its reason (never a silent value).
+    let solved: Vec<((f64, f64, f64), Option<String>)> = cells
+        .par_iter()
+        .map(|&(d, tof)| match case(&target, apo, d, tof).and_then(|c| solve(&target, &c)) {
+            Ok(t) => ((d, tof, t.dv_total), None),
+            Err(e) => ((d, tof, f64::NAN), Some(format!("HP1 {d} d before aposelene, TOF {tof} d: {e}"))),
+        })
+        .collect();
+    let grid: Vec<(f64, f64, f64)> = solved.iter().map(|s| s.0).collect();
+    let failed_cells: Vec<String> = solved.into_iter().filter_map(|s| s.1).collect();
+    let mut w = CsvWriter::create(&dir.join("dv_grid.csv"), &["days_before_aposelene", "tof_days", "dv_mps"])?;
+    for g in &grid {
+        w.row(&[g.0, g.1, g.2])?;
+    }
+    w.finish()?;
+    // Monte Carlo.
+    let c = case(&target, apo, cfg.nominal_days_before, cfg.nominal_tof)?;
+    let nominal = solve(&target, &c)?;
+    let m = target.relative();
+    let arrive = |scale: f64| -> Result<Vector6<f64>, String> {
+        let mut rel = c.hp0;
+        for i in 0..3 {
+            rel[3 + i] += nominal.dv1[i] * scale;
+        }
+        let y = targeting::propagate(&m, c.t0, &targeting::pack(&c.target0, &rel), c.t1).map_err(|e| e.to_string())?;
+        Ok(y.fixed_rows::<6>(6).into_owned())
+    };
+    let nominal_arrival = arrive(1.0)?;
+    let bar = indicatif::ProgressBar::new(cfg.runs as u64);
+    let arrivals: Vec<Vector6<f64>> = (0..cfg.runs)
+        .into_par_iter()
+        .map(|run| {
+            let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+            rng.set_stream(run as u64);
+            let xi: f64 = StandardNormal.sample(&mut rng);
+            let r = arrive(1.0 + cfg.sigma * xi);
+            bar.inc(1);
+            r
+        })
+        .collect::<Result<_, _>>()?;
+    bar.finish_and_clear();
+    // LVLH at the nominal arrival.
+    let et1 = c.t1 + target.traj.plant.epoch;
+    let tgt1 = target.traj.state_at(et1)?;
+    let p = &target.traj.plant;
+    let r1 = tgt1.fixed_rows::<3>(0).into_owned();
+    let lvlh = cislunar::frames::Lvlh::new(&r1, &tgt1.fixed_rows::<3>(3).into_owned(), &p.acceleration(&r1, &p.target, &p.bodies(c.t1)));
+    let to_l = |x: &Vector6<f64>| lvlh.to_lvlh(&x.fixed_rows::<3>(0).into_owned(), &x.fixed_rows::<3>(3).into_owned());
+    let (x_nom, v_nom) = to_l(&nominal_arrival);
+    let devs: Vec<Vector3<f64>> = arrivals.iter().map(|a| to_l(a).0 - x_nom).collect();
+    let n = devs.len() as f64;
+    let mean = devs.iter().fold(Vector3::zeros(), |a, d| a + d) / n;
+    let cov = devs.iter().fold(Matrix3::zeros(), |a, d| a + (d - mean) * (d - mean).transpose()) / (n - 1.0);
+    let eig = SymmetricEigen::new(cov);
+    let mut order = [0usize, 1, 2];
+    order.sort_by(|a, b| eig.eigenvalues[*b].total_cmp(&eig.eigenvalues[*a]));
+    let axis: Vector3<f64> = eig.eigenvectors.column(order[0]).into_owned();
+    let vhat = v_nom.normalize();
+    let angle = axis.dot(&vhat).abs().min(1.0).acos().to_degrees();
+    // The same with the inertial relative velocity ẋ (MCI derivative) in LVLH axes.
+    let v_inertial = (lvlh.c * nominal_arrival.fixed_rows::<3>(3)).normalize();
+    let angle_inertial = axis.dot(&v_inertial).abs().min(1.0).acos().to_degrees();
+    let along: Vec<f64> = devs.iter().map(|d| d.dot(&vhat)).collect();
+    let am = along.iter().sum::<f64>() / n;
+    let asd = (along.iter().map(|a| (a - am).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    let mut w = CsvWriter::create(&dir.join("monte_carlo.csv"), &["run", "dx_vbar_m", "dy_hbar_m", "dz_rbar_m", "along_track_m"])?;
+    for (k, d) in devs.iter().enumerate() {
+        w.row(&[k as f64, d[0], d[1], d[2], along[k]])?;
+    }
+    w.finish()?;
+    let sig = |k: usize| eig.eigenvalues[order[k]].max(0.0).sqrt();
+    // Figures.
+    let lines: Vec<Line> = cfg
+        .tofs
+        .iter()
+        .map(|tof| Line::new(format!("TOF {tof} d"), grid.iter().filter(|g| g.1 == *tof).filter(|g| g.2.is_finite()).map(|g| (g.0, g.2)).collect()))
+        .collect();
+    let (hist, _) = figs::histogram_line(&along, 30);
+    let scale = 3.0 * sig(0);
+    figs::panels(
+        &dir.join("far_range.png"),
+        "Far range HP0 (10 000 km) -> HP1 (100 km): ΔV map (Fig. 6) and HP0-burn Monte Carlo (Fig. 7)",
+        &[
+            ("Two-impulse ΔV", "HP1 location: days before aposelene", "ΔV (m/s)", lines, false),
+            ("Arrival dispersion, LVLH V-bar/R-bar", "x V-bar (m)", "z R-bar (m)", vec![
+                Line::markers("runs", devs.iter().map(|d| (d[0], d[2])).collect()),
+                Line::segments("relative velocity", vec![(0.0, 0.0), (scale * vhat[0], scale * vhat[2])]),
+            ], true),
+            ("Signed along-track distance", "along-track (m)", "runs", vec![Line::new("histogram", hist)], false),
+        ],
+    )?;
+    let summary = FarRangeSummary {
+        grid,
+        failed_cells,
+        nominal,
+        runs: cfg.runs,
+        seed: cfg.seed,
+        dispersion_sigmas_m: [sig(0), sig(1), sig(2)],
+        principal_axis_to_velocity_deg: angle,
+        principal_axis_to_inertial_velocity_deg: angle_inertial,
+        along_track_mean_m: am,
+        along_track_std_m: asd,
+        wall_time_s: start.elapsed().as_secs_f64(),
+    };
+    write_summary(&dir, &summary)?;
+    Ok(summary)
+}

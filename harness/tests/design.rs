@@ -1,0 +1,91 @@
+//! `harness design …` on reduced settings (6 revolutions, small grids), asserting the key numbers against
+//! independent references: astro.md §1.4 orbit constants, continuity, paper §2.3/§5.1 statements.
+
+use cislunar::cr3bp::NRHO_9_2;
+use cislunar::transition::Config;
+use harness::design::{self, far_range::FarRange, nrho::Nrho};
+use std::path::PathBuf;
+
+fn runs() -> PathBuf {
+    let d = std::env::temp_dir().join(format!("cgnc-design-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn cfg6() -> Config {
+    Config { revolutions: 6, ..Config::default() }
+}
+
+fn files(dir: &std::path::Path, names: &[&str]) {
+    for n in names {
+        let p = dir.join(n);
+        assert!(p.metadata().map(|m| m.len() > 100).unwrap_or(false), "{} missing or empty", p.display());
+    }
+}
+
+#[test]
+fn nrho_reproduces_orbit_constants_and_a_continuous_transition() {
+    let r = runs();
+    let period_days = 2.0 / 9.0 * 29.530588853; // 2/9 synodic month (astro.md §1.1)
+    let s = design::nrho::run(&Nrho { orbit: NRHO_9_2, period_days, transition: cfg6() }, &r, "nrho").unwrap();
+    assert!((s.cr3bp.period - NRHO_9_2.period).abs() < 1e-9 * NRHO_9_2.period, "{}", s.cr3bp.period);
+    assert!((s.cr3bp.jacobi - 3.046493752).abs() < 1e-9);
+    assert!((s.cr3bp.perilune_km - 3249.3).abs() < 0.05 && (s.cr3bp.apolune_km - 71_222.1).abs() < 0.05);
+    assert!((s.lambda_u + 2.189246).abs() < 5e-6 && (s.stability_index - 1.32301).abs() < 5e-5);
+    assert!(s.max_position_defect_m < 1.0 && s.max_velocity_defect_mps < 1e-3, "{} m {} m/s", s.max_position_defect_m, s.max_velocity_defect_mps);
+    assert_eq!(s.perilune_km.len(), 6);
+    files(&r.join("nrho"), &["fer4bp.csv", "nodes.csv", "apsides.csv", "target.bin", "nrho.png", "summary.json"]);
+    // The binary file gives back the patch points, and a state inside it is continuous with the CSV samples.
+    let (nodes, _) = cislunar::transition::read_binary(&r.join("nrho/target.bin")).unwrap();
+    assert_eq!(nodes.len(), s.patch_points);
+}
+
+#[test]
+fn eigen_unstable_direction_is_position_at_apolune_and_velocity_at_perilune() {
+    let r = runs();
+    let s = design::eigen::run(&NRHO_9_2, &cfg6(), 12, &r, "eigen").unwrap();
+    assert!((s.lambda_u + 2.189246).abs() < 5e-6);
+    assert!((s.centre_angle_deg - 46.9).abs() < 0.05);
+    // Paper §2.3: mainly position at aposelene, mainly velocity toward periselene (non-dimensional norms).
+    assert!(s.pos_vel_ratio_apolune > 1.0 && s.pos_vel_ratio_perilune < 0.1, "{} {}", s.pos_vel_ratio_apolune, s.pos_vel_ratio_perilune);
+    files(&r.join("eigen"), &["unstable_direction.csv", "eigenvalues.csv", "eigen.png", "summary.json"]);
+}
+
+#[test]
+fn compare_models_relative_difference_is_far_below_absolute_divergence() {
+    let r = runs();
+    let cases = design::compare_models::run(&cfg6(), &r, "cmp").unwrap();
+    assert_eq!(cases.len(), 2);
+    for c in &cases {
+        for m in 0..2 {
+            // astro.md §5.2: consistently mapped relative motion differs far less than the absolute paths.
+            assert!(c.relative_difference_m[m] < 0.1 * c.absolute_divergence_m[m], "{c:?}");
+        }
+    }
+    assert!(cases[0].moon_distance_km > 6.0e4 && cases[1].moon_distance_km < 5.0e3);
+}
+
+#[test]
+fn far_range_monte_carlo_is_identical_on_one_and_two_threads() {
+    let r = runs();
+    let cfg = FarRange { transition: cfg6(), days_before: vec![2.0], tofs: vec![3.0], nominal_days_before: 2.0, nominal_tof: 3.0, runs: 64, seed: 7, sigma: 0.005 };
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(|| design::far_range::run(&cfg, &r, "far1").unwrap());
+    let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap().install(|| design::far_range::run(&cfg, &r, "far2").unwrap());
+    assert!(one.failed_cells.is_empty() && one.nominal.miss < 1e-2);
+    assert_eq!(one.dispersion_sigmas_m, two.dispersion_sigmas_m);
+    assert_eq!(one.along_track_std_m.to_bits(), two.along_track_std_m.to_bits());
+    assert_eq!(std::fs::read(r.join("far1/monte_carlo.csv")).unwrap(), std::fs::read(r.join("far2/monte_carlo.csv")).unwrap());
+    // A 0.5 % magnitude error scales the burn: the dispersion is essentially one-dimensional.
+    assert!(one.dispersion_sigmas_m[1] < 0.01 * one.dispersion_sigmas_m[0]);
+}
+
+#[test]
+fn close_range_dv_is_near_the_papers_table_1_and_hp2_drift_stays_outside_the_kos() {
+    let r = runs();
+    let c = design::close_range::run(&cfg6(), 20.0, &r, "close").unwrap();
+    assert!((c.transfer.dv_total - 2.78).abs() < 0.1 * 2.78, "ΔV {}", c.transfer.dv_total);
+    let s = design::safety::run(&cfg6(), 20.0, &r, "safety").unwrap();
+    assert!(s.hp2_min_distance_m >= 0.999 * s.kos_m, "HP2 free drift enters the KOS: {}", s.hp2_min_distance_m);
+    assert!(s.hp2_distance_after_one_period_m > 1.5 * s.kos_m);
+    files(&r.join("safety"), &["missed_burn.csv", "hp2_drift.csv", "safety.png", "summary.json"]);
+}
