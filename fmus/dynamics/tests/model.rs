@@ -200,7 +200,7 @@ fn reference_result_regression() {
     let mut s = Sim::new();
     s.init().unwrap();
     let mut rows = vec![];
-    let mut row = |s: &Sim| {
+    let row = |s: &Sim| {
         let mut r = vec![s.t];
         r.extend(COLS.iter().map(|c| s.get(c)));
         r

@@ -1,50 +1,16 @@
 //! Raw FMI 2.0 C types (from `fmi2TypesPlatform.h` / `fmi2FunctionTypes.h`, "default" platform)
 //! and the table of all 34 Co-Simulation entry points, resolved once at load time.
 
-use std::ffi::{c_char, c_int, c_uint, c_void};
+use std::ffi::{c_char, c_void};
 
 use super::FmiError;
 
-pub type Fmi2Component = *mut c_void;
-pub type Fmi2ComponentEnvironment = *mut c_void;
-pub type Fmi2FmuState = *mut c_void;
-pub type Fmi2ValueReference = c_uint;
-pub type Fmi2Real = f64;
-pub type Fmi2Integer = c_int;
-pub type Fmi2Boolean = c_int;
-pub type Fmi2String = *const c_char;
-pub type Fmi2Byte = c_char;
-/// `fmi2Status` enum: OK=0, Warning=1, Discard=2, Error=3, Fatal=4, Pending=5.
-pub type Fmi2Status = c_int;
-/// `fmi2Type` enum: ModelExchange=0, CoSimulation=1.
-pub type Fmi2Type = c_int;
-/// `fmi2StatusKind` enum: DoStepStatus=0, PendingStatus=1, LastSuccessfulTime=2, Terminated=3.
-pub type Fmi2StatusKind = c_int;
-
-pub const FMI2_TRUE: Fmi2Boolean = 1;
-pub const FMI2_FALSE: Fmi2Boolean = 0;
-pub const FMI2_COSIMULATION: Fmi2Type = 1;
-
-pub type Fmi2CallbackLogger = unsafe extern "C" fn(
-    Fmi2ComponentEnvironment,
-    Fmi2String, // instanceName
-    Fmi2Status,
-    Fmi2String, // category
-    Fmi2String, // message (printf format)
-    ...
-);
-pub type Fmi2CallbackAllocateMemory = unsafe extern "C" fn(usize, usize) -> *mut c_void;
-pub type Fmi2CallbackFreeMemory = unsafe extern "C" fn(*mut c_void);
-pub type Fmi2StepFinished = unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2Status);
-
-#[repr(C)]
-pub struct Fmi2CallbackFunctions {
-    pub logger: Option<Fmi2CallbackLogger>,
-    pub allocate_memory: Option<Fmi2CallbackAllocateMemory>,
-    pub free_memory: Option<Fmi2CallbackFreeMemory>,
-    pub step_finished: Option<Fmi2StepFinished>,
-    pub component_environment: Fmi2ComponentEnvironment,
-}
+// The C types of the FMI 2.0 ABI have one definition in the workspace, in the export layer.
+pub use fmi2::ffi::{
+    Fmi2Boolean, Fmi2Byte, Fmi2CallbackFunctions, Fmi2Component, Fmi2ComponentEnvironment,
+    Fmi2FmuState, Fmi2Integer, Fmi2Real, Fmi2Status, Fmi2StatusKind, Fmi2String, Fmi2Type, Fmi2ValueReference,
+    FMI2_COSIMULATION, FMI2_FALSE, FMI2_TRUE,
+};
 
 extern "C" {
     // src/fmi/logger.c
