@@ -380,11 +380,23 @@ fn run(args: &[String]) -> Result<ExitCode> {
     forward("run: cargo run --release -p harness", &mut cmd)
 }
 
+/// The FMUs (the doStep benchmark loads one), the criterion benchmarks, then the heyoka peer of the CR3BP
+/// benchmark in the same run when its venv exists (BENCHMARKS.md).
 fn bench(args: &[String]) -> Result<ExitCode> {
+    fmus()?;
     banner("bench: cargo bench --workspace --exclude xtask");
     let mut cmd = cargo(&["bench", "--workspace", "--exclude", "xtask"]);
     cmd.args(args);
-    forward("bench: cargo bench", &mut cmd)
+    let code = forward("bench: cargo bench", &mut cmd)?;
+    let root = workspace_root();
+    let python = root.join("bench/.venv/bin/python");
+    if !python.is_file() {
+        println!("[xtask] bench: no heyoka peer (create it: python3 -m venv bench/.venv && bench/.venv/bin/pip install -r bench/requirements.txt)");
+        return Ok(code);
+    }
+    banner("bench: heyoka peer (bench/heyoka_cr3bp.py)");
+    forward("bench: heyoka peer", Command::new(python).arg(root.join("bench/heyoka_cr3bp.py")).arg("1e-12"))?;
+    Ok(code)
 }
 
 /// Runs `cmd` and returns its exit status as ours.
