@@ -13,7 +13,7 @@ pub const MU: f64 = 0.012150585609624;
 /// Length unit, m.
 pub const LU: f64 = 384_400_000.0;
 /// Time unit, s (√(LU³/(GM_E + GM_M)) with GM_E + GM_M = 403 503.235502 km³/s²).
-pub const TU: f64 = 375_190.2620;
+pub const TU: f64 = 375_190.262;
 /// Velocity unit, m/s.
 pub const VU: f64 = LU / TU;
 /// GM_E + GM_M consistent with LU and TU, m³/s².

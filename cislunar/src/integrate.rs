@@ -6,6 +6,9 @@
 //! snapshot restores bit-identical stepping), and a correct dense output (the crates reviewed in rust-deps.md
 //! §(a) have dense-output bugs). The coefficients are those of Hairer's `dop853.f`.
 
+// The coefficients are kept to the digits Hairer publishes, beyond f64 precision, so they can be checked.
+#![allow(clippy::excessive_precision)]
+
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 

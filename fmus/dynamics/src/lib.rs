@@ -18,7 +18,7 @@ use std::sync::Arc;
 mod fmu;
 
 /// Value references of one spacecraft's parameters, inputs and outputs.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Copy)]
 struct CraftVars {
     mass: usize,
     inertia: [usize; 6],
@@ -38,7 +38,7 @@ struct CraftVars {
 }
 
 /// Value references of the whole interface (positions in the variable table).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Copy)]
 struct Layout {
     epoch: usize,
     model: usize,
@@ -321,7 +321,7 @@ impl DynamicsModel {
     }
 
     fn controls(&self, v: &Values) -> [Control; 2] {
-        self.layout.crafts.clone().map(|c| Control { a: vec3(v, &c.u_a), alpha: vec3(v, &c.u_alpha) })
+        self.layout.crafts.map(|c| Control { a: vec3(v, &c.u_a), alpha: vec3(v, &c.u_alpha) })
     }
 
     fn write_outputs(&self, v: &mut Values, t: f64) {
@@ -344,7 +344,7 @@ impl DynamicsModel {
             v.set_reals(&c.q, rows4(q));
             v.set_reals(&c.w, rows(w));
             v.set_real(c.dv_total, dv);
-            v.set_real(c.shadow, if p.switches.srp { p.sunlit(&r, &b) } else { 1.0 });
+            v.set_real(c.shadow, p.sunlit(&r, &b));
         }
         let rel = p.relative(t, s, &u_t);
         v.set_reals(&l.rel_x, x.into());
@@ -382,7 +382,7 @@ impl FmuModel for DynamicsModel {
         let plant = Self::build_plant(v, l, ctx.resources())?;
         self.ode = Some(Self::integrator(v, l)?);
         self.state = Self::initial_state(v, l, &plant)?;
-        self.dv_count = l.crafts.clone().map(|c| v.integer(c.u_dv_count));
+        self.dv_count = l.crafts.map(|c| v.integer(c.u_dv_count));
         self.dv_total = [0.0; 2];
         self.h_ctrl = Vector3::zeros();
         self.h_ctrl_total = 0.0;
@@ -392,7 +392,7 @@ impl FmuModel for DynamicsModel {
     }
 
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _ctx: &mut Context) -> Result<(), FmuError> {
-        let l = self.layout.clone();
+        let l = self.layout;
         for (k, c) in l.crafts.iter().enumerate() {
             let count = v.integer(c.u_dv_count);
             if count != self.dv_count[k] {
