@@ -8,6 +8,7 @@ use cislunar::cr3bp::{NRHO_7D, NRHO_9_2};
 use cislunar::ephemeris::{bundled_path, Ephemeris, DEFAULT_FILE_NAME};
 use cislunar::integrate::Dop853;
 use cislunar::plant::{idx, tolerances, Control, Model, Plant, Spacecraft, State, Switches, N};
+use cislunar::transition::{read_binary, NodeTrajectory};
 use fmi2::{Context, FmuError, FmuModel, TableBuilder, Values, Variable};
 use nalgebra::{Matrix3, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
@@ -47,6 +48,7 @@ struct Layout {
     rtol: usize,
     atol: [usize; 4],
     target_orbit: usize,
+    target_trajectory_file: usize,
     target_r0: [usize; 3],
     target_v0: [usize; 3],
     target_q0: [usize; 4],
@@ -137,8 +139,14 @@ fn table() -> (Layout, Vec<Variable>) {
         t.param_real("atol.q", 1e-13, None, "integrator absolute tolerance, quaternions"),
         t.param_real("atol.w", 1e-14, Some("rad/s"), "integrator absolute tolerance, body rates"),
     ];
-    let target_orbit = t.param_integer("target.orbit", 1, "initial target state: 1 = 9:2 NRHO apolune, 2 = 7.0 d NRHO apolune, 0 = target.r0/target.v0");
-    t.with_min_max(target_orbit, 0.0, 2.0);
+    let target_orbit = t.param_integer(
+        "target.orbit",
+        1,
+        "initial target state: 1 = 9:2 NRHO apolune, 2 = 7.0 d NRHO apolune, 3 = FER4BP trajectory file at the epoch, 0 = target.r0/target.v0",
+    );
+    t.with_min_max(target_orbit, 0.0, 3.0);
+    let target_trajectory_file =
+        t.param_string("target.trajectory_file", "", "patch-point file of an ephemeris NRHO (harness design nrho: target.bin), used when target.orbit = 3");
     let target_r0 = t.param_reals("target.r0", [0.0; 3], Some("m"), "initial target position, MCI (target.orbit = 0)");
     let target_v0 = t.param_reals("target.v0", [0.0; 3], Some("m/s"), "initial target velocity, MCI (target.orbit = 0)");
     let target_q0 = t.param_reals("target.q0", [0.0, 0.0, 0.0, 1.0], None, "initial target q_IB, scalar last");
@@ -165,7 +173,7 @@ fn table() -> (Layout, Vec<Variable>) {
         r: o.0, v: o.1, q: o.2, w: o.3, dv_total: o.4, shadow: o.5,
     };
     let layout = Layout {
-        epoch, model, ephemeris_file, enable, rtol, atol, target_orbit, target_r0, target_v0, target_q0, target_w0,
+        epoch, model, ephemeris_file, enable, rtol, atol, target_orbit, target_trajectory_file, target_r0, target_v0, target_q0, target_w0,
         chaser_init_frame, chaser_x0_lvlh, chaser_v0_lvlh, chaser_r0, chaser_v0, chaser_att_init, chaser_q0, chaser_w0,
         crafts: [craft(tp, tio, to), craft(cp, cio, co)],
         rel_x: t.output_reals("rel.x", Some("m"), "relative position chaser - target, MCI axes (eq. 5)"),
@@ -284,6 +292,7 @@ impl DynamicsModel {
         let (r_t, v_t) = match v.integer(l.target_orbit) {
             1 => p.synodic.to_mci(0.0, &NRHO_9_2.state()),
             2 => p.synodic.to_mci(0.0, &NRHO_7D.state()),
+            3 => Self::trajectory_state(v.string(l.target_trajectory_file), p)?,
             0 => {
                 let r = vec3(v, &l.target_r0);
                 if !(r.norm() > cislunar::constants::R_MOON) {
@@ -291,7 +300,7 @@ impl DynamicsModel {
                 }
                 (r, vec3(v, &l.target_v0))
             }
-            o => return Err(err(format!("target.orbit = {o}: must be 0, 1 or 2"))),
+            o => return Err(err(format!("target.orbit = {o}: must be 0, 1, 2 or 3"))),
         };
         let mut s = State::zeros();
         s.fixed_rows_mut::<3>(idx::R_T).copy_from(&r_t);
@@ -318,6 +327,19 @@ impl DynamicsModel {
         s.fixed_rows_mut::<4>(idx::Q_C).copy_from(&q_c);
         s.fixed_rows_mut::<3>(idx::W_C).copy_from(&w_c);
         Ok(s)
+    }
+
+    /// Target MCI state at the epoch on a continuous FER4BP trajectory (the ephemeris transition of the NRHO,
+    /// issue 3), propagated from the patch point before the epoch.
+    fn trajectory_state(file: &str, p: &Plant) -> Result<(Vector3<f64>, Vector3<f64>), FmuError> {
+        let named = |e: String| err(format!("target.trajectory_file '{file}': {e}"));
+        if file.is_empty() {
+            return Err(err("target.orbit = 3 needs target.trajectory_file"));
+        }
+        let (nodes, srp) = read_binary(Path::new(file)).map_err(named)?;
+        let trajectory = NodeTrajectory::new(nodes, p.ephemeris.clone(), srp).map_err(|e| named(e.to_string()))?;
+        let s = trajectory.state_at(p.epoch).map_err(named)?;
+        Ok((s.fixed_rows::<3>(0).into_owned(), s.fixed_rows::<3>(3).into_owned()))
     }
 
     fn controls(&self, v: &Values) -> [Control; 2] {

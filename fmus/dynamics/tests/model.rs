@@ -230,3 +230,42 @@ fn reference_result_regression() {
         }
     }
 }
+
+/// `target.orbit = 3`: the target starts on the ephemeris NRHO of the multiple-shooting transition (issue 3) at
+/// any epoch inside it, and the FMU's own propagation stays on that trajectory.
+#[test]
+fn target_from_an_ephemeris_trajectory_file_follows_it() {
+    use cislunar::transition::{transition, write_binary, Config, NodeTrajectory};
+    let eph = std::sync::Arc::new(cislunar::ephemeris::Ephemeris::from_file(&cislunar::ephemeris::bundled_path()).unwrap());
+    let tr = transition(&Config { revolutions: 6, ..Config::default() }, eph.clone()).unwrap();
+    let file = std::env::temp_dir().join(format!("dynamics-nrho-{}.bin", std::process::id()));
+    write_binary(&file, &tr.nodes, false).unwrap();
+    let trajectory = NodeTrajectory::new(tr.nodes.clone(), eph, false).unwrap();
+    let epoch = tr.nodes[0].et + 9.3 * 86_400.0; // between patch points, in the second revolution
+    let mut s = Sim::new();
+    let f = vr(&s.vars, "target.trajectory_file");
+    s.v.set_string(f, file.to_str().unwrap());
+    s.set_int("target.orbit", 3).set("epoch", epoch);
+    let srp = vr(&s.vars, "enable.srp");
+    s.v.set_boolean(srp, false);
+    s.init().unwrap();
+    let expected = trajectory.state_at(epoch).unwrap();
+    let r0 = nalgebra::Vector3::from(s.get3("target.r"));
+    assert!((r0 - expected.fixed_rows::<3>(0)).norm() < 1e-6);
+    for _ in 0..24 {
+        s.step(3600.0).unwrap();
+    }
+    let later = trajectory.state_at(epoch + 86_400.0).unwrap();
+    let d = (nalgebra::Vector3::from(s.get3("target.r")) - later.fixed_rows::<3>(0)).norm();
+    assert!(d < 1.0, "FMU vs trajectory after 1 d: {d} m");
+    // Outside the trajectory's span: an error naming the parameter.
+    let mut s = Sim::new();
+    s.v.set_string(f, file.to_str().unwrap());
+    s.set_int("target.orbit", 3).set("epoch", tr.nodes[0].et - 86_400.0);
+    let m = match s.init() {
+        Err(FmuError::Error(m)) => m,
+        other => panic!("{other:?}"),
+    };
+    std::fs::remove_file(&file).ok();
+    assert!(m.contains("target.trajectory_file") && m.contains("outside"), "{m}");
+}
