@@ -6,7 +6,9 @@
 //! placement epoch (the quasi-periodic construction of [`crate::eigen`]): Φ(t_p + T, t_p) with T the CR3BP
 //! period, expressed in the instantaneous Earth–Moon synodic frame ([`crate::eigen::synodic_to_mci`]); the
 //! eigenvectors are mapped back to MCI at t_p. A holding state is the eigenvector scaled so that its position part has the holding distance.
-//! Centre-direction sign: the position part points to −V-bar (the chaser holds behind the target).
+//! Centre direction: the centre eigenspace is a plane of states; the holding state is the one in that plane
+//! whose position part has the largest −V-bar component (the chaser holds behind the target and approaches from −V-bar,
+//! paper §5.1.2, Fig. 9), see [`centre_towards`].
 
 use crate::eigen::{synodic_to_mci, Spectrum};
 use crate::frames::synodic_axes;
@@ -127,16 +129,24 @@ pub fn place(ls: &LocalSpectrum, direction: Direction, distance: f64, side: f64)
     if !(distance >= KOS) {
         return Err(HoldingError::InsideKos { distance, kos: KOS });
     }
-    let mut v = match direction {
-        Direction::Centre => ls.spectrum.centre_re,
+    let vbar: Vector3<f64> = ls.lvlh.c.row(0).transpose();
+    let v = match direction {
+        Direction::Centre => centre_towards(&ls.spectrum.centre_re, &ls.spectrum.centre_im, &(-vbar)),
         Direction::Unstable => ls.spectrum.unstable,
     };
-    let vbar: Vector3<f64> = ls.lvlh.c.row(0).transpose();
-    if direction == Direction::Centre && v.fixed_rows::<3>(0).dot(&vbar) > 0.0 {
-        v = -v;
-    }
     let rel = v * (side.signum() * distance / v.fixed_rows::<3>(0).norm());
     Ok(HoldingPoint { et: ls.et, direction, distance, rel: rel.into() })
+}
+
+/// The state `cos φ re + sin φ im` of the (two-dimensional, real) centre eigenspace whose position part has the
+/// largest component along `aim`: the centre direction is a plane of states (the pair e^{±iθ} rotates inside it
+/// each revolution), so a holding point on it still has one free phase. The paper puts HP0/HP1 behind the target
+/// and approaches from −V-bar (§5.1.2, Fig. 9), so `aim` = −V-bar. Maximising the component (not the direction
+/// cosine) keeps away from phases where the position part is small, whose velocity would be large once scaled
+/// to the holding distance. Closed form: `φ = atan2(aim · p_im, aim · p_re)`.
+pub fn centre_towards(re: &Vector6<f64>, im: &Vector6<f64>, aim: &Vector3<f64>) -> Vector6<f64> {
+    let phi = aim.dot(&im.fixed_rows::<3>(0)).atan2(aim.dot(&re.fixed_rows::<3>(0)));
+    re * phi.cos() + im * phi.sin()
 }
 
 /// Minimum and final distance (m) of a chaser left at `rel` at FMU time `t0` next to the target `target0`,
@@ -204,7 +214,16 @@ mod tests {
         let hp1 = place(&ls, Direction::Centre, 100e3, 1.0).unwrap();
         let x = hp1.rel();
         assert!((x.fixed_rows::<3>(0).norm() - 100e3).abs() < 1e-6);
-        assert!(ls.lvlh.c.row(0).transpose().dot(&x.fixed_rows::<3>(0)) <= 0.0, "HP1 on −V-bar side");
+        let vbar: Vector3<f64> = ls.lvlh.c.row(0).transpose();
+        assert!(vbar.dot(&x.fixed_rows::<3>(0)) <= 0.0, "HP1 on −V-bar side");
+        // No other state of the centre plane (same ND norm basis) has a larger −V-bar position component
+        // (brute force over 10 000 phases).
+        let along = |v: &Vector6<f64>| -vbar.dot(&v.fixed_rows::<3>(0));
+        let at = |p: f64| ls.spectrum.centre_re * p.cos() + ls.spectrum.centre_im * p.sin();
+        let best = (0..10_000).map(|k| along(&at(k as f64 * std::f64::consts::TAU / 1e4))).fold(f64::MIN, f64::max);
+        let chosen = centre_towards(&ls.spectrum.centre_re, &ls.spectrum.centre_im, &(-vbar));
+        assert!(along(&chosen) >= best * (1.0 - 1e-9), "{} < {best}", along(&chosen));
+        assert!((x.fixed_rows::<3>(0).normalize() - chosen.fixed_rows::<3>(0).normalize()).norm() < 1e-12);
         let err = place(&ls, Direction::Unstable, 500.0, 1.0).unwrap_err();
         assert!(err.to_string().contains("inside the 1000 m keep-out sphere"), "{err}");
         // Linear growth of the unstable direction: after one revolution the offset is ≈ |λ_u| times larger.

@@ -77,6 +77,13 @@ fn far_range_monte_carlo_is_identical_on_one_and_two_threads() {
     assert_eq!(std::fs::read(r.join("far1/monte_carlo.csv")).unwrap(), std::fs::read(r.join("far2/monte_carlo.csv")).unwrap());
     // A 0.5 % magnitude error scales the burn: the dispersion is essentially one-dimensional.
     assert!(one.dispersion_sigmas_m[1] < 0.01 * one.dispersion_sigmas_m[0]);
+    // The cloud's principal axis is the first-order image of the burn error, Φ_rv(t₁, t₀) Δv₁, computed
+    // independently from the STM of the nominal arc (not from the samples).
+    assert!(one.principal_axis_to_linear_deg < 1.0, "MC axis {}° from Φ_rv Δv₁", one.principal_axis_to_linear_deg);
+    // Not asserted: the "principal axis within 10° of the relative velocity". For this nominal transfer
+    // (HP1 2 d before aposelene, TOF 3 d, across perilune) the measured angle is ~70° (12 revolutions) and the
+    // first-order prediction gives the same angle, so the cloud is physically not along-track here: a magnitude
+    // error acts as a time shift only when Δv₁ dominates the natural relative motion over the TOF.
 }
 
 #[test]
@@ -87,5 +94,12 @@ fn close_range_dv_is_near_the_papers_table_1_and_hp2_drift_stays_outside_the_kos
     let s = design::safety::run(&cfg6(), 20.0, &r, "safety").unwrap();
     assert!(s.hp2_min_distance_m >= 0.999 * s.kos_m, "HP2 free drift enters the KOS: {}", s.hp2_min_distance_m);
     assert!(s.hp2_distance_after_one_period_m > 1.5 * s.kos_m);
+    // Paper §5.1.2: a missed braking burn at HP2 drifts away without entering the KOS (sampled every 30 s).
+    assert!(s.missed_burn_min_distance_m >= 0.999 * s.kos_m, "missed braking burn enters the KOS: {} m", s.missed_burn_min_distance_m);
+    assert!(!s.kos_entered && s.missed_burn_distance_after_one_period_m > 10.0 * s.kos_m);
+    // Approach from −V-bar (Fig. 9): HP1 lies mainly behind the target.
+    let h = c.hp1_lvlh_km;
+    let n = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt();
+    assert!((n - 100.0).abs() < 1e-6 && h[0] < -0.8 * n, "HP1 LVLH {h:?} km");
     files(&r.join("safety"), &["missed_burn.csv", "hp2_drift.csv", "safety.png", "summary.json"]);
 }

@@ -1,11 +1,11 @@
 //! `harness design close-range`: paper §5.1.2, Fig. 9, Table 1 — the two-impulse FER4BP transfer from HP1
 //! (100 km, centre direction, −V-bar side) to HP2 (1 km, unstable direction, side that drifts away) with a
-//! 20 h TOF, HP2 reached at aposelene. Reports the ΔV next to the paper's 2.78 m/s and the R-bar overshoot.
+//! 20 h TOF, HP2 reached at aposelene; HP1 is the state of the centre plane closest to −V-bar. Reports the ΔV next to the paper's 2.78 m/s and the R-bar overshoot.
 
 use super::figs::{self, Line};
 use super::{out_dir, write_summary, Error, Target};
 use crate::results::CsvWriter;
-use cislunar::holding::{place, place_unstable_drifting_away, Direction, HoldingPoint, KOS};
+use cislunar::holding::{drift, place, Direction, HoldingPoint, KOS};
 use cislunar::targeting::{self, two_impulse, Transfer};
 use cislunar::transition::Config;
 use nalgebra::Vector6;
@@ -23,17 +23,44 @@ pub struct Plan {
     pub hp2_drift: (f64, f64),
 }
 
+/// Sampling step of the safety checks, s: at ~1.4 m/s past a 1 km sphere a 30 s step misses the true minimum
+/// distance by < 0.2 m.
+pub const SAFETY_DT: f64 = 30.0;
+
 /// Plans HP1 → HP2 with `tof` seconds, HP2 at the apolune after revolution `rev`.
+///
+/// HP2 is on the unstable direction, on a side whose free drift over one revolution stays outside the KOS. In the
+/// linear regime both sides drift away alike (the free drift is odd in the offset), so that criterion alone does
+/// not pick a side; the paper also asks that a missed braking burn at HP2 drifts away without getting closer
+/// (§5.1.2). Each admissible side is therefore targeted and the one whose missed-burn arc keeps the larger
+/// minimum distance over one revolution after the HP2 epoch is taken.
 pub fn plan(target: &Target, rev: f64, tof: f64) -> Result<Plan, Error> {
     let et2 = target.apolune(rev)?;
     let et1 = et2 - tof;
     let m = target.relative();
-    let (hp2, dmin, dfin) = place_unstable_drifting_away(&target.spectrum(et2)?, &m, KOS, target.period)?;
+    let ls2 = target.spectrum(et2)?;
     let hp1 = place(&target.spectrum(et1)?, Direction::Centre, 100e3, 1.0)?;
     let (t1, t2) = (target.t(et1), target.t(et2));
     let target1 = target.traj.state_at(et1)?;
-    let transfer = two_impulse(&m, t1, &target1, &hp1.rel(), t2, &hp2.rel(), 1e-3)?;
-    Ok(Plan { t1, t2, target1, hp1, hp2, transfer, hp2_drift: (dmin, dfin) })
+    let target2 = target.traj.state_at(et2)?;
+    let mut best: Option<(Plan, f64)> = None;
+    let mut rejected = Vec::new();
+    for side in [1.0, -1.0] {
+        let hp2 = place(&ls2, Direction::Unstable, KOS, side)?;
+        let (dmin, dfin, _) = drift(&m, t2, &target2, &hp2.rel(), target.period, SAFETY_DT)?;
+        if dmin < KOS * 0.999 {
+            rejected.push(format!("side {side}: free drift reaches {dmin:.1} m"));
+            continue;
+        }
+        let transfer = two_impulse(&m, t1, &target1, &hp1.rel(), t2, &hp2.rel(), 1e-3)?;
+        let p = Plan { t1, t2, target1, hp1, hp2, transfer, hp2_drift: (dmin, dfin) };
+        let missed = arc_lvlh(target, &p, t2 + target.period, SAFETY_DT)?;
+        let mb_min = missed.iter().filter(|q| q.0 >= t2).map(|q| q.1.norm()).fold(f64::INFINITY, f64::min);
+        if best.as_ref().is_none_or(|b| mb_min > b.1) {
+            best = Some((p, mb_min));
+        }
+    }
+    best.map(|b| b.0).ok_or_else(|| format!("no HP2 side drifts away from the KOS: {}", rejected.join("; ")).into())
 }
 
 /// Relative path (FMU time, LVLH position m) after the first burn of `plan`, from t1 to `t_end`, every `dt`.

@@ -49,6 +49,15 @@ pub struct FarRangeSummary {
     pub principal_axis_to_velocity_deg: f64,
     /// The same angle with the inertial-derivative relative velocity ẋ (LVLH axes), deg.
     pub principal_axis_to_inertial_velocity_deg: f64,
+    /// First-order prediction of the principal axis, `Φ_rv(t₁, t₀) Δv₁` (a magnitude error only scales Δv₁),
+    /// and its angle to the nominal relative velocity at arrival (LVLH), deg: an independent check of the cloud.
+    pub linear_axis_to_velocity_deg: f64,
+    /// Angle between the Monte Carlo principal axis and the first-order prediction, deg.
+    pub principal_axis_to_linear_deg: f64,
+    /// HP0 relative speed (MCI) and |Δv₁|, m/s: the cloud follows the arrival velocity only when the burn
+    /// dominates the natural relative motion over the TOF (drift-dominated transfer).
+    pub hp0_speed_mps: f64,
+    pub dv1_mps: f64,
     pub along_track_mean_m: f64,
     pub along_track_std_m: f64,
     pub wall_time_s: f64,
@@ -146,6 +155,14 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
     // The same with the inertial relative velocity ẋ (MCI derivative) in LVLH axes.
     let v_inertial = (lvlh.c * nominal_arrival.fixed_rows::<3>(3)).normalize();
     let angle_inertial = axis.dot(&v_inertial).abs().min(1.0).acos().to_degrees();
+    let mut post = c.hp0;
+    for i in 0..3 {
+        post[3 + i] += nominal.dv1[i];
+    }
+    let (_, phi) = targeting::propagate_stm(&m, c.t0, &targeting::pack(&c.target0, &post), c.t1)?;
+    let lin = (lvlh.c * (phi.fixed_view::<3, 3>(0, 3) * Vector3::from(nominal.dv1))).normalize();
+    let angle_linear = lin.dot(&vhat).abs().min(1.0).acos().to_degrees();
+    let axis_to_linear = lin.dot(&axis).abs().min(1.0).acos().to_degrees();
     let along: Vec<f64> = devs.iter().map(|d| d.dot(&vhat)).collect();
     let am = along.iter().sum::<f64>() / n;
     let asd = (along.iter().map(|a| (a - am).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
@@ -184,6 +201,10 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
         dispersion_sigmas_m: [sig(0), sig(1), sig(2)],
         principal_axis_to_velocity_deg: angle,
         principal_axis_to_inertial_velocity_deg: angle_inertial,
+        linear_axis_to_velocity_deg: angle_linear,
+        principal_axis_to_linear_deg: axis_to_linear,
+        hp0_speed_mps: c.hp0.fixed_rows::<3>(3).norm(),
+        dv1_mps: Vector3::from(nominal.dv1).norm(),
         along_track_mean_m: am,
         along_track_std_m: asd,
         wall_time_s: start.elapsed().as_secs_f64(),

@@ -3,7 +3,7 @@
 //! missed. Reports the minimum distance (KOS 1 km) and the drift after one period next to the paper's
 //! "~10 km per 7 d" (an order of magnitude, astro.md §5.2).
 
-use super::close_range::{arc_lvlh, plan};
+use super::close_range::{arc_lvlh, plan, SAFETY_DT};
 use super::figs::{self, Line};
 use super::{out_dir, write_summary, Error, Target};
 use crate::results::CsvWriter;
@@ -32,11 +32,11 @@ pub fn run(transition: &Config, tof_h: f64, runs: &Path, name: &str) -> Result<S
     let m = target.relative();
     let t2 = plan.t2;
     let tgt2 = target.traj.state_at(t2 + target.traj.plant.epoch)?;
-    let (_, _, drift) = cislunar::holding::drift(&m, t2, &tgt2, &plan.hp2.rel(), target.period, 1800.0)?;
+    let (_, _, drift) = cislunar::holding::drift(&m, t2, &tgt2, &plan.hp2.rel(), target.period, SAFETY_DT)?;
     let hp2_min = drift.iter().map(|p| p.1.fixed_rows::<3>(0).norm()).fold(f64::INFINITY, f64::min);
     let hp2_fin = drift[drift.len() - 1].1.fixed_rows::<3>(0).norm();
     // (b) missed braking burn: continue the transfer arc one period past the HP2 arrival.
-    let missed = arc_lvlh(&target, &plan, t2 + target.period, 600.0)?;
+    let missed = arc_lvlh(&target, &plan, t2 + target.period, SAFETY_DT)?;
     let after: Vec<_> = missed.iter().filter(|p| p.0 >= t2).collect();
     let mb_min = after.iter().map(|p| p.1.norm()).fold(f64::INFINITY, f64::min);
     let mb_fin = missed[missed.len() - 1].1.norm();
