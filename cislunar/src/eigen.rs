@@ -25,7 +25,7 @@ pub struct Spectrum {
     pub stable: Vector6<f64>,
     /// Complex eigenvalue on the unit circle with the largest angle (the centre pair, not the trivial pair) and
     /// the real and imaginary parts of its eigenvector, phased so that the real part has the largest position
-    /// norm (it is then the centre direction used for holding points).
+    /// norm. Holding points take another state of the same plane, see [`crate::holding::centre_towards`].
     pub lambda_c: Complex<f64>,
     pub centre_re: Vector6<f64>,
     pub centre_im: Vector6<f64>,
