@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StereoCamera"
-  guid="{83e5d119-bb83-8215-ac1a-f77374f57833}"
+  guid="{73df162f-6fbc-81dc-95ec-5da8d6b95527}"
   description="Stereo pinhole camera on the chaser observing target-fixed markers with Gaussian pixel noise, Colagrossi et al. 2021 eqs. 26-30"
   generationTool="cislunar-gnc fmi2 export layer 0.1.0"
   variableNamingConvention="structured">
@@ -979,19 +979,19 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 235 -->
-    <ScalarVariable name="meas[1].uL" valueReference="234" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[1].uL" valueReference="234" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 236 -->
-    <ScalarVariable name="meas[1].vL" valueReference="235" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[1].vL" valueReference="235" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 237 -->
-    <ScalarVariable name="meas[1].uR" valueReference="236" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[1].uR" valueReference="236" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 238 -->
-    <ScalarVariable name="meas[1].vR" valueReference="237" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[1].vR" valueReference="237" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 239 -->
@@ -999,19 +999,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 240 -->
-    <ScalarVariable name="meas[2].uL" valueReference="239" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[2].uL" valueReference="239" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 241 -->
-    <ScalarVariable name="meas[2].vL" valueReference="240" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[2].vL" valueReference="240" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 242 -->
-    <ScalarVariable name="meas[2].uR" valueReference="241" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[2].uR" valueReference="241" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 243 -->
-    <ScalarVariable name="meas[2].vR" valueReference="242" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[2].vR" valueReference="242" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 244 -->
@@ -1019,19 +1019,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 245 -->
-    <ScalarVariable name="meas[3].uL" valueReference="244" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[3].uL" valueReference="244" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 246 -->
-    <ScalarVariable name="meas[3].vL" valueReference="245" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[3].vL" valueReference="245" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 247 -->
-    <ScalarVariable name="meas[3].uR" valueReference="246" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[3].uR" valueReference="246" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 248 -->
-    <ScalarVariable name="meas[3].vR" valueReference="247" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[3].vR" valueReference="247" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 249 -->
@@ -1039,19 +1039,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 250 -->
-    <ScalarVariable name="meas[4].uL" valueReference="249" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[4].uL" valueReference="249" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 251 -->
-    <ScalarVariable name="meas[4].vL" valueReference="250" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[4].vL" valueReference="250" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 252 -->
-    <ScalarVariable name="meas[4].uR" valueReference="251" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[4].uR" valueReference="251" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 253 -->
-    <ScalarVariable name="meas[4].vR" valueReference="252" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[4].vR" valueReference="252" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 254 -->
@@ -1059,19 +1059,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 255 -->
-    <ScalarVariable name="meas[5].uL" valueReference="254" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[5].uL" valueReference="254" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 256 -->
-    <ScalarVariable name="meas[5].vL" valueReference="255" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[5].vL" valueReference="255" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 257 -->
-    <ScalarVariable name="meas[5].uR" valueReference="256" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[5].uR" valueReference="256" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 258 -->
-    <ScalarVariable name="meas[5].vR" valueReference="257" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[5].vR" valueReference="257" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 259 -->
@@ -1079,19 +1079,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 260 -->
-    <ScalarVariable name="meas[6].uL" valueReference="259" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[6].uL" valueReference="259" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 261 -->
-    <ScalarVariable name="meas[6].vL" valueReference="260" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[6].vL" valueReference="260" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 262 -->
-    <ScalarVariable name="meas[6].uR" valueReference="261" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[6].uR" valueReference="261" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 263 -->
-    <ScalarVariable name="meas[6].vR" valueReference="262" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[6].vR" valueReference="262" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 264 -->
@@ -1099,19 +1099,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 265 -->
-    <ScalarVariable name="meas[7].uL" valueReference="264" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[7].uL" valueReference="264" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 266 -->
-    <ScalarVariable name="meas[7].vL" valueReference="265" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[7].vL" valueReference="265" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 267 -->
-    <ScalarVariable name="meas[7].uR" valueReference="266" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[7].uR" valueReference="266" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 268 -->
-    <ScalarVariable name="meas[7].vR" valueReference="267" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[7].vR" valueReference="267" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 269 -->
@@ -1119,19 +1119,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 270 -->
-    <ScalarVariable name="meas[8].uL" valueReference="269" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[8].uL" valueReference="269" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 271 -->
-    <ScalarVariable name="meas[8].vL" valueReference="270" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[8].vL" valueReference="270" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 272 -->
-    <ScalarVariable name="meas[8].uR" valueReference="271" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[8].uR" valueReference="271" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 273 -->
-    <ScalarVariable name="meas[8].vR" valueReference="272" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[8].vR" valueReference="272" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 274 -->
@@ -1139,19 +1139,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 275 -->
-    <ScalarVariable name="meas[9].uL" valueReference="274" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[9].uL" valueReference="274" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 276 -->
-    <ScalarVariable name="meas[9].vL" valueReference="275" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[9].vL" valueReference="275" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 277 -->
-    <ScalarVariable name="meas[9].uR" valueReference="276" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[9].uR" valueReference="276" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 278 -->
-    <ScalarVariable name="meas[9].vR" valueReference="277" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[9].vR" valueReference="277" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 279 -->
@@ -1159,19 +1159,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 280 -->
-    <ScalarVariable name="meas[10].uL" valueReference="279" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[10].uL" valueReference="279" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 281 -->
-    <ScalarVariable name="meas[10].vL" valueReference="280" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[10].vL" valueReference="280" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 282 -->
-    <ScalarVariable name="meas[10].uR" valueReference="281" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[10].uR" valueReference="281" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 283 -->
-    <ScalarVariable name="meas[10].vR" valueReference="282" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[10].vR" valueReference="282" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 284 -->
@@ -1179,19 +1179,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 285 -->
-    <ScalarVariable name="meas[11].uL" valueReference="284" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[11].uL" valueReference="284" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 286 -->
-    <ScalarVariable name="meas[11].vL" valueReference="285" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[11].vL" valueReference="285" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 287 -->
-    <ScalarVariable name="meas[11].uR" valueReference="286" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[11].uR" valueReference="286" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 288 -->
-    <ScalarVariable name="meas[11].vR" valueReference="287" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[11].vR" valueReference="287" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 289 -->
@@ -1199,19 +1199,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 290 -->
-    <ScalarVariable name="meas[12].uL" valueReference="289" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[12].uL" valueReference="289" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 291 -->
-    <ScalarVariable name="meas[12].vL" valueReference="290" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[12].vL" valueReference="290" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 292 -->
-    <ScalarVariable name="meas[12].uR" valueReference="291" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[12].uR" valueReference="291" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 293 -->
-    <ScalarVariable name="meas[12].vR" valueReference="292" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[12].vR" valueReference="292" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 294 -->
@@ -1219,19 +1219,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 295 -->
-    <ScalarVariable name="meas[13].uL" valueReference="294" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[13].uL" valueReference="294" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 296 -->
-    <ScalarVariable name="meas[13].vL" valueReference="295" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[13].vL" valueReference="295" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 297 -->
-    <ScalarVariable name="meas[13].uR" valueReference="296" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[13].uR" valueReference="296" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 298 -->
-    <ScalarVariable name="meas[13].vR" valueReference="297" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[13].vR" valueReference="297" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 299 -->
@@ -1239,19 +1239,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 300 -->
-    <ScalarVariable name="meas[14].uL" valueReference="299" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[14].uL" valueReference="299" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 301 -->
-    <ScalarVariable name="meas[14].vL" valueReference="300" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[14].vL" valueReference="300" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 302 -->
-    <ScalarVariable name="meas[14].uR" valueReference="301" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[14].uR" valueReference="301" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 303 -->
-    <ScalarVariable name="meas[14].vR" valueReference="302" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[14].vR" valueReference="302" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 304 -->
@@ -1259,19 +1259,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 305 -->
-    <ScalarVariable name="meas[15].uL" valueReference="304" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[15].uL" valueReference="304" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 306 -->
-    <ScalarVariable name="meas[15].vL" valueReference="305" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[15].vL" valueReference="305" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 307 -->
-    <ScalarVariable name="meas[15].uR" valueReference="306" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[15].uR" valueReference="306" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 308 -->
-    <ScalarVariable name="meas[15].vR" valueReference="307" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[15].vR" valueReference="307" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 309 -->
@@ -1279,19 +1279,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 310 -->
-    <ScalarVariable name="meas[16].uL" valueReference="309" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[16].uL" valueReference="309" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 311 -->
-    <ScalarVariable name="meas[16].vL" valueReference="310" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[16].vL" valueReference="310" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 312 -->
-    <ScalarVariable name="meas[16].uR" valueReference="311" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[16].uR" valueReference="311" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 313 -->
-    <ScalarVariable name="meas[16].vR" valueReference="312" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[16].vR" valueReference="312" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 314 -->
@@ -1299,19 +1299,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 315 -->
-    <ScalarVariable name="meas[17].uL" valueReference="314" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[17].uL" valueReference="314" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 316 -->
-    <ScalarVariable name="meas[17].vL" valueReference="315" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[17].vL" valueReference="315" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 317 -->
-    <ScalarVariable name="meas[17].uR" valueReference="316" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[17].uR" valueReference="316" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 318 -->
-    <ScalarVariable name="meas[17].vR" valueReference="317" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[17].vR" valueReference="317" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 319 -->
@@ -1319,19 +1319,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 320 -->
-    <ScalarVariable name="meas[18].uL" valueReference="319" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[18].uL" valueReference="319" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 321 -->
-    <ScalarVariable name="meas[18].vL" valueReference="320" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[18].vL" valueReference="320" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 322 -->
-    <ScalarVariable name="meas[18].uR" valueReference="321" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[18].uR" valueReference="321" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 323 -->
-    <ScalarVariable name="meas[18].vR" valueReference="322" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[18].vR" valueReference="322" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 324 -->
@@ -1339,19 +1339,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 325 -->
-    <ScalarVariable name="meas[19].uL" valueReference="324" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[19].uL" valueReference="324" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 326 -->
-    <ScalarVariable name="meas[19].vL" valueReference="325" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[19].vL" valueReference="325" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 327 -->
-    <ScalarVariable name="meas[19].uR" valueReference="326" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[19].uR" valueReference="326" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 328 -->
-    <ScalarVariable name="meas[19].vR" valueReference="327" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[19].vR" valueReference="327" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 329 -->
@@ -1359,19 +1359,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 330 -->
-    <ScalarVariable name="meas[20].uL" valueReference="329" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[20].uL" valueReference="329" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 331 -->
-    <ScalarVariable name="meas[20].vL" valueReference="330" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[20].vL" valueReference="330" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 332 -->
-    <ScalarVariable name="meas[20].uR" valueReference="331" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[20].uR" valueReference="331" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 333 -->
-    <ScalarVariable name="meas[20].vR" valueReference="332" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[20].vR" valueReference="332" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 334 -->
@@ -1379,19 +1379,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 335 -->
-    <ScalarVariable name="meas[21].uL" valueReference="334" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[21].uL" valueReference="334" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 336 -->
-    <ScalarVariable name="meas[21].vL" valueReference="335" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[21].vL" valueReference="335" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 337 -->
-    <ScalarVariable name="meas[21].uR" valueReference="336" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[21].uR" valueReference="336" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 338 -->
-    <ScalarVariable name="meas[21].vR" valueReference="337" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[21].vR" valueReference="337" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 339 -->
@@ -1399,19 +1399,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 340 -->
-    <ScalarVariable name="meas[22].uL" valueReference="339" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[22].uL" valueReference="339" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 341 -->
-    <ScalarVariable name="meas[22].vL" valueReference="340" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[22].vL" valueReference="340" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 342 -->
-    <ScalarVariable name="meas[22].uR" valueReference="341" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[22].uR" valueReference="341" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 343 -->
-    <ScalarVariable name="meas[22].vR" valueReference="342" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[22].vR" valueReference="342" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 344 -->
@@ -1419,19 +1419,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 345 -->
-    <ScalarVariable name="meas[23].uL" valueReference="344" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[23].uL" valueReference="344" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 346 -->
-    <ScalarVariable name="meas[23].vL" valueReference="345" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[23].vL" valueReference="345" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 347 -->
-    <ScalarVariable name="meas[23].uR" valueReference="346" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[23].uR" valueReference="346" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 348 -->
-    <ScalarVariable name="meas[23].vR" valueReference="347" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[23].vR" valueReference="347" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 349 -->
@@ -1439,19 +1439,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 350 -->
-    <ScalarVariable name="meas[24].uL" valueReference="349" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[24].uL" valueReference="349" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 351 -->
-    <ScalarVariable name="meas[24].vL" valueReference="350" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[24].vL" valueReference="350" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 352 -->
-    <ScalarVariable name="meas[24].uR" valueReference="351" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[24].uR" valueReference="351" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 353 -->
-    <ScalarVariable name="meas[24].vR" valueReference="352" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[24].vR" valueReference="352" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 354 -->
@@ -1459,19 +1459,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 355 -->
-    <ScalarVariable name="meas[25].uL" valueReference="354" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[25].uL" valueReference="354" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 356 -->
-    <ScalarVariable name="meas[25].vL" valueReference="355" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[25].vL" valueReference="355" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 357 -->
-    <ScalarVariable name="meas[25].uR" valueReference="356" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[25].uR" valueReference="356" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 358 -->
-    <ScalarVariable name="meas[25].vR" valueReference="357" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[25].vR" valueReference="357" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 359 -->
@@ -1479,19 +1479,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 360 -->
-    <ScalarVariable name="meas[26].uL" valueReference="359" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[26].uL" valueReference="359" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 361 -->
-    <ScalarVariable name="meas[26].vL" valueReference="360" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[26].vL" valueReference="360" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 362 -->
-    <ScalarVariable name="meas[26].uR" valueReference="361" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[26].uR" valueReference="361" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 363 -->
-    <ScalarVariable name="meas[26].vR" valueReference="362" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[26].vR" valueReference="362" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 364 -->
@@ -1499,19 +1499,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 365 -->
-    <ScalarVariable name="meas[27].uL" valueReference="364" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[27].uL" valueReference="364" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 366 -->
-    <ScalarVariable name="meas[27].vL" valueReference="365" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[27].vL" valueReference="365" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 367 -->
-    <ScalarVariable name="meas[27].uR" valueReference="366" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[27].uR" valueReference="366" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 368 -->
-    <ScalarVariable name="meas[27].vR" valueReference="367" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[27].vR" valueReference="367" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 369 -->
@@ -1519,19 +1519,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 370 -->
-    <ScalarVariable name="meas[28].uL" valueReference="369" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[28].uL" valueReference="369" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 371 -->
-    <ScalarVariable name="meas[28].vL" valueReference="370" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[28].vL" valueReference="370" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 372 -->
-    <ScalarVariable name="meas[28].uR" valueReference="371" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[28].uR" valueReference="371" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 373 -->
-    <ScalarVariable name="meas[28].vR" valueReference="372" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[28].vR" valueReference="372" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 374 -->
@@ -1539,19 +1539,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 375 -->
-    <ScalarVariable name="meas[29].uL" valueReference="374" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[29].uL" valueReference="374" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 376 -->
-    <ScalarVariable name="meas[29].vL" valueReference="375" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[29].vL" valueReference="375" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 377 -->
-    <ScalarVariable name="meas[29].uR" valueReference="376" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[29].uR" valueReference="376" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 378 -->
-    <ScalarVariable name="meas[29].vR" valueReference="377" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[29].vR" valueReference="377" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 379 -->
@@ -1559,19 +1559,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 380 -->
-    <ScalarVariable name="meas[30].uL" valueReference="379" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[30].uL" valueReference="379" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 381 -->
-    <ScalarVariable name="meas[30].vL" valueReference="380" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[30].vL" valueReference="380" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 382 -->
-    <ScalarVariable name="meas[30].uR" valueReference="381" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[30].uR" valueReference="381" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 383 -->
-    <ScalarVariable name="meas[30].vR" valueReference="382" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[30].vR" valueReference="382" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 384 -->
@@ -1579,19 +1579,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 385 -->
-    <ScalarVariable name="meas[31].uL" valueReference="384" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[31].uL" valueReference="384" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 386 -->
-    <ScalarVariable name="meas[31].vL" valueReference="385" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[31].vL" valueReference="385" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 387 -->
-    <ScalarVariable name="meas[31].uR" valueReference="386" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[31].uR" valueReference="386" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 388 -->
-    <ScalarVariable name="meas[31].vR" valueReference="387" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[31].vR" valueReference="387" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 389 -->
@@ -1599,19 +1599,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 390 -->
-    <ScalarVariable name="meas[32].uL" valueReference="389" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[32].uL" valueReference="389" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 391 -->
-    <ScalarVariable name="meas[32].vL" valueReference="390" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[32].vL" valueReference="390" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 392 -->
-    <ScalarVariable name="meas[32].uR" valueReference="391" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[32].uR" valueReference="391" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 393 -->
-    <ScalarVariable name="meas[32].vR" valueReference="392" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[32].vR" valueReference="392" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 394 -->
@@ -1619,19 +1619,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 395 -->
-    <ScalarVariable name="meas[33].uL" valueReference="394" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[33].uL" valueReference="394" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 396 -->
-    <ScalarVariable name="meas[33].vL" valueReference="395" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[33].vL" valueReference="395" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 397 -->
-    <ScalarVariable name="meas[33].uR" valueReference="396" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[33].uR" valueReference="396" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 398 -->
-    <ScalarVariable name="meas[33].vR" valueReference="397" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[33].vR" valueReference="397" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 399 -->
@@ -1639,19 +1639,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 400 -->
-    <ScalarVariable name="meas[34].uL" valueReference="399" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[34].uL" valueReference="399" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 401 -->
-    <ScalarVariable name="meas[34].vL" valueReference="400" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[34].vL" valueReference="400" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 402 -->
-    <ScalarVariable name="meas[34].uR" valueReference="401" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[34].uR" valueReference="401" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 403 -->
-    <ScalarVariable name="meas[34].vR" valueReference="402" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[34].vR" valueReference="402" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 404 -->
@@ -1659,19 +1659,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 405 -->
-    <ScalarVariable name="meas[35].uL" valueReference="404" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[35].uL" valueReference="404" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 406 -->
-    <ScalarVariable name="meas[35].vL" valueReference="405" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[35].vL" valueReference="405" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 407 -->
-    <ScalarVariable name="meas[35].uR" valueReference="406" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[35].uR" valueReference="406" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 408 -->
-    <ScalarVariable name="meas[35].vR" valueReference="407" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[35].vR" valueReference="407" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 409 -->
@@ -1679,19 +1679,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 410 -->
-    <ScalarVariable name="meas[36].uL" valueReference="409" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[36].uL" valueReference="409" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 411 -->
-    <ScalarVariable name="meas[36].vL" valueReference="410" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[36].vL" valueReference="410" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 412 -->
-    <ScalarVariable name="meas[36].uR" valueReference="411" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[36].uR" valueReference="411" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 413 -->
-    <ScalarVariable name="meas[36].vR" valueReference="412" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[36].vR" valueReference="412" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 414 -->
@@ -1699,19 +1699,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 415 -->
-    <ScalarVariable name="meas[37].uL" valueReference="414" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[37].uL" valueReference="414" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 416 -->
-    <ScalarVariable name="meas[37].vL" valueReference="415" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[37].vL" valueReference="415" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 417 -->
-    <ScalarVariable name="meas[37].uR" valueReference="416" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[37].uR" valueReference="416" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 418 -->
-    <ScalarVariable name="meas[37].vR" valueReference="417" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[37].vR" valueReference="417" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 419 -->
@@ -1719,19 +1719,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 420 -->
-    <ScalarVariable name="meas[38].uL" valueReference="419" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[38].uL" valueReference="419" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 421 -->
-    <ScalarVariable name="meas[38].vL" valueReference="420" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[38].vL" valueReference="420" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 422 -->
-    <ScalarVariable name="meas[38].uR" valueReference="421" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[38].uR" valueReference="421" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 423 -->
-    <ScalarVariable name="meas[38].vR" valueReference="422" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[38].vR" valueReference="422" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 424 -->
@@ -1739,19 +1739,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 425 -->
-    <ScalarVariable name="meas[39].uL" valueReference="424" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[39].uL" valueReference="424" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 426 -->
-    <ScalarVariable name="meas[39].vL" valueReference="425" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[39].vL" valueReference="425" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 427 -->
-    <ScalarVariable name="meas[39].uR" valueReference="426" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[39].uR" valueReference="426" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 428 -->
-    <ScalarVariable name="meas[39].vR" valueReference="427" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[39].vR" valueReference="427" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 429 -->
@@ -1759,19 +1759,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 430 -->
-    <ScalarVariable name="meas[40].uL" valueReference="429" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[40].uL" valueReference="429" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 431 -->
-    <ScalarVariable name="meas[40].vL" valueReference="430" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[40].vL" valueReference="430" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 432 -->
-    <ScalarVariable name="meas[40].uR" valueReference="431" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[40].uR" valueReference="431" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 433 -->
-    <ScalarVariable name="meas[40].vR" valueReference="432" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[40].vR" valueReference="432" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 434 -->
@@ -1779,19 +1779,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 435 -->
-    <ScalarVariable name="meas[41].uL" valueReference="434" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[41].uL" valueReference="434" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 436 -->
-    <ScalarVariable name="meas[41].vL" valueReference="435" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[41].vL" valueReference="435" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 437 -->
-    <ScalarVariable name="meas[41].uR" valueReference="436" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[41].uR" valueReference="436" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 438 -->
-    <ScalarVariable name="meas[41].vR" valueReference="437" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[41].vR" valueReference="437" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 439 -->
@@ -1799,19 +1799,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 440 -->
-    <ScalarVariable name="meas[42].uL" valueReference="439" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[42].uL" valueReference="439" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 441 -->
-    <ScalarVariable name="meas[42].vL" valueReference="440" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[42].vL" valueReference="440" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 442 -->
-    <ScalarVariable name="meas[42].uR" valueReference="441" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[42].uR" valueReference="441" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 443 -->
-    <ScalarVariable name="meas[42].vR" valueReference="442" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[42].vR" valueReference="442" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 444 -->
@@ -1819,19 +1819,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 445 -->
-    <ScalarVariable name="meas[43].uL" valueReference="444" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[43].uL" valueReference="444" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 446 -->
-    <ScalarVariable name="meas[43].vL" valueReference="445" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[43].vL" valueReference="445" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 447 -->
-    <ScalarVariable name="meas[43].uR" valueReference="446" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[43].uR" valueReference="446" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 448 -->
-    <ScalarVariable name="meas[43].vR" valueReference="447" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[43].vR" valueReference="447" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 449 -->
@@ -1839,19 +1839,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 450 -->
-    <ScalarVariable name="meas[44].uL" valueReference="449" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[44].uL" valueReference="449" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 451 -->
-    <ScalarVariable name="meas[44].vL" valueReference="450" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[44].vL" valueReference="450" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 452 -->
-    <ScalarVariable name="meas[44].uR" valueReference="451" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[44].uR" valueReference="451" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 453 -->
-    <ScalarVariable name="meas[44].vR" valueReference="452" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[44].vR" valueReference="452" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 454 -->
@@ -1859,19 +1859,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 455 -->
-    <ScalarVariable name="meas[45].uL" valueReference="454" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[45].uL" valueReference="454" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 456 -->
-    <ScalarVariable name="meas[45].vL" valueReference="455" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[45].vL" valueReference="455" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 457 -->
-    <ScalarVariable name="meas[45].uR" valueReference="456" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[45].uR" valueReference="456" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 458 -->
-    <ScalarVariable name="meas[45].vR" valueReference="457" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[45].vR" valueReference="457" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 459 -->
@@ -1879,19 +1879,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 460 -->
-    <ScalarVariable name="meas[46].uL" valueReference="459" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[46].uL" valueReference="459" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 461 -->
-    <ScalarVariable name="meas[46].vL" valueReference="460" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[46].vL" valueReference="460" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 462 -->
-    <ScalarVariable name="meas[46].uR" valueReference="461" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[46].uR" valueReference="461" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 463 -->
-    <ScalarVariable name="meas[46].vR" valueReference="462" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[46].vR" valueReference="462" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 464 -->
@@ -1899,19 +1899,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 465 -->
-    <ScalarVariable name="meas[47].uL" valueReference="464" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[47].uL" valueReference="464" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 466 -->
-    <ScalarVariable name="meas[47].vL" valueReference="465" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[47].vL" valueReference="465" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 467 -->
-    <ScalarVariable name="meas[47].uR" valueReference="466" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[47].uR" valueReference="466" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 468 -->
-    <ScalarVariable name="meas[47].vR" valueReference="467" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[47].vR" valueReference="467" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 469 -->
@@ -1919,19 +1919,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 470 -->
-    <ScalarVariable name="meas[48].uL" valueReference="469" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[48].uL" valueReference="469" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 471 -->
-    <ScalarVariable name="meas[48].vL" valueReference="470" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[48].vL" valueReference="470" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 472 -->
-    <ScalarVariable name="meas[48].uR" valueReference="471" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[48].uR" valueReference="471" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 473 -->
-    <ScalarVariable name="meas[48].vR" valueReference="472" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[48].vR" valueReference="472" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 474 -->
@@ -1939,19 +1939,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 475 -->
-    <ScalarVariable name="meas[49].uL" valueReference="474" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[49].uL" valueReference="474" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 476 -->
-    <ScalarVariable name="meas[49].vL" valueReference="475" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[49].vL" valueReference="475" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 477 -->
-    <ScalarVariable name="meas[49].uR" valueReference="476" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[49].uR" valueReference="476" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 478 -->
-    <ScalarVariable name="meas[49].vR" valueReference="477" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[49].vR" valueReference="477" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 479 -->
@@ -1959,19 +1959,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 480 -->
-    <ScalarVariable name="meas[50].uL" valueReference="479" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[50].uL" valueReference="479" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 481 -->
-    <ScalarVariable name="meas[50].vL" valueReference="480" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[50].vL" valueReference="480" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 482 -->
-    <ScalarVariable name="meas[50].uR" valueReference="481" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[50].uR" valueReference="481" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 483 -->
-    <ScalarVariable name="meas[50].vR" valueReference="482" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[50].vR" valueReference="482" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 484 -->
@@ -1979,19 +1979,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 485 -->
-    <ScalarVariable name="meas[51].uL" valueReference="484" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[51].uL" valueReference="484" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 486 -->
-    <ScalarVariable name="meas[51].vL" valueReference="485" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[51].vL" valueReference="485" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 487 -->
-    <ScalarVariable name="meas[51].uR" valueReference="486" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[51].uR" valueReference="486" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 488 -->
-    <ScalarVariable name="meas[51].vR" valueReference="487" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[51].vR" valueReference="487" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 489 -->
@@ -1999,19 +1999,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 490 -->
-    <ScalarVariable name="meas[52].uL" valueReference="489" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[52].uL" valueReference="489" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 491 -->
-    <ScalarVariable name="meas[52].vL" valueReference="490" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[52].vL" valueReference="490" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 492 -->
-    <ScalarVariable name="meas[52].uR" valueReference="491" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[52].uR" valueReference="491" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 493 -->
-    <ScalarVariable name="meas[52].vR" valueReference="492" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[52].vR" valueReference="492" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 494 -->
@@ -2019,19 +2019,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 495 -->
-    <ScalarVariable name="meas[53].uL" valueReference="494" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[53].uL" valueReference="494" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 496 -->
-    <ScalarVariable name="meas[53].vL" valueReference="495" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[53].vL" valueReference="495" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 497 -->
-    <ScalarVariable name="meas[53].uR" valueReference="496" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[53].uR" valueReference="496" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 498 -->
-    <ScalarVariable name="meas[53].vR" valueReference="497" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[53].vR" valueReference="497" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 499 -->
@@ -2039,19 +2039,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 500 -->
-    <ScalarVariable name="meas[54].uL" valueReference="499" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[54].uL" valueReference="499" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 501 -->
-    <ScalarVariable name="meas[54].vL" valueReference="500" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[54].vL" valueReference="500" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 502 -->
-    <ScalarVariable name="meas[54].uR" valueReference="501" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[54].uR" valueReference="501" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 503 -->
-    <ScalarVariable name="meas[54].vR" valueReference="502" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[54].vR" valueReference="502" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 504 -->
@@ -2059,19 +2059,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 505 -->
-    <ScalarVariable name="meas[55].uL" valueReference="504" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[55].uL" valueReference="504" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 506 -->
-    <ScalarVariable name="meas[55].vL" valueReference="505" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[55].vL" valueReference="505" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 507 -->
-    <ScalarVariable name="meas[55].uR" valueReference="506" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[55].uR" valueReference="506" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 508 -->
-    <ScalarVariable name="meas[55].vR" valueReference="507" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[55].vR" valueReference="507" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 509 -->
@@ -2079,19 +2079,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 510 -->
-    <ScalarVariable name="meas[56].uL" valueReference="509" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[56].uL" valueReference="509" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 511 -->
-    <ScalarVariable name="meas[56].vL" valueReference="510" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[56].vL" valueReference="510" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 512 -->
-    <ScalarVariable name="meas[56].uR" valueReference="511" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[56].uR" valueReference="511" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 513 -->
-    <ScalarVariable name="meas[56].vR" valueReference="512" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[56].vR" valueReference="512" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 514 -->
@@ -2099,19 +2099,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 515 -->
-    <ScalarVariable name="meas[57].uL" valueReference="514" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[57].uL" valueReference="514" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 516 -->
-    <ScalarVariable name="meas[57].vL" valueReference="515" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[57].vL" valueReference="515" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 517 -->
-    <ScalarVariable name="meas[57].uR" valueReference="516" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[57].uR" valueReference="516" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 518 -->
-    <ScalarVariable name="meas[57].vR" valueReference="517" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[57].vR" valueReference="517" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 519 -->
@@ -2119,19 +2119,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 520 -->
-    <ScalarVariable name="meas[58].uL" valueReference="519" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[58].uL" valueReference="519" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 521 -->
-    <ScalarVariable name="meas[58].vL" valueReference="520" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[58].vL" valueReference="520" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 522 -->
-    <ScalarVariable name="meas[58].uR" valueReference="521" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[58].uR" valueReference="521" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 523 -->
-    <ScalarVariable name="meas[58].vR" valueReference="522" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[58].vR" valueReference="522" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 524 -->
@@ -2139,19 +2139,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 525 -->
-    <ScalarVariable name="meas[59].uL" valueReference="524" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[59].uL" valueReference="524" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 526 -->
-    <ScalarVariable name="meas[59].vL" valueReference="525" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[59].vL" valueReference="525" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 527 -->
-    <ScalarVariable name="meas[59].uR" valueReference="526" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[59].uR" valueReference="526" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 528 -->
-    <ScalarVariable name="meas[59].vR" valueReference="527" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[59].vR" valueReference="527" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 529 -->
@@ -2159,19 +2159,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 530 -->
-    <ScalarVariable name="meas[60].uL" valueReference="529" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[60].uL" valueReference="529" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 531 -->
-    <ScalarVariable name="meas[60].vL" valueReference="530" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[60].vL" valueReference="530" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 532 -->
-    <ScalarVariable name="meas[60].uR" valueReference="531" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[60].uR" valueReference="531" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 533 -->
-    <ScalarVariable name="meas[60].vR" valueReference="532" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[60].vR" valueReference="532" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 534 -->
@@ -2179,19 +2179,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 535 -->
-    <ScalarVariable name="meas[61].uL" valueReference="534" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[61].uL" valueReference="534" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 536 -->
-    <ScalarVariable name="meas[61].vL" valueReference="535" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[61].vL" valueReference="535" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 537 -->
-    <ScalarVariable name="meas[61].uR" valueReference="536" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[61].uR" valueReference="536" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 538 -->
-    <ScalarVariable name="meas[61].vR" valueReference="537" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[61].vR" valueReference="537" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 539 -->
@@ -2199,19 +2199,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 540 -->
-    <ScalarVariable name="meas[62].uL" valueReference="539" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[62].uL" valueReference="539" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 541 -->
-    <ScalarVariable name="meas[62].vL" valueReference="540" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[62].vL" valueReference="540" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 542 -->
-    <ScalarVariable name="meas[62].uR" valueReference="541" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[62].uR" valueReference="541" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 543 -->
-    <ScalarVariable name="meas[62].vR" valueReference="542" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[62].vR" valueReference="542" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 544 -->
@@ -2219,19 +2219,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 545 -->
-    <ScalarVariable name="meas[63].uL" valueReference="544" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[63].uL" valueReference="544" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 546 -->
-    <ScalarVariable name="meas[63].vL" valueReference="545" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[63].vL" valueReference="545" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 547 -->
-    <ScalarVariable name="meas[63].uR" valueReference="546" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[63].uR" valueReference="546" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 548 -->
-    <ScalarVariable name="meas[63].vR" valueReference="547" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[63].vR" valueReference="547" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 549 -->
@@ -2239,19 +2239,19 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 550 -->
-    <ScalarVariable name="meas[64].uL" valueReference="549" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[64].uL" valueReference="549" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 551 -->
-    <ScalarVariable name="meas[64].vL" valueReference="550" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[64].vL" valueReference="550" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 552 -->
-    <ScalarVariable name="meas[64].uR" valueReference="551" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[64].uR" valueReference="551" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 553 -->
-    <ScalarVariable name="meas[64].vR" valueReference="552" description="stereo pixel coordinate of the marker (NaN when not valid)" causality="output" variability="continuous">
+    <ScalarVariable name="meas[64].vR" valueReference="552" description="stereo pixel coordinate of the marker (-1 when not valid)" causality="output" variability="continuous">
       <Real unit="px"/>
     </ScalarVariable>
     <!-- index 554 -->

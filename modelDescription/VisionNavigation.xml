@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="VisionNavigation"
-  guid="{0e20b5d3-c4d5-87e7-aef6-05a69caa39a6}"
+  guid="{9844b173-a40a-843d-9150-51a57b5b576c}"
   description="13-state EKF of the chaser-target relative pose from stereo marker pixels (multiplicative attitude error), Colagrossi et al. 2021 section 4"
   generationTool="cislunar-gnc fmi2 export layer 0.1.0"
   variableNamingConvention="structured">
@@ -991,11 +991,11 @@
     </ScalarVariable>
     <!-- index 231 -->
     <ScalarVariable name="Q.acc" valueReference="230" description="process noise: white relative acceleration PSD" causality="parameter" variability="fixed">
-      <Real unit="m2/s3" start="1e-12"/>
+      <Real unit="m2/s3" start="7e-14"/>
     </ScalarVariable>
     <!-- index 232 -->
     <ScalarVariable name="Q.alpha" valueReference="231" description="process noise: white relative angular acceleration PSD" causality="parameter" variability="fixed">
-      <Real unit="rad2/s3" start="1e-14"/>
+      <Real unit="rad2/s3" start="3e-17"/>
     </ScalarVariable>
     <!-- index 233 -->
     <ScalarVariable name="gate.chi2" valueReference="232" description="chi-square gate on a marker&apos;s 4-dof normalised innovation (18.47 = 99.9 %)" causality="parameter" variability="fixed">

@@ -5,7 +5,9 @@
 //! - [`orbit_run`]: the main job (default target and chaser over one NRHO period).
 //! - [`plot`], [`results`]: PNG figures and CSV result files.
 
+pub mod campaign;
 pub mod fmi;
+pub mod master;
 pub mod orbit_run;
 pub mod plot;
 pub mod results;

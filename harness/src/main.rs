@@ -37,6 +37,11 @@ enum Command {
         #[command(subcommand)]
         what: harness::design::cli::Design,
     },
+    /// Monte Carlo campaigns through the Gauss-Seidel master (paper §5.2.6–5.2.8).
+    Campaign {
+        #[command(subcommand)]
+        what: harness::campaign::cli::Campaign,
+    },
 }
 
 fn default_fmu_dir() -> PathBuf {
@@ -47,6 +52,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::Design { what } => harness::design::cli::main(what, &cli.runs_dir),
+        Command::Campaign { what } => harness::campaign::cli::main(what, &cli.fmu_dir, &cli.runs_dir),
         Command::Run { name, periods, step } => {
             if !(periods > 0.0 && step > 0.0) {
                 eprintln!("error: --periods and --step must be > 0 (got {periods}, {step})");

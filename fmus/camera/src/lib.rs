@@ -22,6 +22,11 @@ pub struct SlotVars {
     pub valid: usize,
 }
 
+/// Pixel outputs of a slot that holds no measurement (marker not valid, or slot unused). It is not a
+/// measurement: `meas[i].valid` is false. FMI importers (and this project's layer) reject NaN inputs, so a
+/// finite fill is needed to pass the outputs on; −1 lies outside every image.
+pub const NO_PIXEL: f64 = -1.0;
+
 /// The output names of slot `i` (1-based): `meas[i].uL`, … — shared with the navigation FMU's inputs.
 pub const PIXEL_NAMES: [&str; 4] = ["uL", "vL", "uR", "vR"];
 
@@ -56,7 +61,7 @@ fn table() -> (Layout, Vec<Variable>) {
     let meas_count = t.output_integer("meas.count", "number of valid markers in the current measurement");
     let slots: Vec<SlotVars> = (1..=MAX_MARKERS)
         .map(|i| SlotVars {
-            z: std::array::from_fn(|k| t.output_real(&format!("meas[{i}].{}", PIXEL_NAMES[k]), Some("px"), "stereo pixel coordinate of the marker (NaN when not valid)")),
+            z: std::array::from_fn(|k| t.output_real(&format!("meas[{i}].{}", PIXEL_NAMES[k]), Some("px"), "stereo pixel coordinate of the marker (-1 when not valid)")),
             valid: t.output_boolean(&format!("meas[{i}].valid"), "the marker is in front of both cameras and inside both images"),
         })
         .collect();
@@ -141,7 +146,7 @@ impl CameraModel {
         v.set_integer(l.meas_count, m.z.iter().filter(|z| z.is_some()).count() as i32);
         for (i, s) in l.slots.iter().enumerate() {
             let zi = m.z.get(i).copied().flatten();
-            v.set_reals(&s.z, zi.unwrap_or([f64::NAN; 4]));
+            v.set_reals(&s.z, zi.unwrap_or([NO_PIXEL; 4]));
             v.set_boolean(s.valid, zi.is_some());
         }
     }

@@ -110,13 +110,13 @@ fn noise_free_projection_matches_absolute_attitude_composition() {
                 assert!((z[c] - expect[c]).abs() < 1e-9, "marker {i} coordinate {c}: {} vs {}", z[c], expect[c]);
             }
         } else {
-            assert!(s.z(i).iter().all(|c| c.is_nan()));
+            assert_eq!(s.z(i), [cislunar_camera::NO_PIXEL; 4]);
         }
     }
     assert_eq!(seen, 25, "at 40 m every marker of the 4 m target is in view");
     assert_eq!(s.v.integer(vr(&s.vars, "meas.count")), 25);
     // Unused slots carry no value.
-    assert!(!s.valid(26) && s.z(26)[0].is_nan() && s.marker(26)[0].is_nan());
+    assert!(!s.valid(26) && s.z(26) == [cislunar_camera::NO_PIXEL; 4] && s.marker(26)[0].is_nan());
 }
 
 #[test]

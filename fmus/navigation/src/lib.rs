@@ -76,8 +76,8 @@ fn table() -> (Layout, Vec<Variable>) {
         t.param_reals("P0.var_q", [P0_PAPER[2]; 3], None, "initial variance of the vector part of dq (eq. 33); attitude-error variance is 4x this"),
         t.param_reals("P0.var_w", [P0_PAPER[3]; 3], Some("rad2/s2"), "initial variance of dw_C (eq. 33: 0.1 (deg/s)^2)"),
     ];
-    let q_acc = t.param_real("Q.acc", 1e-12, Some("m2/s3"), "process noise: white relative acceleration PSD");
-    let q_alpha = t.param_real("Q.alpha", 1e-14, Some("rad2/s3"), "process noise: white relative angular acceleration PSD");
+    let q_acc = t.param_real("Q.acc", 7e-14, Some("m2/s3"), "process noise: white relative acceleration PSD");
+    let q_alpha = t.param_real("Q.alpha", 3e-17, Some("rad2/s3"), "process noise: white relative angular acceleration PSD");
     let gate = t.param_real("gate.chi2", 18.47, None, "chi-square gate on a marker's 4-dof normalised innovation (18.47 = 99.9 %)");
     let inertia = ["chaser", "target"].map(|who| {
         let d = if who == "chaser" { box_inertia(10_000.0, 3.0, 3.0, 6.0) } else { box_inertia(40_000.0, 4.0, 4.0, 20.0) };

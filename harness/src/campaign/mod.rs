@@ -1,0 +1,387 @@
+//! Navigation Monte Carlo campaigns (paper §5.2.6–5.2.8) through the Gauss-Seidel master: dynamics → camera →
+//! navigation, system file `harness/systems/nav.json`.
+//!
+//! Scenario (§5.2.2, §5.1.3): the final translation from 200 m to 10 m along R-bar in FER4BP 6-DOF truth. Until a
+//! guidance FMU exists the approach is prescribed: the chaser starts 200 m on R-bar (towards the Moon) with a
+//! 5 cm/s closing velocity in LVLH and coasts (zero control input), attitude aligned and synchronised with the
+//! target (`chaser.att_init = 0`); the target's body axes are set at t = 0 to LVLH turned 180° about V-bar, so
+//! the chaser's +z boresight (left camera) looks at the target. Differential gravity and SRP bend the line by a
+//! measured amount (`max_lateral_m` in the summary).
+//!
+//! Per run r (0-based) with master seed s: markers drawn with `markers.seed = 100000 s + r`, pixel noise ChaCha8
+//! `seed_from_u64(s)` stream r, initial estimate = truth + N(0, P0 of eq. 33) from ChaCha8
+//! `seed_from_u64(s ^ INIT_SALT)` stream r. Runs are independent and collected in order, so results are
+//! bit-identical on any number of threads; sweep points reuse the same seeds.
+
+pub mod cli;
+pub mod figures;
+pub mod stats;
+
+use crate::master::{Member, Plan, System, SystemSpec, Value};
+use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use rayon::prelude::*;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+/// Salt separating the initial-estimate stream from the pixel-noise stream of the same seed.
+pub const INIT_SALT: u64 = 0x9E37_79B9_7F4A_7C15;
+
+/// The system file of the navigation chain.
+pub fn default_system_file() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("systems/nav.json")
+}
+
+/// Settings of one Monte Carlo point.
+#[derive(Debug, Clone, Serialize)]
+pub struct Point {
+    pub sigma_pix: f64,
+    pub markers: i32,
+}
+
+/// Campaign settings.
+#[derive(Debug, Clone)]
+pub struct NavCampaign {
+    pub runs: usize,
+    pub seed: u64,
+    /// Overrides the system file's stop time (s).
+    pub duration: Option<f64>,
+    /// Record run 0 of the first point: the navigation FMU's inputs, outputs and parameters.
+    pub record: Option<PathBuf>,
+}
+
+/// Per-step series of one run.
+#[derive(Debug, Clone, Default)]
+pub struct RunSeries {
+    pub e_rho: Vec<f64>,
+    pub e_theta: Vec<f64>,
+    pub nees: Vec<f64>,
+    pub used: Vec<i32>,
+    pub gated: Vec<i32>,
+    pub range: Vec<f64>,
+    pub lateral: Vec<f64>,
+}
+
+/// Summary of one Monte Carlo point.
+#[derive(Debug, Clone, Serialize)]
+pub struct PointSummary {
+    pub point: Point,
+    pub runs: usize,
+    pub steps: usize,
+    pub initial_range_m: f64,
+    pub final_range_m: f64,
+    pub max_lateral_m: f64,
+    /// Mean over runs, then over time for t ≥ 300 s, and its maximum over t ≥ 300 s.
+    pub mean_e_rho_after_300s_m: f64,
+    pub max_mean_e_rho_after_300s_m: f64,
+    pub mean_e_theta_after_300s_deg: f64,
+    pub max_mean_e_theta_after_300s_deg: f64,
+    /// First time after which the run-mean e_ρ stays below 0.1 m (and e_θ below 0.2°), if it does.
+    pub e_rho_below_0_1m_from_s: Option<f64>,
+    pub e_theta_below_0_2deg_from_s: Option<f64>,
+    pub final_mean_e_rho_m: f64,
+    pub final_mean_e_theta_deg: f64,
+    /// Fraction of steps whose run-averaged NEES lies in the two-sided 95 % χ² bounds (12 × runs dof / runs).
+    pub nees_bounds: (f64, f64),
+    pub nees_fraction_inside: f64,
+    pub nees_fraction_inside_after_300s: f64,
+    pub mean_markers_used: f64,
+    pub min_markers_used: i32,
+    pub total_gated: i64,
+    /// Time, mean e_ρ (m), mean e_θ (deg), mean NEES: the Fig. 14 curves.
+    #[serde(skip)]
+    pub curves: Vec<[f64; 4]>,
+    #[serde(skip)]
+    pub series: Vec<RunSeries>,
+}
+
+fn reals<const N: usize>(m: &mut Member, name: &str) -> Result<[f64; N], Box<dyn std::error::Error + Send + Sync>> {
+    let names: Vec<String> = (1..=N).map(|k| format!("{name}[{k}]")).collect();
+    let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+    let vrs = m.fmu.vrs(&refs)?;
+    let v = m.inst.get_real(&vrs)?;
+    Ok(std::array::from_fn(|k| v[k]))
+}
+
+fn vec_params(name: &str, x: &[f64]) -> Vec<(String, Value)> {
+    x.iter().enumerate().map(|(k, c)| (format!("{name}[{}]", k + 1), Value::Real(*c))).collect()
+}
+
+/// The target attitude at t = 0 whose body axes are LVLH turned 180° about V-bar (z_B = −R-bar, towards zenith),
+/// from a probe instance of the dynamics FMU.
+fn target_attitude(plan: &Plan) -> Result<[f64; 4], Box<dyn std::error::Error + Send + Sync>> {
+    let d = plan.index("dynamics")?;
+    let mut m = Member { name: "probe".into(), fmu: plan.fmus[d].clone(), inst: plan.fmus[d].instantiate("probe", false)? };
+    m.inst.setup_experiment(None, 0.0, None)?;
+    m.inst.enter_initialization_mode()?;
+    m.inst.exit_initialization_mode()?;
+    let r = Vector3::from(reals::<3>(&mut m, "target.r")?);
+    let v = Vector3::from(reals::<3>(&mut m, "target.v")?);
+    m.inst.terminate()?;
+    let l = cislunar::frames::Lvlh::new(&r, &v, &Vector3::zeros());
+    let (xl, zl) = (l.c.row(0).transpose(), l.c.row(2).transpose());
+    let (xb, zb) = (xl, -zl);
+    let yb = zb.cross(&xb);
+    let rot = nalgebra::Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[xb, yb, zb]));
+    Ok(UnitQuaternion::from_rotation_matrix(&rot).as_ref().coords.into())
+}
+
+/// P0 of eq. (33) as standard deviations of the error state [x, ẋ, θ, δω] (θ: 2 × σ_q).
+fn p0_sigmas() -> [f64; 4] {
+    let p = cislunar_navigation::P0_PAPER;
+    [p[0].sqrt(), p[1].sqrt(), 2.0 * p[2].sqrt(), p[3].sqrt()]
+}
+
+/// Variables recorded for the python-check replay: every navigation input, and these outputs.
+const RECORDED_OUTPUTS: [&str; 4] = ["est.x", "est.xdot", "est.dq", "est.dw"];
+
+struct Recorder {
+    names: Vec<String>,
+    real: Vec<(usize, u32)>,
+    boolean: Vec<(usize, u32)>,
+    rows: Vec<Vec<String>>,
+}
+
+impl Recorder {
+    fn new(fmu: &crate::fmi::Fmu) -> Self {
+        let md = fmu.model_description();
+        let mut names = vec!["time".to_string()];
+        let (mut real, mut boolean) = (Vec::new(), Vec::new());
+        for v in &md.variables {
+            let out = RECORDED_OUTPUTS.iter().any(|p| v.name.starts_with(&format!("{p}[")));
+            if v.causality == "input" || out {
+                let col = names.len();
+                names.push(v.name.clone());
+                match v.ty {
+                    crate::fmi::VarType::Boolean => boolean.push((col, v.value_reference)),
+                    _ => real.push((col, v.value_reference)),
+                }
+            }
+        }
+        Self { names, real, boolean, rows: Vec::new() }
+    }
+    fn row(&mut self, t: f64, m: &mut Member) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+        let mut row = vec![String::new(); self.names.len()];
+        row[0] = format!("{t:?}");
+        let r = m.inst.get_real(&self.real.iter().map(|c| c.1).collect::<Vec<_>>())?;
+        for ((col, _), x) in self.real.iter().zip(r) {
+            row[*col] = format!("{x:?}");
+        }
+        let b = m.inst.get_boolean(&self.boolean.iter().map(|c| c.1).collect::<Vec<_>>())?;
+        for ((col, _), x) in self.boolean.iter().zip(b) {
+            row[*col] = (x as i32).to_string();
+        }
+        self.rows.push(row);
+        Ok(())
+    }
+    fn write(&self, dir: &Path, params: &[(String, Value)]) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+        std::fs::create_dir_all(dir)?;
+        let mut w = csv::Writer::from_path(dir.join("navigation_io.csv"))?;
+        w.write_record(&self.names)?;
+        for r in &self.rows {
+            w.write_record(r)?;
+        }
+        w.flush()?;
+        let map: serde_json::Map<String, serde_json::Value> = params
+            .iter()
+            .map(|(n, v)| {
+                let j = match v {
+                    Value::Real(x) => serde_json::json!(x),
+                    Value::Integer(x) => serde_json::json!(x),
+                    Value::Boolean(x) => serde_json::json!(x),
+                    Value::String(x) => serde_json::json!(x),
+                };
+                (n.clone(), j)
+            })
+            .collect();
+        std::fs::write(dir.join("navigation_parameters.json"), serde_json::to_string_pretty(&map)?)?;
+        Ok(())
+    }
+}
+
+/// One Monte Carlo run of a point.
+fn run_one(plan: &Plan, q_t0: [f64; 4], point: &Point, seed: u64, run: usize, record: Option<&Path>) -> Result<RunSeries, Box<dyn std::error::Error + Send + Sync>> {
+    let mut sys = System::instantiate(plan, &format!("r{run}"))?;
+    let (dyn_i, cam_i, nav_i) = (plan.index("dynamics")?, plan.index("camera")?, plan.index("navigation")?);
+    let markers_seed = Value::Integer((seed as i32).wrapping_mul(100_000).wrapping_add(run as i32));
+    let mut nav_params: Vec<(String, Value)> = Vec::new();
+    sys.initialize(|d, done| {
+        let mut p: Vec<(String, Value)> = Vec::new();
+        if d == dyn_i {
+            p.extend(vec_params("target.q0", &q_t0));
+        }
+        if d == cam_i || d == nav_i {
+            p.push(("markers.count".into(), Value::Integer(point.markers)));
+            p.push(("markers.seed".into(), markers_seed.clone()));
+            p.push(("sigma_pix".into(), Value::Real(point.sigma_pix)));
+        }
+        if d == cam_i {
+            p.push(("noise.seed".into(), Value::Integer(seed as i32)));
+            p.push(("noise.stream".into(), Value::Integer(run as i32)));
+        }
+        if d == nav_i {
+            let truth = &mut done[dyn_i];
+            let e = |x: Box<dyn std::error::Error + Send + Sync>| crate::master::MasterError(x.to_string());
+            let x = Vector3::from(reals::<3>(truth, "rel.x").map_err(e)?);
+            let v = Vector3::from(reals::<3>(truth, "rel.xdot").map_err(e)?);
+            let q = reals::<4>(truth, "rel.dq").map_err(e)?;
+            let w = Vector3::from(reals::<3>(truth, "rel.dw").map_err(e)?);
+            let mut rng = ChaCha8Rng::seed_from_u64(seed ^ INIT_SALT);
+            rng.set_stream(run as u64);
+            let s = p0_sigmas();
+            let mut draw = |sd: f64| Vector3::from_fn(|_, _| sd * <StandardNormal as Distribution<f64>>::sample(&StandardNormal, &mut rng));
+            let (dx, dv, dth, dw) = (draw(s[0]), draw(s[1]), draw(s[2]), draw(s[3]));
+            let dq = cislunar::attitude::from_xyzw(&q.into()) * UnitQuaternion::from_scaled_axis(dth);
+            p.extend(vec_params("init.x", (x + dx).as_slice()));
+            p.extend(vec_params("init.xdot", (v + dv).as_slice()));
+            p.extend(vec_params("init.dq", dq.as_ref().coords.as_slice()));
+            p.extend(vec_params("init.dw", (w + dw).as_slice()));
+            nav_params = plan_params(plan, nav_i).into_iter().chain(p.clone()).collect();
+        }
+        Ok(p)
+    })?;
+    let steps = sys.steps();
+    let h = plan.spec.step;
+    let mut rec = record.map(|_| Recorder::new(&plan.fmus[nav_i]));
+    let mut out = RunSeries::default();
+    let nav_vrs = plan.fmus[nav_i].vrs(&["err.rho", "err.theta", "nees"])?;
+    let cnt_vrs = plan.fmus[nav_i].vrs(&["markers.used", "markers.gated"])?;
+    let dyn_vrs = plan.fmus[dyn_i].vrs(&["rel.range", "rel.x_lvlh[1]", "rel.x_lvlh[2]"])?;
+    let sample = |sys: &mut System, out: &mut RunSeries, rec: &mut Option<Recorder>| -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+        let e = sys.members[nav_i].inst.get_real(&nav_vrs)?;
+        let c = sys.members[nav_i].inst.get_integer(&cnt_vrs)?;
+        let g = sys.members[dyn_i].inst.get_real(&dyn_vrs)?;
+        out.e_rho.push(e[0]);
+        out.e_theta.push(e[1]);
+        out.nees.push(e[2]);
+        out.used.push(c[0]);
+        out.gated.push(c[1]);
+        out.range.push(g[0]);
+        out.lateral.push(g[1].hypot(g[2]));
+        if let Some(r) = rec.as_mut() {
+            let t = sys.t;
+            r.row(t, &mut sys.members[nav_i])?;
+        }
+        Ok(())
+    };
+    sample(&mut sys, &mut out, &mut rec)?;
+    for _ in 0..steps {
+        sys.step(h)?;
+        sample(&mut sys, &mut out, &mut rec)?;
+    }
+    sys.terminate()?;
+    if let (Some(r), Some(dir)) = (rec, record) {
+        r.write(dir, &nav_params)?;
+    }
+    Ok(out)
+}
+
+/// The system file's parameter settings of FMU `i`, as name/value pairs.
+fn plan_params(plan: &Plan, i: usize) -> Vec<(String, Value)> {
+    plan.parameters(i)
+}
+
+/// Loads the system (with an optional stop-time override) and runs every point; `progress` shows one bar.
+pub fn run(system_file: &Path, fmu_dir: &Path, cfg: &NavCampaign, points: &[Point]) -> Result<Vec<PointSummary>, Box<dyn std::error::Error + Send + Sync>> {
+    let mut spec = SystemSpec::load(system_file)?;
+    if let Some(d) = cfg.duration {
+        spec.stop = d;
+    }
+    let base = system_file.parent().unwrap_or(Path::new("."));
+    let plan = Plan::new(spec, &system_file.display().to_string(), base, fmu_dir)?;
+    let q_t0 = target_attitude(&plan)?;
+    let total = (cfg.runs * points.len()) as u64;
+    let pb = ProgressBar::new(total).with_style(ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left)").expect("template").progress_chars("=> "));
+    let mut out = Vec::new();
+    for (pi, point) in points.iter().enumerate() {
+        let series: Vec<RunSeries> = (0..cfg.runs)
+            .into_par_iter()
+            .progress_with(pb.clone())
+            .map(|r| {
+                let rec = if pi == 0 && r == 0 { cfg.record.as_deref() } else { None };
+                run_one(&plan, q_t0, point, cfg.seed, r, rec).map_err(|e| format!("point {point:?} run {r}: {e}"))
+            })
+            .collect::<Result<_, String>>()?;
+        out.push(stats::summarise(point.clone(), plan.spec.step, series));
+    }
+    pb.finish_and_clear();
+    Ok(out)
+}
+
+/// Which sweep of §5.2.7 / §5.2.8.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Sweep {
+    /// σ_pix = 0.5, 1.0, 1.5, 2.0, 2.5 px, 25 markers (Fig. 15).
+    Sigma,
+    /// 10, 15, 20, 25, 30 markers, σ_pix = 1 px (Fig. 16).
+    Markers,
+}
+
+/// `harness campaign nav`: runs the nominal case or a sweep and writes figures and `summary.json` into `out`.
+pub fn nav_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &NavCampaign, sweep: Option<Sweep>) -> Result<String, Box<dyn std::error::Error + Send + Sync>> {
+    let start = std::time::Instant::now();
+    let points: Vec<Point> = match sweep {
+        None => vec![Point { sigma_pix: 1.0, markers: 25 }],
+        Some(Sweep::Sigma) => [0.5, 1.0, 1.5, 2.0, 2.5].iter().map(|&s| Point { sigma_pix: s, markers: 25 }).collect(),
+        Some(Sweep::Markers) => [10, 15, 20, 25, 30].iter().map(|&m| Point { sigma_pix: 1.0, markers: m }).collect(),
+    };
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let summaries = run(system_file, fmu_dir, cfg, &points)?;
+    match sweep {
+        None => figures::nominal(out, &summaries[0])?,
+        Some(Sweep::Sigma) => figures::sweep(out, "fig15_sigma", |p| format!("sigma_pix = {} px", p.point.sigma_pix), &summaries)?,
+        Some(Sweep::Markers) => figures::sweep(out, "fig16_markers", |p| format!("{} markers", p.point.markers), &summaries)?,
+    }
+    let mut w = csv::Writer::from_path(out.join("mean_errors.csv"))?;
+    let mut header = vec!["t".to_string()];
+    for p in &summaries {
+        let tag = format!("sigma{}_m{}", p.point.sigma_pix, p.point.markers);
+        header.extend([format!("e_rho_m_{tag}"), format!("e_theta_deg_{tag}"), format!("nees_{tag}")]);
+    }
+    w.write_record(&header)?;
+    for i in 0..summaries[0].curves.len() {
+        let mut row = vec![format!("{}", summaries[0].curves[i][0])];
+        for p in &summaries {
+            row.extend(p.curves[i][1..].iter().map(|x| format!("{x:e}")));
+        }
+        w.write_record(&row)?;
+    }
+    w.flush()?;
+    let wall = start.elapsed().as_secs_f64();
+    // "Up to 40 %" (§5.2.8): improvement of the mean errors after 300 s relative to 10 markers.
+    let improvement = (sweep == Some(Sweep::Markers)).then(|| {
+        let base = &summaries[0];
+        summaries
+            .iter()
+            .map(|p| serde_json::json!({
+                "markers": p.point.markers,
+                "e_rho_improvement_vs_10": 1.0 - p.mean_e_rho_after_300s_m / base.mean_e_rho_after_300s_m,
+                "e_theta_improvement_vs_10": 1.0 - p.mean_e_theta_after_300s_deg / base.mean_e_theta_after_300s_deg,
+            }))
+            .collect::<Vec<_>>()
+    });
+    let summary = serde_json::json!({
+        "system_file": system_file.display().to_string(),
+        "seed": cfg.seed,
+        "runs": cfg.runs,
+        "threads": rayon::current_num_threads(),
+        "wall_time_s": wall,
+        "points": summaries,
+        "improvement_vs_10_markers": improvement,
+        "paper": "§5.2.6: after convergence e_rho < 0.1 m, e_theta < 0.2 deg; §5.2.8: up to 40 % better with 25-30 markers than 10",
+    });
+    std::fs::write(out.join("summary.json"), serde_json::to_string_pretty(&summary)?)?;
+    let mut text = format!("{} runs x {} point(s) in {wall:.1} s on {} threads\n", cfg.runs, points.len(), rayon::current_num_threads());
+    for p in &summaries {
+        text += &format!(
+            "  sigma_pix {:.1} px, {} markers: mean e_rho(t>=300 s) {:.4} m (max {:.4}), mean e_theta {:.4} deg (max {:.4}); final {:.4} m / {:.4} deg; NEES inside 95 % bounds {:.1} % of steps ({:.1} % after 300 s); range {:.1} -> {:.1} m\n",
+            p.point.sigma_pix, p.point.markers, p.mean_e_rho_after_300s_m, p.max_mean_e_rho_after_300s_m, p.mean_e_theta_after_300s_deg, p.max_mean_e_theta_after_300s_deg,
+            p.final_mean_e_rho_m, p.final_mean_e_theta_deg, 100.0 * p.nees_fraction_inside, 100.0 * p.nees_fraction_inside_after_300s, p.initial_range_m, p.final_range_m
+        );
+    }
+    text += &format!("  wrote {}/{{summary.json, mean_errors.csv, *.png}}", out.display());
+    Ok(text)
+}

@@ -1,0 +1,380 @@
+//! Fixed-step Gauss-Seidel co-simulation master over FMI 2.0 CS FMUs, configured by a JSON system file.
+//!
+//! System file (paths relative to the file's folder, or to `--fmu-dir` for bare file names):
+//! ```json
+//! { "step": 1.0, "stop": 3800.0,
+//!   "fmus": { "dynamics": { "path": "CislunarDynamics.fmu", "parameters": { "chaser.x0_lvlh": [0, 0, 200] } }, … },
+//!   "order": ["dynamics", "camera", "navigation"],
+//!   "connections": [ { "from": "dynamics.rel.x", "to": "camera.rel.x" }, … ] }
+//! ```
+//! A connection end is `<fmu>.<variable>`. If no variable has that exact name, the source name may hold one `*`
+//! (any non-empty text, put in place of the `*` of the destination: `camera.meas[*` → `navigation.meas[*` wires
+//! the 320 per-marker variables), or, without `*`, stands for its array elements (`dynamics.rel.x` →
+//! `camera.rel.x` wires `rel.x[1..3]`). Every matched output needs its destination input, of the same type.
+//! Parameter arrays `[a, b, c]` set `name[1]`, `name[2]`, `name[3]`.
+//!
+//! Gauss-Seidel: in each step t → t + h, the FMUs are stepped in `order`; before its step an FMU's inputs are set
+//! from the current outputs of their sources, so an FMU earlier in the order supplies values at t + h and a later
+//! one values at t. At initialisation the FMUs are initialised in order, each after its inputs were set from the
+//! already initialised sources.
+
+use crate::fmi::{Fmu, FmiError, Instance, VarType};
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// A problem with the system file or the co-simulation, with the file, key and reason.
+#[derive(Debug, Clone)]
+pub struct MasterError(pub String);
+
+impl std::fmt::Display for MasterError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for MasterError {}
+
+impl From<FmiError> for MasterError {
+    fn from(e: FmiError) -> Self {
+        MasterError(e.to_string())
+    }
+}
+
+/// One FMU of the system file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FmuSpec {
+    pub path: String,
+    #[serde(default)]
+    pub parameters: BTreeMap<String, serde_json::Value>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConnectionSpec {
+    pub from: String,
+    pub to: String,
+}
+
+/// The system file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SystemSpec {
+    pub step: f64,
+    pub stop: f64,
+    pub fmus: BTreeMap<String, FmuSpec>,
+    pub order: Vec<String>,
+    pub connections: Vec<ConnectionSpec>,
+}
+
+/// A scalar start value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl SystemSpec {
+    /// Reads and checks a system file (every FMU named in `order` exactly once, positive step and stop).
+    pub fn load(path: &Path) -> Result<SystemSpec, MasterError> {
+        let text = std::fs::read_to_string(path).map_err(|e| MasterError(format!("system file {}: cannot be read: {e}", path.display())))?;
+        Self::parse(&text, &path.display().to_string())
+    }
+
+    /// Parses a system file's text; `origin` names it in errors.
+    pub fn parse(text: &str, origin: &str) -> Result<SystemSpec, MasterError> {
+        let spec: SystemSpec = serde_json::from_str(text).map_err(|e| MasterError(format!("system file {origin}: {e}")))?;
+        let bad = |key: &str, why: String| MasterError(format!("system file {origin}: {key}: {why}"));
+        if !(spec.step > 0.0 && spec.step.is_finite()) {
+            return Err(bad("step", format!("{} must be finite and > 0", spec.step)));
+        }
+        if !(spec.stop > 0.0 && spec.stop.is_finite()) {
+            return Err(bad("stop", format!("{} must be finite and > 0", spec.stop)));
+        }
+        for (i, name) in spec.order.iter().enumerate() {
+            if !spec.fmus.contains_key(name) {
+                return Err(bad(&format!("order[{i}]"), format!("'{name}' is not a key of \"fmus\"")));
+            }
+            if spec.order[..i].contains(name) {
+                return Err(bad(&format!("order[{i}]"), format!("'{name}' appears twice")));
+            }
+        }
+        if let Some(name) = spec.fmus.keys().find(|n| !spec.order.contains(n)) {
+            return Err(bad("order", format!("FMU '{name}' is missing")));
+        }
+        for (i, c) in spec.connections.iter().enumerate() {
+            for (end, s) in [("from", &c.from), ("to", &c.to)] {
+                match s.split_once('.') {
+                    Some((fmu, var)) if spec.fmus.contains_key(fmu) && !var.is_empty() => {}
+                    _ => return Err(bad(&format!("connections[{i}].{end}"), format!("'{s}' must be <fmu>.<variable> with <fmu> a key of \"fmus\""))),
+                }
+            }
+        }
+        Ok(spec)
+    }
+
+    /// Expands a JSON parameter into scalar settings (arrays → `name[k]`).
+    fn expand(name: &str, v: &serde_json::Value) -> Result<Vec<(String, serde_json::Value)>, String> {
+        match v {
+            serde_json::Value::Array(a) => Ok(a.iter().enumerate().map(|(k, x)| (format!("{name}[{}]", k + 1), x.clone())).collect()),
+            serde_json::Value::Null | serde_json::Value::Object(_) => Err("must be a number, boolean, string or array".into()),
+            x => Ok(vec![(name.to_string(), x.clone())]),
+        }
+    }
+}
+
+/// Converts a JSON value to the variable's type.
+fn typed(ty: VarType, v: &serde_json::Value) -> Option<Value> {
+    match (ty, v) {
+        (VarType::Real, serde_json::Value::Number(n)) => n.as_f64().map(Value::Real),
+        (VarType::Integer, serde_json::Value::Number(n)) => n.as_i64().and_then(|i| i32::try_from(i).ok()).map(Value::Integer),
+        (VarType::Boolean, serde_json::Value::Bool(b)) => Some(Value::Boolean(*b)),
+        (VarType::String, serde_json::Value::String(s)) => Some(Value::String(s.clone())),
+        _ => None,
+    }
+}
+
+fn set_value(inst: &mut Instance, vr: u32, v: &Value) -> Result<(), FmiError> {
+    match v {
+        Value::Real(x) => inst.set_real(&[vr], &[*x]),
+        Value::Integer(x) => inst.set_integer(&[vr], &[*x]),
+        Value::Boolean(x) => inst.set_boolean(&[vr], &[*x]),
+        Value::String(x) => inst.set_string(&[vr], &[x.as_str()]),
+    }
+}
+
+/// Value references copied from one FMU to another, by type.
+#[derive(Debug, Clone, Default)]
+struct Link {
+    from: usize,
+    real: (Vec<u32>, Vec<u32>),
+    integer: (Vec<u32>, Vec<u32>),
+    boolean: (Vec<u32>, Vec<u32>),
+}
+
+/// The loaded FMUs of a system (shareable between threads and runs) and its resolved connections.
+pub struct Plan {
+    pub spec: SystemSpec,
+    pub origin: String,
+    pub names: Vec<String>,
+    pub fmus: Vec<Fmu>,
+    /// Parameters per FMU, resolved to value references.
+    params: Vec<Vec<(String, u32, Value)>>,
+    /// Per destination FMU: its incoming links.
+    links: Vec<Vec<Link>>,
+}
+
+/// One member of a running system.
+pub struct Member {
+    pub name: String,
+    pub fmu: Fmu,
+    pub inst: Instance,
+}
+
+impl Plan {
+    /// Loads the FMUs (bare file names are looked up in `fmu_dir`) and resolves parameters and connections.
+    pub fn new(spec: SystemSpec, origin: &str, base_dir: &Path, fmu_dir: &Path) -> Result<Plan, MasterError> {
+        let names = spec.order.clone();
+        let mut fmus = Vec::new();
+        for n in &names {
+            let p = PathBuf::from(&spec.fmus[n].path);
+            let path = if p.is_absolute() { p } else if base_dir.join(&p).is_file() { base_dir.join(&p) } else { fmu_dir.join(&p) };
+            fmus.push(Fmu::load(&path).map_err(|e| MasterError(format!("system file {origin}: fmus.{n}.path: {e}")))?);
+        }
+        let idx = |n: &str| names.iter().position(|m| m == n).expect("checked by parse");
+        let mut params = Vec::new();
+        for (n, fmu) in names.iter().zip(&fmus) {
+            let mut list = Vec::new();
+            for (key, v) in &spec.fmus[n].parameters {
+                let key_err = |why: String| MasterError(format!("system file {origin}: fmus.{n}.parameters.{key}: {why}"));
+                for (name, x) in SystemSpec::expand(key, v).map_err(key_err)? {
+                    let var = fmu.variable(&name).map_err(|_| key_err(format!("no variable '{name}' in {}", fmu.model_description().model_name)))?;
+                    let val = typed(var.ty, &x).ok_or_else(|| key_err(format!("{x} does not fit the {:?} variable '{name}'", var.ty)))?;
+                    list.push((name, var.value_reference, val));
+                }
+            }
+            params.push(list);
+        }
+        let mut links: Vec<Vec<Link>> = vec![Vec::new(); names.len()];
+        for (i, c) in spec.connections.iter().enumerate() {
+            let (sf, sv) = c.from.split_once('.').expect("checked by parse");
+            let (df, dv) = c.to.split_once('.').expect("checked by parse");
+            let (s, d) = (idx(sf), idx(df));
+            let err = |why: String| MasterError(format!("system file {origin}: connections[{i}] ({} -> {}): {why}", c.from, c.to));
+            let src_md = fmus[s].model_description();
+            // Exact name; else a pattern with one `*` (any non-empty text, substituted into the `to` name);
+            // else `name` stands for the array `name[*`.
+            let pairs: Vec<(String, String)> = if fmus[s].variable(sv).is_ok() {
+                vec![(sv.to_string(), dv.to_string())]
+            } else {
+                let (pre, post, to) = match sv.split_once('*') {
+                    Some((a, b)) if dv.contains('*') => (a.to_string(), b.to_string(), dv.to_string()),
+                    Some(_) => return Err(err(format!("'{dv}' needs a '*' like '{sv}'"))),
+                    None => (format!("{sv}["), String::new(), format!("{dv}[*")),
+                };
+                src_md
+                    .variables
+                    .iter()
+                    .filter(|v| v.causality == "output" && v.name.len() > pre.len() + post.len())
+                    .filter_map(|v| v.name.strip_prefix(pre.as_str()).and_then(|r| r.strip_suffix(post.as_str())).map(|mid| (v.name.clone(), to.replacen('*', mid, 1))))
+                    .collect()
+            };
+            if pairs.is_empty() {
+                return Err(err(format!("no output '{sv}' (nor '{sv}[…]' or a '*' match) in FMU '{sf}'")));
+            }
+            let pos = match links[d].iter().position(|l| l.from == s) {
+                Some(p) => p,
+                None => {
+                    links[d].push(Link { from: s, ..Default::default() });
+                    links[d].len() - 1
+                }
+            };
+            for (a, b) in pairs {
+                let va = fmus[s].variable(&a).map_err(|e| err(e.to_string()))?;
+                let vb = fmus[d].variable(&b).map_err(|_| err(format!("no variable '{b}' in FMU '{df}'")))?;
+                if va.causality != "output" || vb.causality != "input" {
+                    return Err(err(format!("'{a}' must be an output ({}) and '{b}' an input ({})", va.causality, vb.causality)));
+                }
+                if va.ty != vb.ty {
+                    return Err(err(format!("'{a}' is {:?} but '{b}' is {:?}", va.ty, vb.ty)));
+                }
+                let l = &mut links[d][pos];
+                let slot = match va.ty {
+                    VarType::Real => &mut l.real,
+                    VarType::Integer => &mut l.integer,
+                    VarType::Boolean => &mut l.boolean,
+                    other => return Err(err(format!("{other:?} connections are not supported"))),
+                };
+                slot.0.push(va.value_reference);
+                slot.1.push(vb.value_reference);
+            }
+        }
+        Ok(Plan { spec, origin: origin.to_string(), names, fmus, params, links })
+    }
+
+    /// The system file's parameter settings of FMU `i` (arrays expanded).
+    pub fn parameters(&self, i: usize) -> Vec<(String, Value)> {
+        self.params[i].iter().map(|(n, _, v)| (n.clone(), v.clone())).collect()
+    }
+
+    /// Index of an FMU by name.
+    pub fn index(&self, name: &str) -> Result<usize, MasterError> {
+        self.names.iter().position(|n| n == name).ok_or_else(|| MasterError(format!("system file {}: no FMU '{name}'", self.origin)))
+    }
+}
+
+/// A running system: one instance per FMU.
+pub struct System<'p> {
+    pub plan: &'p Plan,
+    pub members: Vec<Member>,
+    pub t: f64,
+}
+
+impl<'p> System<'p> {
+    /// Instantiates every FMU (instance names `<name>_<tag>`).
+    pub fn instantiate(plan: &'p Plan, tag: &str) -> Result<System<'p>, MasterError> {
+        let members = plan
+            .names
+            .iter()
+            .zip(&plan.fmus)
+            .map(|(n, f)| Ok(Member { name: n.clone(), fmu: f.clone(), inst: f.instantiate(&format!("{n}_{tag}"), false)? }))
+            .collect::<Result<Vec<_>, FmiError>>()?;
+        Ok(System { plan, members, t: 0.0 })
+    }
+
+    /// Copies the connected outputs into FMU `d`'s inputs.
+    fn pull(&mut self, d: usize) -> Result<(), FmiError> {
+        for l in &self.plan.links[d] {
+            let r = self.members[l.from].inst.get_real(&l.real.0)?;
+            let i = self.members[l.from].inst.get_integer(&l.integer.0)?;
+            let b = self.members[l.from].inst.get_boolean(&l.boolean.0)?;
+            let dst = &mut self.members[d].inst;
+            dst.set_real(&l.real.1, &r)?;
+            dst.set_integer(&l.integer.1, &i)?;
+            dst.set_boolean(&l.boolean.1, &b)?;
+        }
+        Ok(())
+    }
+
+    /// Initialises the FMUs in order. Before FMU `i` leaves initialisation mode, `hook(i, members_so_far)` may
+    /// return extra parameter settings (e.g. an initial estimate drawn from already initialised truth).
+    pub fn initialize(&mut self, mut hook: impl FnMut(usize, &mut [Member]) -> Result<Vec<(String, Value)>, MasterError>) -> Result<(), MasterError> {
+        let stop = self.plan.spec.stop;
+        for d in 0..self.members.len() {
+            let ctx = |e: FmiError| MasterError(format!("FMU '{}': {e}", self.plan.names[d]));
+            {
+                let inst = &mut self.members[d].inst;
+                inst.setup_experiment(None, 0.0, Some(stop)).map_err(ctx)?;
+                inst.enter_initialization_mode().map_err(ctx)?;
+                for (_, vr, v) in &self.plan.params[d] {
+                    set_value(inst, *vr, v).map_err(ctx)?;
+                }
+            }
+            let extra = hook(d, &mut self.members[..d])?;
+            for (name, v) in extra {
+                let vr = self.members[d].fmu.vr(&name).map_err(ctx)?;
+                set_value(&mut self.members[d].inst, vr, &v).map_err(ctx)?;
+            }
+            self.pull(d).map_err(ctx)?;
+            self.members[d].inst.exit_initialization_mode().map_err(ctx)?;
+        }
+        self.t = 0.0;
+        Ok(())
+    }
+
+    /// One Gauss-Seidel step t → t + h.
+    pub fn step(&mut self, h: f64) -> Result<(), MasterError> {
+        for d in 0..self.members.len() {
+            let t = self.t;
+            let name = &self.plan.names[d];
+            self.pull(d).map_err(|e| MasterError(format!("FMU '{name}' at t = {t} s: {e}")))?;
+            self.members[d].inst.do_step(t, h, true).map_err(|e| MasterError(format!("FMU '{name}' step at t = {t} s: {e}")))?;
+        }
+        self.t += h;
+        Ok(())
+    }
+
+    /// Number of communication steps from 0 to `stop`.
+    pub fn steps(&self) -> usize {
+        (self.plan.spec.stop / self.plan.spec.step).round() as usize
+    }
+
+    pub fn terminate(&mut self) -> Result<(), MasterError> {
+        for m in &mut self.members {
+            m.inst.terminate()?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const OK: &str = r#"{ "step": 1, "stop": 10, "fmus": { "a": { "path": "A.fmu" }, "b": { "path": "B.fmu" } },
+        "order": ["a", "b"], "connections": [ { "from": "a.y", "to": "b.u" } ] }"#;
+
+    #[test]
+    fn parses_a_valid_file() {
+        let s = SystemSpec::parse(OK, "t.json").unwrap();
+        assert_eq!(s.order, ["a", "b"]);
+        assert_eq!(s.connections[0].to, "b.u");
+    }
+
+    #[test]
+    fn errors_name_the_file_the_key_and_the_reason() {
+        let e = SystemSpec::parse(&OK.replace(r#""order": ["a", "b"]"#, r#""order": ["a", "c"]"#), "t.json").unwrap_err().0;
+        assert!(e.contains("t.json") && e.contains("order[1]") && e.contains("'c'"), "{e}");
+        let e = SystemSpec::parse(&OK.replace(r#""order": ["a", "b"]"#, r#""order": ["a"]"#), "t.json").unwrap_err().0;
+        assert!(e.contains("order") && e.contains("'b' is missing"), "{e}");
+        let e = SystemSpec::parse(&OK.replace("b.u", "x.u"), "t.json").unwrap_err().0;
+        assert!(e.contains("connections[0].to") && e.contains("'x.u'"), "{e}");
+        let e = SystemSpec::parse(&OK.replace(r#""step": 1"#, r#""step": 0"#), "t.json").unwrap_err().0;
+        assert!(e.contains("step"), "{e}");
+        let e = SystemSpec::parse(&OK.replace(r#""stop": 10"#, r#""stop": 10, "extra": 1"#), "t.json").unwrap_err().0;
+        assert!(e.contains("t.json") && e.contains("extra"), "{e}");
+    }
+}
