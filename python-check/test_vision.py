@@ -193,3 +193,37 @@ def test_navigation_replay_through_fmpy_reproduces_the_harness_estimate(tmp_path
         used += int(nav.fmu.getInteger(nav.vr(["markers.used"]))[0])
     nav.close()
     assert used > 100 * 20, f"the replay used only {used} markers"
+
+
+@pytest.mark.parametrize("which", ["camera", "navigation"])
+def test_fmu_state_get_set_and_serialize_replay_bit_identically(tmp_path, which):
+    path = _fmu(CAMERA if which == "camera" else NAV)
+    s = Slave(path, tmp_path, which)
+    if which == "camera":
+        s.set({"rel.x[3]": -60.0, "sigma_pix": 1.0})
+        watch = [f"meas[{i}].{c}" for i in range(1, 26) for c in PIX]
+    else:
+        watch = ["est.x[1]", "est.x[3]", "est.dq[1]", "sigma.x[3]"]
+    s.fmu.exitInitializationMode()
+    for k in range(3):
+        s.fmu.doStep(currentCommunicationPoint=float(k), communicationStepSize=1.0)
+    state = s.fmu.getFMUstate()
+    blob = s.fmu.serializeFMUstate(state)
+
+    def run():
+        out = []
+        for k in range(3, 8):
+            s.fmu.doStep(currentCommunicationPoint=float(k), communicationStepSize=1.0)
+            out.append(s.real(watch))
+        return np.array(out)
+
+    first = run()
+    s.fmu.setFMUstate(state)
+    again = run()
+    s.fmu.setFMUstate(s.fmu.deSerializeFMUstate(blob))
+    third = run()
+    s.fmu.freeFMUstate(state)
+    s.close()
+    assert np.array_equal(first, again) and np.array_equal(first, third)
+    if which == "camera":
+        assert not np.array_equal(first[0], first[1]), "the noise changes from step to step"

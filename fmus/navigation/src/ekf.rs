@@ -218,8 +218,11 @@ impl FilterModel {
         let a_ci = q_c.inverse().to_rotation_matrix().into_inner();
         let r_inv = 1.0 / (self.sigma_pix * self.sigma_pix);
         let mut rep = UpdateReport::default();
-        let mut info = Mat12::zeros();
-        let mut b = Vec12::zeros();
+        // H = [H_x, 0, H_θ, 0]: only the x and θ columns are non-zero, so gate and accumulate on those six.
+        const SEL: [usize; 6] = [IX, IX + 1, IX + 2, ITH, ITH + 1, ITH + 2];
+        let p_r = SMatrix::<f64, 6, 6>::from_fn(|i, j| e.p[(SEL[i], SEL[j])]);
+        let mut info_r = SMatrix::<f64, 6, 6>::zeros();
+        let mut b_r = SVector::<f64, 6>::zeros();
         let mut nu2 = 0.0;
         for (i, zi) in z.iter().enumerate().take(self.markers.len()) {
             let Some(zm) = zi.filter(|p| p.iter().all(|c| c.is_finite())) else {
@@ -230,8 +233,9 @@ impl FilterModel {
                 rep.gated += 1;
                 continue;
             };
+            let h_r = SMatrix::<f64, 4, 6>::from_fn(|r, c| h[(r, SEL[c])]);
             let nu = Vector4::from(zm) - Vector4::from(zp);
-            let s = h * e.p * h.transpose() + nalgebra::Matrix4::identity() * (self.sigma_pix * self.sigma_pix);
+            let s = h_r * p_r * h_r.transpose() + nalgebra::Matrix4::identity() * (self.sigma_pix * self.sigma_pix);
             let d2 = match s.cholesky() {
                 Some(c) => nu.dot(&c.solve(&nu)),
                 None => f64::INFINITY,
@@ -240,13 +244,21 @@ impl FilterModel {
                 rep.gated += 1;
                 continue;
             }
-            info += h.transpose() * h * r_inv;
-            b += h.transpose() * nu * r_inv;
+            info_r += h_r.transpose() * h_r * r_inv;
+            b_r += h_r.transpose() * nu * r_inv;
             nu2 += nu.norm_squared() * r_inv;
             rep.used += 1;
         }
         if rep.used == 0 {
             return rep;
+        }
+        let mut info = Mat12::zeros();
+        let mut b = Vec12::zeros();
+        for i in 0..6 {
+            b[SEL[i]] = b_r[i];
+            for j in 0..6 {
+                info[(SEL[i], SEL[j])] = info_r[(i, j)];
+            }
         }
         let Some(p_inv) = e.p.cholesky().map(|c| c.inverse()) else {
             return UpdateReport { gated: rep.gated + rep.used, used: 0, ..rep };
