@@ -269,3 +269,46 @@ fn non_finite_input_discards_the_step_naming_it() {
         other => panic!("{other:?}"),
     }
 }
+
+/// Regression against the committed reference result (fmus/camera/reference.csv): 20 noisy samples (σ = 1 px,
+/// default seed) of the first 5 markers, the chaser closing along its boresight from 40 m. Regenerate
+/// deliberately with `CISLUNAR_UPDATE_REFERENCE=1`.
+#[test]
+fn reference_result_regression() {
+    let (x0, q_c, q_t) = looking_pose();
+    let mut s = Sim::new();
+    s.pose(x0, q_c, q_t);
+    s.init().unwrap();
+    let mut rows: Vec<Vec<f64>> = vec![];
+    let mut header = vec!["time".to_string()];
+    for i in 1..=5 {
+        header.extend(["uL", "vL", "uR", "vR"].map(|c| format!("meas[{i}].{c}")));
+    }
+    for k in 1..=20 {
+        let x = x0 * (1.0 - 0.02 * k as f64);
+        s.pose(x, q_c, q_t);
+        s.step(1.0).unwrap();
+        let mut row = vec![s.t];
+        for i in 1..=5 {
+            row.extend(s.z(i));
+        }
+        rows.push(row);
+    }
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv");
+    if std::env::var_os("CISLUNAR_UPDATE_REFERENCE").is_some() {
+        let mut text = header.join(",") + "\n";
+        for r in &rows {
+            text += &(r.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(",") + "\n");
+        }
+        std::fs::write(path, text).unwrap();
+    }
+    let text = std::fs::read_to_string(path).expect("fmus/camera/reference.csv");
+    let reference: Vec<Vec<f64>> = text.lines().skip(1).map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    assert_eq!(reference.len(), rows.len());
+    for (a, b) in rows.iter().zip(&reference) {
+        for (k, (x, y)) in a.iter().zip(b).enumerate() {
+            // 1e-9 px: far below the pixel noise, above floating-point noise.
+            assert!((x - y).abs() <= 1e-9, "t = {} {}: {x} vs reference {y}", a[0], header[k]);
+        }
+    }
+}

@@ -300,3 +300,41 @@ fn non_finite_onboard_input_discards_the_step_naming_it() {
         other => panic!("{other:?}"),
     }
 }
+
+/// Regression against the committed reference result (fmus/navigation/reference.csv): 30 filter steps on the
+/// closing approach with seeded measurements. Regenerate deliberately with `CISLUNAR_UPDATE_REFERENCE=1`.
+#[test]
+fn reference_result_regression() {
+    const COLS: [&str; 11] = ["est.x[1]", "est.x[2]", "est.x[3]", "est.xdot[3]", "est.dq[1]", "est.dq[4]", "sigma.x[3]", "sigma.theta[1]", "nis", "err.rho", "err.theta"];
+    let truth = Truth::new();
+    let mut s = started(&truth);
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let mut rows = vec![];
+    for k in 1..=30 {
+        let t = k as f64;
+        let z = measure(&truth, t, &mut rng);
+        s.feed(&truth, t, &z);
+        s.step(1.0).unwrap();
+        let mut row = vec![s.t];
+        row.extend(COLS.iter().map(|c| s.get(c)));
+        rows.push(row);
+    }
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv");
+    if std::env::var_os("CISLUNAR_UPDATE_REFERENCE").is_some() {
+        let mut text = format!("time,{}\n", COLS.join(","));
+        for r in &rows {
+            text += &(r.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(",") + "\n");
+        }
+        std::fs::write(path, text).unwrap();
+    }
+    let text = std::fs::read_to_string(path).expect("fmus/navigation/reference.csv");
+    let reference: Vec<Vec<f64>> = text.lines().skip(1).map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    assert_eq!(reference.len(), rows.len());
+    for (a, b) in rows.iter().zip(&reference) {
+        for (k, (x, y)) in a.iter().zip(b).enumerate() {
+            // Relative 1e-9: far below the filter's uncertainty, above floating-point noise.
+            let tol = 1e-9 * y.abs().max(1e-3);
+            assert!((x - y).abs() <= tol, "t = {} {}: {x} vs reference {y}", a[0], if k == 0 { "time" } else { COLS[k - 1] });
+        }
+    }
+}
