@@ -294,21 +294,6 @@ fn reference_result_regression() {
         }
         rows.push(row);
     }
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv");
-    if std::env::var_os("CISLUNAR_UPDATE_REFERENCE").is_some() {
-        let mut text = header.join(",") + "\n";
-        for r in &rows {
-            text += &(r.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(",") + "\n");
-        }
-        std::fs::write(path, text).unwrap();
-    }
-    let text = std::fs::read_to_string(path).expect("fmus/camera/reference.csv");
-    let reference: Vec<Vec<f64>> = text.lines().skip(1).map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
-    assert_eq!(reference.len(), rows.len());
-    for (a, b) in rows.iter().zip(&reference) {
-        for (k, (x, y)) in a.iter().zip(b).enumerate() {
-            // 1e-9 px: far below the pixel noise, above floating-point noise.
-            assert!((x - y).abs() <= 1e-9, "t = {} {}: {x} vs reference {y}", a[0], header[k]);
-        }
-    }
+    // 1e-9 px: far below the pixel noise, above floating-point noise.
+    fmi2::testing::check_reference(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv")), &header, &rows, |_, _| 1e-9);
 }

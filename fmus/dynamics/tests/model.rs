@@ -210,25 +210,10 @@ fn reference_result_regression() {
         s.step(3600.0).unwrap();
         rows.push(row(&s));
     }
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv");
-    if std::env::var_os("CISLUNAR_UPDATE_REFERENCE").is_some() {
-        let mut text = format!("time,{}\n", COLS.join(","));
-        for r in &rows {
-            text += &r.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(",");
-            text += "\n";
-        }
-        std::fs::write(path, text).unwrap();
-    }
-    let text = std::fs::read_to_string(path).expect("fmus/dynamics/reference.csv");
-    let reference: Vec<Vec<f64>> = text.lines().skip(1).map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
-    assert_eq!(reference.len(), rows.len());
-    for (a, b) in rows.iter().zip(&reference) {
-        for (k, (x, y)) in a.iter().zip(b).enumerate() {
-            // Positions to 1 mm, attitudes and rates to 1e-12: far below any physical effect, above fp noise.
-            let tol = if k == 0 { 0.0 } else if COLS[k - 1].contains(".r[") || COLS[k - 1].contains("x_lvlh") { 1e-3 } else { 1e-12 };
-            assert!((x - y).abs() <= tol, "t = {} {}: {x} vs reference {y}", a[0], if k == 0 { "time" } else { COLS[k - 1] });
-        }
-    }
+    let header: Vec<String> = std::iter::once("time").chain(COLS).map(String::from).collect();
+    // Positions to 1 mm, attitudes and rates to 1e-12: far below any physical effect, above fp noise.
+    let tol = |c: &str, _: f64| if c.contains(".r[") || c.contains("x_lvlh") { 1e-3 } else { 1e-12 };
+    fmi2::testing::check_reference(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv")), &header, &rows, tol);
 }
 
 /// `target.orbit = 3`: the target starts on the ephemeris NRHO of the multiple-shooting transition (issue 3) at

@@ -22,6 +22,7 @@ pub mod instance;
 pub mod logger;
 mod macros;
 pub mod state;
+pub mod testing;
 pub mod units;
 pub mod uri;
 pub mod values;

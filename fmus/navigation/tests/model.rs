@@ -319,22 +319,7 @@ fn reference_result_regression() {
         row.extend(COLS.iter().map(|c| s.get(c)));
         rows.push(row);
     }
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv");
-    if std::env::var_os("CISLUNAR_UPDATE_REFERENCE").is_some() {
-        let mut text = format!("time,{}\n", COLS.join(","));
-        for r in &rows {
-            text += &(r.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(",") + "\n");
-        }
-        std::fs::write(path, text).unwrap();
-    }
-    let text = std::fs::read_to_string(path).expect("fmus/navigation/reference.csv");
-    let reference: Vec<Vec<f64>> = text.lines().skip(1).map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
-    assert_eq!(reference.len(), rows.len());
-    for (a, b) in rows.iter().zip(&reference) {
-        for (k, (x, y)) in a.iter().zip(b).enumerate() {
-            // Relative 1e-9: far below the filter's uncertainty, above floating-point noise.
-            let tol = 1e-9 * y.abs().max(1e-3);
-            assert!((x - y).abs() <= tol, "t = {} {}: {x} vs reference {y}", a[0], if k == 0 { "time" } else { COLS[k - 1] });
-        }
-    }
+    let header: Vec<String> = std::iter::once("time").chain(COLS).map(String::from).collect();
+    // Relative 1e-9: far below the filter's uncertainty, above floating-point noise.
+    fmi2::testing::check_reference(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv")), &header, &rows, |_, y| 1e-9 * y.abs().max(1e-3));
 }

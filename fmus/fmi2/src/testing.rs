@@ -1,0 +1,31 @@
+//! Test support for model crates: the reference-result regression that every FMU folder's `reference.csv`
+//! is checked with (DEVELOPERS.md: each FMU folder carries a small reference result).
+
+use std::path::Path;
+
+/// Compares `rows` (first column: time) with the CSV at `path`, column by column within `tol(column, value)`;
+/// with the environment variable `CISLUNAR_UPDATE_REFERENCE` set, first rewrites the file from `rows`
+/// (round-trip float formatting). Panics with the time, the column and both values on a mismatch.
+pub fn check_reference(path: &Path, header: &[String], rows: &[Vec<f64>], tol: impl Fn(&str, f64) -> f64) {
+    if std::env::var_os("CISLUNAR_UPDATE_REFERENCE").is_some() {
+        let mut text = header.join(",") + "\n";
+        for r in rows {
+            text += &(r.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(",") + "\n");
+        }
+        std::fs::write(path, text).unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display()));
+    }
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let reference: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap_or_else(|e| panic!("{}: '{x}': {e}", path.display()))).collect())
+        .collect();
+    assert_eq!(reference.len(), rows.len(), "{}: row count", path.display());
+    for (a, b) in rows.iter().zip(&reference) {
+        assert_eq!(a.len(), b.len(), "{}: column count at t = {}", path.display(), a[0]);
+        for (k, (x, y)) in a.iter().zip(b).enumerate() {
+            let limit = if k == 0 { 0.0 } else { tol(&header[k], *y) };
+            assert!((x - y).abs() <= limit, "{} t = {} {}: {x} vs reference {y}", path.display(), a[0], header[k]);
+        }
+    }
+}
