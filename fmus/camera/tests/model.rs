@@ -82,10 +82,7 @@ fn table_passes_the_layer_checks() {
 
 #[test]
 fn checked_in_model_description_is_current() {
-    let generated = fmi2::model_description::<CameraModel>();
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/StereoCamera.xml");
-    let checked_in = std::fs::read_to_string(path).unwrap_or_default();
-    assert!(generated == checked_in, "{path} is stale or missing: run `cargo xtask fmus` and commit it");
+    fmi2::testing::check_model_description::<CameraModel>(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/StereoCamera.xml")));
 }
 
 /// Eqs. (26)–(29) with ρ = q_C⁻¹ (q_T P − x) computed from the absolute attitudes (not from δq).

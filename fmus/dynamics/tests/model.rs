@@ -56,10 +56,7 @@ fn table_passes_the_layer_checks() {
 
 #[test]
 fn checked_in_model_description_is_current() {
-    let generated = fmi2::model_description::<DynamicsModel>();
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/CislunarDynamics.xml");
-    let checked_in = std::fs::read_to_string(path).unwrap_or_default();
-    assert!(generated == checked_in, "{path} is stale or missing: run `cargo xtask fmus` and commit it");
+    fmi2::testing::check_model_description::<DynamicsModel>(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/CislunarDynamics.xml")));
 }
 
 #[test]

@@ -1,5 +1,6 @@
-//! Test support for model crates: the reference-result regression that every FMU folder's `reference.csv`
-//! is checked with (DEVELOPERS.md: each FMU folder carries a small reference result).
+//! Test support for model crates: the stale-modelDescription check, and the reference-result regression that
+//! every FMU folder's `reference.csv` is checked with (DEVELOPERS.md: each FMU folder carries a small
+//! reference result).
 
 use std::path::Path;
 
@@ -28,4 +29,15 @@ pub fn check_reference(path: &Path, header: &[String], rows: &[Vec<f64>], tol: i
             assert!((x - y).abs() <= limit, "{} t = {} {}: {x} vs reference {y}", path.display(), a[0], header[k]);
         }
     }
+}
+
+/// Fails unless the checked-in modelDescription.xml at `path` equals the one generated for `M` (the copy in
+/// `modelDescription/` must never go stale).
+pub fn check_model_description<M: crate::FmuModel>(path: &Path) {
+    let checked_in = std::fs::read_to_string(path).unwrap_or_default();
+    assert!(
+        crate::model_description::<M>() == checked_in,
+        "{} is stale or missing: run `cargo xtask fmus` and commit it",
+        path.display()
+    );
 }
