@@ -226,9 +226,11 @@ pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Soluti
             }
         }
     };
-    // B0: hessian0 with eigenvalues clipped to ≥ 1e-4·max(1, λ_max).
-    let eig = ((p.hessian0(&x) + p.hessian0(&x).transpose()) * 0.5).symmetric_eigen();
-    let floor = 1e-4 * eig.eigenvalues.max().max(1.0);
+    // B0: hessian0 with eigenvalues clipped to ≥ 1e-4·λ_max (identity if hessian0 ≤ 0).
+    let h0 = p.hessian0(&x);
+    let eig = ((&h0 + h0.transpose()) * 0.5).symmetric_eigen();
+    let lmax = eig.eigenvalues.max();
+    let floor = if lmax > 0.0 { 1e-4 * lmax } else { 1.0 };
     let mut b = &eig.eigenvectors * DMatrix::from_diagonal(&eig.eigenvalues.map(|v| v.max(floor))) * eig.eigenvectors.transpose();
     let (mut rho, mut kkt, mut iter) = (0.0_f64, f64::INFINITY, 0);
     let (mut lam, mut mu) = (DVector::zeros(e.c_eq.len()), DVector::zeros(e.c_in.len()));
@@ -244,6 +246,7 @@ pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Soluti
         let compl_in = mu.zip_map(&e.c_in, |m, c| (m * c).abs()).iter().fold(0.0, |a: f64, &v| a.max(v));
         let compl = (0..x.len()).filter(|&i| st.nu[i] != 0.0).fold(compl_in, |a, i| a.max(st.nu[i].abs() * gap(i)));
         kkt = gl.amax().max(compl) / e.grad.amax().max(1.0);
+        let (m0, md) = (viol1(&e, &DVector::zeros(x.len())), viol1(&e, &st.d));
         let small_step = st.d.amax() <= opts.tol_step * (1.0 + x.amax());
         if opts.verbose {
             eprintln!("sqp {iter:3} f {:.10e} viol {viol:.2e} kkt {kkt:.2e} |d| {:.2e} rho {rho:.2e} elastic {}", e.f, st.d.amax(), st.elastic);
@@ -251,7 +254,8 @@ pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Soluti
         if viol <= opts.tol_con && (kkt <= opts.tol_kkt || small_step) {
             break Status::Converged;
         }
-        if st.elastic && small_step {
+        // Elastic QP cannot reduce the linearised infeasibility: stationary point of the violation.
+        if st.elastic && (small_step || m0 - md <= 1e-8 * (1.0 + m0)) {
             break Status::InfeasibleQp;
         }
         if iter >= opts.max_iter {
@@ -260,29 +264,28 @@ pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Soluti
         iter += 1;
         // Penalty update, then make sure d is a descent direction of the merit.
         let bd = &b * &st.d;
-        let dbd = st.d.dot(&bd);
-        let (m0, md, gd) = (viol1(&e, &DVector::zeros(x.len())), viol1(&e, &st.d), e.grad.dot(&st.d));
+        let (dbd, gd) = (st.d.dot(&bd), e.grad.dot(&st.d));
         rho = rho.max(1.1 * lam.amax().max(mu.amax()) + 1e-3);
         if gd + rho * (md - m0) > -0.5 * dbd && m0 > md {
             rho = (gd + 0.5 * dbd) / (m0 - md) + 1e-3;
         }
         let merit = |e: &Eval| e.f + rho * viol1(e, &DVector::zeros(x.len()));
-        let (phi0, slope) = (merit(&e), gd + rho * (md - m0));
+        let (phi0, slope) = (merit(&e), (gd + rho * (md - m0)).min(0.0));
         // Armijo backtracking with quadratic interpolation; failed evaluations shrink the step.
         let mut alpha = 1.0;
         let accepted = loop {
             if alpha * st.d.amax() <= 1e-15 * (1.0 + x.amax()) {
-                break None;
+                break Err(Status::LineSearchFailed);
             }
             if evals >= opts.max_eval {
-                break Some(Err(()));
+                break Err(Status::MaxEvaluations);
             }
             let xt = (&x + &st.d * alpha).zip_zip_map(&lo, &hi, |x, l, h| x.max(l).min(h));
             match checked_eval(p, &xt, &mut evals) {
                 Ok(et) => {
                     let phi = merit(&et);
                     if phi <= phi0 + 1e-4 * alpha * slope {
-                        break Some(Ok((xt, et)));
+                        break Ok((xt, et));
                     }
                     let quad = -slope * alpha * alpha / (2.0 * (phi - phi0 - slope * alpha));
                     alpha = quad.clamp(0.1 * alpha, 0.5 * alpha);
@@ -291,9 +294,8 @@ pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Soluti
             }
         };
         let (xn, en) = match accepted {
-            None => break Status::LineSearchFailed,
-            Some(Err(())) => break Status::MaxEvaluations,
-            Some(Ok(v)) => v,
+            Ok(v) => v,
+            Err(status) => break status,
         };
         // Powell-damped BFGS update of the Lagrangian Hessian.
         let s = &xn - &x;

@@ -1,6 +1,8 @@
 //! SQP against published optima. Hock–Schittkowski problems: W. Hock, K. Schittkowski, "Test
 //! Examples for Nonlinear Programming Codes", LNEMS 187, Springer 1981 (problem statements,
-//! starting points and optima as listed there).
+//! starting points and optima as listed there). Cross-checked: HS071 optimum as in the Ipopt
+//! documentation's hs071 example; HS035 (x*, λ* = 2/9) as in KNITRO.jl's hs035 test; HS006/HS039
+//! statements as in JuliaSmoothOptimizers/OptimizationProblems.jl (src/hs6.jl, src/hs39.jl).
 
 use cislunar_guidance::sqp::{solve, Eval, Options, Problem, Solution, Status};
 use nalgebra::{DMatrix, DVector};
@@ -43,7 +45,8 @@ fn ev(f: f64, grad: DVector<f64>, c_eq: Vec<f64>, j_eq: Vec<Vec<f64>>, c_in: Vec
 }
 
 fn run(p: &mut Fns, x0: DVector<f64>) -> Solution {
-    let s = solve(p, &x0, &Options::default());
+    let opts = Options { verbose: std::env::var_os("SQP_VERBOSE").is_some(), ..Options::default() };
+    let s = solve(p, &x0, &opts);
     eprintln!("{:?} it {} ev {} f {:.12} viol {:.1e} kkt {:.1e} x {:?}", s.status, s.iterations, s.evaluations, s.f, s.con_violation, s.kkt, s.x.as_slice());
     s
 }
@@ -74,7 +77,7 @@ fn toy() -> Fns {
 fn toy_converges_in_few_evaluations() {
     let s = run(&mut toy(), v(&[5.0, -4.0]));
     assert_opt(&s, &[0.5, 0.5], 0.5, 1e-9);
-    assert!(s.evaluations <= 10, "{} evaluations", s.evaluations);
+    assert!(s.evaluations <= 3, "{} evaluations", s.evaluations); // brief: ≤ 10
     assert!((s.lambda_eq[0] + 1.0).abs() < 1e-6, "λ = {}", s.lambda_eq[0]); // ∇f = −λ∇c
 }
 
@@ -123,6 +126,7 @@ fn hs035() {
     };
     let s = run(&mut p, v(&[0.5, 0.5, 0.5]));
     assert_opt(&s, &[4.0 / 3.0, 7.0 / 9.0, 4.0 / 9.0], 1.0 / 9.0, 1e-7);
+    assert!((s.lambda_in[0] - 2.0 / 9.0).abs() < 1e-6, "μ = {}", s.lambda_in[0]);
     assert!(s.evaluations <= 4, "quadratic problem: {} evaluations", s.evaluations);
 }
 
@@ -187,7 +191,8 @@ fn truly_infeasible() {
         h0: |_| DMatrix::from_element(1, 1, 2.0),
     };
     let s = run(&mut p, v(&[3.0]));
-    assert_ne!(s.status, Status::Converged);
+    assert_eq!(s.status, Status::InfeasibleQp);
+    assert!(s.evaluations <= 5, "{} evaluations", s.evaluations);
     assert!(s.con_violation > 0.1 && s.f.is_finite() && s.x[0].is_finite());
 }
 
@@ -211,4 +216,28 @@ fn eval_errors_shrink_the_step() {
     // An error at the starting point is reported, not panicked on.
     let s = run(&mut p, v(&[4.0, 0.0]));
     assert_eq!(s.status, Status::EvalFailed("integrator failed".into()));
+}
+
+/// Paper-sized convex QP (40 variables, 10 equalities, 200 inequalities, bounds): exact hessian0 →
+/// one SQP step; checks the dense QP assembly at the guidance problem's size.
+#[test]
+fn paper_sized_qp() {
+    let mut p = Fns {
+        lo: DVector::from_element(40, -1.0),
+        hi: DVector::from_element(40, 1.0),
+        eval: |x| {
+            let t = DVector::from_fn(40, |i, _| (i as f64).sin());
+            let a = DMatrix::from_fn(10, 40, |i, j| ((i * j + 1) as f64).cos());
+            let g = DMatrix::from_fn(200, 40, |k, j| (k as f64 + 0.3 * j as f64).sin());
+            let r = x - &t;
+            Ok(Eval { f: 0.5 * r.norm_squared(), grad: r, c_eq: &a * x - DVector::from_element(10, 0.1), j_eq: a, c_in: &g * x - DVector::from_element(200, 1.0), j_in: g })
+        },
+        h0: |_| DMatrix::identity(40, 40),
+    };
+    let t0 = std::time::Instant::now();
+    let s = run(&mut p, DVector::zeros(40));
+    eprintln!("paper-sized QP: {:?}", t0.elapsed());
+    assert_eq!(s.status, Status::Converged);
+    assert!(s.evaluations <= 3 && s.kkt <= 1e-8 && s.con_violation <= 1e-8);
+    assert!(s.lambda_in.iter().any(|&m| m > 1e-3), "some inequality should be active");
 }
