@@ -9,7 +9,8 @@
 //! [`Problem::hessian0`] with its eigenvalues clipped from below so that it is positive definite.
 //! The step length comes from an Armijo backtracking (quadratic interpolation) line search on the
 //! L1 exact merit φ = f + ρ(‖c_eq‖₁ + ‖max(c_in, 0)‖₁), with the model's directional derivative and
-//! ρ ≥ 1.1·max|λ| + margin (non-decreasing). A failed evaluation in the line search shrinks the step.
+//! ρ ≥ 1.1·max|λ| + margin (non-decreasing); a rejected full step first tries one second-order
+//! correction (Maratos effect). A failed evaluation in the line search shrinks the step.
 //!
 //! Termination at the current point (no extra evaluation): violation ≤ `tol_con` and (scaled KKT ≤
 //! `tol_kkt` or ‖d‖∞ ≤ `tol_step`·(1 + ‖x‖∞)). The scaled KKT residual is
@@ -286,6 +287,19 @@ pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Soluti
                     let phi = merit(&et);
                     if phi <= phi0 + 1e-4 * alpha * slope {
                         break Ok((xt, et));
+                    }
+                    // Second-order correction of a rejected full step (Maratos effect): re-solve the QP
+                    // with the constraint values at x + d, i.e. constants c(x + d) − J(x)d.
+                    if alpha == 1.0 && !st.elastic && evals < opts.max_eval {
+                        let soc = Eval { c_eq: &et.c_eq - &e.j_eq * &st.d, c_in: &et.c_in - &e.j_in * &st.d, ..e.clone() };
+                        if let Some(d2) = qp(&b, &soc, &x, &lo, &hi, None) {
+                            let x2 = (&x + &d2.d).zip_zip_map(&lo, &hi, |x, l, h| x.max(l).min(h));
+                            if let Ok(e2) = checked_eval(p, &x2, &mut evals) {
+                                if merit(&e2) <= phi0 + 1e-4 * slope {
+                                    break Ok((x2, e2));
+                                }
+                            }
+                        }
                     }
                     let quad = -slope * alpha * alpha / (2.0 * (phi - phi0 - slope * alpha));
                     alpha = quad.clamp(0.1 * alpha, 0.5 * alpha);

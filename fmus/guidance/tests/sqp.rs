@@ -47,7 +47,7 @@ fn ev(f: f64, grad: DVector<f64>, c_eq: Vec<f64>, j_eq: Vec<Vec<f64>>, c_in: Vec
 fn run(p: &mut Fns, x0: DVector<f64>) -> Solution {
     let opts = Options { verbose: std::env::var_os("SQP_VERBOSE").is_some(), ..Options::default() };
     let s = solve(p, &x0, &opts);
-    eprintln!("{:?} it {} ev {} f {:.12} viol {:.1e} kkt {:.1e} x {:?}", s.status, s.iterations, s.evaluations, s.f, s.con_violation, s.kkt, s.x.as_slice());
+    eprintln!("{:?} it {} ev {} f {:.12} viol {:.1e} kkt {:.1e} x {:?}", s.status, s.iterations, s.evaluations, s.f, s.con_violation, s.kkt, &s.x.as_slice()[..s.x.len().min(4)]);
     s
 }
 
@@ -240,4 +240,22 @@ fn paper_sized_qp() {
     assert_eq!(s.status, Status::Converged);
     assert!(s.evaluations <= 3 && s.kkt <= 1e-8 && s.con_violation <= 1e-8);
     assert!(s.lambda_in.iter().any(|&m| m > 1e-3), "some inequality should be active");
+}
+
+/// Maratos-prone example (Nocedal & Wright, Numerical Optimization, 2nd ed., Example 15.4):
+/// min 2(x1² + x2² − 1) − x1 s.t. x1² + x2² = 1; x* = (1, 0), f* = −1, started on the circle.
+#[test]
+fn maratos_example() {
+    let mut p = Fns {
+        lo: DVector::from_element(2, -INF),
+        hi: DVector::from_element(2, INF),
+        eval: |x| {
+            let c = x[0] * x[0] + x[1] * x[1] - 1.0;
+            Ok(ev(2.0 * c - x[0], v(&[4.0 * x[0] - 1.0, 4.0 * x[1]]), vec![c], vec![vec![2.0 * x[0], 2.0 * x[1]]], vec![], vec![]))
+        },
+        h0: |_| DMatrix::identity(2, 2) * 4.0,
+    };
+    let s = run(&mut p, v(&[0.5_f64.cos(), 0.5_f64.sin()]));
+    assert_opt(&s, &[1.0, 0.0], -1.0, 1e-7);
+    assert!(s.evaluations <= 10, "{} evaluations", s.evaluations); // 14 without the second-order correction
 }
