@@ -139,7 +139,7 @@ impl Fer4bp<'_> {
     }
 
     /// ∂a/∂r at `r` with the bodies `b`.
-    fn accel_gradient(&self, r: &Vector3<f64>, b: &crate::plant::Bodies) -> Matrix3<f64> {
+    pub fn accel_gradient(&self, r: &Vector3<f64>, b: &crate::plant::Bodies) -> Matrix3<f64> {
         use crate::constants::{AU, GM_EARTH, GM_MOON, GM_SUN, SRP_P0};
         let mut g = point_mass_gradient(GM_MOON, r) + point_mass_gradient(GM_EARTH, &(r - b.earth));
         if self.uses_sun() {
