@@ -15,8 +15,10 @@ CubicSpline-interpolated). Checks:
   * the ephemeris interpolation error (< 1 mm) and the variational sensitivities used
     as SLSQP gradients (vs central differences);
   * the Rust p propagated here: terminal residuals < 1e-3 m, < 1e-6 m/s, H < 1e-8,
-    |δω_ε| < 1e-7 rad/s, the control bounds and the speed path constraint hold, and its
-    cost (closed-form / Gauss-Legendre quadrature here) equals result.cost to 1e-6;
+    |δω_ε| < 1e-7 rad/s, the control bounds and the path constraints hold (speed seen in
+    the target body frame, keep-out sphere, corridor, at k interior nodes i/(k+1) as in
+    fmus/guidance/src/nlp.rs), and its cost (closed-form / Gauss-Legendre quadrature
+    here) equals result.cost to 1e-6;
   * our own SLSQP solve from zero coefficients: converged, its own terminal residuals are
     tiny, and its cost agrees with result.cost to < 1 %.
 """
@@ -43,6 +45,9 @@ TOL_V = 1e-6       # m/s
 TOL_H = 1e-8
 TOL_W = 1e-7       # rad/s (not in the issue; to be confirmed against the Rust tolerance)
 TOL_COST_EVAL = 1e-6
+# path rows c >= 0 scaled to O(1): speed 1 - |v_B|^2/v_max^2, keep-out |x|/R - 1,
+# corridor 1 - |e|^2/r^2 (relative 1e-5 = 2 mm on the 200 m keep-out sphere)
+TOL_PATH = 1e-5
 TOL_COST_SOLVE = 1e-2
 
 
@@ -108,6 +113,11 @@ def _residual_msg(ev):
             f"{np.linalg.norm(ev['dq_vec']):.3e}, |dw_err| = {np.linalg.norm(ev['dw_err']):.3e} rad/s")
 
 
+def _path_msg(ev):
+    keys = ("path_min", "speed_max_nodes", "min_range_nodes", "corridor_max_nodes")
+    return ", ".join(f"{k} {ev[k]:.6g}" for k in keys if k in ev) or "none"
+
+
 def test_problem_json(problem_json, prob):
     js = problem_json
     assert len(js["state0"]) == 26
@@ -162,14 +172,16 @@ def test_rust_solution_feasible_and_cost(problem_json, prob, rust_p, rust_eval):
     msg = _residual_msg(ev)
     print(f"Rust p propagated here: {msg}; cost here {ev['cost']!r} (trans {ev['cost_trans']:.6e}, "
           f"rot {ev['cost_rot']:.6e}) vs result.cost {res['cost']!r}; dv here {ev['dv']!r}; "
-          f"max|u(t_k)| {ev['u_max']:.3e}; max speed at nodes {ev.get('speed_max_nodes')}")
+          f"max|u(t_k)| {ev['u_max']:.3e}; path: {_path_msg(ev)}")
     assert np.linalg.norm(ev["x_err"]) < TOL_X, msg
     assert np.linalg.norm(ev["v_err"]) < TOL_V, msg
     assert abs(ev["H"]) < TOL_H, msg
     assert np.linalg.norm(ev["dw_err"]) < TOL_W, msg
     assert ev["u_max"] <= 1.0 + 1e-9
-    if prob.speed_max is not None and prob.speed_nodes:
-        assert ev["speed_max_nodes"] <= prob.speed_max * (1.0 + 1e-6), ev["speed_max_nodes"]
+    if prob.att_free:
+        print("attitude free: no attitude rows")
+    if prob.path_k:
+        assert ev["path_min"] >= -TOL_PATH, _path_msg(ev)
     rel = abs(ev["cost"] - res["cost"]) / abs(res["cost"])
     assert rel < TOL_COST_EVAL, f"cost of the Rust p here {ev['cost']!r} vs {res['cost']!r} (rel {rel:.2e})"
     if res.get("dv") is not None:
@@ -192,6 +204,6 @@ def test_independent_slsqp_agrees_on_cost(problem_json, prob, own, rust_eval):
     assert abs(ev["H"]) < 1e-10, msg
     assert np.linalg.norm(ev["dw_err"]) < 1e-10, msg
     assert ev["u_max"] <= 1.0
-    if prob.speed_max is not None and prob.speed_nodes:
-        assert ev["speed_max_nodes"] <= prob.speed_max * (1.0 + 1e-8)
+    if prob.path_k:
+        assert ev["path_min"] >= -1e-8, _path_msg(ev)
     assert rel < TOL_COST_SOLVE, f"own cost {ev['cost']!r} vs Rust {res['cost']!r} (rel {rel:.2e})"

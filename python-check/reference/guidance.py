@@ -329,12 +329,22 @@ class Problem:
         tm = js["terminal"]
         self.x_d = np.asarray(tm["x_d"], float)
         self.xdot_d = np.asarray(tm["xdot_d"], float)
-        self.dq_d = np.asarray(tm["dq_d"], float)
-        self.dw_d = np.asarray(tm["dw_d"], float)
+        # attitude free (phase 1 of the Rust sequencer) when dq_d is null: no attitude
+        # rows, the rotational controls stay zero
+        self.att_free = tm.get("dq_d") is None
+        self.dq_d = np.array([0.0, 0.0, 0.0, 1.0]) if self.att_free else np.asarray(tm["dq_d"], float)
+        self.dw_d = np.zeros(3) if self.att_free else np.asarray(tm["dw_d"], float)
         self.bound_nodes = int(js["bound_nodes"])
         path = js.get("path") or {}
+        # path constraints (fmus/guidance/src/nlp.rs): at k interior nodes s_i = i/(k+1):
+        # speed of x seen in the target body frame |R_T^T (xdot - w_T,I × x)| <= speed_max,
+        # keep-out |x| >= keep_out, corridor |P (R_T^T x - origin)| <= radius (target body)
         self.speed_max = path.get("speed_max")
-        self.speed_nodes = int(path.get("speed_nodes") or 0)
+        self.keep_out = path.get("keep_out")
+        self.corridor = path.get("corridor")
+        self.path_k = int(path.get("nodes", path.get("speed_nodes")) or 0)
+        if self.speed_max is None and self.keep_out is None and self.corridor is None:
+            self.path_k = 0
         self.bsp = resolve_bsp(js.get("ephemeris"))
         self.eph = SplineEphem(self.bsp, self.epoch, self.t0, self.t0 + self.tf, ephem_step)
         self.JinvT = np.linalg.inv(self.scT.J)
@@ -352,7 +362,59 @@ class Problem:
         return (np.asarray(t) - self.t0) / self.tf
 
     def nodes(self, n):
-        return np.linspace(0.0, 1.0, n) if n > 1 else np.array([1.0])
+        """Bound nodes: n equally spaced s in [0, 1], ends included (n = 1: s = 0)."""
+        return np.linspace(0.0, 1.0, n) if n > 1 else np.array([0.0])
+
+    def path_nodes(self):
+        k = self.path_k
+        return np.arange(1, k + 1) / (k + 1.0)
+
+    def _target_frames(self, t):
+        """(A (m,3,3) MCI -> target body, w_I (m,3)) of the uncontrolled target at times t."""
+        y = self.target()["sol"].sol(np.atleast_1d(t))
+        A = np.stack([att.dcm(y[6:10, i]).T for i in range(y.shape[1])])
+        wI = np.stack([A[i].T @ y[10:13, i] for i in range(y.shape[1])])
+        return A, wI
+
+    def path_values(self, Y, tn, S=None):
+        """Path rows c >= 0 (scaled O(1)) at node times tn from trans states Y (m, 12+..) and,
+        if S (m, 6, na) is given, their Jacobians."""
+        if not self.path_k:
+            return np.zeros(0), np.zeros((0, 0 if S is None else S.shape[2])), {}
+        A, wI = self._target_frames(tn)
+        x, xd = Y[:, 6:9], Y[:, 9:12]
+        c, J, vals = [], [], {}
+        if self.speed_max is not None:
+            vB = np.einsum("mij,mj->mi", A, xd - np.cross(wI, x))
+            c.append(1.0 - np.sum(vB ** 2, axis=1) / self.speed_max ** 2)
+            vals["speed_max_nodes"] = float(np.max(np.linalg.norm(vB, axis=1)))
+            if S is not None:
+                Sx, Sv = S[:, :3], S[:, 3:]
+                W = np.stack([_skew(w) for w in wI])
+                dv = np.einsum("mij,mjn->min", A, Sv - np.einsum("mij,mjn->min", W, Sx))
+                J.append(-2.0 * np.einsum("mi,min->mn", vB, dv) / self.speed_max ** 2)
+        if self.keep_out is not None:
+            R = float(self.keep_out)
+            nx = np.linalg.norm(x, axis=1)
+            c.append(nx / R - 1.0)
+            vals["min_range_nodes"] = float(np.min(nx))
+            if S is not None:
+                J.append(np.einsum("mi,min->mn", x / nx[:, None], S[:, :3]) / R)
+        if self.corridor is not None:
+            o = np.asarray(self.corridor["origin"], float)
+            ax = np.asarray(self.corridor["axis"], float)
+            ax = ax / np.linalg.norm(ax)
+            r = float(self.corridor["radius"])
+            P = np.eye(3) - np.outer(ax, ax)
+            e = np.einsum("ij,mj->mi", P, np.einsum("mij,mj->mi", A, x) - o)
+            c.append(1.0 - np.sum(e ** 2, axis=1) / r ** 2)
+            vals["corridor_max_nodes"] = float(np.max(np.linalg.norm(e, axis=1)))
+            if S is not None:
+                de = np.einsum("ij,mjk,mkn->min", P, A, S[:, :3])
+                J.append(-2.0 * np.einsum("mi,min->mn", e, de) / r ** 2)
+        cc = np.concatenate(c)
+        JJ = np.vstack(J) if S is not None else None
+        return cc, JJ, vals
 
     # ---------------------------------------------------------------- target (uncontrolled)
     def target(self, rtol=1e-12):
@@ -489,12 +551,14 @@ class Problem:
         par = self.par
         a, b, tf_p = par.split(p)
         grid = self.t0 + self.tf * np.linspace(0.0, 1.0, grid_n)
-        sn = self.t0 + self.tf * self.nodes(self.speed_nodes) if self.speed_nodes else []
+        sn = self.t0 + self.tf * self.path_nodes()
         te = np.unique(np.concatenate((grid, sn)))
         Y, yf, nfev_t = self.propagate_trans(a, rtol=rtol, t_eval=te)
         spl = self.rc_spline(Y, te)
         ya, nfev_a = self.propagate_att(b, spl, rtol=rtol, sens=False)
         vq, dw, H, _, _ = self.attitude_terminal(ya[:4], ya[4:7])
+        if self.att_free:
+            vq, dw, H = np.zeros(3), np.zeros(3), 0.0
         sb = self.nodes(self.bound_nodes)
         ut = par.u_trans(a, sb)
         ur = par.u_rot(b, sb)
@@ -503,9 +567,11 @@ class Problem:
                "cost_trans": par.cost_trans(a, self.tf)[0], "cost_rot": par.cost_rot(b, self.tf)[0],
                "dv": par.delta_v(p), "u_max": float(np.max(np.abs(np.hstack((ut, ur))))),
                "tf_p": tf_p, "nfev": nfev_t + nfev_a}
-        if self.speed_max is not None and self.speed_nodes:
+        if self.path_k:
             idx = np.searchsorted(te, sn)
-            out["speed_max_nodes"] = float(np.max(np.linalg.norm(Y[idx, 9:12], axis=1)))
+            c, _, vals = self.path_values(Y[idx], sn)
+            out.update(vals)
+            out["path_min"] = float(np.min(c))
         return out
 
     # ---------------------------------------------------------------- SLSQP solve
@@ -538,9 +604,14 @@ class Problem:
         # for tau <~ 4.5, see the module docstring, so it is off by default)
         fixed = np.zeros(nb, bool)
         fixed[-ntau:] = True
-        b_opt, ib = self.solve_rot(spl, b0, fixed, maxiter, ftol)
+        if self.att_free:
+            b_opt = b0 * fixed
+            ib = {"status": 0, "message": "attitude free: rotational controls zero", "nit": 0,
+                  "nprop": 0, "nfev": 0, "ceq": np.zeros(0), "success": True, "cost": 0.0}
+        else:
+            b_opt, ib = self.solve_rot(spl, b0, fixed, maxiter, ftol)
         info["rot"] = ib
-        if free_tau:
+        if free_tau and not self.att_free:
             b2, i2 = self.solve_rot(spl, b_opt, np.zeros(nb, bool), maxiter, ftol)
             info["rot_free_tau"] = i2
             if i2["success"] and i2["cost"] < ib["cost"]:
@@ -562,8 +633,8 @@ class Problem:
         Fs_a = 0.5 * tf * scale_a ** 2
         sb = self.nodes(self.bound_nodes)
         dUt = par.du_trans(sb)  # (M, 3, na)
-        sn = self.nodes(self.speed_nodes) if (self.speed_max is not None and self.speed_nodes) else None
-        te = self.t0 + tf * (sn if sn is not None else np.array([1.0]))
+        sn = self.path_nodes() if self.path_k else None
+        te = self.t0 + tf * (np.append(sn, 1.0) if sn is not None else np.array([1.0]))
         cache = {}
 
         def prop(z):
@@ -601,15 +672,15 @@ class Problem:
             c = [1.0 - u, 1.0 + u]
             if sn is not None:
                 Y, _ = prop(z)
-                c.append(1.0 - np.sum(Y[:, 9:12] ** 2, axis=1) / self.speed_max ** 2)
+                c.append(self.path_values(Y[:-1], te[:-1])[0])
             return np.concatenate(c)
 
         def cin_j(z):
             rows = [-Mb, Mb]
             if sn is not None:
                 Y, _ = prop(z)
-                Sv = Y[:, 12:].reshape(len(Y), 6, na)[:, 3:]
-                rows.append(-2.0 * np.einsum("mi,min->mn", Y[:, 9:12], Sv) / self.speed_max ** 2)
+                S = Y[:-1, 12:].reshape(len(Y) - 1, 6, na)
+                rows.append(self.path_values(Y[:-1], te[:-1], S)[1])
             return np.vstack(rows)
 
         z0 = np.zeros(na) if rng is None else 0.3 * rng.standard_normal(na)
@@ -748,11 +819,13 @@ def fd_check(prob: Problem, p, rel_step=1e-5, cols_a=None, cols_b=None):
 # --------------------------------------------------------------------------------------
 # dev fixture (stands in for `harness guidance nlp` until it exists)
 # --------------------------------------------------------------------------------------
-def make_dev_problem(out_path, speed_max=0.4, solve=True, seed=7):
+def make_dev_problem(out_path, speed_max=None, keep_out=200.0, solve=True, seed=None):
     """A closing-phase problem built from the reference alone: target at the 9:2 NRHO
-    apolune (readme synodic map), chaser 1 km behind on V-bar rotated 30° about body x,
-    brought in 1 h to 100 m behind the target (LVLH at t_f), attitude aligned, rates
-    matched. ``result`` is this module's own solution from a seeded random start."""
+    apolune (readme synodic map) spinning at 2e-4 rad/s about body z, chaser 1 km behind
+    on V-bar rotated 30° about body x, brought in 1 h to +200 m on the target's body x
+    axis (the far side: the keep-out sphere |x| >= 200 m at 20 interior nodes is active),
+    at rest in the target frame, attitude aligned, rates matched. ``result`` is this
+    module's own solution (tau0 = 3, or a seeded random start if seed is not None)."""
     from . import cr3bp
 
     epoch = D.DEFAULT_EPOCH
@@ -776,13 +849,15 @@ def make_dev_problem(out_path, speed_max=0.4, solve=True, seed=7):
           "ephemeris": str(DEFAULT_BSP),
           "parametrisation": {"poly_degree": 2, "fourier_order": 4, "a_max": 1.0, "alpha_max": 1.0},
           "terminal": {"x_d": [0.0] * 3, "xdot_d": [0.0] * 3, "dq_d": [0, 0, 0, 1], "dw_d": [0.0] * 3},
-          "bound_nodes": 21, "path": {"speed_max": speed_max, "speed_nodes": 31},
+          "bound_nodes": 21, "path": {"speed_max": speed_max, "keep_out": keep_out, "corridor": None, "nodes": 20},
           "notes": "python-check dev fixture (reference.guidance.make_dev_problem)"}
-    # x_d: 100 m behind on V-bar in the LVLH of the uncontrolled target at t_f
+    # x_d: +200 m on the target body x axis at t_f, at rest in the target frame
     prob = Problem(js)
-    sol = prob.target()["sol"]
-    yf = sol.y[:, -1]
-    js["terminal"]["x_d"] = (D.lvlh_matrix(yf[:3], yf[3:6]).T @ np.array([-100.0, 0.0, 0.0])).tolist()
+    yf = prob.target()["sol"].y[:, -1]
+    RT = att.dcm(yf[6:10])
+    x_d = RT @ np.array([200.0, 0.0, 0.0])
+    js["terminal"]["x_d"] = x_d.tolist()
+    js["terminal"]["xdot_d"] = np.cross(RT @ yf[10:13], x_d).tolist()
     if solve:
         prob = Problem(js)
         p, info = prob.solve(seed=seed, tau0=3.0)
