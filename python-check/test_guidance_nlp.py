@@ -158,7 +158,8 @@ def test_model_and_sensitivities(prob, rust_p):
     rC = prob.rT0 + prob.x0
     tau, _ = G.torque_and_jac(rC, prob.qC0, re, rs, prob.scC, prob.cfg)
     tau_ref = D.torque(rC, prob.qC0, re, rs, prob.scC, prob.cfg)
-    assert np.allclose(tau, tau_ref, rtol=1e-12, atol=1e-30)
+    if prob.cfg.sun_gravity:  # reference.dynamics.torque always has the Sun's gradient
+        assert np.allclose(tau, tau_ref, rtol=1e-12, atol=1e-30)
     t = time.perf_counter()
     nb = prob.par.nb
     err = G.fd_check(prob, rust_p, cols_a=[0, 4, 8], cols_b=[0, 5, 13, 20, nb - 3, nb - 1])

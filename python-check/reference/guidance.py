@@ -271,7 +271,10 @@ def torque_and_jac(r, q, r_e, r_s, sc: D.Spacecraft, cfg: D.Config, a_srp=None):
     R = att.dcm(q)
     J = sc.J
     if cfg.gravity_gradient:
-        for mu, rb in ((D.MU_M, np.zeros(3)), (D.MU_E, r_e), (D.MU_S, r_s)):
+        # as cislunar's plant: the Sun's gradient only with sun_gravity on (reference.
+        # dynamics.torque always includes it; identical with the default switches)
+        srcs = [(D.MU_M, np.zeros(3)), (D.MU_E, r_e)] + ([(D.MU_S, r_s)] if cfg.sun_gravity else [])
+        for mu, rb in srcs:
             rho = R.T @ (r - rb)
             r2 = rho @ rho
             k = 3.0 * mu / (r2 * r2 * math.sqrt(r2))
@@ -352,6 +355,30 @@ class Problem:
         self.cfg_fast = self.cfg
         self.sunlit = None
         self._target = None
+        self.terminal_frame = tm.get("frame") or "MCI"
+        if self.terminal_frame.lower() not in ("mci", "inertial"):
+            self._map_terminal()
+
+    def _map_terminal(self):
+        """x_d, xdot_d given as constant components in a target frame (as nlp.rs::desired):
+        x_d = M x, xdot_d = M v + w_I × x_d at t_f, M frame -> MCI, w_I its rate (MCI)."""
+        yf = self.target()["sol"].y[:, -1]
+        fr = self.terminal_frame.lower().replace("_", "")
+        if fr in ("targetbody", "body"):
+            M = att.dcm(yf[6:10])
+            wI = M @ yf[10:13]
+        elif fr == "lvlh":
+            r, v = yf[:3], yf[3:6]
+            re, rs = self.eph.earth_sun_rel_moon(self.epoch, self.t0 + self.tf)
+            aT = D.translational_acceleration(r, re, rs, self.scT, self.cfg)
+            C = D.lvlh_matrix(r, v)
+            M = C.T
+            wI = C.T @ D.lvlh_rate(r, v, aT)
+        else:
+            raise ValueError(f"terminal frame {self.terminal_frame!r}")
+        xb, vb = self.x_d.copy(), self.xdot_d.copy()
+        self.x_d = M @ xb
+        self.xdot_d = M @ vb + np.cross(wI, self.x_d)
 
     @classmethod
     def from_file(cls, path, **kw):
