@@ -149,6 +149,31 @@ pub fn centre_towards(re: &Vector6<f64>, im: &Vector6<f64>, aim: &Vector3<f64>) 
     re * phi.cos() + im * phi.sin()
 }
 
+/// A holding point at `distance` on the centre direction at the phase of the centre plane whose natural relative
+/// velocity is most nearly along its position (smallest transverse speed per unit distance, 3600 phases): the
+/// chaser's natural motion there only opens or closes the range. `side` = +1 takes the sign whose position has a
+/// non-negative −V-bar component. Used for HP0 of the far-range transfer (the paper leaves the phase free: "the
+/// center eigenvector denotes infinite locations on the center manifold", §5.1.1).
+pub fn place_centre_radial(ls: &LocalSpectrum, distance: f64, side: f64) -> Result<HoldingPoint, HoldingError> {
+    if !(distance >= KOS) {
+        return Err(HoldingError::InsideKos { distance, kos: KOS });
+    }
+    let (re, im) = (&ls.spectrum.centre_re, &ls.spectrum.centre_im);
+    let transverse = |c: &Vector6<f64>| {
+        let (x, v) = (c.fixed_rows::<3>(0).into_owned(), c.fixed_rows::<3>(3).into_owned());
+        (v - x * (v.dot(&x) / x.norm_squared())).norm() / x.norm()
+    };
+    let at = |k: usize| {
+        let p = k as f64 * std::f64::consts::PI / 3600.0;
+        re * p.cos() + im * p.sin()
+    };
+    let v = (0..3600).map(at).min_by(|a, b| transverse(a).total_cmp(&transverse(b))).expect("3600 phases");
+    let vbar: Vector3<f64> = ls.lvlh.c.row(0).transpose();
+    let sign = if -vbar.dot(&v.fixed_rows::<3>(0)) >= 0.0 { 1.0 } else { -1.0 };
+    let rel = v * (sign * side.signum() * distance / v.fixed_rows::<3>(0).norm());
+    Ok(HoldingPoint { et: ls.et, direction: Direction::Centre, distance, rel: rel.into() })
+}
+
 /// Minimum and final distance (m) of a chaser left at `rel` at FMU time `t0` next to the target `target0`,
 /// over `span` seconds, sampled every `dt`.
 pub fn drift(m: &Relative, t0: f64, target0: &Vector6<f64>, rel: &Vector6<f64>, span: f64, dt: f64) -> Result<(f64, f64, Vec<(f64, Vector6<f64>)>), String> {

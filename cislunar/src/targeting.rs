@@ -112,7 +112,15 @@ impl std::error::Error for TargetingError {}
 /// state `rel1` at `t1`: Newton on Δv₁ with `δx(t₁) = Φ_rv δΔv₁` until the position miss is < `tol` m; Δv₂
 /// matches the arrival velocity.
 pub fn two_impulse(m: &Relative, t0: f64, target0: &Vector6<f64>, rel0: &Vector6<f64>, t1: f64, rel1: &Vector6<f64>, tol: f64) -> Result<Transfer, TargetingError> {
-    let mut dv = Vector3::<f64>::zeros();
+    two_impulse_from(m, t0, target0, rel0, t1, rel1, tol, &Vector3::zeros())
+}
+
+/// [`two_impulse`] started from the initial guess `guess` for Δv₁ instead of zero. Long arcs across perilune have
+/// several solutions; the zero guess (the linearisation about the natural drift) can land on a far branch, the
+/// straight-line guess [`straight_line_guess`] picks the one that follows the target.
+#[allow(clippy::too_many_arguments)]
+pub fn two_impulse_from(m: &Relative, t0: f64, target0: &Vector6<f64>, rel0: &Vector6<f64>, t1: f64, rel1: &Vector6<f64>, tol: f64, guess: &Vector3<f64>) -> Result<Transfer, TargetingError> {
+    let mut dv = *guess;
     let mut miss = f64::INFINITY;
     let shoot = |dv: &Vector3<f64>| {
         let mut start = *rel0;
@@ -146,6 +154,11 @@ pub fn two_impulse(m: &Relative, t0: f64, target0: &Vector6<f64>, rel0: &Vector6
         }
     }
     Err(TargetingError::NotConverged { iterations: 25, miss })
+}
+
+/// Δv₁ of the straight inertial line from `rel0` to `rel1` in `t1 − t0`: `(x₁ − x₀)/(t₁ − t₀) − ẋ₀`.
+pub fn straight_line_guess(t0: f64, rel0: &Vector6<f64>, t1: f64, rel1: &Vector6<f64>) -> Vector3<f64> {
+    (rel1.fixed_rows::<3>(0) - rel0.fixed_rows::<3>(0)) / (t1 - t0) - rel0.fixed_rows::<3>(3)
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 
 use cislunar::cr3bp::NRHO_9_2;
 use cislunar::transition::Config;
-use harness::design::{self, far_range::FarRange, nrho::Nrho};
+use harness::design::{self, far_range::{FarRange, Hp0Phase}, nrho::Nrho};
 use std::path::PathBuf;
 
 fn runs() -> PathBuf {
@@ -65,25 +65,50 @@ fn compare_models_relative_difference_is_far_below_absolute_divergence() {
     assert!(cases[0].moon_distance_km > 6.0e4 && cases[1].moon_distance_km < 5.0e3);
 }
 
+/// The default nominal transfer (HP1 1.5 d before aposelene, TOF 2.5 d, HP0 on the radial phase of the centre
+/// plane, see the CLI doc of `nominal_days_before`) with `runs` Monte Carlo runs on a grid of `cells`.
+fn far_range_default(days_before: Vec<f64>, tofs: Vec<f64>, runs: usize, seed: u64) -> FarRange {
+    FarRange { hp0_phase: Hp0Phase::Radial, transition: cfg6(), days_before, tofs, nominal_days_before: 1.5, nominal_tof: 2.5, runs, seed, sigma: 0.005 }
+}
+
 #[test]
 fn far_range_monte_carlo_is_identical_on_one_and_two_threads() {
     let r = runs();
-    let cfg = FarRange { transition: cfg6(), days_before: vec![2.0], tofs: vec![3.0], nominal_days_before: 2.0, nominal_tof: 3.0, runs: 64, seed: 7, sigma: 0.005 };
+    let cfg = far_range_default(vec![1.5], vec![2.5], 64, 7);
     let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(|| design::far_range::run(&cfg, &r, "far1").unwrap());
     let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap().install(|| design::far_range::run(&cfg, &r, "far2").unwrap());
     assert!(one.failed_cells.is_empty() && one.nominal.miss < 1e-2);
     assert_eq!(one.dispersion_sigmas_m, two.dispersion_sigmas_m);
     assert_eq!(one.along_track_std_m.to_bits(), two.along_track_std_m.to_bits());
     assert_eq!(std::fs::read(r.join("far1/monte_carlo.csv")).unwrap(), std::fs::read(r.join("far2/monte_carlo.csv")).unwrap());
-    // A 0.5 % magnitude error scales the burn: the dispersion is essentially one-dimensional.
-    assert!(one.dispersion_sigmas_m[1] < 0.01 * one.dispersion_sigmas_m[0]);
-    // The cloud's principal axis is the first-order image of the burn error, Φ_rv(t₁, t₀) Δv₁, computed
-    // independently from the STM of the nominal arc (not from the samples).
-    assert!(one.principal_axis_to_linear_deg < 1.0, "MC axis {}° from Φ_rv Δv₁", one.principal_axis_to_linear_deg);
-    // Not asserted: the issue's "principal axis within 10° of the relative velocity". For this nominal transfer
-    // (HP1 2 d before aposelene, TOF 3 d, across perilune) the measured angle is ~70° (12 revolutions) and the
-    // first-order prediction gives the same angle, so the cloud is physically not along-track here: a magnitude
-    // error acts as a time shift only when Δv₁ dominates the natural relative motion over the TOF.
+}
+
+/// Issue 3 / paper Fig. 7a: the HP1 dispersion of a 0.5 % magnitude error on the HP0 burn lies along the
+/// relative velocity at arrival (within 10°), and it is the first-order image of the burn error
+/// `Φ_rv(t₁, t₀) Δv₁`, computed independently from the STM of the nominal arc (not from the samples).
+#[test]
+fn far_range_dispersion_is_along_the_relative_velocity() {
+    let r = runs();
+    let s = design::far_range::run(&far_range_default(vec![1.5, 2.0], vec![2.5, 3.0], 160, 2021), &r, "far-mc").unwrap();
+    assert!(s.failed_cells.is_empty() && s.nominal.miss < 1e-2, "{:?}", s.failed_cells);
+    assert!(s.nominal.dv_total > 50.0 && s.nominal.dv_total < 300.0, "ΔV {}", s.nominal.dv_total);
+    // A magnitude error scales the burn: the cloud is one-dimensional.
+    assert!(s.dispersion_sigmas_m[1] < 0.01 * s.dispersion_sigmas_m[0], "{:?}", s.dispersion_sigmas_m);
+    assert!(s.principal_axis_to_velocity_deg <= 10.0, "axis {}° from the LVLH relative velocity", s.principal_axis_to_velocity_deg);
+    assert!(s.principal_axis_to_inertial_velocity_deg <= 10.0, "axis {}° from ẋ", s.principal_axis_to_inertial_velocity_deg);
+    assert!(s.principal_axis_to_linear_deg < 0.1, "MC axis {}° from Φ_rv Δv₁", s.principal_axis_to_linear_deg);
+    assert!((s.principal_axis_to_velocity_deg - s.linear_axis_to_velocity_deg).abs() < 0.1);
+    // Along-track spread: the projection of the 1-D cloud, and the first-order σ |v̂ · Φ_rv Δv₁| within 4σ of
+    // the sample standard deviation of 160 Gaussian draws.
+    let projected = s.dispersion_sigmas_m[0] * s.principal_axis_to_velocity_deg.to_radians().cos();
+    assert!((s.along_track_std_m - projected).abs() < 0.01 * projected, "{} vs {projected}", s.along_track_std_m);
+    let tol = 4.0 / (2.0 * s.runs as f64).sqrt();
+    assert!((s.along_track_std_m / s.linear_along_track_std_m - 1.0).abs() < tol, "{} vs first order {}", s.along_track_std_m, s.linear_along_track_std_m);
+    // The grid cells carry the same first-order angle (the nominal cell equals the Monte Carlo's); all of them
+    // cross perilune (HP0 within ~1 d of perilune is where the centre plane has a radial state).
+    let nominal_cell = s.cells.iter().find(|c| c.days_before == 1.5 && c.tof == 2.5).unwrap();
+    assert!((nominal_cell.linear_axis_to_velocity_deg - s.linear_axis_to_velocity_deg).abs() < 0.01);
+    assert!(s.nominal_crosses_perilune && s.cells.iter().all(|c| c.crosses_perilune && c.dv_mps.is_finite()));
 }
 
 #[test]

@@ -73,11 +73,27 @@ pub enum Design {
         /// TOFs, days (comma separated).
         #[arg(long, value_delimiter = ',', default_value = "1.5,2,2.5,3,3.5")]
         tofs: Vec<f64>,
-        /// Nominal Monte Carlo transfer (default off the ridge where HP0 falls on perilune, d + TOF ≈ T/2).
-        #[arg(long, default_value_t = 2.0)]
+        /// Nominal Monte Carlo transfer: HP1 1.5 d before aposelene, TOF 2.5 d (HP0 4 d before aposelene,
+        /// 0.7 d before perilune, on the radial phase of the centre plane, `--hp0-phase`; ΔV ≈ 133 m/s).
+        /// Paper §5.1.1 / Fig. 6 place the rendezvous relative to the aposelene and Fig. 7a finds the HP1
+        /// dispersion "clustered along the relative velocity direction".
+        ///
+        /// Measured (12 revolutions): the dispersion axis of a magnitude error of Δv₁ is, to first order,
+        /// −(natural drift of HP0 over the TOF), and the arrival velocity ≈ −Φ_rv⁻ᵀ x₀, so they align when the
+        /// natural HP0 motion stays along the line of sight. With HP0 on the −V-bar phase (the HP1 rule) the
+        /// natural speed at 10 000 km (30–70 m/s away from perilune) is mostly across the line of sight and no
+        /// transfer with TOF ≥ 1 d and ΔV < 300 m/s comes within 17° (sweep HP1 −1.5…3.5 d before aposelene ×
+        /// TOF 0.5…5 d, both signs at HP0 and HP1); ≤ 10° needs TOF ≤ 0.6 d (ΔV 390–490 m/s). With the radial
+        /// phase (only available within ~1 d of perilune, where the centre plane holds a state moving along its
+        /// position) HP1 1.5–2 d before aposelene with TOF 2.5–3 d gives 3–9°; this nominal 3.2° (the other
+        /// sign of HP0 gives 78°). The former default (2 d, 3 d, −V-bar phase) gave 70°.
+        #[arg(long, default_value_t = 1.5)]
         nominal_days_before: f64,
-        #[arg(long, default_value_t = 3.0)]
+        #[arg(long, default_value_t = 2.5)]
         nominal_tof: f64,
+        /// Phase of HP0 in the centre plane.
+        #[arg(long, value_enum, default_value = "radial")]
+        hp0_phase: super::far_range::Hp0Phase,
     },
     /// Paper Fig. 9 / Table 1: HP1 → HP2 two-impulse transfer.
     CloseRange {
@@ -118,9 +134,9 @@ fn dispatch(d: Design, runs: &Path) -> Result<String, Error> {
             let n = name(&o, "compare-models");
             (n.clone(), json(&super::compare_models::run(&o.config()?, runs, &n)?))
         }
-        Design::FarRange { o, runs: r, seed, days_before, tofs, nominal_days_before, nominal_tof } => {
+        Design::FarRange { o, runs: r, seed, days_before, tofs, nominal_days_before, nominal_tof, hp0_phase } => {
             let n = name(&o, "far-range");
-            let cfg = FarRange { transition: o.config()?, days_before, tofs, nominal_days_before, nominal_tof, runs: r, seed, sigma: 0.005 };
+            let cfg = FarRange { hp0_phase, transition: o.config()?, days_before, tofs, nominal_days_before, nominal_tof, runs: r, seed, sigma: 0.005 };
             (n.clone(), json(&super::far_range::run(&cfg, runs, &n)?))
         }
         Design::CloseRange { o, tof_h } => {

@@ -4,13 +4,19 @@
 //! at the nominal arrival time, angle of its principal axis to the relative velocity, signed along-track
 //! histogram. Seeded per run (ChaCha8, `seed_from_u64(seed)` + `set_stream(run)`), parallel (rayon),
 //! reduced in run order, so one or N threads give identical results.
+//! Each ΔV cell also records |Δv₁|, the natural HP0 speed, the first-order dispersion axis `Φ_rv Δv₁` against
+//! the arrival velocity and whether the arc crosses perilune (`dv_grid.csv`, `cells`, `perilune_cells`).
+//! HP0 sits by default on the radial phase of the centre plane ([`Hp0Phase`]); the default nominal and the
+//! measurement behind it are documented on the CLI option `nominal_days_before`.
+//! Transfers start from the straight-line guess (see [`solve`]); the zero guess reached a far branch on some
+//! arcs across perilune (1385 m/s instead of 162 m/s for HP1 3 d before aposelene, TOF 3.5 d).
 
 use super::figs::{self, Line};
 use super::{out_dir, write_summary, Error, Target};
 use crate::results::CsvWriter;
 use cislunar::constants::DAY;
-use cislunar::holding::{place, Direction};
-use cislunar::targeting::{self, two_impulse, Transfer};
+use cislunar::holding::{place, place_centre_radial, Direction};
+use cislunar::targeting::{self, two_impulse_from, Transfer};
 use cislunar::transition::Config;
 use nalgebra::{Matrix3, SymmetricEigen, Vector3, Vector6};
 use rand::SeedableRng;
@@ -19,9 +25,21 @@ use rand_distr::{Distribution, StandardNormal};
 use rayon::prelude::*;
 use std::path::Path;
 
+/// Phase of HP0 in the centre plane (the paper fixes only its distance, §5.1.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, clap::ValueEnum)]
+pub enum Hp0Phase {
+    /// The state whose natural relative velocity is along the line of sight ([`place_centre_radial`]): the
+    /// natural drift over the TOF then stays along the HP0 direction, and so does the dispersion of a
+    /// magnitude error of Δv₁ (≈ −(natural drift of HP0 to t₁)).
+    Radial,
+    /// The state with the largest −V-bar position (as HP1, [`place`]).
+    MinusVbar,
+}
+
 /// Settings.
 #[derive(Debug, Clone)]
 pub struct FarRange {
+    pub hp0_phase: Hp0Phase,
     pub transition: Config,
     /// Grid of HP1 locations (days before aposelene) and TOFs (days).
     pub days_before: Vec<f64>,
@@ -35,11 +53,35 @@ pub struct FarRange {
     pub sigma: f64,
 }
 
+/// One cell of the ΔV map with the quantities that explain it.
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct Cell {
+    pub days_before: f64,
+    pub tof: f64,
+    /// Total ΔV, m/s (NaN if the transfer did not converge, see `failed_cells`).
+    pub dv_mps: f64,
+    /// |Δv₁| and the natural relative speed at HP0 (MCI), m/s.
+    pub dv1_mps: f64,
+    pub hp0_speed_mps: f64,
+    /// First-order axis of a magnitude error on Δv₁, `Φ_rv Δv₁`, against the arrival relative velocity
+    /// (LVLH), deg: what the Monte Carlo angle would be with this cell as the nominal.
+    pub linear_axis_to_velocity_deg: f64,
+    /// The target passes perilune between HP0 and HP1.
+    pub crosses_perilune: bool,
+}
+
 /// Key numbers.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct FarRangeSummary {
+    pub hp0_phase: Hp0Phase,
     pub grid: Vec<(f64, f64, f64)>,
+    /// The grid cells with their diagnostics (also in `dv_grid.csv`).
+    pub cells: Vec<Cell>,
+    /// Cells whose transfer crosses perilune (ΔV there is set by the perilune passage, not by the phasing).
+    pub perilune_cells: Vec<(f64, f64)>,
     pub failed_cells: Vec<String>,
+    /// The nominal transfer crosses perilune.
+    pub nominal_crosses_perilune: bool,
     pub nominal: Transfer,
     pub runs: usize,
     pub seed: u64,
@@ -60,6 +102,8 @@ pub struct FarRangeSummary {
     pub dv1_mps: f64,
     pub along_track_mean_m: f64,
     pub along_track_std_m: f64,
+    /// First-order along-track 1σ, `σ |v̂ · Φ_rv Δv₁|`, m.
+    pub linear_along_track_std_m: f64,
     pub wall_time_s: f64,
 }
 
@@ -71,16 +115,50 @@ struct Case {
     hp1: Vector6<f64>,
 }
 
-fn case(target: &Target, apo: f64, days_before: f64, tof: f64) -> Result<Case, Error> {
+fn case(target: &Target, apo: f64, days_before: f64, tof: f64, phase: Hp0Phase) -> Result<Case, Error> {
     let et1 = apo - days_before * DAY;
     let et0 = et1 - tof * DAY;
-    let hp0 = place(&target.spectrum(et0)?, Direction::Centre, 10_000e3, 1.0)?.rel();
+    let ls0 = target.spectrum(et0)?;
+    let hp0 = match phase {
+        Hp0Phase::Radial => place_centre_radial(&ls0, 10_000e3, 1.0)?,
+        Hp0Phase::MinusVbar => place(&ls0, Direction::Centre, 10_000e3, 1.0)?,
+    }
+    .rel();
     let hp1 = place(&target.spectrum(et1)?, Direction::Centre, 100e3, 1.0)?.rel();
     Ok(Case { t0: target.t(et0), t1: target.t(et1), target0: target.traj.state_at(et0)?, hp0, hp1 })
 }
 
+/// First-order image at the arrival of a unit relative magnitude error of Δv₁, `C Φ_rv(t₁, t₀) Δv₁` (m, LVLH
+/// axes), and the nominal arrival relative velocity seen in the rotating LVLH (m/s), from one STM propagation.
+fn first_order(target: &Target, c: &Case, tr: &Transfer) -> Result<(Vector3<f64>, Vector3<f64>), Error> {
+    let mut post = c.hp0;
+    for i in 0..3 {
+        post[3 + i] += tr.dv1[i];
+    }
+    let (y1, phi) = targeting::propagate_stm(&target.relative(), c.t0, &targeting::pack(&c.target0, &post), c.t1)?;
+    let lvlh = lvlh_at(target, c.t1, &y1.fixed_rows::<6>(0).into_owned());
+    let x1 = y1.fixed_rows::<3>(6).into_owned();
+    let v1 = y1.fixed_rows::<3>(9).into_owned();
+    let lin = lvlh.c * (phi.fixed_view::<3, 3>(0, 3) * Vector3::from(tr.dv1));
+    Ok((lin, lvlh.to_lvlh(&x1, &v1).1))
+}
+
+fn lvlh_at(target: &Target, t: f64, tgt: &Vector6<f64>) -> cislunar::frames::Lvlh {
+    let p = &target.traj.plant;
+    let r = tgt.fixed_rows::<3>(0).into_owned();
+    cislunar::frames::Lvlh::new(&r, &tgt.fixed_rows::<3>(3).into_owned(), &p.acceleration(&r, &p.target, &p.bodies(t)))
+}
+
+fn angle(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
+    (a.dot(b).abs() / (a.norm() * b.norm())).min(1.0).acos().to_degrees()
+}
+
 fn solve(target: &Target, c: &Case) -> Result<Transfer, Error> {
-    Ok(two_impulse(&target.relative(), c.t0, &c.target0, &c.hp0, c.t1, &c.hp1, 1e-2)?)
+    // Started on the straight line HP0 → HP1: the zero guess (linearised natural drift) lands, on arcs across
+    // perilune, on a far branch whose chaser misses the target's perilune passage (e.g. 1385 m/s for HP1 3 d
+    // before aposelene, TOF 3.5 d, against 162 m/s on the branch that follows the target).
+    let guess = targeting::straight_line_guess(c.t0, &c.hp0, c.t1, &c.hp1);
+    Ok(two_impulse_from(&target.relative(), c.t0, &c.target0, &c.hp0, c.t1, &c.hp1, 1e-2, &guess)?)
 }
 
 /// Runs the subcommand.
@@ -92,24 +170,46 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
         + cfg.days_before.iter().chain([&cfg.nominal_days_before]).fold(0.0_f64, |a, b| a.max(*b));
     // The first apolune late enough for the longest transfer to start on the trajectory.
     let apo = target.apolune((longest * DAY / target.period).ceil() + 1.0)?;
-    let cells: Vec<(f64, f64)> = cfg.days_before.iter().flat_map(|d| cfg.tofs.iter().map(move |t| (*d, *t))).collect();
+    let (_, apsides) = target.traj.sample(3600.0)?;
+    let crosses = |d: f64, tof: f64| {
+        let et1 = apo - d * DAY;
+        apsides.iter().any(|a| a.perilune && a.et > et1 - tof * DAY && a.et < et1)
+    };
+    let pairs: Vec<(f64, f64)> = cfg.days_before.iter().flat_map(|d| cfg.tofs.iter().map(move |t| (*d, *t))).collect();
     // A cell whose transfer does not converge is kept as NaN with its reason (never a silent value).
-    let solved: Vec<((f64, f64, f64), Option<String>)> = cells
+    let solved: Vec<(Cell, Option<String>)> = pairs
         .par_iter()
-        .map(|&(d, tof)| match case(&target, apo, d, tof).and_then(|c| solve(&target, &c)) {
-            Ok(t) => ((d, tof, t.dv_total), None),
-            Err(e) => ((d, tof, f64::NAN), Some(format!("HP1 {d} d before aposelene, TOF {tof} d: {e}"))),
+        .map(|&(d, tof)| {
+            let mut cell = Cell { days_before: d, tof, dv_mps: f64::NAN, dv1_mps: f64::NAN, hp0_speed_mps: f64::NAN, linear_axis_to_velocity_deg: f64::NAN, crosses_perilune: crosses(d, tof) };
+            let r = case(&target, apo, d, tof, cfg.hp0_phase).and_then(|c| {
+                cell.hp0_speed_mps = c.hp0.fixed_rows::<3>(3).norm();
+                let t = solve(&target, &c)?;
+                let (lin, v) = first_order(&target, &c, &t)?;
+                Ok((t, angle(&lin, &v)))
+            });
+            match r {
+                Ok((t, a)) => {
+                    (cell.dv_mps, cell.dv1_mps, cell.linear_axis_to_velocity_deg) = (t.dv_total, Vector3::from(t.dv1).norm(), a);
+                    (cell, None)
+                }
+                Err(e) => (cell, Some(format!("HP1 {d} d before aposelene, TOF {tof} d: {e}"))),
+            }
         })
         .collect();
-    let grid: Vec<(f64, f64, f64)> = solved.iter().map(|s| s.0).collect();
+    let cells: Vec<Cell> = solved.iter().map(|s| s.0).collect();
+    let grid: Vec<(f64, f64, f64)> = cells.iter().map(|c| (c.days_before, c.tof, c.dv_mps)).collect();
+    let perilune_cells: Vec<(f64, f64)> = cells.iter().filter(|c| c.crosses_perilune).map(|c| (c.days_before, c.tof)).collect();
     let failed_cells: Vec<String> = solved.into_iter().filter_map(|s| s.1).collect();
-    let mut w = CsvWriter::create(&dir.join("dv_grid.csv"), &["days_before_aposelene", "tof_days", "dv_mps"])?;
-    for g in &grid {
-        w.row(&[g.0, g.1, g.2])?;
+    let mut w = CsvWriter::create(
+        &dir.join("dv_grid.csv"),
+        &["days_before_aposelene", "tof_days", "dv_mps", "dv1_mps", "hp0_speed_mps", "linear_axis_to_velocity_deg", "crosses_perilune"],
+    )?;
+    for c in &cells {
+        w.row(&[c.days_before, c.tof, c.dv_mps, c.dv1_mps, c.hp0_speed_mps, c.linear_axis_to_velocity_deg, c.crosses_perilune as u8 as f64])?;
     }
     w.finish()?;
     // Monte Carlo.
-    let c = case(&target, apo, cfg.nominal_days_before, cfg.nominal_tof)?;
+    let c = case(&target, apo, cfg.nominal_days_before, cfg.nominal_tof, cfg.hp0_phase)?;
     let nominal = solve(&target, &c)?;
     let m = target.relative();
     let arrive = |scale: f64| -> Result<Vector6<f64>, String> {
@@ -136,10 +236,7 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
     bar.finish_and_clear();
     // LVLH at the nominal arrival.
     let et1 = c.t1 + target.traj.plant.epoch;
-    let tgt1 = target.traj.state_at(et1)?;
-    let p = &target.traj.plant;
-    let r1 = tgt1.fixed_rows::<3>(0).into_owned();
-    let lvlh = cislunar::frames::Lvlh::new(&r1, &tgt1.fixed_rows::<3>(3).into_owned(), &p.acceleration(&r1, &p.target, &p.bodies(c.t1)));
+    let lvlh = lvlh_at(&target, c.t1, &target.traj.state_at(et1)?);
     let to_l = |x: &Vector6<f64>| lvlh.to_lvlh(&x.fixed_rows::<3>(0).into_owned(), &x.fixed_rows::<3>(3).into_owned());
     let (x_nom, v_nom) = to_l(&nominal_arrival);
     let devs: Vec<Vector3<f64>> = arrivals.iter().map(|a| to_l(a).0 - x_nom).collect();
@@ -151,18 +248,13 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
     order.sort_by(|a, b| eig.eigenvalues[*b].total_cmp(&eig.eigenvalues[*a]));
     let axis: Vector3<f64> = eig.eigenvectors.column(order[0]).into_owned();
     let vhat = v_nom.normalize();
-    let angle = axis.dot(&vhat).abs().min(1.0).acos().to_degrees();
+    let angle_mc = angle(&axis, &vhat);
     // The same with the inertial relative velocity ẋ (MCI derivative) in LVLH axes.
-    let v_inertial = (lvlh.c * nominal_arrival.fixed_rows::<3>(3)).normalize();
-    let angle_inertial = axis.dot(&v_inertial).abs().min(1.0).acos().to_degrees();
-    let mut post = c.hp0;
-    for i in 0..3 {
-        post[3 + i] += nominal.dv1[i];
-    }
-    let (_, phi) = targeting::propagate_stm(&m, c.t0, &targeting::pack(&c.target0, &post), c.t1)?;
-    let lin = (lvlh.c * (phi.fixed_view::<3, 3>(0, 3) * Vector3::from(nominal.dv1))).normalize();
-    let angle_linear = lin.dot(&vhat).abs().min(1.0).acos().to_degrees();
-    let axis_to_linear = lin.dot(&axis).abs().min(1.0).acos().to_degrees();
+    let v_inertial = lvlh.c * nominal_arrival.fixed_rows::<3>(3);
+    let angle_inertial = angle(&axis, &v_inertial);
+    let (lin_full, _) = first_order(&target, &c, &nominal)?;
+    let angle_linear = angle(&lin_full, &vhat);
+    let axis_to_linear = angle(&lin_full, &axis);
     let along: Vec<f64> = devs.iter().map(|d| d.dot(&vhat)).collect();
     let am = along.iter().sum::<f64>() / n;
     let asd = (along.iter().map(|a| (a - am).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
@@ -193,13 +285,17 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
         ],
     )?;
     let summary = FarRangeSummary {
+        hp0_phase: cfg.hp0_phase,
         grid,
+        cells,
+        perilune_cells,
         failed_cells,
+        nominal_crosses_perilune: crosses(cfg.nominal_days_before, cfg.nominal_tof),
         nominal,
         runs: cfg.runs,
         seed: cfg.seed,
         dispersion_sigmas_m: [sig(0), sig(1), sig(2)],
-        principal_axis_to_velocity_deg: angle,
+        principal_axis_to_velocity_deg: angle_mc,
         principal_axis_to_inertial_velocity_deg: angle_inertial,
         linear_axis_to_velocity_deg: angle_linear,
         principal_axis_to_linear_deg: axis_to_linear,
@@ -207,6 +303,7 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
         dv1_mps: Vector3::from(nominal.dv1).norm(),
         along_track_mean_m: am,
         along_track_std_m: asd,
+        linear_along_track_std_m: cfg.sigma * lin_full.dot(&vhat).abs(),
         wall_time_s: start.elapsed().as_secs_f64(),
     };
     write_summary(&dir, &summary)?;
