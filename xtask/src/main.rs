@@ -49,6 +49,13 @@ const FMUS: &[Fmu] = &[Fmu {
     lib: "libcislunar_navigation.so",
     model_description: || fmi2::model_description::<cislunar_navigation::NavigationModel>(),
     resources: &[],
+}, Fmu {
+    package: "cislunar-guidance",
+    dir: "fmus/guidance",
+    model_identifier: "RendezvousGuidance",
+    lib: "libcislunar_guidance.so",
+    model_description: || fmi2::model_description::<cislunar_guidance::GuidanceModel>(),
+    resources: &[("cislunar/data/de421_2026_2036.bsp", "de421_2026_2036.bsp")],
 }];
 
 /// The 34 FMI 2.0 Co-Simulation functions every FMU library must export.

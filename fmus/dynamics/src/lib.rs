@@ -21,11 +21,7 @@ mod fmu;
 /// Value references of one spacecraft's parameters, inputs and outputs.
 #[derive(Debug, Clone, Copy)]
 struct CraftVars {
-    mass: usize,
-    inertia: [usize; 6],
-    srp_area: usize,
-    srp_cr: usize,
-    srp_cp: [usize; 3],
+    params: CraftParams,
     u_a: [usize; 3],
     u_alpha: [usize; 3],
     u_dv: [usize; 3],
@@ -80,23 +76,68 @@ const TARGET: usize = 0;
 const CHASER: usize = 1;
 
 /// Box inertia `m (b² + c², a² + c², a² + b²)/12` as (xx, yy, zz, xy, xz, yz).
-fn box_inertia(m: f64, a: f64, b: f64, c: f64) -> [f64; 6] {
+pub fn box_inertia(m: f64, a: f64, b: f64, c: f64) -> [f64; 6] {
     [m * (b * b + c * c) / 12.0, m * (a * a + c * c) / 12.0, m * (a * a + b * b) / 12.0, 0.0, 0.0, 0.0]
 }
 
-fn craft_params(t: &mut TableBuilder, name: &str, mass: f64, inertia: [f64; 6], area: f64, cp_z: f64) -> (usize, [usize; 6], usize, usize, [usize; 3]) {
-    let mass_vr = t.param_real(&format!("{name}.mass"), mass, Some("kg"), "mass");
-    let inertia_vr = ["xx", "yy", "zz", "xy", "xz", "yz"]
-        .iter()
-        .zip(inertia)
-        .map(|(c, j)| t.param_real(&format!("{name}.inertia.{c}"), j, Some("kg.m2"), &format!("inertia tensor component J_{c}, body axes")))
-        .collect::<Vec<_>>()
-        .try_into()
-        .expect("six components");
-    let area_vr = t.param_real(&format!("{name}.srp.area"), area, Some("m2"), "cannonball SRP area");
-    let cr_vr = t.param_real(&format!("{name}.srp.cr"), 1.3, None, "SRP reflectivity coefficient C_R");
-    let cp_vr = t.param_reals(&format!("{name}.srp.cp"), [0.0, 0.0, cp_z], Some("m"), "centre of pressure relative to the centre of mass, body axes");
-    (mass_vr, inertia_vr, area_vr, cr_vr, cp_vr)
+/// Default spacecraft (astro.md §5.3): (name, mass kg, box a × b × c m, SRP area m², centre of pressure z m).
+pub const DEFAULT_CRAFT: [(&str, f64, [f64; 3], f64, f64); 2] = [("target", 40_000.0, [4.0, 4.0, 20.0], 400.0, 0.1), ("chaser", 10_000.0, [3.0, 3.0, 6.0], 50.0, 0.05)];
+
+/// Value references of one spacecraft's mass-property and SRP parameters (`<name>.mass`, `.inertia.*`,
+/// `.srp.area`, `.srp.cr`, `.srp.cp`); shared with the guidance FMU, whose internal model takes the same data.
+#[derive(Debug, Clone, Copy)]
+pub struct CraftParams {
+    mass: usize,
+    inertia: [usize; 6],
+    srp_area: usize,
+    srp_cr: usize,
+    srp_cp: [usize; 3],
+}
+
+impl CraftParams {
+    /// Declares the parameters of spacecraft `k` of [`DEFAULT_CRAFT`] with its defaults.
+    pub fn declare(t: &mut TableBuilder, k: usize) -> Self {
+        let (name, mass, [a, b, c], area, cp_z) = DEFAULT_CRAFT[k];
+        let inertia = box_inertia(mass, a, b, c);
+        let mass_vr = t.param_real(&format!("{name}.mass"), mass, Some("kg"), "mass");
+        let inertia_vr = ["xx", "yy", "zz", "xy", "xz", "yz"]
+            .iter()
+            .zip(inertia)
+            .map(|(c, j)| t.param_real(&format!("{name}.inertia.{c}"), j, Some("kg.m2"), &format!("inertia tensor component J_{c}, body axes")))
+            .collect::<Vec<_>>()
+            .try_into()
+            .expect("six components");
+        let area_vr = t.param_real(&format!("{name}.srp.area"), area, Some("m2"), "cannonball SRP area");
+        let cr_vr = t.param_real(&format!("{name}.srp.cr"), 1.3, None, "SRP reflectivity coefficient C_R");
+        let cp_vr = t.param_reals(&format!("{name}.srp.cp"), [0.0, 0.0, cp_z], Some("m"), "centre of pressure relative to the centre of mass, body axes");
+        Self { mass: mass_vr, inertia: inertia_vr, srp_area: area_vr, srp_cr: cr_vr, srp_cp: cp_vr }
+    }
+
+    /// The spacecraft from the parameter values, validated (the error names the parameter).
+    pub fn read(&self, v: &Values, name: &str) -> Result<Spacecraft, FmuError> {
+        let [xx, yy, zz, xy, xz, yz] = v.reals(&self.inertia);
+        let sc = Spacecraft {
+            mass: v.real(self.mass),
+            inertia: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
+            srp_area: v.real(self.srp_area),
+            srp_cr: v.real(self.srp_cr),
+            cp: vec3(v, &self.srp_cp),
+        };
+        sc.validate(name).map_err(err)?;
+        Ok(sc)
+    }
+}
+
+/// The ephemeris kernel: the user's `ephemeris_file`, else the copy in the FMU's resources, else (linked
+/// in-process without a resources folder: tests, tools) the crate's own copy.
+pub fn ephemeris_path(user: &str, resources: Option<&Path>) -> PathBuf {
+    if !user.is_empty() {
+        return PathBuf::from(user);
+    }
+    match resources {
+        Some(dir) => dir.join(DEFAULT_FILE_NAME),
+        None => bundled_path(),
+    }
 }
 
 fn craft_io(t: &mut TableBuilder, name: &str) -> ([usize; 3], [usize; 3], [usize; 3], usize) {
@@ -151,7 +192,7 @@ fn table() -> (Layout, Vec<Variable>) {
     let target_v0 = t.param_reals("target.v0", [0.0; 3], Some("m/s"), "initial target velocity, MCI (target.orbit = 0)");
     let target_q0 = t.param_reals("target.q0", [0.0, 0.0, 0.0, 1.0], None, "initial target q_IB, scalar last");
     let target_w0 = t.param_reals("target.w0", [0.0; 3], Some("rad/s"), "initial target body rate");
-    let tp = craft_params(&mut t, "target", 40_000.0, box_inertia(40_000.0, 4.0, 4.0, 20.0), 400.0, 0.1);
+    let tp = CraftParams::declare(&mut t, TARGET);
     let chaser_init_frame = t.param_integer("chaser.init_frame", 0, "chaser initial state: 0 = relative in LVLH, 1 = MCI");
     t.with_min_max(chaser_init_frame, 0.0, 1.0);
     let chaser_x0_lvlh = t.param_reals("chaser.x0_lvlh", [-1000.0, 0.0, 0.0], Some("m"), "initial relative position in LVLH (V-bar, H-bar, R-bar)");
@@ -162,13 +203,13 @@ fn table() -> (Layout, Vec<Variable>) {
     t.with_min_max(chaser_att_init, 0.0, 1.0);
     let chaser_q0 = t.param_reals("chaser.q0", [0.0, 0.0, 0.0, 1.0], None, "initial chaser q_IB, scalar last (att_init = 1)");
     let chaser_w0 = t.param_reals("chaser.w0", [0.0; 3], Some("rad/s"), "initial chaser body rate (att_init = 1)");
-    let cp = craft_params(&mut t, "chaser", 10_000.0, box_inertia(10_000.0, 3.0, 3.0, 6.0), 50.0, 0.05);
+    let cp = CraftParams::declare(&mut t, CHASER);
     let tio = craft_io(&mut t, "target");
     let cio = craft_io(&mut t, "chaser");
     let to = craft_outputs(&mut t, "target");
     let co = craft_outputs(&mut t, "chaser");
-    let craft = |p: (usize, [usize; 6], usize, usize, [usize; 3]), io: ([usize; 3], [usize; 3], [usize; 3], usize), o: ([usize; 3], [usize; 3], [usize; 4], [usize; 3], usize, usize)| CraftVars {
-        mass: p.0, inertia: p.1, srp_area: p.2, srp_cr: p.3, srp_cp: p.4,
+    let craft = |params: CraftParams, io: ([usize; 3], [usize; 3], [usize; 3], usize), o: ([usize; 3], [usize; 3], [usize; 4], [usize; 3], usize, usize)| CraftVars {
+        params,
         u_a: io.0, u_alpha: io.1, u_dv: io.2, u_dv_count: io.3,
         r: o.0, v: o.1, q: o.2, w: o.3, dv_total: o.4, shadow: o.5,
     };
@@ -223,31 +264,6 @@ fn err(msg: impl Into<String>) -> FmuError {
 }
 
 impl DynamicsModel {
-    fn ephemeris_path(v: &Values, l: &Layout, resources: Option<&Path>) -> Result<PathBuf, FmuError> {
-        let user = v.string(l.ephemeris_file);
-        if !user.is_empty() {
-            return Ok(PathBuf::from(user));
-        }
-        match resources {
-            Some(dir) => Ok(dir.join(DEFAULT_FILE_NAME)),
-            // Linked in-process without a resources/ folder (tests, tools): the crate's own copy.
-            None => Ok(bundled_path()),
-        }
-    }
-
-    fn spacecraft(v: &Values, c: &CraftVars, name: &str) -> Result<Spacecraft, FmuError> {
-        let [xx, yy, zz, xy, xz, yz] = v.reals(&c.inertia);
-        let sc = Spacecraft {
-            mass: v.real(c.mass),
-            inertia: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
-            srp_area: v.real(c.srp_area),
-            srp_cr: v.real(c.srp_cr),
-            cp: vec3(v, &c.srp_cp),
-        };
-        sc.validate(name).map_err(err)?;
-        Ok(sc)
-    }
-
     fn build_plant(v: &Values, l: &Layout, resources: Option<&Path>) -> Result<Plant, FmuError> {
         let model = match v.integer(l.model) {
             1 => Model::Cr3bp,
@@ -255,12 +271,12 @@ impl DynamicsModel {
             3 => Model::Fer4bp,
             m => return Err(err(format!("model = {m}: must be 1 (CR3BP), 2 (ER3BP) or 3 (FER4BP)"))),
         };
-        let path = Self::ephemeris_path(v, l, resources)?;
+        let path = ephemeris_path(v.string(l.ephemeris_file), resources);
         let eph = Ephemeris::from_file(&path).map_err(|e| err(format!("ephemeris_file '{}': {e}", path.display())))?;
         let [sun_gravity, srp, eclipse, gravity_gradient, srp_torque] = l.enable.map(|vr| v.boolean(vr));
         let switches = Switches { sun_gravity, srp, eclipse, gravity_gradient, srp_torque };
-        let target = Self::spacecraft(v, &l.crafts[TARGET], "target")?;
-        let chaser = Self::spacecraft(v, &l.crafts[CHASER], "chaser")?;
+        let target = l.crafts[TARGET].params.read(v, "target")?;
+        let chaser = l.crafts[CHASER].params.read(v, "chaser")?;
         let epoch = v.real(l.epoch);
         Plant::new(model, epoch, Arc::new(eph), target, chaser, switches)
             .map_err(|e| err(format!("epoch = {epoch} s TDB: {e} (ephemeris_file '{}')", path.display())))

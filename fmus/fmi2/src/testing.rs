@@ -41,3 +41,68 @@ pub fn check_model_description<M: crate::FmuModel>(path: &Path) {
         path.display()
     );
 }
+
+/// A model driven through its variable table by name, in process (no FFI), for model tests.
+#[derive(Clone)]
+pub struct Sim<M: crate::FmuModel> {
+    pub vars: Vec<crate::Variable>,
+    pub v: crate::Values,
+    pub m: M,
+    pub t: f64,
+}
+
+impl<M: crate::FmuModel> Default for Sim<M> {
+    fn default() -> Self {
+        Self { vars: M::variables(), v: crate::Values::start::<M>(), m: M::new(None), t: 0.0 }
+    }
+}
+
+impl<M: crate::FmuModel> Sim<M> {
+    /// Value reference of `name` (panics if there is none).
+    pub fn vr(&self, name: &str) -> usize {
+        self.vars.iter().position(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
+    }
+    pub fn set(&mut self, name: &str, x: f64) -> &mut Self {
+        let i = self.vr(name);
+        self.v.set_real(i, x);
+        self
+    }
+    /// Sets `name[1..]` from `x`.
+    pub fn set_vec(&mut self, name: &str, x: &[f64]) -> &mut Self {
+        for (k, c) in x.iter().enumerate() {
+            self.set(&format!("{name}[{}]", k + 1), *c);
+        }
+        self
+    }
+    pub fn set_int(&mut self, name: &str, x: i32) -> &mut Self {
+        let i = self.vr(name);
+        self.v.set_integer(i, x);
+        self
+    }
+    pub fn set_str(&mut self, name: &str, x: &str) -> &mut Self {
+        let i = self.vr(name);
+        self.v.set_string(i, x);
+        self
+    }
+    pub fn get(&self, name: &str) -> f64 {
+        self.v.real(self.vr(name))
+    }
+    /// `name[1..=N]`.
+    pub fn get_vec<const N: usize>(&self, name: &str) -> [f64; N] {
+        std::array::from_fn(|k| self.get(&format!("{name}[{}]", k + 1)))
+    }
+    pub fn int(&self, name: &str) -> i32 {
+        self.v.integer(self.vr(name))
+    }
+    pub fn init(&mut self) -> Result<(), crate::FmuError> {
+        self.m.initialize(&mut self.v, &mut crate::Context::new(None))
+    }
+    /// One step of `h`; the clock advances only on success.
+    pub fn step(&mut self, h: f64) -> Result<(), crate::FmuError> {
+        let r = self.m.do_step(&mut self.v, self.t, h, &mut crate::Context::new(None));
+        if r.is_ok() {
+            self.t += h;
+        }
+        r
+    }
+}

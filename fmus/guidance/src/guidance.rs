@@ -1,0 +1,492 @@
+//! The rendezvous sequencer (paper §5.1): phases, closed-loop shrinking-horizon replanning on the navigation
+//! estimate, open-loop impulses, and the collision-avoidance manoeuvre (CAM).
+//!
+//! Phases (ids as on the FMU output `phase`):
+//! 1. close range, continuous thrust: HP1 → HP2 (LVLH holding point), attitude free (Table 1: 8.74 m/s, 10 h);
+//! 2. closing: → HP3, the chaser port on the docking axis `fas` from the target port, attitude aligned and
+//!    synchronised with the target (Table 2: 0.81 m/s, 1 h);
+//! 3. final translation: HP3 → docking (ports coincide, aligned), straight corridor along the docking axis and
+//!    |v| ≤ `v_max` (Table 2: 0.16 m/s, 1 h);
+//! 4. impulsive close range: two-impulse FER4BP transfer to HP2 (`cislunar::targeting`), executed open loop as
+//!    `u.dv` impulses at the start and the end of the arc.
+//!
+//! Closed loop: each continuous phase is solved at its start and again every `replan` seconds from the current
+//! estimate over the remaining time (shrinking horizon), warm-started from the previous plan re-expanded on
+//! the new horizon ([`shift`]), until less than `min_horizon` remains. Between replans the plan's profile is
+//! applied. A failed replan keeps the last good plan (status [`Status::SolverFailed`]).
+//!
+//! CAM: in the final translation or inside the FAS sphere (|x| < `fas`; the closing keeps out of it by a path
+//! constraint), if the estimated relative speed (target frame) exceeds `cam_factor · v_max`, or
+//! in the final translation the lateral distance from the corridor axis exceeds `cam_factor · corridor`, or a
+//! final-translation replan fails while the last plan's re-propagated terminal position misses the port by more
+//! than `cam_miss`: one impulse cancels the relative velocity and adds `cam_dv` radially away from the target,
+//! then the guidance holds (phase 5, zero commands). Passive safety then rests on the drift of the natural
+//! motion, which the mission design keeps outside the KOS (issue 3's safety analysis).
+
+use crate::control::Parametrisation;
+use crate::nlp::{self, AttitudeForm, Corridor, Frame, PathConstraints, PhaseProblem, Solution, SolveOptions, Terminal};
+use cislunar::attitude::from_xyzw;
+use cislunar::plant::{idx, Plant, State};
+use cislunar::targeting::{self, two_impulse};
+use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3, Vector4, Vector6};
+use serde::{Deserialize, Serialize};
+
+/// Phase ids.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Phase {
+    CloseRange = 1,
+    Closing = 2,
+    Final = 3,
+    Impulsive = 4,
+}
+
+impl Phase {
+    pub fn from_id(id: i64) -> Result<Self, String> {
+        Ok(match id {
+            1 => Self::CloseRange,
+            2 => Self::Closing,
+            3 => Self::Final,
+            4 => Self::Impulsive,
+            _ => return Err(format!("phase id {id}: must be 1 (close range), 2 (closing), 3 (final), 4 (impulsive)")),
+        })
+    }
+}
+
+/// Phase output while idle (sequence finished) and after a CAM.
+pub const PHASE_DONE: i32 = 0;
+pub const PHASE_CAM: i32 = 5;
+
+/// Solver / guidance status (FMU output `status`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Status {
+    Ok = 0,
+    /// The last solve failed; the previous good plan (if any) is applied.
+    SolverFailed = 1,
+    /// A collision-avoidance manoeuvre was commanded.
+    Cam = 2,
+    /// The sequence is finished.
+    Done = 3,
+}
+
+/// Target-fixed docking geometry.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Docking {
+    /// Docking port on the target, target body axes, m.
+    pub port_t: Vector3<f64>,
+    /// Docking port on the chaser, chaser body axes, m.
+    pub port_c: Vector3<f64>,
+    /// Docking axis, target body axes: from the target port towards the approaching chaser (unit).
+    pub axis_t: Vector3<f64>,
+}
+
+impl Docking {
+    /// Relative position (target body axes) that puts the aligned chaser's port `d` metres out along the axis.
+    pub fn on_axis(&self, d: f64) -> Vector3<f64> {
+        self.port_t + self.axis_t.normalize() * d - self.port_c
+    }
+}
+
+/// Guidance settings (the FMU's parameters).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Config {
+    pub par: Parametrisation,
+    pub sequence: Vec<Phase>,
+    /// TOF per phase id 1..=4, s.
+    pub tof: [f64; 4],
+    /// HP2 for phases 1 and 4: LVLH position and velocity seen in LVLH.
+    pub hp2_x: Vector3<f64>,
+    pub hp2_v: Vector3<f64>,
+    pub docking: Docking,
+    pub fas: f64,
+    pub v_max: f64,
+    pub corridor: f64,
+    pub replan: f64,
+    pub min_horizon: f64,
+    pub cam_factor: f64,
+    pub cam_dv: f64,
+    pub cam_miss: f64,
+    pub form: AttitudeForm,
+    pub bound_nodes: usize,
+    pub path_nodes: usize,
+    pub starts: usize,
+    pub seed: u64,
+    pub max_iter: usize,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Self {
+            par: Parametrisation::default(),
+            sequence: vec![Phase::Closing, Phase::Final],
+            tof: [36_000.0, 3_600.0, 3_600.0, 72_000.0],
+            hp2_x: Vector3::new(-1000.0, 0.0, 0.0),
+            hp2_v: Vector3::zeros(),
+            docking: Docking { port_t: Vector3::new(0.0, 0.0, -10.0), port_c: Vector3::new(0.0, 0.0, 3.0), axis_t: Vector3::new(0.0, 0.0, -1.0) },
+            fas: 200.0,
+            v_max: 0.1,
+            corridor: 1.0,
+            replan: 120.0,
+            min_horizon: 30.0,
+            cam_factor: 1.5,
+            cam_dv: 0.2,
+            cam_miss: 1.0,
+            form: AttitudeForm::Scalar,
+            bound_nodes: 11,
+            path_nodes: 12,
+            starts: 3,
+            seed: 1,
+            max_iter: 60,
+        }
+    }
+}
+
+impl Config {
+    /// Checks the settings; the error names the parameter.
+    pub fn validate(&self) -> Result<(), String> {
+        self.par.validate()?;
+        if self.sequence.is_empty() {
+            return Err("phase.sequence is empty".into());
+        }
+        for (k, t) in self.tof.iter().enumerate() {
+            if !(*t > 0.0 && t.is_finite()) {
+                return Err(format!("tof.phase{} = {t} s: must be finite and > 0", k + 1));
+            }
+        }
+        let pos = [("fas", self.fas), ("v_max", self.v_max), ("corridor", self.corridor), ("replan", self.replan), ("cam.factor", self.cam_factor), ("cam.miss", self.cam_miss)];
+        for (name, v) in pos {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(format!("{name} = {v}: must be finite and > 0"));
+            }
+        }
+        if !(self.min_horizon >= 0.0 && self.cam_dv >= 0.0) {
+            return Err(format!("min_horizon = {}, cam.dv = {}: must be ≥ 0", self.min_horizon, self.cam_dv));
+        }
+        if !(self.docking.axis_t.norm() > 0.0) || !self.docking.port_t.iter().chain(self.docking.port_c.iter()).all(|v| v.is_finite()) {
+            return Err("dock.axis must be non-zero and the ports finite".into());
+        }
+        if !self.hp2_x.iter().chain(self.hp2_v.iter()).all(|v| v.is_finite()) {
+            return Err("hp2.x / hp2.v must be finite".into());
+        }
+        Ok(())
+    }
+
+    /// Terminal conditions and path constraints of a continuous phase.
+    pub fn phase_problem(&self, phase: Phase, t0: f64, s0: &State, tof: f64) -> PhaseProblem {
+        let aligned = Some((UnitQuaternion::identity(), Vector3::zeros()));
+        let d = &self.docking;
+        let none = PathConstraints { speed_max: None, corridor: None, keep_out: None, nodes: 0 };
+        let (terminal, path) = match phase {
+            Phase::CloseRange | Phase::Impulsive => (Terminal { frame: Frame::Lvlh, x: self.hp2_x, v: self.hp2_v, attitude: None, form: self.form }, none),
+            Phase::Closing => (
+                Terminal { frame: Frame::TargetBody, x: d.on_axis(self.fas), v: Vector3::zeros(), attitude: aligned, form: self.form },
+                PathConstraints { keep_out: Some(self.fas), nodes: self.path_nodes, ..none },
+            ),
+            Phase::Final => (
+                Terminal { frame: Frame::TargetBody, x: d.on_axis(0.0), v: Vector3::zeros(), attitude: aligned, form: self.form },
+                PathConstraints {
+                    speed_max: Some(self.v_max),
+                    corridor: Some(Corridor { origin: d.on_axis(0.0), axis: d.axis_t, radius: self.corridor }),
+                    keep_out: None,
+                    nodes: self.path_nodes,
+                },
+            ),
+        };
+        PhaseProblem { par: self.par, t0, s0: *s0, tof, tof_free: false, terminal, path, bound_nodes: self.bound_nodes }
+    }
+
+    /// Port-to-port docking errors of the 26-state `s`: (distance m, relative speed m/s, attitude angle rad of
+    /// δq from the aligned docking attitude).
+    pub fn docking_error(&self, s: &State) -> (f64, f64, f64) {
+        let q_t = from_xyzw(&s.fixed_rows::<4>(idx::Q_T).into_owned());
+        let q_c = from_xyzw(&s.fixed_rows::<4>(idx::Q_C).into_owned());
+        let (pt, pc) = (q_t * self.docking.port_t, q_c * self.docking.port_c);
+        let (wt, wc) = (q_t * s.fixed_rows::<3>(idx::W_T).into_owned(), q_c * s.fixed_rows::<3>(idx::W_C).into_owned());
+        let d = s.fixed_rows::<3>(idx::X) + pc - pt;
+        let v = s.fixed_rows::<3>(idx::XDOT) + wc.cross(&pc) - wt.cross(&pt);
+        (d.norm(), v.norm(), cislunar::attitude::angle(&(q_t.inverse() * q_c)))
+    }
+
+    fn solve_options(&self) -> SolveOptions {
+        let mut o = SolveOptions { starts: self.starts, seed: self.seed, ..SolveOptions::default() };
+        o.sqp.max_iter = self.max_iter;
+        o
+    }
+}
+
+/// Re-expands the remaining part of plan `p` (from `sigma0`·t_f on) on a new horizon `tf_new`: the
+/// translational polynomial exactly (a polynomial stays one of the same degree under an affine change of
+/// time), the Fourier part by least squares at 8n samples with the old τ.
+pub fn shift(par: &Parametrisation, p: &[f64], sigma0: f64, tf_new: f64) -> Vec<f64> {
+    let (tfi, taui) = (par.tf_index(), par.tau_index());
+    let tf_old = p[tfi];
+    let mut q = p.to_vec();
+    q[tfi] = tf_new;
+    let lin: Vec<usize> = (0..taui).collect();
+    let m = 8 * par.n();
+    let mut a = DMatrix::zeros(6 * m, lin.len());
+    let mut b = DVector::zeros(6 * m);
+    for k in 0..m {
+        let t = tf_new * (k as f64 + 0.5) / m as f64;
+        let (ja, jr) = par.jacobian(&q, t);
+        let (ua, ur) = par.eval(p, sigma0 * tf_old + t);
+        for i in 0..3 {
+            for (c, &j) in lin.iter().enumerate() {
+                a[(6 * k + i, c)] = ja[(i, j)];
+                a[(6 * k + 3 + i, c)] = jr[(i, j)];
+            }
+            b[6 * k + i] = ua[i];
+            b[6 * k + 3 + i] = ur[i];
+        }
+    }
+    if let Ok(x) = a.svd(true, true).solve(&b, 1e-14) {
+        for (c, &j) in lin.iter().enumerate() {
+            q[j] = x[c];
+        }
+    }
+    q
+}
+
+/// Commands of one step.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Command {
+    pub a: Vector3<f64>,
+    pub alpha: Vector3<f64>,
+    /// Latest impulse and the impulse counter (the dynamics FMU applies `dv` when the counter changes).
+    pub dv: Vector3<f64>,
+    pub dv_count: i32,
+}
+
+/// Guidance state (what FMU state get/set saves).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Guidance {
+    pub cfg: Config,
+    /// Index into `cfg.sequence` (== len when done).
+    pub stage: usize,
+    pub phase_start: f64,
+    pub plan: Option<Solution>,
+    pub last_solve: Option<f64>,
+    pub status: Status,
+    pub cam: bool,
+    pub cmd: Command,
+    /// Pending second impulse of the impulsive phase: (time, Δv).
+    pub pending: Option<(f64, Vector3<f64>)>,
+    pub solves: usize,
+    pub failures: usize,
+    pub dv_used: f64,
+    pub message: Option<String>,
+}
+
+impl Guidance {
+    pub fn new(cfg: Config, t0: f64) -> Result<Self, String> {
+        cfg.validate()?;
+        Ok(Self { cfg, stage: 0, phase_start: t0, plan: None, last_solve: None, status: Status::Ok, cam: false, cmd: Command::default(), pending: None, solves: 0, failures: 0, dv_used: 0.0, message: None })
+    }
+
+    /// Current phase id (0 done, 5 CAM).
+    pub fn phase_id(&self) -> i32 {
+        if self.cam {
+            PHASE_CAM
+        } else {
+            self.cfg.sequence.get(self.stage).map_or(PHASE_DONE, |p| *p as i32)
+        }
+    }
+
+    fn phase_end(&self) -> Option<f64> {
+        self.cfg.sequence.get(self.stage).map(|p| self.phase_start + self.cfg.tof[*p as usize - 1])
+    }
+
+    /// One guidance step at FMU time `t` with the estimated 26-state `s` (target from its own knowledge, chaser
+    /// relative state from navigation). Returns the commands to hold until the next step. `message` is set when
+    /// something noteworthy happened (phase change, failed solve, CAM).
+    pub fn step(&mut self, plant: &Plant, t: f64, s: &State) -> Command {
+        self.message = None;
+        self.cmd.a = Vector3::zeros();
+        self.cmd.alpha = Vector3::zeros();
+        if self.cam || self.stage >= self.cfg.sequence.len() {
+            return self.cmd;
+        }
+        // Phase change at the end of the arc (the second impulse of an impulsive phase fires first).
+        if let Some((tp, dv)) = self.pending {
+            if t >= tp - 1e-9 {
+                self.impulse(dv);
+                self.pending = None;
+            }
+        }
+        if self.phase_end().is_some_and(|e| t >= e - 1e-9) {
+            self.stage += 1;
+            self.phase_start = t;
+            self.plan = None;
+            self.last_solve = None;
+            self.message = Some(format!("t = {t} s: phase {}", self.phase_id()));
+            if self.stage >= self.cfg.sequence.len() {
+                self.status = Status::Done;
+                return self.cmd;
+            }
+        }
+        let phase = self.cfg.sequence[self.stage];
+        if phase == Phase::Impulsive {
+            if self.last_solve.is_none() {
+                self.impulsive(plant, t, s);
+            }
+            return self.cmd;
+        }
+        if self.safety(s, phase) {
+            return self.cmd;
+        }
+        let end = self.phase_end().unwrap_or(t);
+        let remaining = end - t;
+        let due = self.last_solve.is_none_or(|l| t - l >= self.cfg.replan - 1e-9) && (self.plan.is_none() || remaining >= self.cfg.min_horizon);
+        if due && remaining > 0.0 {
+            self.replan(plant, phase, t, s, remaining);
+        }
+        if let Some(plan) = &self.plan {
+            let (a, alpha) = nlp::command(&self.cfg.par, plan, t);
+            if a.iter().chain(alpha.iter()).all(|v| v.is_finite()) {
+                self.cmd.a = a;
+                self.cmd.alpha = alpha;
+            }
+        }
+        self.cmd
+    }
+
+    fn replan(&mut self, plant: &Plant, phase: Phase, t: f64, s: &State, remaining: f64) {
+        let prob = self.cfg.phase_problem(phase, t, s, remaining);
+        let warm = self.plan.as_ref().map(|p| {
+            let tf_old = p.p[self.cfg.par.tf_index()];
+            shift(&self.cfg.par, &p.p, (t - p.t0) / tf_old, remaining)
+        });
+        self.last_solve = Some(t);
+        self.solves += 1;
+        match nlp::solve(plant, &prob, warm.as_deref(), &self.cfg.solve_options()) {
+            Ok(sol) if sol.feasible => {
+                self.status = Status::Ok;
+                self.plan = Some(sol);
+            }
+            Ok(sol) => self.solve_failed(plant, phase, t, s, format!("{} after {} iterations, defects {:?}", sol.status, sol.iterations, sol.defects)),
+            Err(e) => self.solve_failed(plant, phase, t, s, e),
+        }
+    }
+
+    fn solve_failed(&mut self, plant: &Plant, phase: Phase, t: f64, s: &State, why: String) {
+        self.failures += 1;
+        self.status = Status::SolverFailed;
+        self.message = Some(format!("t = {t} s: phase {} solve failed ({why}); keeping the last plan", phase as i32));
+        if phase != Phase::Final {
+            return;
+        }
+        // Would the last plan still dock from here?
+        let miss = self.plan.as_ref().and_then(|p| {
+            let tfi = self.cfg.par.tf_index();
+            let q = shift(&self.cfg.par, &p.p, (t - p.t0) / p.p[tfi], p.t0 + p.p[tfi] - t);
+            let prob = self.cfg.phase_problem(phase, t, s, q[tfi]);
+            crate::shooting::propagate(plant, &self.cfg.par, &q, t, s, &[], &nlp::shot_tolerances()).ok().map(|shot| {
+                let (x_d, _) = nlp::desired(plant, t + q[tfi], &shot.s_f, &prob.terminal);
+                (shot.s_f.fixed_rows::<3>(idx::X) - x_d).norm()
+            })
+        });
+        if miss.is_none_or(|m| m > self.cfg.cam_miss) {
+            self.collision_avoidance(s, format!("final-translation replan failed and the last plan misses the port by {miss:?} m"));
+        }
+    }
+
+    /// CAM triggers inside the FAS; returns true when a CAM was commanded.
+    fn safety(&mut self, s: &State, phase: Phase) -> bool {
+        let x: Vector3<f64> = s.fixed_rows::<3>(idx::X).into_owned();
+        if x.norm() > self.cfg.fas && phase != Phase::Final {
+            return false;
+        }
+        let q_t = from_xyzw(&s.fixed_rows::<4>(idx::Q_T).into_owned());
+        let w_i = q_t * s.fixed_rows::<3>(idx::W_T).into_owned();
+        let xb = q_t.inverse() * x;
+        let vb = q_t.inverse() * (s.fixed_rows::<3>(idx::XDOT) - w_i.cross(&x));
+        let limit = self.cfg.cam_factor * self.cfg.v_max;
+        if vb.norm() > limit {
+            self.collision_avoidance(s, format!("relative speed {:.4} m/s inside the FAS exceeds {limit} m/s", vb.norm()));
+            return true;
+        }
+        if phase == Phase::Final {
+            let a = self.cfg.docking.axis_t.normalize();
+            let e = xb - self.cfg.docking.on_axis(0.0);
+            let lateral = (e - a * a.dot(&e)).norm();
+            if lateral > self.cfg.cam_factor * self.cfg.corridor {
+                self.collision_avoidance(s, format!("lateral distance {lateral:.3} m from the docking axis exceeds {} m", self.cfg.cam_factor * self.cfg.corridor));
+                return true;
+            }
+        }
+        false
+    }
+
+    fn collision_avoidance(&mut self, s: &State, why: String) {
+        let x: Vector3<f64> = s.fixed_rows::<3>(idx::X).into_owned();
+        let v: Vector3<f64> = s.fixed_rows::<3>(idx::XDOT).into_owned();
+        let away = if x.norm() > 0.0 { x.normalize() } else { Vector3::z() };
+        self.impulse(-v + away * self.cfg.cam_dv);
+        self.cam = true;
+        self.status = Status::Cam;
+        self.plan = None;
+        self.message = Some(format!("collision-avoidance manoeuvre: {why}"));
+        self.cmd.a = Vector3::zeros();
+        self.cmd.alpha = Vector3::zeros();
+    }
+
+    fn impulse(&mut self, dv: Vector3<f64>) {
+        self.cmd.dv = dv;
+        self.cmd.dv_count += 1;
+        self.dv_used += dv.norm();
+    }
+
+    fn impulsive(&mut self, plant: &Plant, t: f64, s: &State) {
+        self.last_solve = Some(t);
+        self.solves += 1;
+        let tof = self.cfg.tof[Phase::Impulsive as usize - 1];
+        let chaser = match Plant::new(plant.model, plant.epoch, plant.ephemeris.clone(), plant.chaser, plant.chaser, plant.switches) {
+            Ok(c) => c,
+            Err(e) => return self.impulsive_failed(t, e.to_string()),
+        };
+        let m = targeting::Relative { target: plant, chaser: &chaser };
+        let target0 = Vector6::from_iterator(s.rows(idx::R_T, 6).iter().copied());
+        let rel0 = Vector6::from_iterator(s.rows(idx::X, 6).iter().copied());
+        // HP2 in MCI at arrival, from the target propagated to t + tof.
+        let end = match targeting::propagate(&m, t, &targeting::pack(&target0, &Vector6::zeros()), t + tof) {
+            Ok(y) => y,
+            Err(e) => return self.impulsive_failed(t, e.to_string()),
+        };
+        let mut s_end = *s;
+        s_end.rows_mut(idx::R_T, 6).copy_from(&end.fixed_rows::<6>(0));
+        let l = nlp::lvlh(plant, t + tof, &s_end);
+        let (x1, v1) = l.from_lvlh(&self.cfg.hp2_x, &self.cfg.hp2_v);
+        let rel1 = Vector6::new(x1[0], x1[1], x1[2], v1[0], v1[1], v1[2]);
+        match two_impulse(&m, t, &target0, &rel0, t + tof, &rel1, 1.0) {
+            Ok(tr) => {
+                self.impulse(Vector3::from(tr.dv1));
+                self.pending = Some((t + tof, Vector3::from(tr.dv2)));
+                self.status = Status::Ok;
+                self.message = Some(format!("t = {t} s: two-impulse transfer, ΔV {:.4} m/s", tr.dv_total));
+            }
+            Err(e) => self.impulsive_failed(t, e.to_string()),
+        }
+    }
+
+    fn impulsive_failed(&mut self, t: f64, why: String) {
+        self.failures += 1;
+        self.status = Status::SolverFailed;
+        self.message = Some(format!("t = {t} s: impulsive transfer failed ({why}); no impulse commanded"));
+    }
+}
+
+/// Chaser 26-state from the guidance inputs: target absolute state, navigation relative state
+/// (x, ẋ in MCI, δq, δω in chaser axes); q_C = q_T ⊗ δq and ω_C = δω + R_TC ω_T (eqs. 7, 11).
+pub fn estimated_state(target: &[f64; 13], x: &Vector3<f64>, xdot: &Vector3<f64>, dq: &Vector4<f64>, dw: &Vector3<f64>) -> State {
+    let mut s = State::zeros();
+    s.rows_mut(0, 13).copy_from_slice(target);
+    let q_t = from_xyzw(&Vector4::new(target[6], target[7], target[8], target[9]));
+    let dq = from_xyzw(dq);
+    let q_c = q_t * dq;
+    let w_t = Vector3::new(target[10], target[11], target[12]);
+    let w_c = dw + cislunar::relative::target_to_chaser(&dq) * w_t;
+    s.fixed_rows_mut::<3>(idx::X).copy_from(x);
+    s.fixed_rows_mut::<3>(idx::XDOT).copy_from(xdot);
+    s.fixed_rows_mut::<4>(idx::Q_C).copy_from(&cislunar::attitude::to_xyzw(&q_c));
+    s.fixed_rows_mut::<3>(idx::W_C).copy_from(&w_c);
+    s
+}

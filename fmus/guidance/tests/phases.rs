@@ -1,0 +1,109 @@
+//! Phase NLPs of paper §5.1 solved from the default scenario: constraint Jacobians against finite differences,
+//! convergence, defects re-checked by an independent shot, path constraints on a dense re-propagation, and the
+//! ΔV next to Tables 1–2.
+
+mod common;
+
+use cislunar::plant::idx;
+use cislunar_guidance::guidance::{Config, Phase};
+use cislunar_guidance::nlp::{self, Nlp, SolveOptions};
+use cislunar_guidance::shooting;
+use cislunar_guidance::sqp::Problem;
+use nalgebra::{DVector, UnitQuaternion, Vector3};
+
+fn hp2() -> Vector3<f64> {
+    Vector3::new(-1000.0, 0.0, 0.0)
+}
+
+#[test]
+fn nlp_jacobians_match_finite_differences() {
+    let p = common::plant();
+    let s0 = common::state(&p, Vector3::new(3.0, -1.0, 200.0), Vector3::new(0.001, 0.0, -0.05), UnitQuaternion::from_euler_angles(0.02, -0.01, 0.03));
+    let cfg = Config::default();
+    for phase in [Phase::Closing, Phase::Final] {
+        let prob = cfg.phase_problem(phase, 0.0, &s0, 1800.0);
+        let mut nlp = Nlp::new(&p, &prob).unwrap();
+        let n = nlp.n();
+        let y = DVector::from_iterator(n, (0..n).map(|k| 0.1 * ((k as f64) * 1.7).sin()));
+        let e = nlp.eval(&y).unwrap();
+        for k in 0..n {
+            let h = 1e-3;
+            let mut yp = y.clone();
+            let mut ym = y.clone();
+            yp[k] += h;
+            ym[k] -= h;
+            let (ep, em) = (nlp.eval(&yp).unwrap(), nlp.eval(&ym).unwrap());
+            let fd_eq = (&ep.c_eq - &em.c_eq) / (2.0 * h);
+            let fd_in = (&ep.c_in - &em.c_in) / (2.0 * h);
+            let an_eq = e.j_eq.column(k);
+            let an_in = e.j_in.column(k);
+            let scale = 1.0 + fd_eq.amax();
+            assert!((&an_eq - &fd_eq).amax() < 1e-4 * scale, "{phase:?} eq column {k}: {an_eq} vs {fd_eq}");
+            let scale = 1.0 + fd_in.amax();
+            assert!((&an_in - &fd_in).amax() < 1e-4 * scale, "{phase:?} ineq column {k}: max diff {}", (&an_in - &fd_in).amax());
+        }
+    }
+}
+
+fn solve(phase: Phase, s0: &cislunar::plant::State, tof: f64) -> (nlp::Solution, nlp::PhaseProblem) {
+    let p = common::plant();
+    let cfg = Config::default();
+    let prob = cfg.phase_problem(phase, 0.0, s0, tof);
+    let t = std::time::Instant::now();
+    let mut opts = SolveOptions::default();
+    opts.sqp.verbose = std::env::var("SQP_VERBOSE").is_ok();
+    let sol = nlp::solve(&p, &prob, None, &opts).unwrap();
+    eprintln!(
+        "{phase:?}: converged {} feasible {} status {} cost {:.6e} dv {:.4} m/s, {} iterations, {} propagations, {} starts, defects {:?}, {:.2} s",
+        sol.converged, sol.feasible, sol.status, sol.cost, sol.dv, sol.iterations, sol.propagations, sol.starts, sol.defects, t.elapsed().as_secs_f64()
+    );
+    (sol, prob)
+}
+
+#[test]
+fn closing_reaches_hp3_aligned_and_synchronised() {
+    let p = common::plant();
+    let s0 = common::state(&p, hp2(), Vector3::zeros(), UnitQuaternion::from_euler_angles(0.05, -0.03, 0.08));
+    let (sol, prob) = solve(Phase::Closing, &s0, 3600.0);
+    assert!(sol.converged, "{sol:?}");
+    // Independent check: shoot the returned plan again and compare with the desired HP3 state.
+    let shot = shooting::propagate(&p, &prob.par, &sol.p, 0.0, &s0, &[], &nlp::shot_tolerances()).unwrap();
+    let (x_d, v_d) = nlp::desired(&p, 3600.0, &shot.s_f, &prob.terminal);
+    assert!((shot.s_f.fixed_rows::<3>(idx::X) - x_d).norm() < 1e-2);
+    assert!((shot.s_f.fixed_rows::<3>(idx::XDOT) - v_d).norm() < 1e-5);
+    let dq = cislunar::relative::delta_q(
+        &cislunar::attitude::from_xyzw(&shot.s_f.fixed_rows::<4>(idx::Q_T).into_owned()),
+        &cislunar::attitude::from_xyzw(&shot.s_f.fixed_rows::<4>(idx::Q_C).into_owned()),
+    );
+    assert!(cislunar::attitude::angle(&dq) < 1e-3, "attitude error {} rad", cislunar::attitude::angle(&dq));
+    // Table 2: 0.81 m/s for closing; the energy optimum here is of the same order.
+    assert!(sol.dv > 0.1 && sol.dv < 3.0, "closing ΔV {}", sol.dv);
+}
+
+#[test]
+fn final_translation_docks_inside_the_corridor_below_the_speed_limit() {
+    let p = common::plant();
+    let cfg = Config::default();
+    let hp3 = cfg.docking.on_axis(cfg.fas);
+    // HP3 in target axes → LVLH: target z_B = −R-bar, x_B = V-bar, so (x, y, z)_B = (x, −y, −z)_LVLH.
+    let s0 = common::state(&p, Vector3::new(hp3[0], -hp3[1], -hp3[2]), Vector3::zeros(), UnitQuaternion::identity());
+    let (sol, prob) = solve(Phase::Final, &s0, 3600.0);
+    assert!(sol.converged, "{sol:?}");
+    let fr: Vec<f64> = (1..200).map(|k| k as f64 / 200.0).collect();
+    let shot = shooting::propagate(&p, &prob.par, &sol.p, 0.0, &s0, &fr, &nlp::shot_tolerances()).unwrap();
+    let mut vmax: f64 = 0.0;
+    for (_, s, _) in &shot.samples {
+        let q_t = cislunar::attitude::from_xyzw(&s.fixed_rows::<4>(idx::Q_T).into_owned());
+        let x = s.fixed_rows::<3>(idx::X).into_owned();
+        let w_i = q_t * s.fixed_rows::<3>(idx::W_T).into_owned();
+        let vb = q_t.inverse() * (s.fixed_rows::<3>(idx::XDOT) - w_i.cross(&x));
+        vmax = vmax.max(vb.norm());
+        let e = q_t.inverse() * x - cfg.docking.on_axis(0.0);
+        let a = cfg.docking.axis_t;
+        let lateral = (e - a * a.dot(&e)).norm();
+        assert!(lateral < 1.05 * cfg.corridor, "lateral {lateral} m");
+    }
+    eprintln!("final translation: max speed {vmax:.4} m/s");
+    assert!(vmax <= 0.1 * 1.02, "speed {vmax}");
+    assert!(sol.dv > 0.05 && sol.dv < 0.5, "final ΔV {}", sol.dv);
+}

@@ -1,0 +1,682 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="RendezvousGuidance"
+  guid="{18f00c4b-b013-8117-bb6f-3df8ed4ed3fe}"
+  description="Energy-optimal 6-DOF direct guidance and control (SQP, FER4BP shooting), closed loop on navigation estimates, Colagrossi et al. 2021 sections 3 and 5.1"
+  generationTool="cislunar-gnc fmi2 export layer 0.1.0"
+  variableNamingConvention="structured">
+  <CoSimulation
+    modelIdentifier="RendezvousGuidance"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logInfo" description="Informational messages from the model and the FMI layer"/>
+    <Category name="logStatusWarning" description="Messages reported with fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages reported with fmi2Discard (always logged)"/>
+    <Category name="logStatusError" description="Messages reported with fmi2Error (always logged)"/>
+    <Category name="logStatusFatal" description="Messages reported with fmi2Fatal (always logged)"/>
+    <Category name="logAll" description="All categories above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="7200.0" stepSize="1.0"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="epoch" valueReference="0" description="scenario epoch at t = 0, TDB seconds past J2000" causality="parameter" variability="fixed">
+      <Real unit="s" start="852033600.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="ephemeris_file" valueReference="1" description="SPK type-2 kernel path; empty = bundled DE421 excerpt" causality="parameter" variability="fixed">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="target.mass" valueReference="2" description="mass" causality="parameter" variability="fixed">
+      <Real unit="kg" start="40000.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="target.inertia.xx" valueReference="3" description="inertia tensor component J_xx, body axes" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="1386666.6666666667"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="target.inertia.yy" valueReference="4" description="inertia tensor component J_yy, body axes" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="1386666.6666666667"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="target.inertia.zz" valueReference="5" description="inertia tensor component J_zz, body axes" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="106666.66666666667"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="target.inertia.xy" valueReference="6" description="inertia tensor component J_xy, body axes" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="target.inertia.xz" valueReference="7" description="inertia tensor component J_xz, body axes" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="target.inertia.yz" valueReference="8" description="inertia tensor component J_yz, body axes" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="target.srp.area" valueReference="9" description="cannonball SRP area" causality="parameter" variability="fixed">
+      <Real unit="m2" start="400.0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="target.srp.cr" valueReference="10" description="SRP reflectivity coefficient C_R" causality="parameter" variability="fixed">
+      <Real start="1.3"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="target.srp.cp[1]" valueReference="11" description="centre of pressure relative to the centre of mass, body axes" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="target.srp.cp[2]" valueReference="12" description="centre of pressure relative to the centre of mass, body axes" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="target.srp.cp[3]" valueReference="13" description="centre of pressure relative to the centre of mass, body axes" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="chaser.mass" valueReference="14" description="mass" causality="parameter" variability="fixed">
+      <Real unit="kg" start="10000.0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="chaser.inertia.xx" valueReference="15" description="inertia tensor component J_xx, body axes" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="37500.0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="chaser.inertia.yy" valueReference="16" description="inertia tensor component J_yy, body axes" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="37500.0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="chaser.inertia.zz" valueReference="17" description="inertia tensor component J_zz, body axes" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="15000.0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="chaser.inertia.xy" valueReference="18" description="inertia tensor component J_xy, body axes" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="chaser.inertia.xz" valueReference="19" description="inertia tensor component J_xz, body axes" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="chaser.inertia.yz" valueReference="20" description="inertia tensor component J_yz, body axes" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="chaser.srp.area" valueReference="21" description="cannonball SRP area" causality="parameter" variability="fixed">
+      <Real unit="m2" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="chaser.srp.cr" valueReference="22" description="SRP reflectivity coefficient C_R" causality="parameter" variability="fixed">
+      <Real start="1.3"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="chaser.srp.cp[1]" valueReference="23" description="centre of pressure relative to the centre of mass, body axes" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="chaser.srp.cp[2]" valueReference="24" description="centre of pressure relative to the centre of mass, body axes" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="chaser.srp.cp[3]" valueReference="25" description="centre of pressure relative to the centre of mass, body axes" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="phase.sequence" valueReference="26" description="phases in order: 1 close range continuous, 2 closing, 3 final translation, 4 impulsive close range" causality="parameter" variability="fixed">
+      <String start="2,3"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="tof.phase1" valueReference="27" description="time of flight of the phase" causality="parameter" variability="fixed">
+      <Real unit="s" start="36000.0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="tof.phase2" valueReference="28" description="time of flight of the phase" causality="parameter" variability="fixed">
+      <Real unit="s" start="3600.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="tof.phase3" valueReference="29" description="time of flight of the phase" causality="parameter" variability="fixed">
+      <Real unit="s" start="3600.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="tof.phase4" valueReference="30" description="time of flight of the phase" causality="parameter" variability="fixed">
+      <Real unit="s" start="72000.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="hp2.x_lvlh[1]" valueReference="31" description="HP2 (end of phases 1 and 4), LVLH position" causality="parameter" variability="fixed">
+      <Real unit="m" start="-1000.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="hp2.x_lvlh[2]" valueReference="32" description="HP2 (end of phases 1 and 4), LVLH position" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="hp2.x_lvlh[3]" valueReference="33" description="HP2 (end of phases 1 and 4), LVLH position" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="hp2.v_lvlh[1]" valueReference="34" description="HP2 velocity seen in LVLH" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="hp2.v_lvlh[2]" valueReference="35" description="HP2 velocity seen in LVLH" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="hp2.v_lvlh[3]" valueReference="36" description="HP2 velocity seen in LVLH" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="dock.port_target[1]" valueReference="37" description="docking port on the target, target body axes" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="dock.port_target[2]" valueReference="38" description="docking port on the target, target body axes" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="dock.port_target[3]" valueReference="39" description="docking port on the target, target body axes" causality="parameter" variability="fixed">
+      <Real unit="m" start="-10.0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="dock.port_chaser[1]" valueReference="40" description="docking port on the chaser, chaser body axes" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="dock.port_chaser[2]" valueReference="41" description="docking port on the chaser, chaser body axes" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="dock.port_chaser[3]" valueReference="42" description="docking port on the chaser, chaser body axes" causality="parameter" variability="fixed">
+      <Real unit="m" start="3.0"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="dock.axis[1]" valueReference="43" description="docking axis, target body axes, from the target port towards the chaser" causality="parameter" variability="fixed">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="dock.axis[2]" valueReference="44" description="docking axis, target body axes, from the target port towards the chaser" causality="parameter" variability="fixed">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="dock.axis[3]" valueReference="45" description="docking axis, target body axes, from the target port towards the chaser" causality="parameter" variability="fixed">
+      <Real start="-1.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="fas" valueReference="46" description="final-approach sphere: HP3 puts the chaser port this far from the target port along the docking axis" causality="parameter" variability="fixed">
+      <Real unit="m" start="200.0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="v_max" valueReference="47" description="speed limit inside the FAS (final-translation path constraint)" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="corridor" valueReference="48" description="final-translation corridor radius about the docking axis" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="replan" valueReference="49" description="replanning interval of the closed loop" causality="parameter" variability="fixed">
+      <Real unit="s" start="120.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="min_horizon" valueReference="50" description="no replanning when less than this remains of a phase" causality="parameter" variability="fixed">
+      <Real unit="s" start="30.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="cam.factor" valueReference="51" description="CAM when the speed or corridor limit is exceeded by this factor" causality="parameter" variability="fixed">
+      <Real start="1.5"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="cam.dv" valueReference="52" description="CAM impulse away from the target (after cancelling the relative velocity)" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0.2"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="cam.miss" valueReference="53" description="CAM when a final-translation replan fails and the last plan misses the port by more" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="seed" valueReference="54" description="seed of the random multi-start guesses" causality="parameter" variability="fixed">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="attitude_constraint" valueReference="55" description="terminal attitude constraint: 0 scalar H = 1 - dq_e4^2 (paper 3.1.4), 1 vector dq_e,v = 0" causality="parameter" variability="fixed">
+      <Integer start="0" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="poly_degree" valueReference="56" description="degree of the translational polynomial (eq. 22), 0..3" causality="parameter" variability="fixed">
+      <Integer start="2"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="fourier_order" valueReference="57" description="order of the rotational Fourier series (eq. 23), 0..4" causality="parameter" variability="fixed">
+      <Integer start="4"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="bound_nodes" valueReference="58" description="nodes of the control bounds -1 &lt;= u &lt;= 1" causality="parameter" variability="fixed">
+      <Integer start="11"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="path_nodes" valueReference="59" description="nodes of the path constraints (speed, corridor)" causality="parameter" variability="fixed">
+      <Integer start="12"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="starts" valueReference="60" description="extra seeded random starts when a solve fails" causality="parameter" variability="fixed">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="max_iter" valueReference="61" description="SQP iteration limit per start" causality="parameter" variability="fixed">
+      <Integer start="60"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="a_max" valueReference="62" description="translational control scale (eq. 17)" causality="parameter" variability="fixed">
+      <Real unit="m/s2" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="alpha_max" valueReference="63" description="rotational control scale (eq. 17)" causality="parameter" variability="fixed">
+      <Real unit="rad/s2" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="nav.source" valueReference="64" description="relative state used: 0 truth inputs, 1 navigation estimate, 2 estimate within nav.range else truth" causality="parameter" variability="fixed">
+      <Integer start="2" min="0" max="2"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="nav.range" valueReference="65" description="range below which nav.source = 2 uses the vision estimate" causality="parameter" variability="fixed">
+      <Real unit="m" start="250.0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="target.r[1]" valueReference="66" description="target position, MCI" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="target.r[2]" valueReference="67" description="target position, MCI" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="target.r[3]" valueReference="68" description="target position, MCI" causality="input" variability="continuous">
+      <Real unit="m" start="-70000000.0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="target.v[1]" valueReference="69" description="target velocity, MCI" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="target.v[2]" valueReference="70" description="target velocity, MCI" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="target.v[3]" valueReference="71" description="target velocity, MCI" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="target.q[1]" valueReference="72" description="target q_IB, scalar last" causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="target.q[2]" valueReference="73" description="target q_IB, scalar last" causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="target.q[3]" valueReference="74" description="target q_IB, scalar last" causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="target.q[4]" valueReference="75" description="target q_IB, scalar last" causality="input" variability="continuous">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="target.w[1]" valueReference="76" description="target body rate" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="target.w[2]" valueReference="77" description="target body rate" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="target.w[3]" valueReference="78" description="target body rate" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="est.x[1]" valueReference="79" description="navigation estimate of x = r_C - r_T, MCI" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="est.x[2]" valueReference="80" description="navigation estimate of x = r_C - r_T, MCI" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="est.x[3]" valueReference="81" description="navigation estimate of x = r_C - r_T, MCI" causality="input" variability="continuous">
+      <Real unit="m" start="-200.0"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="est.xdot[1]" valueReference="82" description="navigation estimate of xdot, MCI" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="est.xdot[2]" valueReference="83" description="navigation estimate of xdot, MCI" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="est.xdot[3]" valueReference="84" description="navigation estimate of xdot, MCI" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="est.dq[1]" valueReference="85" description="navigation estimate of dq = q_T^-1 q_C, scalar last" causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="est.dq[2]" valueReference="86" description="navigation estimate of dq = q_T^-1 q_C, scalar last" causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="est.dq[3]" valueReference="87" description="navigation estimate of dq = q_T^-1 q_C, scalar last" causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="est.dq[4]" valueReference="88" description="navigation estimate of dq = q_T^-1 q_C, scalar last" causality="input" variability="continuous">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="est.dw[1]" valueReference="89" description="navigation estimate of dw_C, chaser axes" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="est.dw[2]" valueReference="90" description="navigation estimate of dw_C, chaser axes" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="est.dw[3]" valueReference="91" description="navigation estimate of dw_C, chaser axes" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="truth.x[1]" valueReference="92" description="true x (guidance-only runs, nav.source 0/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="truth.x[2]" valueReference="93" description="true x (guidance-only runs, nav.source 0/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="truth.x[3]" valueReference="94" description="true x (guidance-only runs, nav.source 0/2)" causality="input" variability="continuous">
+      <Real unit="m" start="-200.0"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="truth.xdot[1]" valueReference="95" description="true xdot" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="truth.xdot[2]" valueReference="96" description="true xdot" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="truth.xdot[3]" valueReference="97" description="true xdot" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="truth.dq[1]" valueReference="98" description="true dq" causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="truth.dq[2]" valueReference="99" description="true dq" causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="truth.dq[3]" valueReference="100" description="true dq" causality="input" variability="continuous">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="truth.dq[4]" valueReference="101" description="true dq" causality="input" variability="continuous">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="truth.dw[1]" valueReference="102" description="true dw_C" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="truth.dw[2]" valueReference="103" description="true dw_C" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="truth.dw[3]" valueReference="104" description="true dw_C" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="u.a[1]" valueReference="105" description="commanded chaser acceleration, MCI (held over the next step)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="u.a[2]" valueReference="106" description="commanded chaser acceleration, MCI (held over the next step)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="u.a[3]" valueReference="107" description="commanded chaser acceleration, MCI (held over the next step)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="u.alpha[1]" valueReference="108" description="commanded chaser angular acceleration, chaser body axes" causality="output" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="u.alpha[2]" valueReference="109" description="commanded chaser angular acceleration, chaser body axes" causality="output" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="u.alpha[3]" valueReference="110" description="commanded chaser angular acceleration, chaser body axes" causality="output" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="u.dv[1]" valueReference="111" description="latest commanded impulse, MCI" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="u.dv[2]" valueReference="112" description="latest commanded impulse, MCI" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="u.dv[3]" valueReference="113" description="latest commanded impulse, MCI" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="u.dv_count" valueReference="114" description="impulse counter (the plant applies u.dv when it changes)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="phase" valueReference="115" description="current phase: 1..4 as phase.sequence, 0 sequence done, 5 after a CAM" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="status" valueReference="116" description="0 ok, 1 last solve failed (last good plan kept), 2 CAM commanded, 3 done" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="solver.iterations" valueReference="117" description="SQP iterations of the last solve" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="solver.solves" valueReference="118" description="solves so far" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="solver.failures" valueReference="119" description="failed solves so far" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="plan.cost" valueReference="120" description="energy cost 1/2 int u^T u dt of the current plan (eq. 21, normalised u)" causality="output" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="plan.dv" valueReference="121" description="delta-v int |a| dt of the current plan" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="dv.impulses" valueReference="122" description="sum of the commanded impulse magnitudes" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="nav.used" valueReference="123" description="the last step planned from the navigation estimate (false: truth)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="pred.x[1]" valueReference="124" description="predicted x at the end of the current plan, MCI" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="pred.x[2]" valueReference="125" description="predicted x at the end of the current plan, MCI" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="pred.x[3]" valueReference="126" description="predicted x at the end of the current plan, MCI" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="pred.xdot[1]" valueReference="127" description="predicted xdot at the end of the current plan, MCI" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="pred.xdot[2]" valueReference="128" description="predicted xdot at the end of the current plan, MCI" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="pred.xdot[3]" valueReference="129" description="predicted xdot at the end of the current plan, MCI" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="pred.dq[1]" valueReference="130" description="predicted dq at the end of the current plan" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="pred.dq[2]" valueReference="131" description="predicted dq at the end of the current plan" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="pred.dq[3]" valueReference="132" description="predicted dq at the end of the current plan" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="pred.dq[4]" valueReference="133" description="predicted dq at the end of the current plan" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="dock.err_pos" valueReference="134" description="port-to-port distance from the relative state used" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="dock.err_vel" valueReference="135" description="port-to-port relative speed" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="dock.err_att" valueReference="136" description="attitude error angle of dq from the docking attitude (aligned)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="106" dependencies="" dependenciesKind=""/>
+      <Unknown index="107" dependencies="" dependenciesKind=""/>
+      <Unknown index="108" dependencies="" dependenciesKind=""/>
+      <Unknown index="109" dependencies="" dependenciesKind=""/>
+      <Unknown index="110" dependencies="" dependenciesKind=""/>
+      <Unknown index="111" dependencies="" dependenciesKind=""/>
+      <Unknown index="112" dependencies="" dependenciesKind=""/>
+      <Unknown index="113" dependencies="" dependenciesKind=""/>
+      <Unknown index="114" dependencies="" dependenciesKind=""/>
+      <Unknown index="115" dependencies="" dependenciesKind=""/>
+      <Unknown index="116" dependencies="" dependenciesKind=""/>
+      <Unknown index="117" dependencies="" dependenciesKind=""/>
+      <Unknown index="118" dependencies="" dependenciesKind=""/>
+      <Unknown index="119" dependencies="" dependenciesKind=""/>
+      <Unknown index="120" dependencies="" dependenciesKind=""/>
+      <Unknown index="121" dependencies="" dependenciesKind=""/>
+      <Unknown index="122" dependencies="" dependenciesKind=""/>
+      <Unknown index="123" dependencies="" dependenciesKind=""/>
+      <Unknown index="124" dependencies="" dependenciesKind=""/>
+      <Unknown index="125" dependencies="" dependenciesKind=""/>
+      <Unknown index="126" dependencies="" dependenciesKind=""/>
+      <Unknown index="127" dependencies="" dependenciesKind=""/>
+      <Unknown index="128" dependencies="" dependenciesKind=""/>
+      <Unknown index="129" dependencies="" dependenciesKind=""/>
+      <Unknown index="130" dependencies="" dependenciesKind=""/>
+      <Unknown index="131" dependencies="" dependenciesKind=""/>
+      <Unknown index="132" dependencies="" dependenciesKind=""/>
+      <Unknown index="133" dependencies="" dependenciesKind=""/>
+      <Unknown index="134" dependencies="" dependenciesKind=""/>
+      <Unknown index="135" dependencies="" dependenciesKind=""/>
+      <Unknown index="136" dependencies="" dependenciesKind=""/>
+      <Unknown index="137" dependencies="" dependenciesKind=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
