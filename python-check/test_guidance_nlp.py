@@ -1,8 +1,8 @@
 """Issue 5 (guidance): the harness's energy-optimal 6-DOF NLP solution vs an independent
 scipy SLSQP solve of the same NLP on an independent numpy propagation.
 
-``<repo>/target/release/harness guidance nlp --phase closing --out <tmp>`` (or
-``$HARNESS_BIN``) writes ``<tmp>/problem.json``: the problem (epoch, t_f, the 26-element
+``<repo>/target/release/harness --runs-dir <tmp> guidance nlp --phase closing --name nlp`` (or
+``$HARNESS_BIN``) writes ``<tmp>/nlp/problem.json``: the problem (epoch, t_f, the 26-element
 initial state, spacecraft, force switches, ephemeris file, parametrisation, terminal
 conditions, bound nodes, speed path constraint) and the Rust solution ``result`` (p, cost,
 dv, iterations, status, con_violation). A missing binary or subcommand is a FAILURE.
@@ -59,9 +59,9 @@ def problem_json(tmp_path_factory):
         pytest.fail(f"{HARNESS} not found: {BUILD}", pytrace=False)
     out = tmp_path_factory.mktemp("guidance_nlp")
     t = time.perf_counter()
-    p = subprocess.run([str(HARNESS), "guidance", "nlp", "--phase", "closing", "--out", str(out)],
+    p = subprocess.run([str(HARNESS), "--runs-dir", str(out), "guidance", "nlp", "--phase", "closing", "--name", "nlp"],
                        capture_output=True, text=True, timeout=180)
-    f = out / "problem.json"
+    f = out / "nlp" / "problem.json"
     if p.returncode != 0 or not f.is_file():
         pytest.fail(f"`harness guidance nlp --phase closing` failed (rc {p.returncode}; "
                     f"{BUILD} with the guidance subcommand):\n{p.stderr[-2000:]}{p.stdout[-1000:]}",

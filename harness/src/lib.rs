@@ -7,6 +7,7 @@
 
 pub mod campaign;
 pub mod fmi;
+pub mod guidance_nlp;
 pub mod master;
 pub mod orbit_run;
 pub mod plot;

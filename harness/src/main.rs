@@ -37,6 +37,11 @@ enum Command {
         #[command(subcommand)]
         what: harness::design::cli::Design,
     },
+    /// Guidance NLPs of paper §3.1 / §5.1 solved on their own (problem and solution files).
+    Guidance {
+        #[command(subcommand)]
+        what: harness::guidance_nlp::GuidanceCmd,
+    },
     /// Monte Carlo campaigns through the Gauss-Seidel master (paper §5.2.6–5.2.8).
     Campaign {
         #[command(subcommand)]
@@ -52,6 +57,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::Design { what } => harness::design::cli::main(what, &cli.runs_dir),
+        Command::Guidance { what } => harness::guidance_nlp::main(what, &cli.runs_dir),
         Command::Campaign { what } => harness::campaign::cli::main(what, &cli.fmu_dir, &cli.runs_dir),
         Command::Run { name, periods, step } => {
             if !(periods > 0.0 && step > 0.0) {
