@@ -1,5 +1,6 @@
 //! `harness campaign …` subcommands.
 
+use super::approach::{self, approach_command, ApproachCampaign};
 use super::{default_system_file, nav_command, NavCampaign, Sweep};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -33,27 +34,42 @@ pub enum Campaign {
         #[arg(long)]
         record: Option<PathBuf>,
     },
+    /// Closed-loop closing and final translation with all four FMUs (paper §5.1.3, Table 2, Figs. 11–12;
+    /// issue 5): docking errors, |v| inside the FAS, exchanged angular momentum, per-phase ΔV. Results in
+    /// `<runs-dir>/<name>/`.
+    Approach {
+        /// Run name (alias --out).
+        #[arg(long, alias = "out", default_value = "approach")]
+        name: String,
+        /// Monte Carlo runs.
+        #[arg(long, default_value_t = 50)]
+        runs: usize,
+        /// Master seed (markers, pixel noise and initial estimate errors of run r derive from it and r).
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Worker threads (default: all cores). Results do not depend on it.
+        #[arg(long)]
+        threads: Option<usize>,
+        /// System file (JSON).
+        #[arg(long, default_value_os_t = approach::default_system_file())]
+        system: PathBuf,
+        /// Also write run 0's guidance inputs/outputs (guidance_io.csv) and parameters into this folder.
+        #[arg(long)]
+        record: Option<PathBuf>,
+    },
 }
 
-pub fn main(what: Campaign, fmu_dir: &Path, runs_dir: &Path) -> ExitCode {
-    let Campaign::Nav { name, runs, seed, sweep, threads, duration, system, record } = what;
-    if runs == 0 || duration.is_some_and(|d| !(d > 0.0)) {
-        eprintln!("error: --runs must be >= 1 and --duration > 0");
-        return ExitCode::FAILURE;
+/// Builds the global thread pool of `--threads`.
+fn threads(n: Option<usize>) -> Result<(), String> {
+    match n {
+        Some(n) => rayon::ThreadPoolBuilder::new().num_threads(n).build_global().map_err(|e| format!("--threads {n}: {e}")),
+        None => Ok(()),
     }
-    if let Some(n) = threads {
-        if let Err(e) = rayon::ThreadPoolBuilder::new().num_threads(n).build_global() {
-            eprintln!("error: --threads {n}: {e}");
-            return ExitCode::FAILURE;
-        }
-    }
-    let name = name.unwrap_or_else(|| match sweep {
-        None => "nav".into(),
-        Some(Sweep::Sigma) => "nav_sigma".into(),
-        Some(Sweep::Markers) => "nav_markers".into(),
-    });
-    let out = runs_dir.join(&name);
-    match nav_command(&system, fmu_dir, &out, &NavCampaign { runs, seed, duration, record }, sweep) {
+}
+
+/// Prints a campaign's text or error.
+fn report(name: &str, r: Result<String, Box<dyn std::error::Error + Send + Sync>>) -> ExitCode {
+    match r {
         Ok(text) => {
             println!("campaign '{name}': {text}");
             ExitCode::SUCCESS
@@ -61,6 +77,38 @@ pub fn main(what: Campaign, fmu_dir: &Path, runs_dir: &Path) -> ExitCode {
         Err(e) => {
             eprintln!("error: campaign '{name}': {e}");
             ExitCode::FAILURE
+        }
+    }
+}
+
+pub fn main(what: Campaign, fmu_dir: &Path, runs_dir: &Path) -> ExitCode {
+    match what {
+        Campaign::Nav { name, runs, seed, sweep, threads: n, duration, system, record } => {
+            if runs == 0 || duration.is_some_and(|d| !(d > 0.0)) {
+                eprintln!("error: --runs must be >= 1 and --duration > 0");
+                return ExitCode::FAILURE;
+            }
+            if let Err(e) = threads(n) {
+                eprintln!("error: {e}");
+                return ExitCode::FAILURE;
+            }
+            let name = name.unwrap_or_else(|| match sweep {
+                None => "nav".into(),
+                Some(Sweep::Sigma) => "nav_sigma".into(),
+                Some(Sweep::Markers) => "nav_markers".into(),
+            });
+            report(&name, nav_command(&system, fmu_dir, &runs_dir.join(&name), &NavCampaign { runs, seed, duration, record }, sweep))
+        }
+        Campaign::Approach { name, runs, seed, threads: n, system, record } => {
+            if runs == 0 {
+                eprintln!("error: --runs must be >= 1");
+                return ExitCode::FAILURE;
+            }
+            if let Err(e) = threads(n) {
+                eprintln!("error: {e}");
+                return ExitCode::FAILURE;
+            }
+            report(&name, approach_command(&system, fmu_dir, &runs_dir.join(&name), &ApproachCampaign { runs, seed, record }))
         }
     }
 }

@@ -1,4 +1,5 @@
-//! Fig. 14 (each run thin, the run mean thick) and the Fig. 15/16 sweep figures (one mean curve per point).
+//! Fig. 14 (each run thin, the run mean thick), the Fig. 15/16 sweep figures (one mean curve per point), and the
+//! approach campaign's Figs. 11–12.
 
 use super::PointSummary;
 use plotters::prelude::*;
@@ -8,33 +9,70 @@ type Res = Result<(), Box<dyn std::error::Error + Send + Sync>>;
 
 const COLORS: [RGBColor; 6] = [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189), RGBColor(255, 127, 14), RGBColor(23, 190, 207)];
 
-/// One log-scale time-series chart: thin grey `thin` curves and labelled `thick` curves.
-fn chart(path: &Path, caption: &str, ylabel: &str, t: &[f64], thin: &[Vec<f64>], thick: &[(String, Vec<f64>)]) -> Res {
+/// Curves of (x, y) points.
+type Curve = Vec<(f64, f64)>;
+
+fn bounds<'a>(v: impl Iterator<Item = &'a f64>) -> (f64, f64) {
+    v.filter(|x| x.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(*x), b.max(*x)))
+}
+
+/// One chart on axes `x` × `y`: thin grey `thin` curves and labelled `thick` curves.
+fn plot<Y>(path: &Path, caption: &str, labels: (&str, &str), x: std::ops::Range<f64>, y: Y, thin: &[Curve], thick: &[(String, Curve)]) -> Res
+where
+    Y: plotters::coord::ranged1d::AsRangedCoord<Value = f64>,
+    Y::CoordDescType: plotters::coord::ranged1d::ValueFormatter<f64>,
+{
     let root = BitMapBackend::new(path, (1000, 600)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let all = thin.iter().flatten().chain(thick.iter().flat_map(|c| c.1.iter())).filter(|v| **v > 0.0 && v.is_finite());
-    let (lo, hi) = all.fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(*v), b.max(*v)));
-    let (lo, hi) = (lo.max(hi * 1e-6) * 0.8, hi * 1.2);
-    let mut c = ChartBuilder::on(&root)
-        .caption(caption, ("sans-serif", 22))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(t[0]..*t.last().expect("samples"), (lo..hi).log_scale())
-        .map_err(|e| e.to_string())?;
-    c.configure_mesh().x_desc("time from 200 m, s").y_desc(ylabel).draw().map_err(|e| e.to_string())?;
+    let mut c = ChartBuilder::on(&root).caption(caption, ("sans-serif", 22)).margin(12).x_label_area_size(40).y_label_area_size(70).build_cartesian_2d(x, y).map_err(|e| e.to_string())?;
+    c.configure_mesh().x_desc(labels.0).y_desc(labels.1).draw().map_err(|e| e.to_string())?;
     for s in thin {
-        c.draw_series(LineSeries::new(t.iter().zip(s).filter(|(_, v)| **v > 0.0).map(|(a, b)| (*a, *b)), RGBColor(190, 190, 190).stroke_width(1))).map_err(|e| e.to_string())?;
+        c.draw_series(LineSeries::new(s.iter().copied(), RGBColor(190, 190, 190).stroke_width(1))).map_err(|e| e.to_string())?;
     }
     for (k, (label, s)) in thick.iter().enumerate() {
         let col = COLORS[k % COLORS.len()];
-        c.draw_series(LineSeries::new(t.iter().zip(s).filter(|(_, v)| **v > 0.0).map(|(a, b)| (*a, *b)), col.stroke_width(2)))
+        c.draw_series(LineSeries::new(s.iter().copied(), col.stroke_width(2)))
             .map_err(|e| e.to_string())?
             .label(label.as_str())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2)));
     }
     c.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(|e| e.to_string())?;
     root.present().map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+/// One log-scale time-series chart of the positive values of `thin` and `thick`.
+fn chart(path: &Path, caption: &str, ylabel: &str, t: &[f64], thin: &[Vec<f64>], thick: &[(String, Vec<f64>)]) -> Res {
+    let positive = |s: &[f64]| t.iter().zip(s).filter(|(_, v)| **v > 0.0).map(|(a, b)| (*a, *b)).collect::<Curve>();
+    let thin: Vec<Curve> = thin.iter().map(|s| positive(s)).collect();
+    let thick: Vec<(String, Curve)> = thick.iter().map(|(l, s)| (l.clone(), positive(s))).collect();
+    let (lo, hi) = bounds(thin.iter().chain(thick.iter().map(|c| &c.1)).flatten().map(|p| &p.1));
+    let (lo, hi) = (lo.max(hi * 1e-6) * 0.8, hi * 1.2);
+    plot(path, caption, ("time from 200 m, s", ylabel), t[0]..*t.last().expect("samples"), (lo..hi).log_scale(), &thin, &thick)
+}
+
+/// A linear chart of `thin` and `thick`, axes padded by 5 %.
+fn linear(path: &Path, caption: &str, labels: (&str, &str), thin: &[Curve], thick: &[(String, Curve)]) -> Res {
+    let all = || thin.iter().chain(thick.iter().map(|c| &c.1)).flatten();
+    let pad = |(a, b): (f64, f64)| (a - 0.05 * (b - a).max(1e-9), b + 0.05 * (b - a).max(1e-9));
+    let ((x0, x1), (y0, y1)) = (pad(bounds(all().map(|p| &p.0))), pad(bounds(all().map(|p| &p.1))));
+    plot(path, caption, labels, x0..x1, y0..y1, thin, thick)
+}
+
+/// Fig. 11 (relative trajectory in LVLH, V-bar × R-bar, with the FAS) and Fig. 12 (range and speed against time,
+/// with the 10 cm/s limit): every run thin, run 0 thick.
+pub fn approach(dir: &Path, step: f64, runs: &[super::approach::ApproachSeries]) -> Res {
+    let n = runs.len();
+    let traj = |r: &super::approach::ApproachSeries| r.x_lvlh.iter().map(|x| (x[0], x[2])).collect::<Curve>();
+    let fas: Curve = (0..=180).map(|k| (k as f64 * std::f64::consts::TAU / 180.0).sin_cos()).map(|(s, c)| (200.0 * c, 200.0 * s)).collect();
+    let all: Vec<Curve> = runs.iter().map(traj).collect();
+    linear(&dir.join("fig11_trajectory_lvlh.png"), &format!("Fig. 11: closing and final translation in LVLH, {n} runs"), ("V-bar x, m", "R-bar z, m"), &all, &[("run 0".into(), traj(&runs[0])), ("FAS, 200 m".into(), fas)])?;
+    let series = |f: &dyn Fn(&super::approach::ApproachSeries, usize) -> f64| runs.iter().map(|r| (0..r.range.len()).map(|i| (i as f64 * step, f(r, i))).collect::<Curve>()).collect::<Vec<_>>();
+    let range = series(&|r, i| r.range[i]);
+    linear(&dir.join("fig12a_range.png"), &format!("Fig. 12: range, {n} runs"), ("time from HP2, s", "range, m"), &range, &[("run 0".into(), range[0].clone())])?;
+    let speed = series(&|r, i| (r.v_lvlh[i][0].powi(2) + r.v_lvlh[i][1].powi(2) + r.v_lvlh[i][2].powi(2)).sqrt());
+    let t_end = speed[0].last().map_or(0.0, |p| p.0);
+    linear(&dir.join("fig12b_speed.png"), &format!("Fig. 12: speed in LVLH, {n} runs"), ("time from HP2, s", "|v|, m/s"), &speed, &[("run 0".into(), speed[0].clone()), ("10 cm/s limit inside the FAS".into(), vec![(0.0, 0.1), (t_end, 0.1)])])?;
     Ok(())
 }
 

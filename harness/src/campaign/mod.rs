@@ -11,8 +11,10 @@
 //! Per run r (0-based) with master seed s: markers drawn with `markers.seed = 100000 s + r`, pixel noise ChaCha8
 //! `seed_from_u64(s)` stream r, initial estimate = truth + N(0, P0 of eq. 33) from ChaCha8
 //! `seed_from_u64(s ^ INIT_SALT)` stream r. Runs are independent and collected in order, so results are
-//! bit-identical on any number of threads; sweep points reuse the same seeds.
+//! bit-identical on any number of threads; sweep points reuse the same seeds. The closed-loop approach with the
+//! guidance FMU is in [`approach`].
 
+pub mod approach;
 pub mod cli;
 pub mod figures;
 pub mod stats;
@@ -98,7 +100,7 @@ pub struct PointSummary {
     pub series: Vec<RunSeries>,
 }
 
-fn reals<const N: usize>(m: &mut Member, name: &str) -> Result<[f64; N], Box<dyn std::error::Error + Send + Sync>> {
+pub(crate) fn reals<const N: usize>(m: &mut Member, name: &str) -> Result<[f64; N], Box<dyn std::error::Error + Send + Sync>> {
     let names: Vec<String> = (1..=N).map(|k| format!("{name}[{k}]")).collect();
     let refs: Vec<&str> = names.iter().map(String::as_str).collect();
     let vrs = m.fmu.vrs(&refs)?;
@@ -112,7 +114,7 @@ fn vec_params(name: &str, x: &[f64]) -> Vec<(String, Value)> {
 
 /// The target attitude at t = 0 whose body axes are LVLH turned 180° about V-bar (z_B = −R-bar, towards zenith),
 /// from a probe instance of the dynamics FMU.
-fn target_attitude(plan: &Plan) -> Result<[f64; 4], Box<dyn std::error::Error + Send + Sync>> {
+pub(crate) fn target_attitude(plan: &Plan) -> Result<[f64; 4], Box<dyn std::error::Error + Send + Sync>> {
     let d = plan.index("dynamics")?;
     let mut m = Member { name: "probe".into(), fmu: plan.fmus[d].clone(), inst: plan.fmus[d].instantiate("probe", false)? };
     m.inst.setup_experiment(None, 0.0, None)?;
@@ -135,51 +137,63 @@ fn p0_sigmas() -> [f64; 4] {
     [p[0].sqrt(), p[1].sqrt(), 2.0 * p[2].sqrt(), p[3].sqrt()]
 }
 
-/// Variables recorded for the python-check replay: every navigation input, and these outputs.
-const RECORDED_OUTPUTS: [&str; 4] = ["est.x", "est.xdot", "est.dq", "est.dw"];
+/// Navigation outputs recorded for the python-check replay (with every navigation input).
+const NAV_RECORDED_OUTPUTS: [&str; 4] = ["est.x", "est.xdot", "est.dq", "est.dw"];
 
-struct Recorder {
+/// Records one FMU's inputs and selected outputs for a python replay: `<stem>_io.csv` (`time` and the variable
+/// names; one row after initialisation and one after each step; integers and booleans as integers) and
+/// `<stem>_parameters.json` (every parameter set on the FMU).
+pub(crate) struct Recorder {
+    stem: &'static str,
     names: Vec<String>,
     real: Vec<(usize, u32)>,
+    integer: Vec<(usize, u32)>,
     boolean: Vec<(usize, u32)>,
     rows: Vec<Vec<String>>,
 }
 
 impl Recorder {
-    fn new(fmu: &crate::fmi::Fmu) -> Self {
+    /// Every input of `fmu` and the outputs named in `outputs` (a scalar name, or an array's name for `name[k]`).
+    pub(crate) fn new(fmu: &crate::fmi::Fmu, stem: &'static str, outputs: &[&str]) -> Self {
         let md = fmu.model_description();
         let mut names = vec!["time".to_string()];
-        let (mut real, mut boolean) = (Vec::new(), Vec::new());
+        let (mut real, mut integer, mut boolean) = (Vec::new(), Vec::new(), Vec::new());
         for v in &md.variables {
-            let out = RECORDED_OUTPUTS.iter().any(|p| v.name.starts_with(&format!("{p}[")));
+            let out = v.causality == "output" && outputs.iter().any(|p| v.name == *p || v.name.starts_with(&format!("{p}[")));
             if v.causality == "input" || out {
-                let col = names.len();
+                let col = (names.len(), v.value_reference);
                 names.push(v.name.clone());
                 match v.ty {
-                    crate::fmi::VarType::Boolean => boolean.push((col, v.value_reference)),
-                    _ => real.push((col, v.value_reference)),
+                    crate::fmi::VarType::Boolean => boolean.push(col),
+                    crate::fmi::VarType::Integer | crate::fmi::VarType::Enumeration => integer.push(col),
+                    _ => real.push(col),
                 }
             }
         }
-        Self { names, real, boolean, rows: Vec::new() }
+        Self { stem, names, real, integer, boolean, rows: Vec::new() }
     }
-    fn row(&mut self, t: f64, m: &mut Member) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+
+    /// Appends the row of time `t`.
+    pub(crate) fn row(&mut self, t: f64, m: &mut Member) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+        let vrs = |cols: &[(usize, u32)]| cols.iter().map(|c| c.1).collect::<Vec<_>>();
         let mut row = vec![String::new(); self.names.len()];
         row[0] = format!("{t:?}");
-        let r = m.inst.get_real(&self.real.iter().map(|c| c.1).collect::<Vec<_>>())?;
-        for ((col, _), x) in self.real.iter().zip(r) {
+        for ((col, _), x) in self.real.iter().zip(m.inst.get_real(&vrs(&self.real))?) {
             row[*col] = format!("{x:?}");
         }
-        let b = m.inst.get_boolean(&self.boolean.iter().map(|c| c.1).collect::<Vec<_>>())?;
-        for ((col, _), x) in self.boolean.iter().zip(b) {
+        for ((col, _), x) in self.integer.iter().zip(m.inst.get_integer(&vrs(&self.integer))?) {
+            row[*col] = x.to_string();
+        }
+        for ((col, _), x) in self.boolean.iter().zip(m.inst.get_boolean(&vrs(&self.boolean))?) {
             row[*col] = (x as i32).to_string();
         }
         self.rows.push(row);
         Ok(())
     }
-    fn write(&self, dir: &Path, params: &[(String, Value)]) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+
+    pub(crate) fn write(&self, dir: &Path, params: &[(String, Value)]) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
         std::fs::create_dir_all(dir)?;
-        let mut w = csv::Writer::from_path(dir.join("navigation_io.csv"))?;
+        let mut w = csv::Writer::from_path(dir.join(format!("{}_io.csv", self.stem)))?;
         w.write_record(&self.names)?;
         for r in &self.rows {
             w.write_record(r)?;
@@ -197,18 +211,20 @@ impl Recorder {
                 (n.clone(), j)
             })
             .collect();
-        std::fs::write(dir.join("navigation_parameters.json"), serde_json::to_string_pretty(&map)?)?;
+        std::fs::write(dir.join(format!("{}_parameters.json", self.stem)), serde_json::to_string_pretty(&map)?)?;
         Ok(())
     }
 }
 
-/// One Monte Carlo run of a point.
-fn run_one(plan: &Plan, q_t0: [f64; 4], point: &Point, seed: u64, run: usize, record: Option<&Path>) -> Result<RunSeries, Box<dyn std::error::Error + Send + Sync>> {
+/// Instantiates and initialises run `run` of a system holding `dynamics`, `camera` and `navigation`: the target
+/// attitude `q_t0`, the point's markers and σ_pix, the seeds of the module doc, and the navigation's initial
+/// estimate = truth + a P0 draw when it starts.
+pub(crate) fn start_run<'p>(plan: &'p Plan, q_t0: [f64; 4], point: &Point, seed: u64, run: usize) -> Result<System<'p>, Box<dyn std::error::Error + Send + Sync>> {
     let mut sys = System::instantiate(plan, &format!("r{run}"))?;
     let (dyn_i, cam_i, nav_i) = (plan.index("dynamics")?, plan.index("camera")?, plan.index("navigation")?);
     let markers_seed = Value::Integer((seed as i32).wrapping_mul(100_000).wrapping_add(run as i32));
-    let mut nav_params: Vec<(String, Value)> = Vec::new();
-    sys.initialize(|d, done| {
+    let point = point.clone();
+    sys.initialize(move |d, done| {
         let mut p: Vec<(String, Value)> = Vec::new();
         if d == dyn_i {
             p.extend(vec_params("target.q0", &q_t0));
@@ -239,13 +255,19 @@ fn run_one(plan: &Plan, q_t0: [f64; 4], point: &Point, seed: u64, run: usize, re
             p.extend(vec_params("init.xdot", (v + dv).as_slice()));
             p.extend(vec_params("init.dq", dq.as_ref().coords.as_slice()));
             p.extend(vec_params("init.dw", (w + dw).as_slice()));
-            nav_params = plan_params(plan, nav_i).into_iter().chain(p.clone()).collect();
         }
         Ok(p)
     })?;
+    Ok(sys)
+}
+
+/// One Monte Carlo run of a point.
+fn run_one(plan: &Plan, q_t0: [f64; 4], point: &Point, seed: u64, run: usize, record: Option<&Path>) -> Result<RunSeries, Box<dyn std::error::Error + Send + Sync>> {
+    let (dyn_i, nav_i) = (plan.index("dynamics")?, plan.index("navigation")?);
+    let mut sys = start_run(plan, q_t0, point, seed, run)?;
     let steps = sys.steps();
     let h = plan.spec.step;
-    let mut rec = record.map(|_| Recorder::new(&plan.fmus[nav_i]));
+    let mut rec = record.map(|_| Recorder::new(&plan.fmus[nav_i], "navigation", &NAV_RECORDED_OUTPUTS));
     let mut out = RunSeries::default();
     let nav_vrs = plan.fmus[nav_i].vrs(&["err.rho", "err.theta", "nees"])?;
     let cnt_vrs = plan.fmus[nav_i].vrs(&["markers.used", "markers.gated"])?;
@@ -274,14 +296,9 @@ fn run_one(plan: &Plan, q_t0: [f64; 4], point: &Point, seed: u64, run: usize, re
     }
     sys.terminate()?;
     if let (Some(r), Some(dir)) = (rec, record) {
-        r.write(dir, &nav_params)?;
+        r.write(dir, &sys.parameters[nav_i])?;
     }
     Ok(out)
-}
-
-/// The system file's parameter settings of FMU `i`, as name/value pairs.
-fn plan_params(plan: &Plan, i: usize) -> Vec<(String, Value)> {
-    plan.parameters(i)
 }
 
 /// Loads the system (with an optional stop-time override) and runs every point; `progress` shows one bar.

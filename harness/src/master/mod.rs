@@ -15,8 +15,11 @@
 //!
 //! Gauss-Seidel: in each step t → t + h, the FMUs are stepped in `order`; before its step an FMU's inputs are set
 //! from the current outputs of their sources, so an FMU earlier in the order supplies values at t + h and a later
-//! one values at t. At initialisation the FMUs are initialised in order, each after its inputs were set from the
-//! already initialised sources.
+//! one values at t. A connection from a later FMU to an earlier one (feedback, e.g. guidance → dynamics commands)
+//! therefore delivers the value of the previous step. At initialisation the FMUs are initialised in order, each
+//! after its inputs were set from the already initialised (earlier) sources; feedback inputs keep their start
+//! values until the first step. An FMU with `"start": t_s` is initialised at the step that reaches t_s instead
+//! (e.g. a filter started when its sensor sees the target), the same way, on its own time axis from 0.
 
 use crate::fmi::{Fmu, FmiError, Instance, VarType};
 use serde::Deserialize;
@@ -46,6 +49,11 @@ impl From<FmiError> for MasterError {
 #[serde(deny_unknown_fields)]
 pub struct FmuSpec {
     pub path: String,
+    /// System time (s) at which the FMU is initialised (default 0). Its own time then starts at 0 (local time =
+    /// t − start); before it, it is not stepped and its outputs are not read (their destinations keep their
+    /// values).
+    #[serde(default)]
+    pub start: f64,
     #[serde(default)]
     pub parameters: BTreeMap<String, serde_json::Value>,
 }
@@ -101,6 +109,9 @@ impl SystemSpec {
             if spec.order[..i].contains(name) {
                 return Err(bad(&format!("order[{i}]"), format!("'{name}' appears twice")));
             }
+        }
+        if let Some((name, f)) = spec.fmus.iter().find(|(_, f)| !(f.start >= 0.0 && f.start < spec.stop)) {
+            return Err(bad(&format!("fmus.{name}.start"), format!("{} must be >= 0 and < stop", f.start)));
         }
         if let Some(name) = spec.fmus.keys().find(|n| !spec.order.contains(n)) {
             return Err(bad("order", format!("FMU '{name}' is missing")));
@@ -266,11 +277,20 @@ impl Plan {
     }
 }
 
+/// Extra parameter settings of FMU `d` at its initialisation, given the members before it in the order (e.g. an
+/// initial estimate drawn from already initialised truth).
+pub type Hook<'p> = dyn FnMut(usize, &mut [Member]) -> Result<Vec<(String, Value)>, MasterError> + 'p;
+
 /// A running system: one instance per FMU.
 pub struct System<'p> {
     pub plan: &'p Plan,
     pub members: Vec<Member>,
     pub t: f64,
+    /// Per FMU: the parameters set at its initialisation (system file and hook), empty until it is started.
+    pub parameters: Vec<Vec<(String, Value)>>,
+    /// Per FMU: initialised.
+    live: Vec<bool>,
+    hook: Box<Hook<'p>>,
 }
 
 impl<'p> System<'p> {
@@ -282,12 +302,21 @@ impl<'p> System<'p> {
             .zip(&plan.fmus)
             .map(|(n, f)| Ok(Member { name: n.clone(), fmu: f.clone(), inst: f.instantiate(&format!("{n}_{tag}"), false)? }))
             .collect::<Result<Vec<_>, FmiError>>()?;
-        Ok(System { plan, members, t: 0.0 })
+        Ok(System { plan, members, t: 0.0, parameters: vec![Vec::new(); plan.names.len()], live: vec![false; plan.names.len()], hook: Box::new(|_, _| Ok(Vec::new())) })
     }
 
-    /// Copies the connected outputs into FMU `d`'s inputs.
+    /// Whether FMU `d` is initialised (its start time reached).
+    pub fn is_started(&self, d: usize) -> bool {
+        self.live[d]
+    }
+
+    fn start_of(&self, d: usize) -> f64 {
+        self.plan.spec.fmus[&self.plan.names[d]].start
+    }
+
+    /// Copies the connected outputs of the started FMUs into FMU `d`'s inputs.
     fn pull(&mut self, d: usize) -> Result<(), FmiError> {
-        for l in &self.plan.links[d] {
+        for l in self.plan.links[d].iter().filter(|l| self.live[l.from]) {
             let r = self.members[l.from].inst.get_real(&l.real.0)?;
             let i = self.members[l.from].inst.get_integer(&l.integer.0)?;
             let b = self.members[l.from].inst.get_boolean(&l.boolean.0)?;
@@ -299,39 +328,58 @@ impl<'p> System<'p> {
         Ok(())
     }
 
-    /// Initialises the FMUs in order. Before FMU `i` leaves initialisation mode, `hook(i, members_so_far)` may
-    /// return extra parameter settings (e.g. an initial estimate drawn from already initialised truth).
-    pub fn initialize(&mut self, mut hook: impl FnMut(usize, &mut [Member]) -> Result<Vec<(String, Value)>, MasterError>) -> Result<(), MasterError> {
-        let stop = self.plan.spec.stop;
-        for d in 0..self.members.len() {
-            let ctx = |e: FmiError| MasterError(format!("FMU '{}': {e}", self.plan.names[d]));
-            {
-                let inst = &mut self.members[d].inst;
-                inst.setup_experiment(None, 0.0, Some(stop)).map_err(ctx)?;
-                inst.enter_initialization_mode().map_err(ctx)?;
-                for (_, vr, v) in &self.plan.params[d] {
-                    set_value(inst, *vr, v).map_err(ctx)?;
-                }
+    /// Initialises FMU `d` (local time 0): system-file parameters, the hook's, inputs from the started FMUs.
+    fn start(&mut self, d: usize) -> Result<(), MasterError> {
+        let (plan, t, stop) = (self.plan, self.t, self.plan.spec.stop - self.start_of(d));
+        let ctx = |e: FmiError| MasterError(format!("FMU '{}' at t = {t} s: {e}", plan.names[d]));
+        let mut set = plan.parameters(d);
+        {
+            let inst = &mut self.members[d].inst;
+            inst.setup_experiment(None, 0.0, Some(stop)).map_err(ctx)?;
+            inst.enter_initialization_mode().map_err(ctx)?;
+            for (_, vr, v) in &self.plan.params[d] {
+                set_value(inst, *vr, v).map_err(ctx)?;
             }
-            let extra = hook(d, &mut self.members[..d])?;
-            for (name, v) in extra {
-                let vr = self.members[d].fmu.vr(&name).map_err(ctx)?;
-                set_value(&mut self.members[d].inst, vr, &v).map_err(ctx)?;
-            }
-            self.pull(d).map_err(ctx)?;
-            self.members[d].inst.exit_initialization_mode().map_err(ctx)?;
         }
-        self.t = 0.0;
+        let extra = (self.hook)(d, &mut self.members[..d])?;
+        for (name, v) in &extra {
+            let vr = self.members[d].fmu.vr(name).map_err(ctx)?;
+            set_value(&mut self.members[d].inst, vr, v).map_err(ctx)?;
+        }
+        self.pull(d).map_err(ctx)?;
+        self.members[d].inst.exit_initialization_mode().map_err(ctx)?;
+        set.extend(extra);
+        self.parameters[d] = set;
+        self.live[d] = true;
         Ok(())
     }
 
-    /// One Gauss-Seidel step t → t + h.
+    /// Initialises the FMUs that start at 0, in order; `hook` also serves the FMUs started later.
+    pub fn initialize(&mut self, hook: impl FnMut(usize, &mut [Member]) -> Result<Vec<(String, Value)>, MasterError> + 'p) -> Result<(), MasterError> {
+        self.hook = Box::new(hook);
+        self.t = 0.0;
+        for d in 0..self.members.len() {
+            if self.start_of(d) <= 0.0 {
+                self.start(d)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// One Gauss-Seidel step t → t + h; an FMU whose start time is reached is initialised first.
     pub fn step(&mut self, h: f64) -> Result<(), MasterError> {
         for d in 0..self.members.len() {
             let t = self.t;
+            if !self.live[d] {
+                if self.start_of(d) > t + 1e-9 * h {
+                    continue;
+                }
+                self.start(d)?;
+            }
             let name = &self.plan.names[d];
             self.pull(d).map_err(|e| MasterError(format!("FMU '{name}' at t = {t} s: {e}")))?;
-            self.members[d].inst.do_step(t, h, true).map_err(|e| MasterError(format!("FMU '{name}' step at t = {t} s: {e}")))?;
+            let local = t - self.start_of(d);
+            self.members[d].inst.do_step(local, h, true).map_err(|e| MasterError(format!("FMU '{name}' step at t = {t} s: {e}")))?;
         }
         self.t += h;
         Ok(())
@@ -343,7 +391,7 @@ impl<'p> System<'p> {
     }
 
     pub fn terminate(&mut self) -> Result<(), MasterError> {
-        for m in &mut self.members {
+        for m in self.members.iter_mut().zip(&self.live).filter(|m| *m.1).map(|m| m.0) {
             m.inst.terminate()?;
         }
         Ok(())
