@@ -247,7 +247,13 @@ impl<'a> Nlp<'a> {
         let dx = (prob.s0.fixed_rows::<3>(idx::X) - x_d).norm() + (prob.s0.fixed_rows::<3>(idx::XDOT) - v_d).norm() * prob.tof;
         let tf2 = prob.tof * prob.tof;
         let s_a = (4.0 * dx.max(1.0) / tf2 / par.a_max).max(1e-12);
-        let s_r = (4.0 * 1e-2 / tf2 / par.alpha_max).max(1e-12);
+        // Attitude to turn: the initial error from δq_d plus the relative rate over the arc (≥ 10 mrad).
+        let dth = prob.terminal.attitude.map_or(0.0, |(dq_d, _)| {
+            let q = |i| from_xyzw(&prob.s0.fixed_rows::<4>(i).into_owned());
+            let dw = (prob.s0.fixed_rows::<3>(idx::W_C) - cislunar::relative::target_to_chaser(&(q(idx::Q_T).inverse() * q(idx::Q_C))) * prob.s0.fixed_rows::<3>(idx::W_T)).norm();
+            cislunar::attitude::angle(&(q(idx::Q_T).inverse() * q(idx::Q_C) * dq_d.inverse())) + dw * prob.tof
+        });
+        let s_r = (4.0 * dth.max(1e-2) / tf2 / par.alpha_max).max(1e-12);
         let mut free = Vec::new();
         let mut scale = Vec::new();
         for i in lay.trans.clone() {
@@ -533,7 +539,8 @@ pub struct SolveOptions {
 
 impl Default for SolveOptions {
     fn default() -> Self {
-        Self { sqp: Options { max_iter: 60, tol_con: ROW_TOL, ..Options::default() }, starts: 3, seed: 1 }
+        // KKT 1e-6 (scaled): the integration noise floor of the gradients is ~1e-8, where BFGS then drifts.
+        Self { sqp: Options { max_iter: 60, tol_con: ROW_TOL, tol_kkt: 1e-6, ..Options::default() }, starts: 3, seed: 1 }
     }
 }
 
