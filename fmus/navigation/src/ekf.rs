@@ -81,6 +81,8 @@ pub struct Onboard {
     pub w_c: Vector3<f64>,
     /// Eq. (14) at the target position.
     pub xi: Matrix3<f64>,
+    /// Known commanded chaser acceleration, MCI, held over the step (eq. 15: ẍ = Ξ x + a_C).
+    pub a_c: Vector3<f64>,
 }
 
 /// Estimate and error covariance.
@@ -160,14 +162,18 @@ impl FilterModel {
         let mut a = Mat6::zeros();
         a.fixed_view_mut::<3, 3>(0, 3).copy_from(&Matrix3::identity());
         a.fixed_view_mut::<3, 3>(3, 0).copy_from(&ob.xi);
+        // Φ = Σ (A dt)^k/k! and the forced response Γ = Σ (A dt)^k/k! · dt/(k+1) of the constant a_C.
         let mut phi_t = Mat6::identity();
+        let mut gamma = Mat6::identity() * dt;
         let mut term = Mat6::identity();
         for k in 1..=5 {
             term = term * a * (dt / k as f64);
             phi_t += term;
+            gamma += term * (dt / (k + 1) as f64);
         }
         let (dq, dw, phi_r) = self.rot_step(&e.dq, &e.dw, &ob.w_c, dt);
-        let xv = phi_t * SVector::<f64, 6>::new(e.x[0], e.x[1], e.x[2], e.v[0], e.v[1], e.v[2]);
+        let forced = gamma.fixed_view::<6, 3>(0, 3) * ob.a_c;
+        let xv = phi_t * SVector::<f64, 6>::new(e.x[0], e.x[1], e.x[2], e.v[0], e.v[1], e.v[2]) + forced;
         e.x = xv.fixed_rows::<3>(0).into_owned();
         e.v = xv.fixed_rows::<3>(3).into_owned();
         e.dq = dq;
@@ -349,7 +355,7 @@ mod tests {
     fn onboard() -> Onboard {
         let r_t = Vector3::new(3.0e6, -1.0e7, -6.9e7);
         let earth = Vector3::new(-3.2e8, -2.0e8, -0.5e8);
-        Onboard { q_c: UnitQuaternion::from_euler_angles(-0.3, 0.6, 1.1), w_c: Vector3::new(0.03, -0.01, 0.02), xi: xi(&r_t, &earth) }
+        Onboard { q_c: UnitQuaternion::from_euler_angles(-0.3, 0.6, 1.1), w_c: Vector3::new(0.03, -0.01, 0.02), xi: xi(&r_t, &earth), a_c: Vector3::zeros() }
     }
 
     /// Applies an error-state perturbation to an estimate (the inverse of [`Estimate::error`]).
@@ -360,6 +366,21 @@ mod tests {
         p.dq = e.dq * UnitQuaternion::from_scaled_axis(d.fixed_rows::<3>(ITH).into_owned());
         p.dw += d.fixed_rows::<3>(IW);
         p
+    }
+
+    #[test]
+    fn known_control_adds_its_forced_response() {
+        let m = model();
+        let ob0 = onboard();
+        let ob = Onboard { a_c: Vector3::new(2e-4, -1e-4, 3e-4), ..ob0 };
+        let e0 = estimate(&ob0.q_c);
+        let (mut e1, mut e2) = (e0.clone(), e0.clone());
+        let dt = 2.0;
+        m.propagate(&mut e1, &ob0, dt);
+        m.propagate(&mut e2, &ob, dt);
+        // |Ξ| dt² ~ 1e-11: the forced response is ½ a dt² and a dt to that order.
+        assert!((e2.x - e1.x - ob.a_c * (0.5 * dt * dt)).norm() < 1e-12);
+        assert!((e2.v - e1.v - ob.a_c * dt).norm() < 1e-12);
     }
 
     #[test]

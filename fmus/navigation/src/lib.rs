@@ -35,6 +35,7 @@ struct Layout {
     meas: Vec<([usize; 4], usize)>,
     chaser_q: [usize; 4],
     chaser_w: [usize; 3],
+    u_a: [usize; 3],
     target_r: [usize; 3],
     earth_r: [usize; 3],
     truth_x: [usize; 3],
@@ -99,6 +100,7 @@ fn table() -> (Layout, Vec<Variable>) {
         .collect();
     let chaser_q = t.input_reals("chaser.q", [0.0, 0.0, 0.0, 1.0], None, "onboard chaser attitude q_IC (attitude determination)");
     let chaser_w = t.input_reals("chaser.w", [0.0; 3], Some("rad/s"), "onboard chaser body rate (gyro)");
+    let u_a = t.input_reals("u.a", [0.0; 3], Some("m/s2"), "commanded chaser acceleration, MCI: the known control of the prediction (eq. 15)");
     let target_r = t.input_reals("target.r", [0.0, 0.0, -7.0e7], Some("m"), "onboard target position relative to the Moon, MCI (orbit knowledge, eq. 14)");
     let earth_r = t.input_reals("earth.r", [-3.844e8, 0.0, 0.0], Some("m"), "Earth position relative to the Moon, MCI (ephemeris, eq. 14)");
     let truth_x = t.input_reals("truth.x", [0.0; 3], Some("m"), "evaluation only: true x (for err.rho, nees)");
@@ -125,7 +127,7 @@ fn table() -> (Layout, Vec<Variable>) {
     let err_theta = t.output_real("err.theta", Some("rad"), "eq. (32): 2 atan2(|q_v|, |q_w|) of truth.dq est.dq^-1");
     let nees = t.output_real("nees", None, "normalised estimation error squared (12 dof, multiplicative attitude error)");
     (
-        Layout { rig, sigma_pix, rate, var, q_acc, q_alpha, gate, inertia, init_x, init_v, init_dq, init_dw, meas_t, meas, chaser_q, chaser_w, target_r, earth_r, truth_x, truth_v, truth_dq, truth_dw, est_x, est_v, est_dq, est_dw, sig, nis, nis_dof, used, gated, invalid, update_t, err_rho, err_theta, nees },
+        Layout { rig, sigma_pix, rate, var, q_acc, q_alpha, gate, inertia, init_x, init_v, init_dq, init_dw, meas_t, meas, chaser_q, chaser_w, u_a, target_r, earth_r, truth_x, truth_v, truth_dq, truth_dw, est_x, est_v, est_dq, est_dw, sig, nis, nis_dof, used, gated, invalid, update_t, err_rho, err_theta, nees },
         t.finish(),
     )
 }
@@ -187,7 +189,8 @@ impl NavigationModel {
         if !(r_t.norm() > cislunar::constants::R_MOON && (r_t - e_r).norm() > cislunar::constants::R_EARTH) {
             return Err(FmuError::Discard(format!("inputs target.r = {r_t:?}, earth.r = {e_r:?}: the target must lie outside the Moon and the Earth")));
         }
-        Ok(Onboard { q_c, w_c, xi: ekf::xi(&r_t, &e_r) })
+        let a_c = Vector3::from(finite(v, &l.u_a, "u.a")?);
+        Ok(Onboard { q_c, w_c, xi: ekf::xi(&r_t, &e_r), a_c })
     }
 
     /// The camera measurement: per marker in use, the pixels if flagged valid (non-finite values are kept and
