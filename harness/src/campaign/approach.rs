@@ -220,6 +220,10 @@ fn run_one(plan: &Plan, q_t0: [f64; 4], seed: u64, run: usize, record: Option<&P
         failures.push(format!("CAM commanded at t = {t_cam} s (phase {})", s.phase[(t_cam / h) as usize]));
     }
     result.docked = failures.is_empty();
+    if !result.docked {
+        // The guidance docks its estimate: the navigation error at contact is the floor of the docking error.
+        failures.push(format!("navigation error at docking: {:.4} m, {:.3} deg", result.final_e_rho_m, result.final_e_theta_deg));
+    }
     result.failures = failures.join("; ");
     Ok((s, result))
 }
