@@ -15,7 +15,7 @@ use std::process::{Command, ExitCode};
 
 /// One FMU to build and package.
 struct Fmu {
-    /// Cargo package whose `cdylib` (default features) exports the fmi2* functions.
+    /// Cargo package whose `cdylib`, built with its `export` feature, exports the fmi2* functions.
     package: &'static str,
     /// Folder with the FMU's `readme.md` (becomes `documentation/index.html`).
     dir: &'static str,
@@ -182,8 +182,8 @@ fn build_fmu(fmu: &Fmu) -> Result<()> {
     let root = workspace_root();
     banner(&format!("fmus: build {} ({id})", fmu.package));
     checked(
-        &format!("fmus: cargo build --release -p {} --lib", fmu.package),
-        &mut cargo(&["build", "--release", "-p", fmu.package, "--lib"]),
+        &format!("fmus: cargo build --release -p {} --lib --features export", fmu.package),
+        &mut cargo(&["build", "--release", "-p", fmu.package, "--lib", "--features", "export"]),
     )?;
 
     let lib_path = target_dir().join("release").join(fmu.lib);
