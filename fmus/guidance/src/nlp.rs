@@ -206,6 +206,51 @@ pub fn shot_tolerances() -> Tolerances<N> {
     tolerances(1e-10, [1e-4, 1e-9, 1e-11, 1e-13])
 }
 
+/// Terminal attitude rows of eq. (24) (the H or vector rows, then δω_ε) at the 26-state `s`, with their
+/// Jacobians w.r.t. p through the chaser sensitivities `sens`, and their tolerances.
+fn attitude_rows(term: &Terminal, s: &State, sens: &DMatrix<f64>) -> (Vec<f64>, Vec<DVector<f64>>, Vec<f64>) {
+    let (dq_d, dw_d) = term.attitude.expect("attitude rows need a terminal attitude");
+    let (mut rows, mut jac, mut tols) = (Vec::new(), Vec::new(), Vec::new());
+    let q_t = from_xyzw(&s.fixed_rows::<4>(idx::Q_T).into_owned());
+    let q_c: Vector4<f64> = s.fixed_rows::<4>(idx::Q_C).into_owned();
+    let m = error_quaternion_map(&q_t, &dq_d);
+    let qe = m * q_c;
+    let dq_sens = sens.rows(6, 4).into_owned();
+    match term.form {
+        AttitudeForm::Scalar => {
+            // H = 1 − δq_ε4² evaluated as |δq_ε,v|²/|δq_ε|² (equal on the unit sphere, free of the
+            // cancellation of 1 − w² near the solution).
+            let (v2, n2) = (qe.xyz().norm_squared(), qe.norm_squared());
+            rows.push(v2 / n2);
+            let mut dv2 = Vector4::zeros();
+            dv2.fixed_rows_mut::<3>(0).copy_from(&(qe.xyz() * 2.0));
+            let g = m.transpose() * (dv2 / n2 - qe * (2.0 * v2 / (n2 * n2)));
+            jac.push(dq_sens.transpose() * DVector::from_column_slice(g.as_slice()));
+            tols.push(TOL_H);
+        }
+        AttitudeForm::Vector => {
+            let sign = if qe[3] < 0.0 { -1.0 } else { 1.0 };
+            for k in 0..3 {
+                rows.push(sign * qe[k]);
+                let g = m.row(k).transpose() * sign;
+                jac.push(dq_sens.transpose() * DVector::from_column_slice(g.as_slice()));
+                tols.push(TOL_QV);
+            }
+        }
+    }
+    // δω = ω_C − R(q_C)ᵀ (R(q_T) ω_T).
+    let w_ti = q_t.to_rotation_matrix() * s.fixed_rows::<3>(idx::W_T).into_owned();
+    let (rot, d_rot) = rotate_back(&q_c, &w_ti);
+    let dw = s.fixed_rows::<3>(idx::W_C).into_owned() - rot - dw_d;
+    let d_rot_dp = DMatrix::from_column_slice(3, 4, d_rot.as_slice()) * &dq_sens;
+    for k in 0..3 {
+        rows.push(dw[k]);
+        jac.push(sens.row(10 + k).transpose() - d_rot_dp.row(k).transpose());
+        tols.push(TOL_W);
+    }
+    (rows, jac, tols)
+}
+
 /// The NLP of a phase, as an [`sqp::Problem`] over the scaled free parameters.
 pub struct Nlp<'a> {
     pub plant: &'a Plant,
@@ -347,43 +392,21 @@ impl<'a> Nlp<'a> {
             jac.push(j);
             tols.push(TOL_VEL);
         }
-        if let Some((dq_d, dw_d)) = term.attitude {
-            let q_t = from_xyzw(&s.fixed_rows::<4>(idx::Q_T).into_owned());
-            let q_c: Vector4<f64> = s.fixed_rows::<4>(idx::Q_C).into_owned();
-            let m = error_quaternion_map(&q_t, &dq_d);
-            let qe = m * q_c;
-            let dq_sens = sens.rows(6, 4).into_owned();
-            match term.form {
-                AttitudeForm::Scalar => {
-                    // H = 1 − δq_ε4² evaluated as |δq_ε,v|²/|δq_ε|² (equal on the unit sphere, free of the
-                    // cancellation of 1 − w² near the solution).
-                    let (v2, n2) = (qe.xyz().norm_squared(), qe.norm_squared());
-                    rows.push(v2 / n2);
-                    let mut dv2 = Vector4::zeros();
-                    dv2.fixed_rows_mut::<3>(0).copy_from(&(qe.xyz() * 2.0));
-                    let g = m.transpose() * (dv2 / n2 - qe * (2.0 * v2 / (n2 * n2)));
-                    jac.push(dq_sens.transpose() * DVector::from_column_slice(g.as_slice()));
-                    tols.push(TOL_H);
+        if term.attitude.is_some() {
+            let (r, g, t) = attitude_rows(term, s, sens);
+            let first = rows.len();
+            rows.extend(&r);
+            jac.extend(g);
+            tols.extend(t);
+            if self.prob.tof_free {
+                // The target's attitude and rate move with t_f too (the chaser's motion is in sens_f already).
+                let mut dt = ds;
+                dt.rows_mut(idx::X, 13).fill(0.0);
+                let (rp, _, _) = attitude_rows(term, &(s + dt * h), sens);
+                let (rm, _, _) = attitude_rows(term, &(s - dt * h), sens);
+                for k in 0..r.len() {
+                    jac[first + k][lay.tf] += (rp[k] - rm[k]) / (2.0 * h);
                 }
-                AttitudeForm::Vector => {
-                    let sign = if qe[3] < 0.0 { -1.0 } else { 1.0 };
-                    for k in 0..3 {
-                        rows.push(sign * qe[k]);
-                        let g = m.row(k).transpose() * sign;
-                        jac.push(dq_sens.transpose() * DVector::from_column_slice(g.as_slice()));
-                        tols.push(TOL_QV);
-                    }
-                }
-            }
-            // δω = ω_C − R(q_C)ᵀ (R(q_T) ω_T).
-            let w_ti = q_t.to_rotation_matrix() * s.fixed_rows::<3>(idx::W_T).into_owned();
-            let (rot, d_rot) = rotate_back(&q_c, &w_ti);
-            let dw = s.fixed_rows::<3>(idx::W_C).into_owned() - rot - dw_d;
-            let d_rot_dp = DMatrix::from_column_slice(3, 4, d_rot.as_slice()) * &dq_sens;
-            for k in 0..3 {
-                rows.push(dw[k]);
-                jac.push(sens.row(10 + k).transpose() - d_rot_dp.row(k).transpose());
-                tols.push(TOL_W);
             }
         }
         let m = rows.len();

@@ -20,11 +20,15 @@ fn nlp_jacobians_match_finite_differences() {
     let p = common::plant();
     let s0 = common::state(&p, Vector3::new(3.0, -1.0, 200.0), Vector3::new(0.001, 0.0, -0.05), UnitQuaternion::from_euler_angles(0.02, -0.01, 0.03));
     let cfg = Config::default();
-    for phase in [Phase::Closing, Phase::Final] {
-        let prob = cfg.phase_problem(phase, 0.0, &s0, 1800.0);
+    for (phase, tof_free) in [(Phase::Closing, false), (Phase::Final, false), (Phase::Closing, true)] {
+        let mut prob = cfg.phase_problem(phase, 0.0, &s0, 1800.0);
+        prob.tof_free = tof_free;
         let mut nlp = Nlp::new(&p, &prob).unwrap();
         let n = nlp.n();
-        let y = DVector::from_iterator(n, (0..n).map(|k| 0.1 * ((k as f64) * 1.7).sin()));
+        let mut y = DVector::from_iterator(n, (0..n).map(|k| 0.1 * ((k as f64) * 1.7).sin()));
+        if tof_free {
+            y[n - 1] = 1.0; // t_f (the last free variable, scaled by the TOF guess)
+        }
         let e = nlp.eval(&y).unwrap();
         for k in 0..n {
             let h = 1e-3;
@@ -38,7 +42,7 @@ fn nlp_jacobians_match_finite_differences() {
             let an_eq = e.j_eq.column(k);
             let an_in = e.j_in.column(k);
             let scale = 1.0 + fd_eq.amax();
-            assert!((&an_eq - &fd_eq).amax() < 1e-4 * scale, "{phase:?} eq column {k}: {an_eq} vs {fd_eq}");
+            assert!((&an_eq - &fd_eq).amax() < 1e-4 * scale, "{phase:?} (free t_f {tof_free}) eq column {k}: {an_eq} vs {fd_eq}");
             let scale = 1.0 + fd_in.amax();
             assert!((&an_in - &fd_in).amax() < 1e-4 * scale, "{phase:?} ineq column {k}: max diff {}", (&an_in - &fd_in).amax());
         }
