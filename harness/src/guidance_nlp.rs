@@ -69,11 +69,7 @@ fn problem(args: &NlpArgs, cfg: &mut Config) -> Result<(cislunar::plant::Plant, 
             let plant = scenario::default_plant();
             let (x_l, phase) = match args.phase {
                 NlpPhase::Closing => (Vector3::new(-1000.0, 0.0, 0.0), Phase::Closing),
-                _ => {
-                    // HP3 in target axes → LVLH (x, y, z)_B = (x, −y, −z)_LVLH for the scenario's target attitude.
-                    let h = cfg.docking.on_axis(cfg.fas);
-                    (Vector3::new(h[0], -h[1], -h[2]), Phase::Final)
-                }
+                _ => (scenario::body_to_lvlh(&cfg.docking.on_axis(cfg.fas)), Phase::Final),
             };
             let s0 = scenario::state(&plant, x_l, Vector3::zeros(), tilt);
             (plant, phase, 0.0, s0)

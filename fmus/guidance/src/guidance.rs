@@ -453,7 +453,7 @@ impl Guidance {
         };
         let mut s_end = *s;
         s_end.rows_mut(idx::R_T, 6).copy_from(&end.fixed_rows::<6>(0));
-        let l = nlp::lvlh(plant, t + tof, &s_end);
+        let l = plant.lvlh(t + tof, &s_end, &cislunar::plant::Control::default());
         let (x1, v1) = l.from_lvlh(&self.cfg.hp2_x, &self.cfg.hp2_v);
         let rel1 = Vector6::new(x1[0], x1[1], x1[2], v1[0], v1[1], v1[2]);
         match two_impulse(&m, t, &target0, &rel0, t + tof, &rel1, 1.0) {

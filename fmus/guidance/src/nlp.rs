@@ -11,7 +11,6 @@ use crate::control::Parametrisation;
 use crate::shooting::{self, Shot};
 use crate::sqp::{self, Eval, Options, Problem, Status};
 use cislunar::attitude::from_xyzw;
-use cislunar::frames::Lvlh;
 use cislunar::integrate::Tolerances;
 use cislunar::plant::{idx, tolerances, Control, Plant, State, N};
 use nalgebra::{DMatrix, DVector, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector4};
@@ -670,7 +669,3 @@ pub fn command(par: &Parametrisation, sol: &Solution, t: f64) -> (Vector3<f64>, 
     par.eval(&sol.p, tau)
 }
 
-/// LVLH of the target in `s` (helper for callers placing holding points).
-pub fn lvlh(plant: &Plant, t: f64, s: &State) -> Lvlh {
-    plant.lvlh(t, s, &Control::default())
-}

@@ -5,6 +5,7 @@
 use cislunar::constants::DEFAULT_EPOCH;
 use cislunar::cr3bp::NRHO_9_2;
 use cislunar::ephemeris::{bundled_path, Ephemeris, EphemerisError};
+use cislunar::frames::Lvlh;
 use cislunar::plant::{idx, Control, Model, Plant, Spacecraft, State, Switches};
 use cislunar_dynamics::{box_inertia, DEFAULT_CRAFT};
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
@@ -33,12 +34,21 @@ pub fn default_plant() -> Plant {
     plant(DEFAULT_EPOCH).expect("bundled ephemeris covers the default epoch")
 }
 
-/// Target attitude whose body axes are the LVLH of `s` turned 180° about V-bar.
-pub fn target_attitude(p: &Plant, t: f64, s: &State) -> UnitQuaternion<f64> {
-    let l = p.lvlh(t, s, &Control::default());
+/// Attitude q_IB whose body axes are the LVLH `l` turned 180° about V-bar: x_B = V-bar, z_B = −R-bar.
+pub fn lvlh_flipped(l: &Lvlh) -> UnitQuaternion<f64> {
     let (xl, zl) = (l.c.row(0).transpose(), l.c.row(2).transpose());
     let zb = -zl;
     UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[xl, zb.cross(&xl), zb])))
+}
+
+/// Target attitude whose body axes are the LVLH of `s` turned 180° about V-bar ([`lvlh_flipped`]).
+pub fn target_attitude(p: &Plant, t: f64, s: &State) -> UnitQuaternion<f64> {
+    lvlh_flipped(&p.lvlh(t, s, &Control::default()))
+}
+
+/// Target-body components → LVLH components for a target in the [`lvlh_flipped`] attitude: (x, −y, −z).
+pub fn body_to_lvlh(v: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(v[0], -v[1], -v[2])
 }
 
 /// 26-state at t = 0: target at the 9:2 NRHO aposelene (not rotating), chaser at LVLH `x_l` with LVLH

@@ -34,11 +34,7 @@ fn system() -> (Sim<DynamicsModel>, Sim<GuidanceModel>) {
     // Target attitude: z_B = −R-bar, x_B = V-bar (rebuild from the LVLH outputs of a probe).
     let r: [f64; 3] = d.get_vec("target.r");
     let v: [f64; 3] = d.get_vec("target.v");
-    let l = cislunar::frames::Lvlh::new(&r.into(), &v.into(), &nalgebra::Vector3::zeros());
-    let (xl, zl) = (l.c.row(0).transpose(), l.c.row(2).transpose());
-    let zb = -zl;
-    let m = nalgebra::Matrix3::from_columns(&[xl, zb.cross(&xl), zb]);
-    let q = nalgebra::UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(m));
+    let q = cislunar_guidance::scenario::lvlh_flipped(&cislunar::frames::Lvlh::new(&r.into(), &v.into(), &nalgebra::Vector3::zeros()));
     let mut d = Sim::<DynamicsModel>::default();
     d.set_vec("chaser.x0_lvlh", &[-1000.0, 0.0, 0.0]).set_vec("target.q0", q.as_ref().coords.as_slice());
     d.init().unwrap();

@@ -89,8 +89,7 @@ fn final_translation_docks_inside_the_corridor_below_the_speed_limit() {
     let p = common::plant();
     let cfg = Config::default();
     let hp3 = cfg.docking.on_axis(cfg.fas);
-    // HP3 in target axes → LVLH: target z_B = −R-bar, x_B = V-bar, so (x, y, z)_B = (x, −y, −z)_LVLH.
-    let s0 = common::state(&p, Vector3::new(hp3[0], -hp3[1], -hp3[2]), Vector3::zeros(), UnitQuaternion::identity());
+    let s0 = common::state(&p, cislunar_guidance::scenario::body_to_lvlh(&hp3), Vector3::zeros(), UnitQuaternion::identity());
     let (sol, prob) = solve(Phase::Final, &s0, 3600.0);
     assert!(sol.converged, "{sol:?}");
     let fr: Vec<f64> = (1..200).map(|k| k as f64 / 200.0).collect();

@@ -21,7 +21,7 @@ pub mod stats;
 
 use crate::master::{Member, Plan, System, SystemSpec, Value};
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
-use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+use nalgebra::{UnitQuaternion, Vector3};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -123,12 +123,8 @@ pub(crate) fn target_attitude(plan: &Plan) -> Result<[f64; 4], Box<dyn std::erro
     let r = Vector3::from(reals::<3>(&mut m, "target.r")?);
     let v = Vector3::from(reals::<3>(&mut m, "target.v")?);
     m.inst.terminate()?;
-    let l = cislunar::frames::Lvlh::new(&r, &v, &Vector3::zeros());
-    let (xl, zl) = (l.c.row(0).transpose(), l.c.row(2).transpose());
-    let (xb, zb) = (xl, -zl);
-    let yb = zb.cross(&xb);
-    let rot = nalgebra::Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[xb, yb, zb]));
-    Ok(UnitQuaternion::from_rotation_matrix(&rot).as_ref().coords.into())
+    let q = cislunar_guidance::scenario::lvlh_flipped(&cislunar::frames::Lvlh::new(&r, &v, &Vector3::zeros()));
+    Ok(q.as_ref().coords.into())
 }
 
 /// P0 of eq. (33) as standard deviations of the error state [x, ẋ, θ, δω] (θ: 2 × σ_q).
