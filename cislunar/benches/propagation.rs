@@ -13,8 +13,22 @@ use std::sync::Arc;
 
 fn plant() -> Plant {
     let eph = Arc::new(Ephemeris::from_file(&bundled_path()).unwrap());
-    let sc = |m: f64, j: [f64; 3], area: f64| Spacecraft { mass: m, inertia: Matrix3::from_diagonal(&Vector3::from(j)), srp_area: area, srp_cr: 1.3, cp: Vector3::new(0.0, 0.0, 0.1) };
-    Plant::new(Model::Fer4bp, DEFAULT_EPOCH, eph, sc(40_000.0, [1.3867e6, 1.3867e6, 1.0667e5], 400.0), sc(10_000.0, [3.75e4, 3.75e4, 1.5e4], 50.0), Switches::default()).unwrap()
+    let sc = |m: f64, j: [f64; 3], area: f64| Spacecraft {
+        mass: m,
+        inertia: Matrix3::from_diagonal(&Vector3::from(j)),
+        srp_area: area,
+        srp_cr: 1.3,
+        cp: Vector3::new(0.0, 0.0, 0.1),
+    };
+    Plant::new(
+        Model::Fer4bp,
+        DEFAULT_EPOCH,
+        eph,
+        sc(40_000.0, [1.3867e6, 1.3867e6, 1.0667e5], 400.0),
+        sc(10_000.0, [3.75e4, 3.75e4, 1.5e4], 50.0),
+        Switches::default(),
+    )
+    .unwrap()
 }
 
 fn initial(p: &Plant) -> State {
@@ -33,7 +47,9 @@ fn benches(c: &mut Criterion) {
     let s0 = initial(&p);
     let u = Control::default();
     let period = NRHO_9_2.period * TU;
-    c.bench_function("fer4bp_rhs_6dof_two_spacecraft", |b| b.iter(|| p.derivative(black_box(3600.0), black_box(&s0), &u, &u)));
+    c.bench_function("fer4bp_rhs_6dof_two_spacecraft", |b| {
+        b.iter(|| p.derivative(black_box(3600.0), black_box(&s0), &u, &u))
+    });
     c.bench_function("nrho_period_fer4bp_translational_rtol1e-12", |b| {
         let f = |t: f64, s: &Vector6<f64>| {
             let r = s.fixed_rows::<3>(0).into_owned();

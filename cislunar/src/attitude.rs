@@ -72,7 +72,8 @@ mod tests {
         let r = rho.norm();
         let l = rho / r;
         let k = 3.0 * mu / r.powi(3);
-        let eq3 = Vector3::new((7.0 - 5.0) * k * l[1] * l[2], (3.0 - 7.0) * k * l[0] * l[2], (5.0 - 3.0) * k * l[0] * l[1]);
+        let eq3 =
+            Vector3::new((7.0 - 5.0) * k * l[1] * l[2], (3.0 - 7.0) * k * l[0] * l[2], (5.0 - 3.0) * k * l[0] * l[1]);
         assert!((t - eq3).amax() < 1e-12 * eq3.amax());
     }
 

@@ -43,7 +43,9 @@ pub enum EigenError {
 impl std::fmt::Display for EigenError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::NoUnstablePair { moduli } => write!(f, "monodromy has no real unstable eigenvalue (moduli {moduli:?})"),
+            Self::NoUnstablePair { moduli } => {
+                write!(f, "monodromy has no real unstable eigenvalue (moduli {moduli:?})")
+            }
             Self::NoCentrePair { moduli } => write!(f, "monodromy has no complex centre pair (moduli {moduli:?})"),
         }
     }
@@ -59,7 +61,11 @@ fn null_vector_real(m: &Matrix6<f64>, lambda: f64) -> Vector6<f64> {
     let v: Vector6<f64> = vt.row(k).transpose();
     // Deterministic sign: largest component positive.
     let imax = v.iamax();
-    if v[imax] < 0.0 { -v } else { v }
+    if v[imax] < 0.0 {
+        -v
+    } else {
+        v
+    }
 }
 
 fn null_vector_complex(m: &Matrix6<f64>, lambda: Complex<f64>) -> Vector6<Complex<f64>> {
@@ -77,8 +83,15 @@ impl Spectrum {
         ev.sort_by(|a, b| b.norm().total_cmp(&a.norm()));
         let moduli: Vec<f64> = ev.iter().map(|z| z.norm()).collect();
         let is_real = |z: &Complex<f64>| z.im.abs() <= 1e-9 * z.norm().max(1.0);
-        let u = ev.iter().find(|z| is_real(z) && z.norm() > 1.0 + 1e-3).ok_or(EigenError::NoUnstablePair { moduli: moduli.clone() })?;
-        let s = ev.iter().rev().find(|z| is_real(z) && z.norm() < 1.0 - 1e-3).ok_or(EigenError::NoUnstablePair { moduli: moduli.clone() })?;
+        let u = ev
+            .iter()
+            .find(|z| is_real(z) && z.norm() > 1.0 + 1e-3)
+            .ok_or(EigenError::NoUnstablePair { moduli: moduli.clone() })?;
+        let s = ev
+            .iter()
+            .rev()
+            .find(|z| is_real(z) && z.norm() < 1.0 - 1e-3)
+            .ok_or(EigenError::NoUnstablePair { moduli: moduli.clone() })?;
         let c = ev
             .iter()
             .filter(|z| !is_real(z) && (z.norm() - 1.0).abs() < 1e-3 && z.im > 0.0)
@@ -103,7 +116,8 @@ impl Spectrum {
             let v = vc.map(|z| z);
             (m.map(|x| Complex::new(x, 0.0)) * v - v * lambda_c).norm() / v.norm()
         };
-        let residual = ((m * unstable - unstable * lambda_u).norm()).max((m * stable - stable * lambda_s).norm()).max(cres);
+        let residual =
+            ((m * unstable - unstable * lambda_u).norm()).max((m * stable - stable * lambda_s).norm()).max(cres);
         Ok(Self { eigenvalues: ev, lambda_u, unstable, lambda_s, stable, lambda_c, centre_re, centre_im, residual })
     }
 
@@ -148,7 +162,13 @@ impl Parts {
 /// time `t`, split into position and velocity parts in synodic axes (non-dimensional) and in the target's
 /// LVLH (SI, relative velocity as seen in LVLH), through the rotating ↔ MCI map `map`. `accel` is the target's
 /// MCI acceleration (for the LVLH rate).
-pub fn direction_parts(map: &SynodicMap, t: f64, s: &Vector6<f64>, dir: &Vector6<f64>, accel: &Vector3<f64>) -> (Parts, Parts) {
+pub fn direction_parts(
+    map: &SynodicMap,
+    t: f64,
+    s: &Vector6<f64>,
+    dir: &Vector6<f64>,
+    accel: &Vector3<f64>,
+) -> (Parts, Parts) {
     let syn = Parts::of(dir.fixed_rows::<3>(0).into_owned(), dir.fixed_rows::<3>(3).into_owned());
     let (r, v) = map.to_mci(t, s);
     // The map is affine in the state, so the difference of images is the exact linear image of `dir`.

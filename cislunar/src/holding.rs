@@ -13,10 +13,10 @@
 use crate::eigen::{synodic_to_mci, Spectrum};
 use crate::frames::synodic_axes;
 use crate::frames::Lvlh;
+use crate::integrate::Dop853;
 use crate::targeting::{self, Relative};
 use crate::transition::NodeTrajectory;
 use crate::variational::{self, Augmented, Fer4bp};
-use crate::integrate::Dop853;
 use nalgebra::{Matrix6, Vector3, Vector6};
 
 /// Keep-out sphere radius, m (paper §5.1.2).
@@ -57,7 +57,9 @@ pub enum HoldingError {
 impl std::fmt::Display for HoldingError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::InsideKos { distance, kos } => write!(f, "holding point at {distance} m is inside the {kos} m keep-out sphere"),
+            Self::InsideKos { distance, kos } => {
+                write!(f, "holding point at {distance} m is inside the {kos} m keep-out sphere")
+            }
             Self::Trajectory(s) => write!(f, "holding point: target trajectory: {s}"),
             Self::Eigen(s) => write!(f, "holding point: eigen-structure: {s}"),
         }
@@ -88,7 +90,10 @@ pub fn local_spectrum(traj: &NodeTrajectory, et: f64, period: f64) -> Result<Loc
         .map_err(|e| HoldingError::Trajectory(e.to_string()))?;
     let (_, phi) = variational::unpack(&y);
     let axes = |t: f64| {
-        p.ephemeris.states_from_moon(p.epoch + t).map(|b| synodic_to_mci(&synodic_axes(&b.earth_r, &b.earth_v))).map_err(|e| HoldingError::Trajectory(e.to_string()))
+        p.ephemeris
+            .states_from_moon(p.epoch + t)
+            .map(|b| synodic_to_mci(&synodic_axes(&b.earth_r, &b.earth_v)))
+            .map_err(|e| HoldingError::Trajectory(e.to_string()))
     };
     let (d0, d1) = (axes(et - p.epoch)?, axes(et - p.epoch + period)?);
     let d1_inv = d1.try_inverse().ok_or_else(|| HoldingError::Eigen("singular synodic map".into()))?;
@@ -176,7 +181,14 @@ pub fn place_centre_radial(ls: &LocalSpectrum, distance: f64, side: f64) -> Resu
 
 /// Minimum and final distance (m) of a chaser left at `rel` at FMU time `t0` next to the target `target0`,
 /// over `span` seconds, sampled every `dt`.
-pub fn drift(m: &Relative, t0: f64, target0: &Vector6<f64>, rel: &Vector6<f64>, span: f64, dt: f64) -> Result<(f64, f64, Vec<(f64, Vector6<f64>)>), String> {
+pub fn drift(
+    m: &Relative,
+    t0: f64,
+    target0: &Vector6<f64>,
+    rel: &Vector6<f64>,
+    span: f64,
+    dt: f64,
+) -> Result<(f64, f64, Vec<(f64, Vector6<f64>)>), String> {
     let mut y = targeting::pack(target0, rel);
     let mut t = t0;
     let mut min = rel.fixed_rows::<3>(0).norm();
@@ -196,7 +208,12 @@ pub fn drift(m: &Relative, t0: f64, target0: &Vector6<f64>, rel: &Vector6<f64>, 
 /// HP2: 1 km (or `distance`) on the unstable direction, on the side whose free drift over `period` s keeps the
 /// larger minimum distance (the side that drifts away). Returns the point and (min, final) distances of the
 /// chosen side.
-pub fn place_unstable_drifting_away(ls: &LocalSpectrum, m: &Relative, distance: f64, period: f64) -> Result<(HoldingPoint, f64, f64), HoldingError> {
+pub fn place_unstable_drifting_away(
+    ls: &LocalSpectrum,
+    m: &Relative,
+    distance: f64,
+    period: f64,
+) -> Result<(HoldingPoint, f64, f64), HoldingError> {
     let t0 = ls.et - m.target.epoch;
     let mut best: Option<(HoldingPoint, f64, f64)> = None;
     for side in [1.0, -1.0] {
@@ -235,7 +252,12 @@ mod tests {
         let apo = nearest_apolune(&traj, traj.span().0 + 2.0 * period).unwrap();
         let ls = local_spectrum(&traj, apo, period).unwrap();
         // The ephemeris one-revolution spectrum stays close to the CR3BP one (λ_u = −2.19, astro.md §1.4).
-        assert!((ls.spectrum.lambda_u + 2.19).abs() < 0.6, "λ_u = {} {:?}", ls.spectrum.lambda_u, ls.spectrum.eigenvalues);
+        assert!(
+            (ls.spectrum.lambda_u + 2.19).abs() < 0.6,
+            "λ_u = {} {:?}",
+            ls.spectrum.lambda_u,
+            ls.spectrum.eigenvalues
+        );
         let hp1 = place(&ls, Direction::Centre, 100e3, 1.0).unwrap();
         let x = hp1.rel();
         assert!((x.fixed_rows::<3>(0).norm() - 100e3).abs() < 1e-6);
@@ -257,6 +279,10 @@ mod tests {
         let (hp2, min, fin) = place_unstable_drifting_away(&ls, &m, KOS, period).unwrap();
         assert!(min >= KOS * 0.999, "min distance {min}");
         let growth = fin / hp2.distance;
-        assert!((growth - ls.spectrum.lambda_u.abs()).abs() < 0.2 * ls.spectrum.lambda_u.abs(), "growth {growth} vs λ_u {}", ls.spectrum.lambda_u);
+        assert!(
+            (growth - ls.spectrum.lambda_u.abs()).abs() < 0.2 * ls.spectrum.lambda_u.abs(),
+            "growth {growth} vs λ_u {}",
+            ls.spectrum.lambda_u
+        );
     }
 }

@@ -131,15 +131,21 @@ pub fn correct(guess: &PeriodicOrbit, set: &Settings) -> Result<Corrected, Corre
     let t_max = 0.75 * guess.period;
     for it in 0..=set.max_iterations {
         let s0 = Vector6::new(x0, 0.0, guess.z0, 0.0, vy0, 0.0);
-        let crossing = first_crossing(&f, stm_tolerances(set.rtol), 0.0, pack(&s0, &Matrix6::identity()), t_min, t_max, 1)
-            .map_err(|error| CorrectorError::Integration { error, residual })?;
+        let crossing =
+            first_crossing(&f, stm_tolerances(set.rtol), 0.0, pack(&s0, &Matrix6::identity()), t_min, t_max, 1)
+                .map_err(|error| CorrectorError::Integration { error, residual })?;
         let Some((tc, y)) = crossing else {
             return Err(CorrectorError::NoCrossing { t_max, residual });
         };
         let (s, phi) = unpack(&y);
         residual = s[3].hypot(s[5]);
         if residual < set.tol {
-            return Ok(Corrected { orbit: PeriodicOrbit { x0, z0: guess.z0, vy0, period: 2.0 * tc }, iterations: it, residual, half_state: s });
+            return Ok(Corrected {
+                orbit: PeriodicOrbit { x0, z0: guess.z0, vy0, period: 2.0 * tc },
+                iterations: it,
+                residual,
+                half_state: s,
+            });
         }
         if it == set.max_iterations {
             break;
@@ -165,12 +171,21 @@ pub fn correct(guess: &PeriodicOrbit, set: &Settings) -> Result<Corrected, Corre
 /// Natural-parameter continuation in z₀ from a corrected orbit `start` to the family member of period
 /// `target_period` (non-dimensional): steps of `dz` (signed) with secant prediction of (x₀, ẏ₀) until the
 /// period is bracketed, then secant iteration on z₀. Returns the member and the number of corrections.
-pub fn continue_to_period(start: &Corrected, target_period: f64, dz: f64, set: &Settings) -> Result<(Corrected, usize), CorrectorError> {
+pub fn continue_to_period(
+    start: &Corrected,
+    target_period: f64,
+    dz: f64,
+    set: &Settings,
+) -> Result<(Corrected, usize), CorrectorError> {
     let mut prev = *start;
     let mut cur = *start;
     let mut corrections = 0;
     let side = (target_period - start.orbit.period).signum();
-    let fail = |c: &Corrected| CorrectorError::Continuation { target_period, last_period: c.orbit.period, residual: c.residual };
+    let fail = |c: &Corrected| CorrectorError::Continuation {
+        target_period,
+        last_period: c.orbit.period,
+        residual: c.residual,
+    };
     // Stepping until the period passes the target.
     let mut steps = 0;
     while (target_period - cur.orbit.period) * side > 0.0 {
@@ -211,7 +226,12 @@ fn extrapolate(a: &Corrected, b: &Corrected, z: f64) -> PeriodicOrbit {
         return PeriodicOrbit { z0: z, ..ob };
     }
     let s = (z - ob.z0) / dz;
-    PeriodicOrbit { x0: ob.x0 + s * (ob.x0 - oa.x0), z0: z, vy0: ob.vy0 + s * (ob.vy0 - oa.vy0), period: ob.period + s * (ob.period - oa.period) }
+    PeriodicOrbit {
+        x0: ob.x0 + s * (ob.x0 - oa.x0),
+        z0: z,
+        vy0: ob.vy0 + s * (ob.vy0 - oa.vy0),
+        period: ob.period + s * (ob.period - oa.period),
+    }
 }
 
 /// Characteristic numbers of a periodic orbit.
@@ -277,8 +297,18 @@ mod tests {
             let (c, _) = continue_to_period(&s, target, -0.001, &set).unwrap();
             let o = c.orbit;
             // astro.md §1.4 gives T to 16 digits; its T itself comes from the synodic month to ~1e-9.
-            assert!((o.period - reference.period).abs() < 1e-8 * reference.period, "T {} vs {}", o.period, reference.period);
-            assert!((o.x0 - reference.x0).abs() < 1e-8 && (o.z0 - reference.z0).abs() < 1e-8 && (o.vy0 - reference.vy0).abs() < 1e-8, "{o:?}");
+            assert!(
+                (o.period - reference.period).abs() < 1e-8 * reference.period,
+                "T {} vs {}",
+                o.period,
+                reference.period
+            );
+            assert!(
+                (o.x0 - reference.x0).abs() < 1e-8
+                    && (o.z0 - reference.z0).abs() < 1e-8
+                    && (o.vy0 - reference.vy0).abs() < 1e-8,
+                "{o:?}"
+            );
             let sm = summary(&c);
             assert!((sm.jacobi - c_ref).abs() < 1e-9, "C = {}", sm.jacobi);
             assert!((sm.perilune_km - rp).abs() < 0.05 && (sm.apolune_km - ra).abs() < 0.05, "{sm:?}");
@@ -287,8 +317,11 @@ mod tests {
 
     #[test]
     fn bad_guess_ends_with_an_error_naming_the_residual() {
-        let err = correct(&PeriodicOrbit { x0: 0.6, z0: 0.0, vy0: 0.9, period: 1.5 }, &Settings { max_iterations: 3, ..Settings::default() })
-            .unwrap_err();
+        let err = correct(
+            &PeriodicOrbit { x0: 0.6, z0: 0.0, vy0: 0.9, period: 1.5 },
+            &Settings { max_iterations: 3, ..Settings::default() },
+        )
+        .unwrap_err();
         let msg = err.to_string();
         assert!(msg.contains("residual"), "{msg}");
     }

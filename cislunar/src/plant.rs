@@ -174,7 +174,14 @@ pub struct Plant {
 
 impl Plant {
     /// Builds the plant; fails if the epoch is not covered by the ephemeris.
-    pub fn new(model: Model, epoch: f64, ephemeris: Arc<Ephemeris>, target: Spacecraft, chaser: Spacecraft, switches: Switches) -> Result<Self, PlantError> {
+    pub fn new(
+        model: Model,
+        epoch: f64,
+        ephemeris: Arc<Ephemeris>,
+        target: Spacecraft,
+        chaser: Spacecraft,
+        switches: Switches,
+    ) -> Result<Self, PlantError> {
         let b = ephemeris.states_from_moon(epoch)?;
         let synodic = SynodicMap { c0: synodic_axes(&b.earth_r, &b.earth_v) };
         let inv = |s: &Spacecraft| s.inertia.try_inverse().unwrap_or_else(Matrix3::zeros);
@@ -209,7 +216,8 @@ impl Plant {
     /// Earth and Sun relative to the Moon at FMU time `t`, as the model sees them. Outside the ephemeris
     /// coverage the positions are NaN (the integrator then stops with `NonFinite`; [`Self::check_span`] first).
     pub fn bodies(&self, t: f64) -> Bodies {
-        let [earth_eph, sun] = self.ephemeris.earth_sun_from_moon(self.epoch + t).unwrap_or([Vector3::repeat(f64::NAN); 2]);
+        let [earth_eph, sun] =
+            self.ephemeris.earth_sun_from_moon(self.epoch + t).unwrap_or([Vector3::repeat(f64::NAN); 2]);
         let earth = match self.model {
             Model::Fer4bp => earth_eph,
             Model::Cr3bp => self.synodic.earth_circular(t),
@@ -253,7 +261,14 @@ impl Plant {
 
     /// External torque on `sc` (body axes) at `r` with attitude `q`: gravity gradient of Earth, Moon (and Sun in
     /// FER4BP), and the SRP force acting at the centre of pressure (eq. 3's α terms times J).
-    pub fn torque(&self, r: &Vector3<f64>, q: &UnitQuaternion<f64>, sc: &Spacecraft, b: &Bodies, a_srp: &Vector3<f64>) -> Vector3<f64> {
+    pub fn torque(
+        &self,
+        r: &Vector3<f64>,
+        q: &UnitQuaternion<f64>,
+        sc: &Spacecraft,
+        b: &Bodies,
+        a_srp: &Vector3<f64>,
+    ) -> Vector3<f64> {
         let mut tau = Vector3::zeros();
         if self.switches.gravity_gradient {
             let (mu_e, mu_m) = self.gm();
@@ -307,7 +322,15 @@ impl Plant {
     /// renormalises the quaternions at the end. When eclipses are modelled, the integration is restarted at
     /// every shadow boundary (located on the dense output), where the SRP force has a kink the error
     /// estimator would otherwise step across.
-    pub fn propagate(&self, ode: &mut Dop853<N>, t0: f64, s0: &State, t1: f64, u_t: &Control, u_c: &Control) -> Result<State, PlantError> {
+    pub fn propagate(
+        &self,
+        ode: &mut Dop853<N>,
+        t0: f64,
+        s0: &State,
+        t1: f64,
+        u_t: &Control,
+        u_c: &Control,
+    ) -> Result<State, PlantError> {
         self.check_span(t0, t1)?;
         let f = |t: f64, s: &State| self.derivative(t, s, u_t, u_c);
         let (mut t, mut s) = (t0, *s0);
@@ -343,7 +366,9 @@ impl Plant {
         let r_t = s.fixed_rows::<3>(idx::R_T).into_owned();
         let r_c = r_t + s.fixed_rows::<3>(idx::X);
         let mut g = [0.0; 8];
-        for (k, (r, (body, radius))) in [r_t, r_c].iter().flat_map(|r| [(b.earth, R_EARTH), (Vector3::zeros(), R_MOON)].map(|o| (r, o))).enumerate() {
+        for (k, (r, (body, radius))) in
+            [r_t, r_c].iter().flat_map(|r| [(b.earth, R_EARTH), (Vector3::zeros(), R_MOON)].map(|o| (r, o))).enumerate()
+        {
             let [pen, umb] = shadow_boundaries(r, &b.sun, &body, radius);
             g[2 * k] = pen;
             g[2 * k + 1] = umb;
@@ -412,8 +437,14 @@ pub fn tolerances(rtol: f64, atol: [f64; 4]) -> Tolerances<N> {
     let [r, v, q, w] = atol;
     let mut a = State::zeros();
     for (start, len, val) in [
-        (idx::R_T, 3, r), (idx::V_T, 3, v), (idx::Q_T, 4, q), (idx::W_T, 3, w),
-        (idx::X, 3, r), (idx::XDOT, 3, v), (idx::Q_C, 4, q), (idx::W_C, 3, w),
+        (idx::R_T, 3, r),
+        (idx::V_T, 3, v),
+        (idx::Q_T, 4, q),
+        (idx::W_T, 3, w),
+        (idx::X, 3, r),
+        (idx::XDOT, 3, v),
+        (idx::Q_C, 4, q),
+        (idx::W_C, 3, w),
     ] {
         a.rows_mut(start, len).fill(val);
     }

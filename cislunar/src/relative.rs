@@ -62,9 +62,15 @@ mod tests {
         let d = dq.as_ref().coords;
         let (q1, q2, q3, q4) = (d[0], d[1], d[2], d[3]);
         let eq9 = Matrix3::new(
-            q1 * q1 - q2 * q2 - q3 * q3 + q4 * q4, 2.0 * (q1 * q2 - q3 * q4), 2.0 * (q1 * q3 + q2 * q4),
-            2.0 * (q1 * q2 + q3 * q4), -q1 * q1 + q2 * q2 - q3 * q3 + q4 * q4, 2.0 * (q2 * q3 - q1 * q4),
-            2.0 * (q1 * q3 - q2 * q4), 2.0 * (q2 * q3 + q1 * q4), -q1 * q1 - q2 * q2 + q3 * q3 + q4 * q4,
+            q1 * q1 - q2 * q2 - q3 * q3 + q4 * q4,
+            2.0 * (q1 * q2 - q3 * q4),
+            2.0 * (q1 * q3 + q2 * q4),
+            2.0 * (q1 * q2 + q3 * q4),
+            -q1 * q1 + q2 * q2 - q3 * q3 + q4 * q4,
+            2.0 * (q2 * q3 - q1 * q4),
+            2.0 * (q1 * q3 - q2 * q4),
+            2.0 * (q2 * q3 + q1 * q4),
+            -q1 * q1 - q2 * q2 + q3 * q3 + q4 * q4,
         );
         assert!((target_to_chaser(&dq) - eq9.transpose()).amax() < 1e-15);
     }

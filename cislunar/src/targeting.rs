@@ -29,7 +29,9 @@ impl Relative<'_> {
         let at = self.target.acceleration(&rt, &self.target.target, &b);
         let ac = self.chaser.acceleration(&(rt + x), &self.chaser.target, &b);
         let d = ac - at;
-        SVector::<f64, 12>::from_column_slice(&[y[3], y[4], y[5], at[0], at[1], at[2], y[9], y[10], y[11], d[0], d[1], d[2]])
+        SVector::<f64, 12>::from_column_slice(&[
+            y[3], y[4], y[5], at[0], at[1], at[2], y[9], y[10], y[11], d[0], d[1], d[2],
+        ])
     }
 
     /// Right-hand side with the relative STM (point-mass gravity gradient at the chaser).
@@ -68,7 +70,12 @@ pub fn propagate(m: &Relative, t0: f64, y0: &SVector<f64, 12>, t1: f64) -> Resul
 }
 
 /// Propagates with the relative STM; returns (final [target, relative], Φ).
-pub fn propagate_stm(m: &Relative, t0: f64, y0: &SVector<f64, 12>, t1: f64) -> Result<(SVector<f64, 12>, Matrix6<f64>), IntegrationError> {
+pub fn propagate_stm(
+    m: &Relative,
+    t0: f64,
+    y0: &SVector<f64, 12>,
+    t1: f64,
+) -> Result<(SVector<f64, 12>, Matrix6<f64>), IntegrationError> {
     let mut y = RelAugmented::zeros();
     y.fixed_rows_mut::<12>(0).copy_from(y0);
     y.as_mut_slice()[12..48].copy_from_slice(Matrix6::<f64>::identity().as_slice());
@@ -101,7 +108,9 @@ impl std::fmt::Display for TargetingError {
             Self::NotConverged { iterations, miss } => {
                 write!(f, "two-impulse targeting did not converge in {iterations} iterations (last position miss {miss:.4e} m)")
             }
-            Self::Integration { error, miss } => write!(f, "two-impulse targeting: propagation failed: {error} (last miss {miss:.4e} m)"),
+            Self::Integration { error, miss } => {
+                write!(f, "two-impulse targeting: propagation failed: {error} (last miss {miss:.4e} m)")
+            }
         }
     }
 }
@@ -111,7 +120,15 @@ impl std::error::Error for TargetingError {}
 /// Two-impulse transfer from the relative state `rel0` at FMU time `t0` (target state `target0`) to the relative
 /// state `rel1` at `t1`: Newton on Δv₁ with `δx(t₁) = Φ_rv δΔv₁` until the position miss is < `tol` m; Δv₂
 /// matches the arrival velocity.
-pub fn two_impulse(m: &Relative, t0: f64, target0: &Vector6<f64>, rel0: &Vector6<f64>, t1: f64, rel1: &Vector6<f64>, tol: f64) -> Result<Transfer, TargetingError> {
+pub fn two_impulse(
+    m: &Relative,
+    t0: f64,
+    target0: &Vector6<f64>,
+    rel0: &Vector6<f64>,
+    t1: f64,
+    rel1: &Vector6<f64>,
+    tol: f64,
+) -> Result<Transfer, TargetingError> {
     two_impulse_from(m, t0, target0, rel0, t1, rel1, tol, &Vector3::zeros())
 }
 
@@ -119,7 +136,16 @@ pub fn two_impulse(m: &Relative, t0: f64, target0: &Vector6<f64>, rel0: &Vector6
 /// several solutions; the zero guess (the linearisation about the natural drift) can land on a far branch, the
 /// straight-line guess [`straight_line_guess`] picks the one that follows the target.
 #[allow(clippy::too_many_arguments)]
-pub fn two_impulse_from(m: &Relative, t0: f64, target0: &Vector6<f64>, rel0: &Vector6<f64>, t1: f64, rel1: &Vector6<f64>, tol: f64, guess: &Vector3<f64>) -> Result<Transfer, TargetingError> {
+pub fn two_impulse_from(
+    m: &Relative,
+    t0: f64,
+    target0: &Vector6<f64>,
+    rel0: &Vector6<f64>,
+    t1: f64,
+    rel1: &Vector6<f64>,
+    tol: f64,
+    guess: &Vector3<f64>,
+) -> Result<Transfer, TargetingError> {
     let mut dv = *guess;
     let mut miss = f64::INFINITY;
     let shoot = |dv: &Vector3<f64>| {
@@ -135,7 +161,13 @@ pub fn two_impulse_from(m: &Relative, t0: f64, target0: &Vector6<f64>, rel0: &Ve
         miss = err.norm();
         if miss < tol {
             let dv2 = rel1.fixed_rows::<3>(3) - Vector3::new(y1[9], y1[10], y1[11]);
-            return Ok(Transfer { dv1: dv.into(), dv2: dv2.into(), dv_total: dv.norm() + dv2.norm(), iterations: it, miss });
+            return Ok(Transfer {
+                dv1: dv.into(),
+                dv2: dv2.into(),
+                dv_total: dv.norm() + dv2.norm(),
+                iterations: it,
+                miss,
+            });
         }
         let rv: Matrix3<f64> = phi.fixed_view::<3, 3>(0, 3).into_owned();
         let Some(inv) = rv.try_inverse() else { break };
@@ -171,7 +203,10 @@ mod tests {
 
     fn plants(srp: bool) -> (Plant, Plant) {
         let eph = Arc::new(Ephemeris::from_file(&bundled_path()).unwrap());
-        (fer4bp_plant(eph.clone(), DEFAULT_EPOCH, default_target(), srp).unwrap(), fer4bp_plant(eph, DEFAULT_EPOCH, default_chaser(), srp).unwrap())
+        (
+            fer4bp_plant(eph.clone(), DEFAULT_EPOCH, default_target(), srp).unwrap(),
+            fer4bp_plant(eph, DEFAULT_EPOCH, default_chaser(), srp).unwrap(),
+        )
     }
 
     /// The relative propagation agrees with the difference of two absolute propagations, and the transfer
@@ -185,8 +220,22 @@ mod tests {
         let rel1 = Vector6::new(-1e3, 0.0, 0.0, 0.0, 0.0, 0.0);
         let t1 = 20.0 * 3600.0;
         let tr = two_impulse(&m, 0.0, &target0, &rel0, t1, &rel1, 1e-3).unwrap();
-        let abs = |x0: &Vector6<f64>| crate::transition::propagate_state(&pc, &crate::transition::Node { et: DEFAULT_EPOCH, state: *x0 }, DEFAULT_EPOCH + t1).unwrap();
-        let tgt = |x0: &Vector6<f64>| crate::transition::propagate_state(&pt, &crate::transition::Node { et: DEFAULT_EPOCH, state: *x0 }, DEFAULT_EPOCH + t1).unwrap();
+        let abs = |x0: &Vector6<f64>| {
+            crate::transition::propagate_state(
+                &pc,
+                &crate::transition::Node { et: DEFAULT_EPOCH, state: *x0 },
+                DEFAULT_EPOCH + t1,
+            )
+            .unwrap()
+        };
+        let tgt = |x0: &Vector6<f64>| {
+            crate::transition::propagate_state(
+                &pt,
+                &crate::transition::Node { et: DEFAULT_EPOCH, state: *x0 },
+                DEFAULT_EPOCH + t1,
+            )
+            .unwrap()
+        };
         let mut chaser0 = target0 + rel0;
         for i in 0..3 {
             chaser0[3 + i] += tr.dv1[i];
@@ -208,7 +257,8 @@ mod tests {
         for k in 0..6 {
             let mut e = Vector6::zeros();
             e[k] = h[k];
-            let f = |x: Vector6<f64>| propagate(&m, 0.0, &pack(&target0, &x), t1).unwrap().fixed_rows::<6>(6).into_owned();
+            let f =
+                |x: Vector6<f64>| propagate(&m, 0.0, &pack(&target0, &x), t1).unwrap().fixed_rows::<6>(6).into_owned();
             let col = (f(rel0 + e) - f(rel0 - e)) / (2.0 * h[k]);
             assert!((phi.column(k) - col).norm() < 1e-5 * col.norm(), "column {k}: {} vs {col}", phi.column(k));
         }

@@ -30,12 +30,24 @@ use std::sync::Arc;
 
 /// Gateway-class target of astro.md §5.3: 40 t, box 4 × 4 × 20 m, SRP A/m = 0.01 m²/kg, C_R = 1.3.
 pub fn default_target() -> Spacecraft {
-    Spacecraft { mass: 40_000.0, inertia: Matrix3::from_diagonal(&Vector3::new(1.39e6, 1.39e6, 0.11e6)), srp_area: 400.0, srp_cr: 1.3, cp: Vector3::zeros() }
+    Spacecraft {
+        mass: 40_000.0,
+        inertia: Matrix3::from_diagonal(&Vector3::new(1.39e6, 1.39e6, 0.11e6)),
+        srp_area: 400.0,
+        srp_cr: 1.3,
+        cp: Vector3::zeros(),
+    }
 }
 
 /// 10 t chaser of astro.md §5.3, A/m = 0.005 m²/kg.
 pub fn default_chaser() -> Spacecraft {
-    Spacecraft { mass: 10_000.0, inertia: Matrix3::from_diagonal(&Vector3::new(3.75e4, 3.75e4, 1.5e4)), srp_area: 50.0, srp_cr: 1.3, cp: Vector3::zeros() }
+    Spacecraft {
+        mass: 10_000.0,
+        inertia: Matrix3::from_diagonal(&Vector3::new(3.75e4, 3.75e4, 1.5e4)),
+        srp_area: 50.0,
+        srp_cr: 1.3,
+        cp: Vector3::zeros(),
+    }
 }
 
 /// A FER4BP plant (Earth, Moon, Sun point masses; SRP with eclipses if `srp`) whose `target` is `sc`, for use
@@ -157,7 +169,15 @@ pub fn initial_guess(cfg: &Config, eph: &Ephemeris) -> Result<Vec<Node>, Transit
     let mut nodes = Vec::with_capacity(n + 1);
     for k in 0..=n {
         let tk = (k as f64 + 0.5) * dtau;
-        s = ode.propagate(&f, tau, s, tk).map_err(|error| TransitionError::Integration { error, iteration: 0, pos_defect: f64::NAN, vel_defect: f64::NAN })?.0;
+        s = ode
+            .propagate(&f, tau, s, tk)
+            .map_err(|error| TransitionError::Integration {
+                error,
+                iteration: 0,
+                pos_defect: f64::NAN,
+                vel_defect: f64::NAN,
+            })?
+            .0;
         tau = tk;
         let et = cfg.epoch + tk * TU;
         let b = eph.states_from_moon(et).map_err(TransitionError::Epoch)?;
@@ -185,9 +205,9 @@ pub fn propagate_state(p: &Plant, a: &Node, et1: f64) -> Result<Vector6<f64>, In
 }
 
 fn max_defects(defects: &[Vector6<f64>]) -> (f64, f64) {
-    defects.iter().fold((0.0_f64, 0.0_f64), |(p, v), d| {
-        (p.max(d.fixed_rows::<3>(0).norm()), v.max(d.fixed_rows::<3>(3).norm()))
-    })
+    defects
+        .iter()
+        .fold((0.0_f64, 0.0_f64), |(p, v), d| (p.max(d.fixed_rows::<3>(0).norm()), v.max(d.fixed_rows::<3>(3).norm())))
 }
 
 /// Runs the transition (steps 1–4 of the module doc).
@@ -214,8 +234,12 @@ pub fn transition(cfg: &Config, eph: Arc<Ephemeris>) -> Result<Transition, Trans
         let mut a_blocks = Vec::with_capacity(m);
         let mut stms = Vec::with_capacity(m);
         for k in 0..m {
-            let (xf, phi) = arc(&plant, &nodes[k], nodes[k + 1].et)
-                .map_err(|error| TransitionError::Integration { error, iteration: it, pos_defect: pd, vel_defect: vd })?;
+            let (xf, phi) = arc(&plant, &nodes[k], nodes[k + 1].et).map_err(|error| TransitionError::Integration {
+                error,
+                iteration: it,
+                pos_defect: pd,
+                vel_defect: vd,
+            })?;
             defects.push(xf - nodes[k + 1].state);
             a_blocks.push(s_inv * phi * s_mat);
             stms.push(phi);
@@ -231,7 +255,12 @@ pub fn transition(cfg: &Config, eph: Arc<Ephemeris>) -> Result<Transition, Trans
                     })
                 })
                 .collect::<Result<Vec<_>, _>>()
-                .map_err(|error| TransitionError::Integration { error, iteration: it, pos_defect: pd, vel_defect: vd })?;
+                .map_err(|error| TransitionError::Integration {
+                    error,
+                    iteration: it,
+                    pos_defect: pd,
+                    vel_defect: vd,
+                })?;
             return Ok(Transition { config: *cfg, guess, nodes, history, stms, final_defects });
         }
         if it == cfg.max_iterations {
@@ -348,10 +377,18 @@ impl NodeTrajectory {
                     let (mut a, mut b) = (st.t0, st.t1);
                     for _ in 0..80 {
                         let c = 0.5 * (a + b);
-                        if rdot(&dense.eval(c)).signum() == g0.signum() { a = c } else { b = c }
+                        if rdot(&dense.eval(c)).signum() == g0.signum() {
+                            a = c
+                        } else {
+                            b = c
+                        }
                     }
                     let s = dense.eval(0.5 * (a + b));
-                    apsides.push(Apsis { et: e0 + 0.5 * (a + b), radius: s.fixed_rows::<3>(0).norm(), perilune: g0 < 0.0 });
+                    apsides.push(Apsis {
+                        et: e0 + 0.5 * (a + b),
+                        radius: s.fixed_rows::<3>(0).norm(),
+                        perilune: g0 < 0.0,
+                    });
                 }
                 Control::Continue
             })

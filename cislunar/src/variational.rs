@@ -65,7 +65,8 @@ fn cr3bp_gravity_gradient(x: &Vector3<f64>) -> Matrix3<f64> {
 
 /// CR3BP Jacobian ∂f/∂x of [`crate::cr3bp::rhs`].
 pub fn cr3bp_jacobian(s: &Vector6<f64>) -> Matrix6<f64> {
-    let g = cr3bp_gravity_gradient(&s.fixed_rows::<3>(0).into_owned()) + Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 0.0));
+    let g = cr3bp_gravity_gradient(&s.fixed_rows::<3>(0).into_owned())
+        + Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 0.0));
     second_order_jacobian(&g, &coriolis())
 }
 
@@ -213,7 +214,13 @@ pub fn tolerances<const M: usize>(rtol: f64, atol_state: [f64; 2], atol_stm: f64
 }
 
 /// Propagates a state and its STM (from Φ = I) with the right-hand side `f(t, y)` from `t0` to `t1`.
-pub fn propagate_stm<F>(f: &F, tol: Tolerances<42>, t0: f64, x0: &Vector6<f64>, t1: f64) -> Result<(Vector6<f64>, Matrix6<f64>), IntegrationError>
+pub fn propagate_stm<F>(
+    f: &F,
+    tol: Tolerances<42>,
+    t0: f64,
+    x0: &Vector6<f64>,
+    t1: f64,
+) -> Result<(Vector6<f64>, Matrix6<f64>), IntegrationError>
 where
     F: Fn(f64, &Augmented) -> Augmented,
 {
@@ -279,7 +286,13 @@ mod tests {
 
     fn fer4bp_plant(srp: bool) -> Plant {
         let eph = Arc::new(Ephemeris::from_file(&bundled_path()).unwrap());
-        let sc = Spacecraft { mass: 40_000.0, inertia: Matrix3::identity() * 1e6, srp_area: 400.0, srp_cr: 1.3, cp: Vector3::zeros() };
+        let sc = Spacecraft {
+            mass: 40_000.0,
+            inertia: Matrix3::identity() * 1e6,
+            srp_area: 400.0,
+            srp_cr: 1.3,
+            cp: Vector3::zeros(),
+        };
         let sw = Switches { srp, eclipse: false, ..Switches::default() };
         Plant::new(Model::Fer4bp, crate::constants::DEFAULT_EPOCH, eph, sc, sc, sw).unwrap()
     }

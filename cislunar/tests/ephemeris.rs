@@ -32,10 +32,7 @@ fn km(v: [f64; 3]) -> Vector3<f64> {
 }
 
 fn tmp_path(tag: &str) -> PathBuf {
-    std::env::temp_dir().join(format!(
-        "cislunar-eph-test-{}-{tag}.bsp",
-        std::process::id()
-    ))
+    std::env::temp_dir().join(format!("cislunar-eph-test-{}-{tag}.bsp", std::process::id()))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -53,19 +50,10 @@ fn reference_values_2027_01_01() {
     // 2 x 0.5e-6 km = 1 mm per component.
     let want_e = km(earth_emb) - km(moon_emb);
     for i in 0..3 {
-        assert!(
-            (r_e[i] - want_e[i]).abs() <= 1.0e-3 + 1e-9,
-            "Earth wrt Moon [{i}]: {} m vs {} m",
-            r_e[i],
-            want_e[i]
-        );
+        assert!((r_e[i] - want_e[i]).abs() <= 1.0e-3 + 1e-9, "Earth wrt Moon [{i}]: {} m vs {} m", r_e[i], want_e[i]);
     }
     // |Moon wrt Earth| = 391 495.397 km (printed to 1 m).
-    assert!(
-        (r_e.norm() - 391_495_397.0).abs() <= 0.5,
-        "|r_earth| = {} m",
-        r_e.norm()
-    );
+    assert!((r_e.norm() - 391_495_397.0).abs() <= 0.5, "|r_earth| = {} m", r_e.norm());
 
     // Sun wrt Moon = Sun_EMB - Moon_EMB: Sun printed to 1e-3 km -> 0.5 m + 0.5 mm.
     // Exception: the table's Sun x (25 410 474.747 km) is 0.54 m off the value that both
@@ -76,12 +64,7 @@ fn reference_values_2027_01_01() {
     let want_s = km(sun_emb) - km(moon_emb);
     for i in 0..3 {
         let tol = if i == 0 { 0.6 } else { 0.5005 };
-        assert!(
-            (r_s[i] - want_s[i]).abs() <= tol,
-            "Sun wrt Moon [{i}]: {} m vs {} m",
-            r_s[i],
-            want_s[i]
-        );
+        assert!((r_s[i] - want_s[i]).abs() <= tol, "Sun wrt Moon [{i}]: {} m vs {} m", r_s[i], want_s[i]);
     }
     // Sun wrt EMB = Sun wrt Moon + Moon wrt EMB; the Moon's share of the geocentric vector is
     // EMRAT/(1+EMRAT) (DE421 EMRAT). |Sun_EMB| = 147 104 901.8 km (printed to 100 m).
@@ -95,11 +78,7 @@ fn reference_values_2027_01_01() {
 
     // |v| of the Moon wrt the Earth = 0.999962 km/s (printed to 1 mm/s).
     let st = eph.states_from_moon(ET_2027).unwrap();
-    assert!(
-        (st.earth_v.norm() - 999.962).abs() <= 0.5e-3,
-        "|v| = {} m/s",
-        st.earth_v.norm()
-    );
+    assert!((st.earth_v.norm() - 999.962).abs() <= 0.5e-3, "|v| = {} m/s", st.earth_v.norm());
     // states_from_moon uses the same series as earth_sun_from_moon.
     assert!((st.earth_r - r_e).norm() < 1e-6);
     assert!((st.sun_r - r_s).norm() < 1e-4);
@@ -156,30 +135,12 @@ fn agrees_with_jplephem_across_the_decade() {
         let st = eph.states_from_moon(et).unwrap();
         let [pe, ps] = eph.earth_sun_from_moon(et).unwrap();
         for i in 0..3 {
-            assert!(
-                (pe[i] - km(re)[i]).abs() < 0.6e-3,
-                "et {et} Earth [{i}]: {} vs {}",
-                pe[i],
-                km(re)[i]
-            );
-            assert!(
-                (ps[i] - km(rs)[i]).abs() < 0.6e-3,
-                "et {et} Sun [{i}]: {} vs {}",
-                ps[i],
-                km(rs)[i]
-            );
+            assert!((pe[i] - km(re)[i]).abs() < 0.6e-3, "et {et} Earth [{i}]: {} vs {}", pe[i], km(re)[i]);
+            assert!((ps[i] - km(rs)[i]).abs() < 0.6e-3, "et {et} Sun [{i}]: {} vs {}", ps[i], km(rs)[i]);
             assert!((st.earth_r[i] - km(re)[i]).abs() < 0.6e-3);
             assert!((st.sun_r[i] - km(rs)[i]).abs() < 0.6e-3);
-            assert!(
-                (st.earth_v[i] - km(ve)[i]).abs() < 0.6e-6,
-                "et {et} v_E [{i}]: {}",
-                st.earth_v[i]
-            );
-            assert!(
-                (st.sun_v[i] - km(vs)[i]).abs() < 0.6e-6,
-                "et {et} v_S [{i}]: {}",
-                st.sun_v[i]
-            );
+            assert!((st.earth_v[i] - km(ve)[i]).abs() < 0.6e-6, "et {et} v_E [{i}]: {}", st.earth_v[i]);
+            assert!((st.sun_v[i] - km(vs)[i]).abs() < 0.6e-6, "et {et} v_S [{i}]: {}", st.sun_v[i]);
         }
     }
 }
@@ -192,16 +153,8 @@ fn geometry_is_plausible_over_the_whole_excerpt() {
     let mut et = ET_2026;
     while et <= ET_2036 {
         let [r_e, r_s] = eph.earth_sun_from_moon(et).unwrap();
-        assert!(
-            (3.55e8..4.08e8).contains(&r_e.norm()),
-            "et {et}: |r_e| {}",
-            r_e.norm()
-        );
-        assert!(
-            (0.975 * au..1.025 * au).contains(&r_s.norm()),
-            "et {et}: |r_s| {}",
-            r_s.norm()
-        );
+        assert!((3.55e8..4.08e8).contains(&r_e.norm()), "et {et}: |r_e| {}", r_e.norm());
+        assert!((0.975 * au..1.025 * au).contains(&r_s.norm()), "et {et}: |r_s| {}", r_s.norm());
         et += 0.37 * DAY;
     }
 }
@@ -247,14 +200,8 @@ fn velocity_matches_central_difference() {
     }
     println!("central difference: max |dv| Earth {worst_e:.3e} m/s, Sun {worst_s:.3e} m/s over {n} epochs");
     assert!(n > 4000);
-    assert!(
-        worst_e < 4e-6,
-        "Earth velocity vs finite difference: {worst_e} m/s"
-    );
-    assert!(
-        worst_s < 6e-6,
-        "Sun velocity vs finite difference: {worst_s} m/s"
-    );
+    assert!(worst_e < 4e-6, "Earth velocity vs finite difference: {worst_e} m/s");
+    assert!(worst_s < 6e-6, "Sun velocity vs finite difference: {worst_s} m/s");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -287,10 +234,7 @@ fn continuous_across_record_boundaries() {
         jp_e = jp_e.max((b.earth_r - a.earth_r - b.earth_v * dt).norm());
         jp_s = jp_s.max((b.sun_r - a.sun_r - b.sun_v * dt).norm());
         // Acceleration from velocities 1 s either side, to remove a * dt (up to 3e-3 m/s^2 x 2.4e-7 s).
-        let (p1, m1) = (
-            eph.states_from_moon(tb + 1.0).unwrap(),
-            eph.states_from_moon(tb - 1.0).unwrap(),
-        );
+        let (p1, m1) = (eph.states_from_moon(tb + 1.0).unwrap(), eph.states_from_moon(tb - 1.0).unwrap());
         let acc_e = (p1.earth_v - m1.earth_v) / 2.0;
         let acc_s = (p1.sun_v - m1.sun_v) / 2.0;
         jv_e = jv_e.max((b.earth_v - a.earth_v - acc_e * dt).norm());
@@ -298,9 +242,7 @@ fn continuous_across_record_boundaries() {
         n += 1;
         k += 1;
     }
-    println!(
-        "record boundaries: {n}; max jumps: Earth {jp_e:.2e} m, {jv_e:.2e} m/s; Sun {jp_s:.2e} m, {jv_s:.2e} m/s"
-    );
+    println!("record boundaries: {n}; max jumps: Earth {jp_e:.2e} m, {jv_e:.2e} m/s; Sun {jp_s:.2e} m, {jv_s:.2e} m/s");
     assert!(n > 900, "{n} boundaries");
     assert!(jp_e < 1e-6, "Earth position jump {jp_e} m");
     assert!(jp_s < 1e-3, "Sun position jump {jp_s} m");
@@ -315,10 +257,7 @@ fn continuous_across_record_boundaries() {
 fn coverage_spans_2026_to_2036() {
     let eph = bundled();
     let (start, end) = eph.coverage();
-    assert!(
-        start <= ET_2026 && end >= ET_2036,
-        "coverage [{start}, {end}]"
-    );
+    assert!(start <= ET_2026 && end >= ET_2036, "coverage [{start}, {end}]");
     // Whole records only: at most one 16-day record beyond each end.
     assert!(start > ET_2026 - 16.0 * DAY && end < ET_2036 + 16.0 * DAY);
     assert!(eph.earth_sun_from_moon(start).is_ok());
@@ -337,24 +276,16 @@ fn out_of_range_epochs() {
     for et in [start - 1.0, end + 1.0, -1e9, 3e9, f64::NAN, f64::INFINITY] {
         let e = eph.earth_sun_from_moon(et).unwrap_err();
         match &e {
-            EphemerisError::OutOfRange {
-                start: s, end: t, ..
-            } => assert_eq!((*s, *t), (start, end)),
+            EphemerisError::OutOfRange { start: s, end: t, .. } => assert_eq!((*s, *t), (start, end)),
             other => panic!("{other:?}"),
         }
-        assert!(matches!(
-            eph.states_from_moon(et),
-            Err(EphemerisError::OutOfRange { .. })
-        ));
+        assert!(matches!(eph.states_from_moon(et), Err(EphemerisError::OutOfRange { .. })));
         let msg = e.to_string();
         assert!(msg.contains("outside the ephemeris coverage"), "{msg}");
     }
     let msg = eph.earth_sun_from_moon(end + DAY).unwrap_err().to_string();
     // The message names the epoch and the covered interval, also as calendar dates.
-    assert!(
-        msg.contains("2025-12-31") && msg.contains("2036-01-12"),
-        "{msg}"
-    );
+    assert!(msg.contains("2025-12-31") && msg.contains("2036-01-12"), "{msg}");
     assert!(msg.contains(&format!("{}", end + DAY)), "{msg}");
 }
 
@@ -362,15 +293,9 @@ fn out_of_range_epochs() {
 fn missing_file() {
     let p = PathBuf::from("/nonexistent/dir/no_such_kernel.bsp");
     let e = Ephemeris::from_file(&p).unwrap_err();
-    assert!(
-        matches!(&e, EphemerisError::Io { path, .. } if path.contains("no_such_kernel.bsp")),
-        "{e:?}"
-    );
+    assert!(matches!(&e, EphemerisError::Io { path, .. } if path.contains("no_such_kernel.bsp")), "{e:?}");
     let msg = e.to_string();
-    assert!(
-        msg.contains("/nonexistent/dir/no_such_kernel.bsp") && msg.contains("cannot read"),
-        "{msg}"
-    );
+    assert!(msg.contains("/nonexistent/dir/no_such_kernel.bsp") && msg.contains("cannot read"), "{msg}");
 }
 
 #[test]
@@ -378,16 +303,7 @@ fn truncated_files() {
     let bytes = bundled_bytes();
     // Lengths: inside the file record, after the comment record (summary record missing), inside
     // the name record, inside the segment data.
-    for len in [
-        0usize,
-        500,
-        1023,
-        2048,
-        2100,
-        3 * 1024 + 10,
-        100_000,
-        bytes.len() - 1024,
-    ] {
+    for len in [0usize, 500, 1023, 2048, 2100, 3 * 1024 + 10, 100_000, bytes.len() - 1024] {
         let e = Ephemeris::from_bytes(&bytes[..len]).unwrap_err();
         let msg = e.to_string();
         assert!(matches!(e, EphemerisError::Format(_)), "len {len}: {e:?}");
@@ -399,10 +315,7 @@ fn truncated_files() {
     let e = Ephemeris::from_file(&p).unwrap_err();
     std::fs::remove_file(&p).ok();
     let msg = e.to_string();
-    assert!(
-        msg.contains(p.to_str().unwrap()) && msg.contains("truncated"),
-        "{msg}"
-    );
+    assert!(msg.contains(p.to_str().unwrap()) && msg.contains("truncated"), "{msg}");
 }
 
 #[test]
@@ -420,15 +333,9 @@ fn garbage_bytes() {
     assert!(matches!(e, EphemerisError::Format(_)));
     assert!(e.to_string().contains("not a DAF file"), "{e}");
     let text = b"This is a text file, not a kernel.\n".repeat(100);
-    assert!(Ephemeris::from_bytes(&text)
-        .unwrap_err()
-        .to_string()
-        .contains("LOCIDW"));
+    assert!(Ephemeris::from_bytes(&text).unwrap_err().to_string().contains("LOCIDW"));
     let zeros = vec![0u8; 4096];
-    assert!(matches!(
-        Ephemeris::from_bytes(&zeros),
-        Err(EphemerisError::Format(_))
-    ));
+    assert!(matches!(Ephemeris::from_bytes(&zeros), Err(EphemerisError::Format(_))));
 }
 
 /// Byte offset of the summary of segment (target, center) in the bundled kernel.
@@ -457,18 +364,12 @@ fn header_and_segment_defects() {
     let mut b = good.clone();
     b[88..96].copy_from_slice(b"BIG-IEEE");
     let msg = Ephemeris::from_bytes(&b).unwrap_err().to_string();
-    assert!(
-        msg.contains("BIG-IEEE") && msg.contains("big-endian"),
-        "{msg}"
-    );
+    assert!(msg.contains("BIG-IEEE") && msg.contains("big-endian"), "{msg}");
 
     let mut b = good.clone();
     b[0..8].copy_from_slice(b"DAF/PCK ");
     let msg = Ephemeris::from_bytes(&b).unwrap_err().to_string();
-    assert!(
-        msg.contains("not an SPK kernel") && msg.contains("DAF/PCK"),
-        "{msg}"
-    );
+    assert!(msg.contains("not an SPK kernel") && msg.contains("DAF/PCK"), "{msg}");
 
     let mut b = good.clone();
     b[0..8].copy_from_slice(b"XYZ/SPK ");
@@ -477,60 +378,39 @@ fn header_and_segment_defects() {
 
     let mut b = good.clone();
     b[705] = b'\n'; // inside FTPSTR, as a text-mode transfer would do
-    assert!(Ephemeris::from_bytes(&b)
-        .unwrap_err()
-        .to_string()
-        .contains("FTP"));
+    assert!(Ephemeris::from_bytes(&b).unwrap_err().to_string().contains("FTP"));
 
     let mut b = good.clone();
     put_i32(&mut b, 8, 3); // ND
-    assert!(Ephemeris::from_bytes(&b)
-        .unwrap_err()
-        .to_string()
-        .contains("ND=3"));
+    assert!(Ephemeris::from_bytes(&b).unwrap_err().to_string().contains("ND=3"));
 
     // Needed segment of another SPK type.
     let mut b = good.clone();
     let o = summary_offset(&b, 301, 3);
     put_i32(&mut b, o + 28, 3);
     let msg = Ephemeris::from_bytes(&b).unwrap_err().to_string();
-    assert!(
-        msg.contains("target 301") && msg.contains("type 3") && msg.contains("only type 2"),
-        "{msg}"
-    );
+    assert!(msg.contains("target 301") && msg.contains("type 3") && msg.contains("only type 2"), "{msg}");
 
     // Needed segment in another frame.
     let mut b = good.clone();
     let o = summary_offset(&b, 10, 0);
     put_i32(&mut b, o + 24, 17);
     let msg = Ephemeris::from_bytes(&b).unwrap_err().to_string();
-    assert!(
-        msg.contains("target 10") && msg.contains("frame 17"),
-        "{msg}"
-    );
+    assert!(msg.contains("target 10") && msg.contains("frame 17"), "{msg}");
 
     // Missing segment: relabel 3->399 as 3->398.
     let mut b = good.clone();
     let o = summary_offset(&b, 399, 3);
     put_i32(&mut b, o + 16, 398);
     let e = Ephemeris::from_bytes(&b).unwrap_err();
-    assert_eq!(
-        e,
-        EphemerisError::MissingSegment {
-            target: 399,
-            center: 3
-        }
-    );
+    assert_eq!(e, EphemerisError::MissingSegment { target: 399, center: 3 });
     assert!(e.to_string().contains("target 399 (Earth)") && e.to_string().contains("centre 3"));
 
     // Segment end word beyond the file.
     let mut b = good.clone();
     let o = summary_offset(&b, 3, 0);
     put_i32(&mut b, o + 36, (good.len() / 8 + 10) as i32);
-    assert!(Ephemeris::from_bytes(&b)
-        .unwrap_err()
-        .to_string()
-        .contains("outside the file"));
+    assert!(Ephemeris::from_bytes(&b).unwrap_err().to_string().contains("outside the file"));
 
     // Inconsistent type-2 directory (RSIZE).
     let mut b = good.clone();
@@ -538,18 +418,12 @@ fn header_and_segment_defects() {
     let end_word = i32::from_le_bytes(b[o + 36..o + 40].try_into().unwrap()) as usize;
     let rsize_off = (end_word - 2) * 8; // word end_word - 1 (RSIZE), 1-based
     b[rsize_off..rsize_off + 8].copy_from_slice(&38.0f64.to_le_bytes());
-    assert!(Ephemeris::from_bytes(&b)
-        .unwrap_err()
-        .to_string()
-        .contains("do not fill"));
+    assert!(Ephemeris::from_bytes(&b).unwrap_err().to_string().contains("do not fill"));
 
     // Summary record count garbage.
     let mut b = good.clone();
     b[2 * 1024 + 16..2 * 1024 + 24].copy_from_slice(&1e300f64.to_le_bytes());
-    assert!(Ephemeris::from_bytes(&b)
-        .unwrap_err()
-        .to_string()
-        .contains("NSUM"));
+    assert!(Ephemeris::from_bytes(&b).unwrap_err().to_string().contains("NSUM"));
 
     // The untouched file still loads.
     assert!(Ephemeris::from_bytes(&good).is_ok());
@@ -570,18 +444,10 @@ fn corrupted_bytes_never_panic() {
         let mut b = good.clone();
         // Flip 1-8 random bytes in the header/summary/name records or a directory/record word.
         for _ in 0..(1 + rnd() % 8) {
-            let pos = if trial % 3 == 0 {
-                (rnd() as usize) % b.len()
-            } else {
-                (rnd() as usize) % 4096
-            };
+            let pos = if trial % 3 == 0 { (rnd() as usize) % b.len() } else { (rnd() as usize) % 4096 };
             b[pos] = rnd() as u8;
         }
-        let cut = if trial % 5 == 0 {
-            (rnd() as usize) % b.len()
-        } else {
-            b.len()
-        };
+        let cut = if trial % 5 == 0 { (rnd() as usize) % b.len() } else { b.len() };
         if let Ok(e) = Ephemeris::from_bytes(&b[..cut]) {
             loaded += 1;
             let (s, t) = e.coverage();
@@ -653,15 +519,7 @@ fn type2_data(q: &Quad, init: f64, intlen: f64, n: usize, ncoef: usize) -> Vec<f
     d
 }
 
-fn seg(
-    target: i32,
-    center: i32,
-    q: &Quad,
-    init: f64,
-    intlen: f64,
-    n: usize,
-    ncoef: usize,
-) -> SynSeg {
+fn seg(target: i32, center: i32, q: &Quad, init: f64, intlen: f64, n: usize, ncoef: usize) -> SynSeg {
     SynSeg {
         target,
         center,
@@ -711,10 +569,7 @@ fn daf(segs: &[SynSeg], per_record: usize) -> Vec<u8> {
             let o = base + 24 + 40 * i;
             out[o..o + 8].copy_from_slice(&s.et0.to_le_bytes());
             out[o + 8..o + 16].copy_from_slice(&s.et1.to_le_bytes());
-            for (k, v) in [s.target, s.center, s.frame, s.dtype, *a, *b]
-                .into_iter()
-                .enumerate()
-            {
+            for (k, v) in [s.target, s.center, s.frame, s.dtype, *a, *b].into_iter().enumerate() {
                 put_i32(&mut out, o + 16 + 4 * k, v);
             }
             let name = format!("{:<40}", format!("SYN {}->{}", s.center, s.target));
@@ -738,32 +593,12 @@ fn close(got: Vector3<f64>, want_km: [f64; 3], rel: f64) -> bool {
 #[test]
 fn synthetic_kernel_many_segments() {
     let q = |a: [f64; 3], b: [f64; 3], c: [f64; 3]| Quad { a, b, c };
-    let emb = q(
-        [-2.6e7, 1.3e8, 5.6e7],
-        [-29.0, -5.0, -2.2],
-        [1e-7, -2e-7, 3e-8],
-    );
-    let sun = q(
-        [1.0e5, 2.0e5, -3.0e4],
-        [0.01, -0.002, 0.0005],
-        [1e-12, 2e-12, 0.0],
-    );
-    let moon_a = q(
-        [3.5e5, 1.3e5, 9.1e4],
-        [-0.3, 0.9, 0.4],
-        [-2e-9, 1e-9, 4e-10],
-    );
-    let moon_b = q(
-        [3.4e5, 1.4e5, 9.0e4],
-        [-0.31, 0.88, 0.41],
-        [-2.1e-9, 0.9e-9, 4.1e-10],
-    );
+    let emb = q([-2.6e7, 1.3e8, 5.6e7], [-29.0, -5.0, -2.2], [1e-7, -2e-7, 3e-8]);
+    let sun = q([1.0e5, 2.0e5, -3.0e4], [0.01, -0.002, 0.0005], [1e-12, 2e-12, 0.0]);
+    let moon_a = q([3.5e5, 1.3e5, 9.1e4], [-0.3, 0.9, 0.4], [-2e-9, 1e-9, 4e-10]);
+    let moon_b = q([3.4e5, 1.4e5, 9.0e4], [-0.31, 0.88, 0.41], [-2.1e-9, 0.9e-9, 4.1e-10]);
     let moon_c = q([3.0e5, -1.0e5, 1.0e4], [0.5, 0.5, -0.5], [1e-9, 1e-9, 1e-9]);
-    let earth = q(
-        [-4.3e3, -1.6e3, -1.1e3],
-        [0.004, -0.011, -0.005],
-        [2e-8, -1e-8, 5e-9],
-    );
+    let earth = q([-4.3e3, -1.6e3, -1.1e3], [0.004, -0.011, -0.005], [2e-8, -1e-8, 5e-9]);
     let junk = q([1e9, 1e9, 1e9], [1.0, 1.0, 1.0], [0.0, 0.0, 0.0]);
     let d = DAY;
 
@@ -810,27 +645,13 @@ fn synthetic_kernel_many_segments() {
             let [r_e, r_s] = eph.earth_sun_from_moon(t).unwrap();
             let want_e = sub(earth.pos(t), moon.pos(t));
             let want_s = sub(sub(sun.pos(t), emb.pos(t)), moon.pos(t));
-            assert!(
-                close(r_e, want_e, 1e-13),
-                "t = T0 + {days} d: {r_e:?} vs {want_e:?}"
-            );
-            assert!(
-                close(r_s, want_s, 1e-13),
-                "t = T0 + {days} d: {r_s:?} vs {want_s:?}"
-            );
+            assert!(close(r_e, want_e, 1e-13), "t = T0 + {days} d: {r_e:?} vs {want_e:?}");
+            assert!(close(r_s, want_s, 1e-13), "t = T0 + {days} d: {r_s:?} vs {want_s:?}");
             let st = eph.states_from_moon(t).unwrap();
             let want_ev = sub(earth.vel(t), moon.vel(t));
             let want_sv = sub(sub(sun.vel(t), emb.vel(t)), moon.vel(t));
-            assert!(
-                close(st.earth_v, want_ev, 1e-12),
-                "t = T0 + {days} d: {:?} vs {want_ev:?}",
-                st.earth_v
-            );
-            assert!(
-                close(st.sun_v, want_sv, 1e-12),
-                "t = T0 + {days} d: {:?} vs {want_sv:?}",
-                st.sun_v
-            );
+            assert!(close(st.earth_v, want_ev, 1e-12), "t = T0 + {days} d: {:?} vs {want_ev:?}", st.earth_v);
+            assert!(close(st.sun_v, want_sv, 1e-12), "t = T0 + {days} d: {:?} vs {want_sv:?}", st.sun_v);
             assert!(close(st.earth_r, want_e, 1e-13) && close(st.sun_r, want_s, 1e-13));
             t += 0.25 * d + 0.125;
         }
@@ -839,53 +660,33 @@ fn synthetic_kernel_many_segments() {
         let [r_e, _] = eph.earth_sun_from_moon(tb).unwrap();
         assert!(close(r_e, sub(earth.pos(tb), moon_b.pos(tb)), 1e-13));
         assert!(!close(r_e, sub(earth.pos(tb), moon_a.pos(tb)), 1e-9));
-        assert!(matches!(
-            eph.earth_sun_from_moon(T0 - 1.0),
-            Err(EphemerisError::OutOfRange { .. })
-        ));
-        assert!(matches!(
-            eph.earth_sun_from_moon(T0 + 100.0 * d + 1.0),
-            Err(EphemerisError::OutOfRange { .. })
-        ));
+        assert!(matches!(eph.earth_sun_from_moon(T0 - 1.0), Err(EphemerisError::OutOfRange { .. })));
+        assert!(matches!(eph.earth_sun_from_moon(T0 + 100.0 * d + 1.0), Err(EphemerisError::OutOfRange { .. })));
     }
 
     // A needed pair of another type is rejected with a clear error.
     let mut bad = seg(10, 0, &sun, T0, 8.0 * d, 13, 11);
     bad.dtype = 3;
-    let mut s2: Vec<SynSeg> = segs
-        .drain(..)
-        .filter(|s| !(s.target == 10 && s.center == 0))
-        .collect();
+    let mut s2: Vec<SynSeg> = segs.drain(..).filter(|s| !(s.target == 10 && s.center == 0)).collect();
     s2.push(bad);
-    let msg = Ephemeris::from_bytes(&daf(&s2, 25))
-        .unwrap_err()
-        .to_string();
+    let msg = Ephemeris::from_bytes(&daf(&s2, 25)).unwrap_err().to_string();
     assert!(msg.contains("target 10") && msg.contains("type 3"), "{msg}");
     // Without any Sun segment: MissingSegment.
     s2.pop();
     assert_eq!(
         Ephemeris::from_bytes(&daf(&s2, 25)).unwrap_err(),
-        EphemerisError::MissingSegment {
-            target: 10,
-            center: 0
-        }
+        EphemerisError::MissingSegment { target: 10, center: 0 }
     );
     // Disjoint coverage.
     s2.push(seg(10, 0, &sun, T0 + 200.0 * d, 8.0 * d, 3, 11));
-    let msg = Ephemeris::from_bytes(&daf(&s2, 25))
-        .unwrap_err()
-        .to_string();
+    let msg = Ephemeris::from_bytes(&daf(&s2, 25)).unwrap_err().to_string();
     assert!(msg.contains("no time interval in common"), "{msg}");
 }
 
 #[test]
 fn gap_between_segments_limits_coverage() {
     // Moon segments [T0, T0+20 d] and [T0+30 d, T0+100 d]: the coverage is the longest contiguous run.
-    let q = Quad {
-        a: [1.0, 2.0, 3.0],
-        b: [0.0; 3],
-        c: [0.0; 3],
-    };
+    let q = Quad { a: [1.0, 2.0, 3.0], b: [0.0; 3], c: [0.0; 3] };
     let d = DAY;
     let segs = vec![
         seg(3, 0, &q, T0, d, 100, 3),
@@ -904,9 +705,7 @@ fn gap_between_segments_limits_coverage() {
 fn clones_and_threads_agree() {
     let eph = bundled().clone();
     let want = bundled().earth_sun_from_moon(ET_2027).unwrap();
-    let got = std::thread::spawn(move || eph.earth_sun_from_moon(ET_2027).unwrap())
-        .join()
-        .unwrap();
+    let got = std::thread::spawn(move || eph.earth_sun_from_moon(ET_2027).unwrap()).join().unwrap();
     assert_eq!(got, want);
 }
 
@@ -921,10 +720,7 @@ fn timing() {
     let batch = 100_000;
     let step = (ET_2036 - ET_2026) / batch as f64;
     for (label, states) in [("earth_sun_from_moon", false), ("states_from_moon", true)] {
-        for (case, t0, dt) in [
-            ("epochs spread over 10 years", ET_2026, step),
-            ("nearby epochs", ET_2027, 0.01),
-        ] {
+        for (case, t0, dt) in [("epochs spread over 10 years", ET_2026, step), ("nearby epochs", ET_2027, 0.01)] {
             let mut best = f64::INFINITY;
             let mut acc = 0.0;
             for _ in 0..30 {

@@ -15,8 +15,20 @@ fn box_inertia(m: f64, a: f64, b: f64, c: f64) -> Matrix3<f64> {
 
 fn plant(model: Model, switches: Switches) -> Plant {
     let eph = Arc::new(Ephemeris::from_file(&bundled_path()).unwrap());
-    let target = Spacecraft { mass: 40_000.0, inertia: box_inertia(40_000.0, 4.0, 4.0, 20.0), srp_area: 400.0, srp_cr: 1.3, cp: Vector3::new(0.0, 0.0, 0.1) };
-    let chaser = Spacecraft { mass: 10_000.0, inertia: box_inertia(10_000.0, 3.0, 3.0, 6.0), srp_area: 50.0, srp_cr: 1.3, cp: Vector3::new(0.0, 0.0, 0.05) };
+    let target = Spacecraft {
+        mass: 40_000.0,
+        inertia: box_inertia(40_000.0, 4.0, 4.0, 20.0),
+        srp_area: 400.0,
+        srp_cr: 1.3,
+        cp: Vector3::new(0.0, 0.0, 0.1),
+    };
+    let chaser = Spacecraft {
+        mass: 10_000.0,
+        inertia: box_inertia(10_000.0, 3.0, 3.0, 6.0),
+        srp_area: 50.0,
+        srp_cr: 1.3,
+        cp: Vector3::new(0.0, 0.0, 0.05),
+    };
     Plant::new(model, DEFAULT_EPOCH, eph, target, chaser, switches).unwrap()
 }
 
@@ -42,7 +54,8 @@ fn cr3bp_nrho_closes_after_one_period() {
     let s0 = nrho_state(&p);
     let t1 = NRHO_9_2.period * TU;
     let s1 = p.propagate(&mut ode(), 0.0, &s0, t1, &Control::default(), &Control::default()).unwrap();
-    let syn = p.synodic.from_mci(t1, &s1.fixed_rows::<3>(idx::R_T).into_owned(), &s1.fixed_rows::<3>(idx::V_T).into_owned());
+    let syn =
+        p.synodic.from_mci(t1, &s1.fixed_rows::<3>(idx::R_T).into_owned(), &s1.fixed_rows::<3>(idx::V_T).into_owned());
     let dr = (syn.fixed_rows::<3>(0) - NRHO_9_2.state().fixed_rows::<3>(0)).norm() * cislunar::cr3bp::LU;
     assert!(dr < 1.0, "9:2 NRHO closure error after one period: {dr} m");
 }
@@ -58,7 +71,11 @@ fn cr3bp_jacobi_constant_is_conserved_over_ten_periods() {
     for k in 0..10 {
         let (t0, t1) = (k as f64 * period, (k + 1) as f64 * period);
         s = p.propagate(&mut ode, t0, &s, t1, &Control::default(), &Control::default()).unwrap();
-        let syn = p.synodic.from_mci(t1, &s.fixed_rows::<3>(idx::R_T).into_owned(), &s.fixed_rows::<3>(idx::V_T).into_owned());
+        let syn = p.synodic.from_mci(
+            t1,
+            &s.fixed_rows::<3>(idx::R_T).into_owned(),
+            &s.fixed_rows::<3>(idx::V_T).into_owned(),
+        );
         worst = worst.max(((jacobi(&syn) - c0) / c0).abs());
     }
     assert!(worst < 1e-10, "Jacobi constant relative drift {worst:e}");

@@ -89,7 +89,9 @@ fn problem(args: &NlpArgs, cfg: &mut Config) -> Result<(cislunar::plant::Plant, 
             let mut s2 = State::zeros();
             s2.fixed_rows_mut::<6>(idx::R_T).copy_from(&target.traj.state_at(design.t2 + target.traj.plant.epoch)?);
             let hp2 = design.hp2.rel();
-            let (x2, v2) = plant.lvlh(design.t2, &s2, &Control::default()).to_lvlh(&Vector3::new(hp2[0], hp2[1], hp2[2]), &Vector3::new(hp2[3], hp2[4], hp2[5]));
+            let (x2, v2) = plant
+                .lvlh(design.t2, &s2, &Control::default())
+                .to_lvlh(&Vector3::new(hp2[0], hp2[1], hp2[2]), &Vector3::new(hp2[3], hp2[4], hp2[5]));
             cfg.hp2_x = x2;
             cfg.hp2_v = v2;
             (plant, Phase::CloseRange, design.t1, s0)
@@ -112,7 +114,12 @@ pub fn run(args: &NlpArgs, runs: &Path, name: &str) -> Result<NlpSummary, Error>
     let mut cfg = Config::default();
     let (plant, prob) = problem(args, &mut cfg)?;
     let start = std::time::Instant::now();
-    let sol = nlp::solve(&plant, &prob, None, &SolveOptions { starts: cfg.starts, seed: cfg.seed, ..SolveOptions::default() })?;
+    let sol = nlp::solve(
+        &plant,
+        &prob,
+        None,
+        &SolveOptions { starts: cfg.starts, seed: cfg.seed, ..SolveOptions::default() },
+    )?;
     let wall = start.elapsed().as_secs_f64();
     let s_f = State::from_column_slice(&sol.s_f);
     let (x_d, v_d) = nlp::desired(&plant, prob.t0 + prob.tof, &s_f, &prob.terminal);
@@ -143,7 +150,8 @@ pub fn run(args: &NlpArgs, runs: &Path, name: &str) -> Result<NlpSummary, Error>
                     "converged": sol.converged, "feasible": sol.feasible },
     });
     let p = dir.join("problem.json");
-    std::fs::write(&p, serde_json::to_string_pretty(&problem)?).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+    std::fs::write(&p, serde_json::to_string_pretty(&problem)?)
+        .map_err(|e| format!("cannot write {}: {e}", p.display()))?;
     let (label, paper, note) = match args.phase {
         NlpPhase::CloseRange => ("close range, continuous (Table 1)", 8.74, "energy-optimal (½∫|u|²dt) rather than ΔV-optimal; HP1/HP2 from this project's mission design"),
         NlpPhase::Closing => ("closing (Table 2)", 0.81, "energy-optimal rest-to-rest transfer from 1 km to HP3 (213 m centre-of-mass range) with the attitude aligned; the path stays outside the 200 m FAS"),
@@ -194,12 +202,20 @@ pub enum GuidanceCmd {
 /// Dispatch of `harness guidance`.
 pub fn main(cmd: GuidanceCmd, runs: &Path) -> std::process::ExitCode {
     let GuidanceCmd::Nlp { phase, name, poly_degree, fourier_order, tilt_deg } = cmd;
-    let name = name.unwrap_or_else(|| format!("nlp-{}", clap::ValueEnum::to_possible_value(&phase).map(|v| v.get_name().to_string()).unwrap_or_default()));
+    let name = name.unwrap_or_else(|| {
+        format!(
+            "nlp-{}",
+            clap::ValueEnum::to_possible_value(&phase).map(|v| v.get_name().to_string()).unwrap_or_default()
+        )
+    });
     match run(&NlpArgs { phase, poly_degree, fourier_order, tilt_deg }, runs, &name) {
         Ok(s) => {
             println!("{}: ΔV {:.4} m/s (paper {:.2} m/s, {:+.1} %), TOF {:.1} h; converged {} feasible {}, {} iterations, {} propagations, {} starts, {:.2} s",
                 s.phase, s.dv_mps, s.paper_dv_mps, s.dv_above_paper_percent, s.tof_s / 3600.0, s.converged, s.feasible, s.iterations, s.propagations, s.starts, s.wall_time_s);
-            println!("  defects: |x| {:.2e} m, |xdot| {:.2e} m/s, attitude {:.2e}, rate {:.2e} rad/s; {}", s.defects.pos, s.defects.vel, s.defects.att, s.defects.rate, s.note);
+            println!(
+                "  defects: |x| {:.2e} m, |xdot| {:.2e} m/s, attitude {:.2e}, rate {:.2e} rad/s; {}",
+                s.defects.pos, s.defects.vel, s.defects.att, s.defects.rate, s.note
+            );
             println!("  wrote {}/{{problem.json, summary.json}}", runs.join(&name).display());
             std::process::ExitCode::SUCCESS
         }

@@ -6,10 +6,10 @@
 //! - [`plot`], [`results`]: PNG figures and CSV result files.
 
 pub mod campaign;
+pub mod design;
 pub mod fmi;
 pub mod guidance_nlp;
 pub mod master;
 pub mod orbit_run;
 pub mod plot;
 pub mod results;
-pub mod design;

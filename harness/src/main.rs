@@ -68,9 +68,20 @@ fn main() -> ExitCode {
             let out = cli.runs_dir.join(&name);
             match orbit_run::run(&fmu, &out, &OrbitRun { periods, step }) {
                 Ok(s) => {
-                    println!("run '{name}': {} steps over {:.3} d in {:.2} s", s.steps, s.duration_s / 86_400.0, s.wall_time_s);
-                    println!("  target perilune radius {:.1} km, apolune radius {:.1} km", s.perilune_radius_km, s.apolune_radius_km);
-                    println!("  chaser range {:.1} m -> {:.1} m (max {:.1} m)", s.initial_range_m, s.final_range_m, s.max_range_m);
+                    println!(
+                        "run '{name}': {} steps over {:.3} d in {:.2} s",
+                        s.steps,
+                        s.duration_s / 86_400.0,
+                        s.wall_time_s
+                    );
+                    println!(
+                        "  target perilune radius {:.1} km, apolune radius {:.1} km",
+                        s.perilune_radius_km, s.apolune_radius_km
+                    );
+                    println!(
+                        "  chaser range {:.1} m -> {:.1} m (max {:.1} m)",
+                        s.initial_range_m, s.final_range_m, s.max_range_m
+                    );
                     println!("  wrote {}/{{trajectory.csv, trajectory.png, summary.json}}", out.display());
                     ExitCode::SUCCESS
                 }

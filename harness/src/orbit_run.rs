@@ -25,11 +25,29 @@ impl Default for OrbitRun {
 
 /// Outputs recorded at each communication point, in CSV column order.
 const COLUMNS: &[&str] = &[
-    "target.r[1]", "target.r[2]", "target.r[3]", "target.v[1]", "target.v[2]", "target.v[3]",
-    "chaser.r[1]", "chaser.r[2]", "chaser.r[3]",
-    "rel.x_lvlh[1]", "rel.x_lvlh[2]", "rel.x_lvlh[3]", "rel.v_lvlh[1]", "rel.v_lvlh[2]", "rel.v_lvlh[3]",
-    "rel.range", "rel.range_rate", "target.q[1]", "target.q[2]", "target.q[3]", "target.q[4]",
-    "target.shadow", "chaser.shadow",
+    "target.r[1]",
+    "target.r[2]",
+    "target.r[3]",
+    "target.v[1]",
+    "target.v[2]",
+    "target.v[3]",
+    "chaser.r[1]",
+    "chaser.r[2]",
+    "chaser.r[3]",
+    "rel.x_lvlh[1]",
+    "rel.x_lvlh[2]",
+    "rel.x_lvlh[3]",
+    "rel.v_lvlh[1]",
+    "rel.v_lvlh[2]",
+    "rel.v_lvlh[3]",
+    "rel.range",
+    "rel.range_rate",
+    "target.q[1]",
+    "target.q[2]",
+    "target.q[3]",
+    "target.q[4]",
+    "target.shadow",
+    "chaser.shadow",
 ];
 
 /// Key numbers of the run, written to `summary.json`.

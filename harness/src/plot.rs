@@ -15,7 +15,8 @@ impl<'a> Series<'a> {
     }
 }
 
-const COLORS: [RGBColor; 4] = [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189)];
+const COLORS: [RGBColor; 4] =
+    [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189)];
 
 fn range_of<'a>(values: impl Iterator<Item = &'a f64>) -> (f64, f64) {
     let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
@@ -27,7 +28,15 @@ type Panel<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
 
 /// One projection panel: axes `i` (horizontal) and `j` (vertical) of every series, equal scales, with an optional
 /// circle of radius `body` at the origin (the Moon).
-fn projection(area: &Panel, series: &[Series], i: usize, j: usize, labels: (&str, &str), caption: &str, body: Option<f64>) -> Result<(), Box<dyn std::error::Error>> {
+fn projection(
+    area: &Panel,
+    series: &[Series],
+    i: usize,
+    j: usize,
+    labels: (&str, &str),
+    caption: &str,
+    body: Option<f64>,
+) -> Result<(), Box<dyn std::error::Error>> {
     let (mut x0, mut x1) = range_of(series.iter().flat_map(|s| s.xyz[i].iter()));
     let (mut y0, mut y1) = range_of(series.iter().flat_map(|s| s.xyz[j].iter()));
     if let Some(r) = body {
@@ -57,14 +66,19 @@ fn projection(area: &Panel, series: &[Series], i: usize, j: usize, labels: (&str
             let a = k as f64 * std::f64::consts::TAU / 90.0;
             (r * a.cos(), r * a.sin())
         });
-        chart.draw_series(std::iter::once(Polygon::new(ring.collect::<Vec<_>>(), RGBColor(160, 160, 160).filled())))?.label("Moon");
+        chart
+            .draw_series(std::iter::once(Polygon::new(ring.collect::<Vec<_>>(), RGBColor(160, 160, 160).filled())))?
+            .label("Moon");
     }
     for (k, s) in series.iter().enumerate() {
         let color = COLORS[k % COLORS.len()];
         // Later series drawn thinner, so coincident trajectories stay visible.
         let width = 4u32.saturating_sub(k as u32 * 2).max(1);
         chart
-            .draw_series(LineSeries::new(s.xyz[i].iter().zip(&s.xyz[j]).map(|(a, b)| (*a, *b)), color.stroke_width(width)))?
+            .draw_series(LineSeries::new(
+                s.xyz[i].iter().zip(&s.xyz[j]).map(|(a, b)| (*a, *b)),
+                color.stroke_width(width),
+            ))?
             .label(s.name)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(width)));
         if let (Some(a), Some(b)) = (s.xyz[i].first(), s.xyz[j].first()) {
@@ -76,7 +90,12 @@ fn projection(area: &Panel, series: &[Series], i: usize, j: usize, labels: (&str
 }
 
 /// Moon-centred J2000 projections (km) of `absolute` and the LVLH relative trajectory (m) on one PNG.
-pub fn orbit_figure(path: &Path, absolute: &[Series], lvlh: &Series, title: &str) -> Result<(), Box<dyn std::error::Error>> {
+pub fn orbit_figure(
+    path: &Path,
+    absolute: &[Series],
+    lvlh: &Series,
+    title: &str,
+) -> Result<(), Box<dyn std::error::Error>> {
     let root = BitMapBackend::new(path, (1600, 1300)).into_drawing_area();
     root.fill(&WHITE)?;
     let (top, body) = root.split_vertically(50);
@@ -86,7 +105,15 @@ pub fn orbit_figure(path: &Path, absolute: &[Series], lvlh: &Series, title: &str
     projection(&panels[0], absolute, 0, 1, ("X (km)", "Y (km)"), "Moon-centred J2000, X-Y", moon)?;
     projection(&panels[1], absolute, 0, 2, ("X (km)", "Z (km)"), "Moon-centred J2000, X-Z", moon)?;
     projection(&panels[2], absolute, 1, 2, ("Y (km)", "Z (km)"), "Moon-centred J2000, Y-Z", moon)?;
-    projection(&panels[3], std::slice::from_ref(lvlh), 0, 2, ("V-bar x (m)", "R-bar z (m)"), "Chaser in target LVLH (x-z)", None)?;
+    projection(
+        &panels[3],
+        std::slice::from_ref(lvlh),
+        0,
+        2,
+        ("V-bar x (m)", "R-bar z (m)"),
+        "Chaser in target LVLH (x-z)",
+        None,
+    )?;
     root.present().map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     Ok(())
 }

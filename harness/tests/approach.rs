@@ -13,7 +13,8 @@ fn fmu_dir() -> PathBuf {
 
 /// summary.json without the fields that depend on the machine (wall time, threads).
 fn summary(dir: &Path) -> serde_json::Value {
-    let mut s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    let mut s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
     for k in ["wall_time_s", "threads"] {
         s.as_object_mut().unwrap().remove(k);
     }
@@ -39,7 +40,13 @@ fn two_runs_dock_and_are_bit_identical_on_one_and_two_threads() {
     assert_eq!(s["docked"].as_u64().unwrap() + s["failed"].as_u64().unwrap(), 2);
     assert_eq!(s["failures"].as_array().unwrap().len() as u64, s["failed"].as_u64().unwrap());
     assert_eq!(s["failed"], 0, "failures: {}", s["failures"]);
-    for (k, limit) in [("dock_pos_m", 0.05), ("dock_vel_mps", 0.01), ("dock_att_deg", 0.5), ("max_speed_in_fas_mps", 0.1), ("h_exchanged_nms", 100.0)] {
+    for (k, limit) in [
+        ("dock_pos_m", 0.05),
+        ("dock_vel_mps", 0.01),
+        ("dock_att_deg", 0.5),
+        ("max_speed_in_fas_mps", 0.1),
+        ("h_exchanged_nms", 100.0),
+    ] {
         let max = s["criteria"][k]["stat"]["max"].as_f64().unwrap();
         assert!(max <= limit, "{k}: max {max} > {limit}");
     }

@@ -3,7 +3,11 @@
 
 use cislunar::cr3bp::NRHO_9_2;
 use cislunar::transition::Config;
-use harness::design::{self, far_range::{FarRange, Hp0Phase}, nrho::Nrho};
+use harness::design::{
+    self,
+    far_range::{FarRange, Hp0Phase},
+    nrho::Nrho,
+};
 use std::path::PathBuf;
 
 fn runs() -> PathBuf {
@@ -32,7 +36,12 @@ fn nrho_reproduces_orbit_constants_and_a_continuous_transition() {
     assert!((s.cr3bp.jacobi - 3.046493752).abs() < 1e-9);
     assert!((s.cr3bp.perilune_km - 3249.3).abs() < 0.05 && (s.cr3bp.apolune_km - 71_222.1).abs() < 0.05);
     assert!((s.lambda_u + 2.189246).abs() < 5e-6 && (s.stability_index - 1.32301).abs() < 5e-5);
-    assert!(s.max_position_defect_m < 1.0 && s.max_velocity_defect_mps < 1e-3, "{} m {} m/s", s.max_position_defect_m, s.max_velocity_defect_mps);
+    assert!(
+        s.max_position_defect_m < 1.0 && s.max_velocity_defect_mps < 1e-3,
+        "{} m {} m/s",
+        s.max_position_defect_m,
+        s.max_velocity_defect_mps
+    );
     assert_eq!(s.perilune_km.len(), 6);
     files(&r.join("nrho"), &["fer4bp.csv", "nodes.csv", "apsides.csv", "target.bin", "nrho.png", "summary.json"]);
     // The binary file gives back the patch points, and a state inside it is continuous with the CSV samples.
@@ -47,7 +56,12 @@ fn eigen_unstable_direction_is_position_at_apolune_and_velocity_at_perilune() {
     assert!((s.lambda_u + 2.189246).abs() < 5e-6);
     assert!((s.centre_angle_deg - 46.9).abs() < 0.05);
     // Paper §2.3: mainly position at aposelene, mainly velocity toward periselene (non-dimensional norms).
-    assert!(s.pos_vel_ratio_apolune > 1.0 && s.pos_vel_ratio_perilune < 0.1, "{} {}", s.pos_vel_ratio_apolune, s.pos_vel_ratio_perilune);
+    assert!(
+        s.pos_vel_ratio_apolune > 1.0 && s.pos_vel_ratio_perilune < 0.1,
+        "{} {}",
+        s.pos_vel_ratio_apolune,
+        s.pos_vel_ratio_perilune
+    );
     files(&r.join("eigen"), &["unstable_direction.csv", "eigenvalues.csv", "eigen.png", "summary.json"]);
 }
 
@@ -68,19 +82,40 @@ fn compare_models_relative_difference_is_far_below_absolute_divergence() {
 /// The default nominal transfer (HP1 1.5 d before aposelene, TOF 2.5 d, HP0 on the radial phase of the centre
 /// plane, see the CLI doc of `nominal_days_before`) with `runs` Monte Carlo runs on a grid of `cells`.
 fn far_range_default(days_before: Vec<f64>, tofs: Vec<f64>, runs: usize, seed: u64) -> FarRange {
-    FarRange { hp0_phase: Hp0Phase::Radial, transition: cfg6(), days_before, tofs, nominal_days_before: 1.5, nominal_tof: 2.5, runs, seed, sigma: 0.005 }
+    FarRange {
+        hp0_phase: Hp0Phase::Radial,
+        transition: cfg6(),
+        days_before,
+        tofs,
+        nominal_days_before: 1.5,
+        nominal_tof: 2.5,
+        runs,
+        seed,
+        sigma: 0.005,
+    }
 }
 
 #[test]
 fn far_range_monte_carlo_is_identical_on_one_and_two_threads() {
     let r = runs();
     let cfg = far_range_default(vec![1.5], vec![2.5], 64, 7);
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(|| design::far_range::run(&cfg, &r, "far1").unwrap());
-    let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap().install(|| design::far_range::run(&cfg, &r, "far2").unwrap());
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| design::far_range::run(&cfg, &r, "far1").unwrap());
+    let two = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap()
+        .install(|| design::far_range::run(&cfg, &r, "far2").unwrap());
     assert!(one.failed_cells.is_empty() && one.nominal.miss < 1e-2);
     assert_eq!(one.dispersion_sigmas_m, two.dispersion_sigmas_m);
     assert_eq!(one.along_track_std_m.to_bits(), two.along_track_std_m.to_bits());
-    assert_eq!(std::fs::read(r.join("far1/monte_carlo.csv")).unwrap(), std::fs::read(r.join("far2/monte_carlo.csv")).unwrap());
+    assert_eq!(
+        std::fs::read(r.join("far1/monte_carlo.csv")).unwrap(),
+        std::fs::read(r.join("far2/monte_carlo.csv")).unwrap()
+    );
 }
 
 /// Issue 3 / paper Fig. 7a: the HP1 dispersion of a 0.5 % magnitude error on the HP0 burn lies along the
@@ -89,13 +124,22 @@ fn far_range_monte_carlo_is_identical_on_one_and_two_threads() {
 #[test]
 fn far_range_dispersion_is_along_the_relative_velocity() {
     let r = runs();
-    let s = design::far_range::run(&far_range_default(vec![1.5, 2.0], vec![2.5, 3.0], 160, 2021), &r, "far-mc").unwrap();
+    let s =
+        design::far_range::run(&far_range_default(vec![1.5, 2.0], vec![2.5, 3.0], 160, 2021), &r, "far-mc").unwrap();
     assert!(s.failed_cells.is_empty() && s.nominal.miss < 1e-2, "{:?}", s.failed_cells);
     assert!(s.nominal.dv_total > 50.0 && s.nominal.dv_total < 300.0, "ΔV {}", s.nominal.dv_total);
     // A magnitude error scales the burn: the cloud is one-dimensional.
     assert!(s.dispersion_sigmas_m[1] < 0.01 * s.dispersion_sigmas_m[0], "{:?}", s.dispersion_sigmas_m);
-    assert!(s.principal_axis_to_velocity_deg <= 10.0, "axis {}° from the LVLH relative velocity", s.principal_axis_to_velocity_deg);
-    assert!(s.principal_axis_to_inertial_velocity_deg <= 10.0, "axis {}° from ẋ", s.principal_axis_to_inertial_velocity_deg);
+    assert!(
+        s.principal_axis_to_velocity_deg <= 10.0,
+        "axis {}° from the LVLH relative velocity",
+        s.principal_axis_to_velocity_deg
+    );
+    assert!(
+        s.principal_axis_to_inertial_velocity_deg <= 10.0,
+        "axis {}° from ẋ",
+        s.principal_axis_to_inertial_velocity_deg
+    );
     assert!(s.principal_axis_to_linear_deg < 0.1, "MC axis {}° from Φ_rv Δv₁", s.principal_axis_to_linear_deg);
     assert!((s.principal_axis_to_velocity_deg - s.linear_axis_to_velocity_deg).abs() < 0.1);
     // Along-track spread: the projection of the 1-D cloud, and the first-order σ |v̂ · Φ_rv Δv₁| within 4σ of
@@ -103,7 +147,12 @@ fn far_range_dispersion_is_along_the_relative_velocity() {
     let projected = s.dispersion_sigmas_m[0] * s.principal_axis_to_velocity_deg.to_radians().cos();
     assert!((s.along_track_std_m - projected).abs() < 0.01 * projected, "{} vs {projected}", s.along_track_std_m);
     let tol = 4.0 / (2.0 * s.runs as f64).sqrt();
-    assert!((s.along_track_std_m / s.linear_along_track_std_m - 1.0).abs() < tol, "{} vs first order {}", s.along_track_std_m, s.linear_along_track_std_m);
+    assert!(
+        (s.along_track_std_m / s.linear_along_track_std_m - 1.0).abs() < tol,
+        "{} vs first order {}",
+        s.along_track_std_m,
+        s.linear_along_track_std_m
+    );
     // The grid cells carry the same first-order angle (the nominal cell equals the Monte Carlo's); all of them
     // cross perilune (HP0 within ~1 d of perilune is where the centre plane has a radial state).
     let nominal_cell = s.cells.iter().find(|c| c.days_before == 1.5 && c.tof == 2.5).unwrap();
@@ -120,7 +169,11 @@ fn close_range_dv_is_near_the_papers_table_1_and_hp2_drift_stays_outside_the_kos
     assert!(s.hp2_min_distance_m >= 0.999 * s.kos_m, "HP2 free drift enters the KOS: {}", s.hp2_min_distance_m);
     assert!(s.hp2_distance_after_one_period_m > 1.5 * s.kos_m);
     // Paper §5.1.2: a missed braking burn at HP2 drifts away without entering the KOS (sampled every 30 s).
-    assert!(s.missed_burn_min_distance_m >= 0.999 * s.kos_m, "missed braking burn enters the KOS: {} m", s.missed_burn_min_distance_m);
+    assert!(
+        s.missed_burn_min_distance_m >= 0.999 * s.kos_m,
+        "missed braking burn enters the KOS: {} m",
+        s.missed_burn_min_distance_m
+    );
     assert!(!s.kos_entered && s.missed_burn_distance_after_one_period_m > 10.0 * s.kos_m);
     // Approach from −V-bar (Fig. 9): HP1 lies mainly behind the target.
     let h = c.hp1_lvlh_km;

@@ -95,7 +95,14 @@ fn non_positive_or_non_finite_step_sizes_are_errors_and_lose_nothing() {
 
 #[test]
 fn a_step_past_the_ephemeris_is_discarded_and_can_be_retried_shorter() {
-    let (mut inst, r) = init_with(|i| i.set_real(&[vr("epoch")], &[cislunar::ephemeris::Ephemeris::from_file(&cislunar::ephemeris::bundled_path()).unwrap().coverage().1 - 120.0]).unwrap());
+    let (mut inst, r) = init_with(|i| {
+        i.set_real(
+            &[vr("epoch")],
+            &[cislunar::ephemeris::Ephemeris::from_file(&cislunar::ephemeris::bundled_path()).unwrap().coverage().1
+                - 120.0],
+        )
+        .unwrap()
+    });
     r.unwrap();
     let out = [vr("target.r[1]")];
     let before = inst.get_real(&out).unwrap();

@@ -31,12 +31,18 @@ fn campaign_is_bit_identical_on_one_and_two_threads() {
 #[test]
 fn bad_connections_are_reported_with_file_key_and_reason() {
     let text = std::fs::read_to_string(campaign::default_system_file()).unwrap();
-    let plan = |t: &str| Plan::new(SystemSpec::parse(t, "nav.json").unwrap(), "nav.json", &fmu_dir(), &fmu_dir()).err().map(|e| e.0);
+    let plan = |t: &str| {
+        Plan::new(SystemSpec::parse(t, "nav.json").unwrap(), "nav.json", &fmu_dir(), &fmu_dir()).err().map(|e| e.0)
+    };
     let e = plan(&text.replace("\"camera.rel.x\"", "\"camera.rel.y\"")).expect("an error");
     assert!(e.contains("nav.json") && e.contains("connections[0]") && e.contains("rel.y"), "{e}");
     let e = plan(&text.replace("\"navigation.truth.dq\"", "\"navigation.truth.x\"")).expect("an error");
     assert!(e.contains("connections[11]"), "{e}");
-    let e = plan(&text.replace("\"sigma_pix\": 1.0, \"rate\": 1.0 } },\n    \"navigation\"", "\"sigma_pix\": true, \"rate\": 1.0 } },\n    \"navigation\"")).expect("an error");
+    let e = plan(&text.replace(
+        "\"sigma_pix\": 1.0, \"rate\": 1.0 } },\n    \"navigation\"",
+        "\"sigma_pix\": true, \"rate\": 1.0 } },\n    \"navigation\"",
+    ))
+    .expect("an error");
     assert!(e.contains("fmus.camera.parameters.sigma_pix"), "{e}");
     assert!(plan(&text).is_none());
 }

@@ -34,7 +34,8 @@ fn fmu_path() -> PathBuf {
 fn run_with_fmi_crate(path: &PathBuf) -> Vec<f64> {
     let import: Fmi2Import = fmi::import::from_path(path).expect("fmi 0.8: import");
     let md = import.model_description();
-    let vr = |name: &str| md.model_variable_by_name(name).unwrap_or_else(|e| panic!("fmi 0.8: {name}: {e}")).value_reference;
+    let vr =
+        |name: &str| md.model_variable_by_name(name).unwrap_or_else(|e| panic!("fmi 0.8: {name}: {e}")).value_reference;
     let outs: Vec<u32> = OUTPUTS.iter().map(|n| vr(n)).collect();
     let input = vr(INPUT);
     {

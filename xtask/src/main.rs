@@ -28,35 +28,40 @@ struct Fmu {
     resources: &'static [(&'static str, &'static str)],
 }
 
-const FMUS: &[Fmu] = &[Fmu {
-    package: "cislunar-dynamics",
-    dir: "fmus/dynamics",
-    model_identifier: "CislunarDynamics",
-    lib: "libcislunar_dynamics.so",
-    model_description: || fmi2::model_description::<cislunar_dynamics::DynamicsModel>(),
-    resources: &[("cislunar/data/de421_2026_2036.bsp", "de421_2026_2036.bsp")],
-}, Fmu {
-    package: "cislunar-camera",
-    dir: "fmus/camera",
-    model_identifier: "StereoCamera",
-    lib: "libcislunar_camera.so",
-    model_description: || fmi2::model_description::<cislunar_camera::CameraModel>(),
-    resources: &[],
-}, Fmu {
-    package: "cislunar-navigation",
-    dir: "fmus/navigation",
-    model_identifier: "VisionNavigation",
-    lib: "libcislunar_navigation.so",
-    model_description: || fmi2::model_description::<cislunar_navigation::NavigationModel>(),
-    resources: &[],
-}, Fmu {
-    package: "cislunar-guidance",
-    dir: "fmus/guidance",
-    model_identifier: "RendezvousGuidance",
-    lib: "libcislunar_guidance.so",
-    model_description: || fmi2::model_description::<cislunar_guidance::GuidanceModel>(),
-    resources: &[("cislunar/data/de421_2026_2036.bsp", "de421_2026_2036.bsp")],
-}];
+const FMUS: &[Fmu] = &[
+    Fmu {
+        package: "cislunar-dynamics",
+        dir: "fmus/dynamics",
+        model_identifier: "CislunarDynamics",
+        lib: "libcislunar_dynamics.so",
+        model_description: || fmi2::model_description::<cislunar_dynamics::DynamicsModel>(),
+        resources: &[("cislunar/data/de421_2026_2036.bsp", "de421_2026_2036.bsp")],
+    },
+    Fmu {
+        package: "cislunar-camera",
+        dir: "fmus/camera",
+        model_identifier: "StereoCamera",
+        lib: "libcislunar_camera.so",
+        model_description: || fmi2::model_description::<cislunar_camera::CameraModel>(),
+        resources: &[],
+    },
+    Fmu {
+        package: "cislunar-navigation",
+        dir: "fmus/navigation",
+        model_identifier: "VisionNavigation",
+        lib: "libcislunar_navigation.so",
+        model_description: || fmi2::model_description::<cislunar_navigation::NavigationModel>(),
+        resources: &[],
+    },
+    Fmu {
+        package: "cislunar-guidance",
+        dir: "fmus/guidance",
+        model_identifier: "RendezvousGuidance",
+        lib: "libcislunar_guidance.so",
+        model_description: || fmi2::model_description::<cislunar_guidance::GuidanceModel>(),
+        resources: &[("cislunar/data/de421_2026_2036.bsp", "de421_2026_2036.bsp")],
+    },
+];
 
 /// The 34 FMI 2.0 Co-Simulation functions every FMU library must export.
 const FMI2_CS_FUNCTIONS: [&str; 34] = [
@@ -192,15 +197,15 @@ fn build_fmu(fmu: &Fmu) -> Result<()> {
 
     let xml = (fmu.model_description)();
     if !xml.contains(&format!("modelIdentifier=\"{id}\"")) {
-        return Err(format!("fmus: {id}: the generated modelDescription.xml does not declare modelIdentifier=\"{id}\""));
+        return Err(format!(
+            "fmus: {id}: the generated modelDescription.xml does not declare modelIdentifier=\"{id}\""
+        ));
     }
     let md_file = root.join("modelDescription").join(format!("{id}.xml"));
     write_if_changed(&md_file, xml.as_bytes()).map_err(|e| format!("fmus: {id}: {e}"))?;
 
-    let mut entries: Vec<(String, Vec<u8>)> = vec![
-        ("modelDescription.xml".into(), xml.into_bytes()),
-        (format!("binaries/linux64/{id}.so"), lib),
-    ];
+    let mut entries: Vec<(String, Vec<u8>)> =
+        vec![("modelDescription.xml".into(), xml.into_bytes()), (format!("binaries/linux64/{id}.so"), lib)];
     for (src, name) in fmu.resources {
         let p = root.join(src);
         let data =
@@ -288,9 +293,7 @@ fn fmu_zip(mut entries: Vec<(String, Vec<u8>)>) -> zip::result::ZipResult<Vec<u8
         dirs.into_iter().map(|d| (d, None)).chain(entries.into_iter().map(|(n, d)| (n, Some(d)))).collect();
     all.sort_by(|a, b| a.0.cmp(&b.0));
 
-    let base = SimpleFileOptions::default()
-        .last_modified_time(zip::DateTime::default())
-        .large_file(false);
+    let base = SimpleFileOptions::default().last_modified_time(zip::DateTime::default()).large_file(false);
     let mut w = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     for (name, data) in all {
         match data {
@@ -359,7 +362,9 @@ fn test() -> Result<ExitCode> {
     cmd.args(["-m", "pytest", "-q", "python-check"]).current_dir(&root);
     match status(step, &mut cmd)? {
         Some(0) => {}
-        Some(5) => return Err(format!("{step}: pytest collected no tests (exit code 5); python-check must have tests")),
+        Some(5) => {
+            return Err(format!("{step}: pytest collected no tests (exit code 5); python-check must have tests"))
+        }
         Some(c) => return Err(format!("{step}: failed with exit code {c}")),
         None => return Err(format!("{step}: killed by a signal")),
     }

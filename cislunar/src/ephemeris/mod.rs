@@ -30,10 +30,7 @@ pub const DEFAULT_FILE_NAME: &str = "de421_2026_2036.bsp";
 
 /// The bundled excerpt, for tests and for tools that have no resources/ folder.
 pub fn bundled_path() -> PathBuf {
-    PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/data/de421_2026_2036.bsp"
-    ))
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/data/de421_2026_2036.bsp"))
 }
 
 /// Why an ephemeris could not be loaded or evaluated.
@@ -78,12 +75,7 @@ fn tdb_date(et: f64) -> String {
     let d = doy - (153 * mp + 2) / 5 + 1;
     let m = if mp < 10 { mp + 3 } else { mp - 9 };
     let y = yoe + era * 400 + i64::from(m <= 2);
-    format!(
-        "{y:04}-{m:02}-{d:02} {:02}:{:02}:{:02} TDB",
-        sod / 3600,
-        sod / 60 % 60,
-        sod % 60
-    )
+    format!("{y:04}-{m:02}-{d:02} {:02}:{:02}:{:02} TDB", sod / 3600, sod / 60 % 60, sod % 60)
 }
 
 impl fmt::Display for EphemerisError {
@@ -165,14 +157,10 @@ fn longest_run(segs: &[Type2Segment]) -> (f64, f64) {
 impl Ephemeris {
     /// Load the four needed segments from an SPK kernel file.
     pub fn from_file(path: &Path) -> Result<Self, EphemerisError> {
-        let bytes = std::fs::read(path).map_err(|e| EphemerisError::Io {
-            path: path.display().to_string(),
-            reason: e.to_string(),
-        })?;
+        let bytes = std::fs::read(path)
+            .map_err(|e| EphemerisError::Io { path: path.display().to_string(), reason: e.to_string() })?;
         Self::from_bytes(&bytes).map_err(|e| match e {
-            EphemerisError::Format(msg) => {
-                EphemerisError::Format(format!("{}: {msg}", path.display()))
-            }
+            EphemerisError::Format(msg) => EphemerisError::Format(format!("{}: {msg}", path.display())),
             other => other,
         })
     }
@@ -184,19 +172,11 @@ impl Ephemeris {
         // number of coefficients per axis so that all four bodies are evaluated in one loop.
         let mut found: [Vec<(usize, Type2Segment)>; 4] = Default::default();
         for (i, s) in summaries.iter().enumerate() {
-            if let Some(p) = PAIRS
-                .iter()
-                .position(|&(t, c)| t == s.target && c == s.center)
-            {
+            if let Some(p) = PAIRS.iter().position(|&(t, c)| t == s.target && c == s.center) {
                 found[p].push((i, Type2Segment::parse(bytes, s)?));
             }
         }
-        let ncoef = found
-            .iter()
-            .flatten()
-            .map(|(_, seg)| seg.ncoef)
-            .max()
-            .unwrap_or(0);
+        let ncoef = found.iter().flatten().map(|(_, seg)| seg.ncoef).max().unwrap_or(0);
         let mut coeffs = Vec::new();
         let mut pairs: [Vec<Type2Segment>; 4] = Default::default();
         for (p, list) in found.into_iter().enumerate() {
@@ -215,16 +195,10 @@ impl Ephemeris {
         }
         if coverage.0 > coverage.1 {
             return Err(EphemerisError::Format(
-                "the segments 0->3, 0->10, 3->301 and 3->399 have no time interval in common"
-                    .to_string(),
+                "the segments 0->3, 0->10, 3->301 and 3->399 have no time interval in common".to_string(),
             ));
         }
-        Ok(Ephemeris {
-            coeffs,
-            pairs,
-            ncoef,
-            coverage,
-        })
+        Ok(Ephemeris { coeffs, pairs, ncoef, coverage })
     }
 
     /// [start, end] TDB seconds past J2000 covered by all four needed segments.
@@ -234,11 +208,7 @@ impl Ephemeris {
 
     #[inline(always)]
     fn out_of_range(&self, et: f64) -> EphemerisError {
-        EphemerisError::OutOfRange {
-            et,
-            start: self.coverage.0,
-            end: self.coverage.1,
-        }
+        EphemerisError::OutOfRange { et, start: self.coverage.0, end: self.coverage.1 }
     }
 
     /// The segment of pair `p` covering `et` (later segments first).
@@ -249,10 +219,7 @@ impl Ephemeris {
         if segs.len() == 1 {
             return Ok(&segs[0]);
         }
-        segs.iter()
-            .rev()
-            .find(|s| s.start_et <= et && et <= s.end_et)
-            .ok_or_else(|| self.out_of_range(et))
+        segs.iter().rev().find(|s| s.start_et <= et && et <= s.end_et).ok_or_else(|| self.out_of_range(et))
     }
 
     /// The records of the four pairs (`PAIRS` order) at `et`: coefficients, Chebyshev arguments
@@ -266,9 +233,7 @@ impl Ephemeris {
         for p in 0..4 {
             let seg = self.segment(p, et)?;
             debug_assert_eq!(seg.stride_ncoef(), self.ncoef);
-            let rec = seg
-                .record(&self.coeffs, et)
-                .ok_or_else(|| self.out_of_range(et))?;
+            let rec = seg.record(&self.coeffs, et).ok_or_else(|| self.out_of_range(et))?;
             c[p] = rec.coef;
             s[p] = rec.s;
             radius[p] = rec.radius;
@@ -325,11 +290,7 @@ fn earth_wrt_moon(v: &[[f64; 3]; 4]) -> Vector3<f64> {
 #[inline(always)]
 fn sun_wrt_moon(v: &[[f64; 3]; 4]) -> Vector3<f64> {
     let (s, b, m) = (v[SUN], v[EMB], v[MOON]);
-    Vector3::new(
-        (s[0] - b[0]) - m[0],
-        (s[1] - b[1]) - m[1],
-        (s[2] - b[2]) - m[2],
-    ) * 1000.0
+    Vector3::new((s[0] - b[0]) - m[0], (s[1] - b[1]) - m[1], (s[2] - b[2]) - m[2]) * 1000.0
 }
 
 #[cfg(test)]
@@ -341,10 +302,7 @@ mod tests {
         assert_eq!(tdb_date(0.0), "2000-01-01 12:00:00 TDB");
         assert_eq!(tdb_date(852_033_600.0), "2027-01-01 00:00:00 TDB");
         assert_eq!(tdb_date(-43_200.0 - 86_400.0), "1999-12-31 00:00:00 TDB");
-        assert_eq!(
-            tdb_date(59.0 * 86_400.0 - 43_200.0),
-            "2000-02-29 00:00:00 TDB"
-        );
+        assert_eq!(tdb_date(59.0 * 86_400.0 - 43_200.0), "2000-02-29 00:00:00 TDB");
         assert_eq!(tdb_date(1_136_030_400.0), "2036-01-01 00:00:00 TDB");
         assert_eq!(tdb_date(f64::NAN), "NaN s");
     }

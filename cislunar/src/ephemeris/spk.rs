@@ -63,15 +63,7 @@ fn as_count(x: f64, max: usize) -> Option<usize> {
 }
 
 fn printable(raw: &[u8]) -> String {
-    raw.iter()
-        .map(|&b| {
-            if (0x20..0x7f).contains(&b) {
-                b as char
-            } else {
-                '.'
-            }
-        })
-        .collect()
+    raw.iter().map(|&b| if (0x20..0x7f).contains(&b) { b as char } else { '.' }).collect()
 }
 
 /// One segment descriptor of an SPK file.
@@ -138,17 +130,14 @@ pub(crate) fn read_summaries(bytes: &[u8]) -> Result<Vec<Summary>, EphemerisErro
         let intact = bytes.get(699..727) == Some(&FTPSTR[..]);
         if !intact {
             return format(
-                "the FTP validation string of the file record is damaged (file transferred in text mode?)"
-                    .to_string(),
+                "the FTP validation string of the file record is damaged (file transferred in text mode?)".to_string(),
             );
         }
     }
     let nd = le_i32(bytes, 8).unwrap_or(-1);
     let ni = le_i32(bytes, 12).unwrap_or(-1);
     if nd != 2 || ni != 6 {
-        return format(format!(
-            "DAF summary format ND={nd}, NI={ni}; an SPK kernel has ND=2, NI=6"
-        ));
+        return format(format!("DAF summary format ND={nd}, NI={ni}; an SPK kernel has ND=2, NI=6"));
     }
     let fward = le_i32(bytes, 76).unwrap_or(-1);
     let n_records = bytes.len().div_ceil(RECORD_BYTES);
@@ -179,14 +168,11 @@ pub(crate) fn read_summaries(bytes: &[u8]) -> Result<Vec<Summary>, EphemerisErro
             ));
         };
         let Some(nsum) = as_count(nsum, MAX_SUMMARIES_PER_RECORD) else {
-            return format(format!(
-                "summary record {record}: invalid summary count NSUM = {nsum}"
-            ));
+            return format(format!("summary record {record}: invalid summary count NSUM = {nsum}"));
         };
         for i in 0..nsum {
             let off = base + 24 + 40 * i;
-            let (Some(start_et), Some(end_et)) = (le_f64(bytes, off), le_f64(bytes, off + 8))
-            else {
+            let (Some(start_et), Some(end_et)) = (le_f64(bytes, off), le_f64(bytes, off + 8)) else {
                 return format(format!("summary record {record} is truncated"));
             };
             let mut ints = [0i32; 6];
@@ -260,16 +246,10 @@ impl Type2Segment {
             ));
         }
         if s.frame != 1 {
-            return format(format!(
-                "{what} uses reference frame {}; only frame 1 (J2000) is supported",
-                s.frame
-            ));
+            return format(format!("{what} uses reference frame {}; only frame 1 (J2000) is supported", s.frame));
         }
         if !(s.start_et.is_finite() && s.end_et.is_finite() && s.start_et <= s.end_et) {
-            return format(format!(
-                "{what}: invalid time interval [{}, {}]",
-                s.start_et, s.end_et
-            ));
+            return format(format!("{what}: invalid time interval [{}, {}]", s.start_et, s.end_et));
         }
         let n_words = bytes.len() / 8;
         if s.start_word < 1 || s.end_word < s.start_word || s.end_word as usize > n_words {
@@ -280,23 +260,17 @@ impl Type2Segment {
         let (first, last) = (s.start_word as usize, s.end_word as usize);
         let len = last - first + 1;
         if len < 4 + 5 {
-            return format(format!(
-                "{what}: too short ({len} words) for a type-2 segment"
-            ));
+            return format(format!("{what}: too short ({len} words) for a type-2 segment"));
         }
         let dir = |k: usize| word_f64(bytes, last - 3 + k).unwrap_or(f64::NAN);
         let (init, intlen, rsize_f, n_f) = (dir(0), dir(1), dir(2), dir(3));
         let rsize = as_count(rsize_f, 2 + 3 * MAX_COEFFS).filter(|&r| r >= 5 && (r - 2) % 3 == 0);
         let n_records = as_count(n_f, len).filter(|&n| n >= 1);
         let (Some(rsize), Some(n_records)) = (rsize, n_records) else {
-            return format(format!(
-                "{what}: invalid type-2 directory RSIZE = {rsize_f}, N = {n_f}"
-            ));
+            return format(format!("{what}: invalid type-2 directory RSIZE = {rsize_f}, N = {n_f}"));
         };
         if !(init.is_finite() && intlen.is_finite() && intlen > 0.0) {
-            return format(format!(
-                "{what}: invalid type-2 directory INIT = {init}, INTLEN = {intlen}"
-            ));
+            return format(format!("{what}: invalid type-2 directory INIT = {init}, INTLEN = {intlen}"));
         }
         if n_records.checked_mul(rsize).and_then(|w| w.checked_add(4)) != Some(len) {
             return format(format!(
@@ -337,14 +311,8 @@ impl Type2Segment {
     ) -> Result<(), EphemerisError> {
         let n = self.ncoef;
         let pad = ncoef_pad.max(n);
-        let data = bytes_at(
-            bytes,
-            (self.first_word - 1) * 8,
-            self.n_records * self.rsize * 8,
-        )
-        .ok_or_else(|| {
-            EphemerisError::Format(format!("{}: data beyond end of file", describe(s)))
-        })?;
+        let data = bytes_at(bytes, (self.first_word - 1) * 8, self.n_records * self.rsize * 8)
+            .ok_or_else(|| EphemerisError::Format(format!("{}: data beyond end of file", describe(s))))?;
         let offset = coeffs.len();
         coeffs.reserve(self.n_records * (2 + 3 * pad));
         let word = |rec: &[u8], w: usize| le_f64(rec, 8 * w).unwrap_or(f64::NAN);
@@ -356,11 +324,7 @@ impl Type2Segment {
             // File order is axis-major (X_0..X_{n-1}, Y_.., Z_..); store k-major [x_k, y_k, z_k].
             for k in 0..pad {
                 for axis in 0..3 {
-                    let v = if k < n {
-                        word(rec, 2 + axis * n + k)
-                    } else {
-                        0.0
-                    };
+                    let v = if k < n { word(rec, 2 + axis * n + k) } else { 0.0 };
                     ok &= v.is_finite();
                     coeffs.push(v);
                 }
@@ -390,11 +354,7 @@ impl Type2Segment {
         let start = self.offset + idx * len;
         let rec = coeffs.get(start..start + len)?;
         let radius = rec[1];
-        Some(Record {
-            coef: &rec[2..],
-            s: (et - rec[0]) / radius,
-            radius,
-        })
+        Some(Record { coef: &rec[2..], s: (et - rec[0]) / radius, radius })
     }
 
     /// Coefficients per axis of the records in the buffer.
@@ -405,10 +365,7 @@ impl Type2Segment {
 }
 
 fn describe(s: &Summary) -> String {
-    format!(
-        "segment \"{}\" (target {}, centre {}, words {}..{})",
-        s.name, s.target, s.center, s.start_word, s.end_word
-    )
+    format!("segment \"{}\" (target {}, centre {}, words {}..{})", s.name, s.target, s.center, s.start_word, s.end_word)
 }
 
 /// `Σ_k c_k T_k(s)` for `P` records at once, each with its own argument `s[p]` and 3 axes, the
@@ -518,10 +475,7 @@ mod tests {
     fn record_lookup_at_boundaries() {
         let bytes = std::fs::read(crate::ephemeris::bundled_path()).unwrap();
         let sums = read_summaries(&bytes).unwrap();
-        let moon = sums
-            .iter()
-            .find(|s| (s.target, s.center) == (301, 3))
-            .unwrap();
+        let moon = sums.iter().find(|s| (s.target, s.center) == (301, 3)).unwrap();
         assert_eq!(moon.name, "DE-0421LE-0421");
         let mut coeffs = vec![7.0];
         let mut seg = Type2Segment::parse(&bytes, moon).unwrap();
@@ -543,10 +497,7 @@ mod tests {
             let (s_right, r) = (right.s, right.radius);
             let s_left = seg.record(&coeffs, below).unwrap().s;
             assert_eq!((s_right, r), (-1.0, 172_800.0), "boundary {k}");
-            assert!(
-                s_left > 1.0 - 1e-11 && s_left < 1.0,
-                "boundary {k}: {s_left}"
-            );
+            assert!(s_left > 1.0 - 1e-11 && s_left < 1.0, "boundary {k}: {s_left}");
         }
         // Clamped at both ends.
         let s0 = seg.record(&coeffs, seg.init - 10.0).unwrap().s;
@@ -562,9 +513,7 @@ mod tests {
 
     #[test]
     fn clenshaw_matches_trigonometric_definition() {
-        let c: Vec<f64> = (0..13)
-            .map(|k| ((k * 7 + 3) % 11) as f64 - 5.0 + 0.1 * k as f64)
-            .collect();
+        let c: Vec<f64> = (0..13).map(|k| ((k * 7 + 3) % 11) as f64 - 5.0 + 0.1 * k as f64).collect();
         let cy: Vec<f64> = c.iter().map(|v| -2.0 * v).collect();
         let cz: Vec<f64> = c.iter().rev().copied().collect();
         let km = kmajor(&c, &cy, &cz);
@@ -576,11 +525,7 @@ mod tests {
                 let (pe, de) = cheb_direct(coef, s);
                 assert!((p[a] - pe).abs() < 1e-12, "p {s} {a}: {} vs {pe}", p[a]);
                 assert_eq!(p[a], p2[a]);
-                assert!(
-                    (d2[a] - de).abs() < 1e-10 * (1.0 + de.abs()),
-                    "d {s} {a}: {} vs {de}",
-                    d2[a]
-                );
+                assert!((d2[a] - de).abs() < 1e-10 * (1.0 + de.abs()), "d {s} {a}: {} vs {de}", d2[a]);
             }
             // Several records with their own arguments, one zero-padded, give the same values.
             let padded: Vec<f64> = km.iter().copied().chain([0.0; 6]).collect();
@@ -598,14 +543,8 @@ mod tests {
         assert_eq!(p[0], 1.0);
         assert_eq!(d[0], 1.0 - 4.0 + 9.0 - 16.0);
         // Degenerate lengths: a single term, a too-short record, none.
-        assert_eq!(
-            clenshaw([&[2.5, 1.0, 0.0][..]], [0.3], 1),
-            [[2.5, 1.0, 0.0]]
-        );
-        assert_eq!(
-            clenshaw([&[2.5, 1.0, 0.0, 9.0][..]], [0.3], 2),
-            [[2.5, 1.0, 0.0]]
-        );
+        assert_eq!(clenshaw([&[2.5, 1.0, 0.0][..]], [0.3], 1), [[2.5, 1.0, 0.0]]);
+        assert_eq!(clenshaw([&[2.5, 1.0, 0.0, 9.0][..]], [0.3], 2), [[2.5, 1.0, 0.0]]);
         assert_eq!(clenshaw([&[1.0, 2.0][..]], [0.5], 3), [[0.0; 3]]);
     }
 }

@@ -49,11 +49,14 @@ struct Layout {
 fn table() -> (Layout, Vec<Variable>) {
     let mut t = TableBuilder::new();
     let rig = params::declare(&mut t);
-    let sigma_pix = t.param_real("sigma_pix", 1.0, Some("px"), "standard deviation of the Gaussian pixel noise on each coordinate");
+    let sigma_pix =
+        t.param_real("sigma_pix", 1.0, Some("px"), "standard deviation of the Gaussian pixel noise on each coordinate");
     let noise_seed = t.param_integer("noise.seed", 1, "seed of the pixel-noise ChaCha8 generator");
-    let noise_stream = t.param_integer("noise.stream", 0, "ChaCha8 stream of the pixel noise (one per Monte Carlo run)");
+    let noise_stream =
+        t.param_integer("noise.stream", 0, "ChaCha8 stream of the pixel noise (one per Monte Carlo run)");
     let rate = t.param_real("rate", 1.0, Some("Hz"), "measurement rate: samples at t = k / rate");
-    let rel_x = t.input_reals("rel.x", [0.0, 0.0, -50.0], Some("m"), "truth relative position r_C - r_T, inertial axes");
+    let rel_x =
+        t.input_reals("rel.x", [0.0, 0.0, -50.0], Some("m"), "truth relative position r_C - r_T, inertial axes");
     let chaser_q = t.input_reals("chaser.q", [0.0, 0.0, 0.0, 1.0], None, "truth chaser attitude q_IC, scalar last");
     let target_q = t.input_reals("target.q", [0.0, 0.0, 0.0, 1.0], None, "truth target attitude q_IT, scalar last");
     let meas_t = t.output_real("meas.t", Some("s"), "time tag of the current measurement");
@@ -61,8 +64,17 @@ fn table() -> (Layout, Vec<Variable>) {
     let meas_count = t.output_integer("meas.count", "number of valid markers in the current measurement");
     let slots: Vec<SlotVars> = (1..=MAX_MARKERS)
         .map(|i| SlotVars {
-            z: std::array::from_fn(|k| t.output_real(&format!("meas[{i}].{}", PIXEL_NAMES[k]), Some("px"), "stereo pixel coordinate of the marker (-1 when not valid)")),
-            valid: t.output_boolean(&format!("meas[{i}].valid"), "the marker is in front of both cameras and inside both images"),
+            z: std::array::from_fn(|k| {
+                t.output_real(
+                    &format!("meas[{i}].{}", PIXEL_NAMES[k]),
+                    Some("px"),
+                    "stereo pixel coordinate of the marker (-1 when not valid)",
+                )
+            }),
+            valid: t.output_boolean(
+                &format!("meas[{i}].valid"),
+                "the marker is in front of both cameras and inside both images",
+            ),
         })
         .collect();
     let inputs: Vec<usize> = rel_x.iter().chain(&chaser_q).chain(&target_q).copied().collect();
@@ -72,7 +84,23 @@ fn table() -> (Layout, Vec<Variable>) {
         }
     }
     t.feedthrough(meas_count, &inputs);
-    (Layout { rig, sigma_pix, noise_seed, noise_stream, rate, rel_x, chaser_q, target_q, meas_t, meas_k, meas_count, slots }, t.finish())
+    (
+        Layout {
+            rig,
+            sigma_pix,
+            noise_seed,
+            noise_stream,
+            rate,
+            rel_x,
+            chaser_q,
+            target_q,
+            meas_t,
+            meas_k,
+            meas_count,
+            slots,
+        },
+        t.finish(),
+    )
 }
 
 fn layout() -> Layout {
@@ -112,7 +140,13 @@ fn finite_input<const N: usize>(v: &Values, vrs: &[usize; N], name: &str) -> Res
 
 impl CameraModel {
     /// Ideal (noise-free) measurement of every marker from a truth relative pose.
-    pub fn ideal(rig: &StereoRig, markers: &[Vector3<f64>], x: &Vector3<f64>, q_c: &UnitQuaternion<f64>, q_t: &UnitQuaternion<f64>) -> Vec<Option<[f64; 4]>> {
+    pub fn ideal(
+        rig: &StereoRig,
+        markers: &[Vector3<f64>],
+        x: &Vector3<f64>,
+        q_c: &UnitQuaternion<f64>,
+        q_t: &UnitQuaternion<f64>,
+    ) -> Vec<Option<[f64; 4]>> {
         let dq = cislunar::relative::delta_q(q_t, q_c);
         let r_tc = cislunar::relative::target_to_chaser(&dq);
         let a_ci = q_c.inverse().to_rotation_matrix().into_inner();
@@ -122,8 +156,10 @@ impl CameraModel {
     fn sample(&mut self, v: &Values, t: f64, k: i64) -> Result<Measurement, FmuError> {
         let l = &self.layout;
         let x = Vector3::from(finite_input(v, &l.rel_x, "rel.x")?);
-        let q_c = params::unit_quaternion(finite_input(v, &l.chaser_q, "chaser.q")?, "input chaser.q").map_err(FmuError::Discard)?;
-        let q_t = params::unit_quaternion(finite_input(v, &l.target_q, "target.q")?, "input target.q").map_err(FmuError::Discard)?;
+        let q_c = params::unit_quaternion(finite_input(v, &l.chaser_q, "chaser.q")?, "input chaser.q")
+            .map_err(FmuError::Discard)?;
+        let q_t = params::unit_quaternion(finite_input(v, &l.target_q, "target.q")?, "input target.q")
+            .map_err(FmuError::Discard)?;
         let rig = self.rig.as_ref().expect("rig built at initialisation");
         let mut z = Self::ideal(rig, &self.markers, &x, &q_c, &q_t);
         // Four draws per marker in use, visible or not, so the stream does not depend on visibility.
@@ -168,7 +204,15 @@ impl FmuModel for CameraModel {
     }
 
     fn new(_resources: Option<std::path::PathBuf>) -> Self {
-        Self { layout: layout(), rig: None, markers: Vec::new(), sigma: 0.0, rate: 1.0, rng: ChaCha8Rng::seed_from_u64(0), last: None }
+        Self {
+            layout: layout(),
+            rig: None,
+            markers: Vec::new(),
+            sigma: 0.0,
+            rate: 1.0,
+            rng: ChaCha8Rng::seed_from_u64(0),
+            last: None,
+        }
     }
 
     fn initialize(&mut self, v: &mut Values, _ctx: &mut Context) -> Result<(), FmuError> {

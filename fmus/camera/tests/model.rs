@@ -82,7 +82,10 @@ fn table_passes_the_layer_checks() {
 
 #[test]
 fn checked_in_model_description_is_current() {
-    fmi2::testing::check_model_description::<CameraModel>(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/StereoCamera.xml")));
+    fmi2::testing::check_model_description::<CameraModel>(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../modelDescription/StereoCamera.xml"
+    )));
 }
 
 /// Eqs. (26)–(29) with ρ = q_C⁻¹ (q_T P − x) computed from the absolute attitudes (not from δq).
@@ -97,7 +100,12 @@ fn noise_free_projection_matches_absolute_attitude_composition() {
     for i in 1..=25 {
         let p = s.marker(i);
         let rho = q_c.inverse() * (q_t * p - x);
-        let expect = [1024.0 + f * rho[0] / rho[2], 1024.0 + f * rho[1] / rho[2], 1024.0 + f * (rho[0] + 1.0) / rho[2], 1024.0 + f * rho[1] / rho[2]];
+        let expect = [
+            1024.0 + f * rho[0] / rho[2],
+            1024.0 + f * rho[1] / rho[2],
+            1024.0 + f * (rho[0] + 1.0) / rho[2],
+            1024.0 + f * rho[1] / rho[2],
+        ];
         let inside = expect.iter().all(|c| (0.0..=2048.0).contains(c)) && rho[2] > 0.0;
         assert_eq!(s.valid(i), inside, "marker {i}");
         if inside {
@@ -205,15 +213,42 @@ fn init_error(f: impl FnOnce(&mut Sim)) -> String {
 
 #[test]
 fn bad_parameters_are_rejected_with_the_variable_named() {
-    assert!(init_error(|s| { s.set_int("markers.count", 65); }).contains("markers.count"));
-    assert!(init_error(|s| { s.set_int("markers.count", 0); }).contains("markers.count"));
-    assert!(init_error(|s| { s.set("baseline", 0.0); }).contains("baseline"));
-    assert!(init_error(|s| { s.set("focal_length", 0.0); }).contains("focal_length"));
-    assert!(init_error(|s| { s.set("pixel_pitch", f64::NAN); }).contains("pixel_pitch"));
-    assert!(init_error(|s| { s.set("sigma_pix", -1.0); }).contains("sigma_pix"));
-    assert!(init_error(|s| { s.set("rate", 0.0); }).contains("rate"));
-    assert!(init_error(|s| { s.set_vec("mount.q", &[0.0; 4]); }).contains("mount.q"));
-    assert!(init_error(|s| { s.set_vec("chaser.q", &[0.0; 4]); }).contains("chaser.q"));
+    assert!(init_error(|s| {
+        s.set_int("markers.count", 65);
+    })
+    .contains("markers.count"));
+    assert!(init_error(|s| {
+        s.set_int("markers.count", 0);
+    })
+    .contains("markers.count"));
+    assert!(init_error(|s| {
+        s.set("baseline", 0.0);
+    })
+    .contains("baseline"));
+    assert!(init_error(|s| {
+        s.set("focal_length", 0.0);
+    })
+    .contains("focal_length"));
+    assert!(init_error(|s| {
+        s.set("pixel_pitch", f64::NAN);
+    })
+    .contains("pixel_pitch"));
+    assert!(init_error(|s| {
+        s.set("sigma_pix", -1.0);
+    })
+    .contains("sigma_pix"));
+    assert!(init_error(|s| {
+        s.set("rate", 0.0);
+    })
+    .contains("rate"));
+    assert!(init_error(|s| {
+        s.set_vec("mount.q", &[0.0; 4]);
+    })
+    .contains("mount.q"));
+    assert!(init_error(|s| {
+        s.set_vec("chaser.q", &[0.0; 4]);
+    })
+    .contains("chaser.q"));
     let dir = std::env::temp_dir().join(format!("camera-markers-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let bad = dir.join("bad.txt");
@@ -292,5 +327,10 @@ fn reference_result_regression() {
         rows.push(row);
     }
     // 1e-9 px: far below the pixel noise, above floating-point noise.
-    fmi2::testing::check_reference(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv")), &header, &rows, |_, _| 1e-9);
+    fmi2::testing::check_reference(
+        std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv")),
+        &header,
+        &rows,
+        |_, _| 1e-9,
+    );
 }

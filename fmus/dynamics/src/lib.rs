@@ -81,7 +81,8 @@ pub fn box_inertia(m: f64, a: f64, b: f64, c: f64) -> [f64; 6] {
 }
 
 /// Default spacecraft (astro.md §5.3): (name, mass kg, box a × b × c m, SRP area m², centre of pressure z m).
-pub const DEFAULT_CRAFT: [(&str, f64, [f64; 3], f64, f64); 2] = [("target", 40_000.0, [4.0, 4.0, 20.0], 400.0, 0.1), ("chaser", 10_000.0, [3.0, 3.0, 6.0], 50.0, 0.05)];
+pub const DEFAULT_CRAFT: [(&str, f64, [f64; 3], f64, f64); 2] =
+    [("target", 40_000.0, [4.0, 4.0, 20.0], 400.0, 0.1), ("chaser", 10_000.0, [3.0, 3.0, 6.0], 50.0, 0.05)];
 
 /// Value references of one spacecraft's mass-property and SRP parameters (`<name>.mass`, `.inertia.*`,
 /// `.srp.area`, `.srp.cr`, `.srp.cp`); shared with the guidance FMU, whose internal model takes the same data.
@@ -103,13 +104,25 @@ impl CraftParams {
         let inertia_vr = ["xx", "yy", "zz", "xy", "xz", "yz"]
             .iter()
             .zip(inertia)
-            .map(|(c, j)| t.param_real(&format!("{name}.inertia.{c}"), j, Some("kg.m2"), &format!("inertia tensor component J_{c}, body axes")))
+            .map(|(c, j)| {
+                t.param_real(
+                    &format!("{name}.inertia.{c}"),
+                    j,
+                    Some("kg.m2"),
+                    &format!("inertia tensor component J_{c}, body axes"),
+                )
+            })
             .collect::<Vec<_>>()
             .try_into()
             .expect("six components");
         let area_vr = t.param_real(&format!("{name}.srp.area"), area, Some("m2"), "cannonball SRP area");
         let cr_vr = t.param_real(&format!("{name}.srp.cr"), 1.3, None, "SRP reflectivity coefficient C_R");
-        let cp_vr = t.param_reals(&format!("{name}.srp.cp"), [0.0, 0.0, cp_z], Some("m"), "centre of pressure relative to the centre of mass, body axes");
+        let cp_vr = t.param_reals(
+            &format!("{name}.srp.cp"),
+            [0.0, 0.0, cp_z],
+            Some("m"),
+            "centre of pressure relative to the centre of mass, body axes",
+        );
         Self { mass: mass_vr, inertia: inertia_vr, srp_area: area_vr, srp_cr: cr_vr, srp_cp: cp_vr }
     }
 
@@ -141,10 +154,29 @@ pub fn ephemeris_path(user: &str, resources: Option<&Path>) -> PathBuf {
 }
 
 fn craft_io(t: &mut TableBuilder, name: &str) -> ([usize; 3], [usize; 3], [usize; 3], usize) {
-    let a = t.input_reals(&format!("{name}.u.a"), [0.0; 3], Some("m/s2"), "control acceleration, MCI axes (held over the step)");
-    let alpha = t.input_reals(&format!("{name}.u.alpha"), [0.0; 3], Some("rad/s2"), "control angular acceleration, body axes (held over the step)");
-    let dv = t.input_reals(&format!("{name}.u.dv"), [0.0; 3], Some("m/s"), "impulsive velocity change, MCI axes, applied when u.dv_count changes");
-    let count = t.input_integer(&format!("{name}.u.dv_count"), 0, "impulse counter: each change applies u.dv at the start of the next step");
+    let a = t.input_reals(
+        &format!("{name}.u.a"),
+        [0.0; 3],
+        Some("m/s2"),
+        "control acceleration, MCI axes (held over the step)",
+    );
+    let alpha = t.input_reals(
+        &format!("{name}.u.alpha"),
+        [0.0; 3],
+        Some("rad/s2"),
+        "control angular acceleration, body axes (held over the step)",
+    );
+    let dv = t.input_reals(
+        &format!("{name}.u.dv"),
+        [0.0; 3],
+        Some("m/s"),
+        "impulsive velocity change, MCI axes, applied when u.dv_count changes",
+    );
+    let count = t.input_integer(
+        &format!("{name}.u.dv_count"),
+        0,
+        "impulse counter: each change applies u.dv at the start of the next step",
+    );
     (a, alpha, dv, count)
 }
 
@@ -154,7 +186,11 @@ fn craft_outputs(t: &mut TableBuilder, name: &str) -> ([usize; 3], [usize; 3], [
         t.output_reals(&format!("{name}.v"), Some("m/s"), "velocity, Moon-centred J2000"),
         t.output_reals(&format!("{name}.q"), None, "attitude quaternion q_IB (body to inertial), scalar last"),
         t.output_reals(&format!("{name}.w"), Some("rad/s"), "angular velocity, body axes"),
-        t.output_real(&format!("{name}.dv_total"), Some("m/s"), "accumulated delta-v: integral of |u.a| plus sum of |u.dv|"),
+        t.output_real(
+            &format!("{name}.dv_total"),
+            Some("m/s"),
+            "accumulated delta-v: integral of |u.a| plus sum of |u.dv|",
+        ),
         t.output_real(&format!("{name}.shadow"), None, "sunlit fraction (1 = full Sun, 0 = umbra)"),
     )
 }
@@ -186,36 +222,86 @@ fn table() -> (Layout, Vec<Variable>) {
         "initial target state: 1 = 9:2 NRHO apolune, 2 = 7.0 d NRHO apolune, 3 = FER4BP trajectory file at the epoch, 0 = target.r0/target.v0",
     );
     t.with_min_max(target_orbit, 0.0, 3.0);
-    let target_trajectory_file =
-        t.param_string("target.trajectory_file", "", "patch-point file of an ephemeris NRHO (harness design nrho: target.bin), used when target.orbit = 3");
+    let target_trajectory_file = t.param_string(
+        "target.trajectory_file",
+        "",
+        "patch-point file of an ephemeris NRHO (harness design nrho: target.bin), used when target.orbit = 3",
+    );
     let target_r0 = t.param_reals("target.r0", [0.0; 3], Some("m"), "initial target position, MCI (target.orbit = 0)");
-    let target_v0 = t.param_reals("target.v0", [0.0; 3], Some("m/s"), "initial target velocity, MCI (target.orbit = 0)");
+    let target_v0 =
+        t.param_reals("target.v0", [0.0; 3], Some("m/s"), "initial target velocity, MCI (target.orbit = 0)");
     let target_q0 = t.param_reals("target.q0", [0.0, 0.0, 0.0, 1.0], None, "initial target q_IB, scalar last");
     let target_w0 = t.param_reals("target.w0", [0.0; 3], Some("rad/s"), "initial target body rate");
     let tp = CraftParams::declare(&mut t, TARGET);
-    let chaser_init_frame = t.param_integer("chaser.init_frame", 0, "chaser initial state: 0 = relative in LVLH, 1 = MCI");
+    let chaser_init_frame =
+        t.param_integer("chaser.init_frame", 0, "chaser initial state: 0 = relative in LVLH, 1 = MCI");
     t.with_min_max(chaser_init_frame, 0.0, 1.0);
-    let chaser_x0_lvlh = t.param_reals("chaser.x0_lvlh", [-1000.0, 0.0, 0.0], Some("m"), "initial relative position in LVLH (V-bar, H-bar, R-bar)");
-    let chaser_v0_lvlh = t.param_reals("chaser.v0_lvlh", [0.0; 3], Some("m/s"), "initial relative velocity seen in the rotating LVLH frame");
-    let chaser_r0 = t.param_reals("chaser.r0", [0.0; 3], Some("m"), "initial chaser position, MCI (chaser.init_frame = 1)");
-    let chaser_v0 = t.param_reals("chaser.v0", [0.0; 3], Some("m/s"), "initial chaser velocity, MCI (chaser.init_frame = 1)");
-    let chaser_att_init = t.param_integer("chaser.att_init", 0, "chaser initial attitude: 0 = aligned and synchronised with the target, 1 = chaser.q0/chaser.w0");
+    let chaser_x0_lvlh = t.param_reals(
+        "chaser.x0_lvlh",
+        [-1000.0, 0.0, 0.0],
+        Some("m"),
+        "initial relative position in LVLH (V-bar, H-bar, R-bar)",
+    );
+    let chaser_v0_lvlh = t.param_reals(
+        "chaser.v0_lvlh",
+        [0.0; 3],
+        Some("m/s"),
+        "initial relative velocity seen in the rotating LVLH frame",
+    );
+    let chaser_r0 =
+        t.param_reals("chaser.r0", [0.0; 3], Some("m"), "initial chaser position, MCI (chaser.init_frame = 1)");
+    let chaser_v0 =
+        t.param_reals("chaser.v0", [0.0; 3], Some("m/s"), "initial chaser velocity, MCI (chaser.init_frame = 1)");
+    let chaser_att_init = t.param_integer(
+        "chaser.att_init",
+        0,
+        "chaser initial attitude: 0 = aligned and synchronised with the target, 1 = chaser.q0/chaser.w0",
+    );
     t.with_min_max(chaser_att_init, 0.0, 1.0);
-    let chaser_q0 = t.param_reals("chaser.q0", [0.0, 0.0, 0.0, 1.0], None, "initial chaser q_IB, scalar last (att_init = 1)");
+    let chaser_q0 =
+        t.param_reals("chaser.q0", [0.0, 0.0, 0.0, 1.0], None, "initial chaser q_IB, scalar last (att_init = 1)");
     let chaser_w0 = t.param_reals("chaser.w0", [0.0; 3], Some("rad/s"), "initial chaser body rate (att_init = 1)");
     let cp = CraftParams::declare(&mut t, CHASER);
     let tio = craft_io(&mut t, "target");
     let cio = craft_io(&mut t, "chaser");
     let to = craft_outputs(&mut t, "target");
     let co = craft_outputs(&mut t, "chaser");
-    let craft = |params: CraftParams, io: ([usize; 3], [usize; 3], [usize; 3], usize), o: ([usize; 3], [usize; 3], [usize; 4], [usize; 3], usize, usize)| CraftVars {
+    let craft = |params: CraftParams,
+                 io: ([usize; 3], [usize; 3], [usize; 3], usize),
+                 o: ([usize; 3], [usize; 3], [usize; 4], [usize; 3], usize, usize)| CraftVars {
         params,
-        u_a: io.0, u_alpha: io.1, u_dv: io.2, u_dv_count: io.3,
-        r: o.0, v: o.1, q: o.2, w: o.3, dv_total: o.4, shadow: o.5,
+        u_a: io.0,
+        u_alpha: io.1,
+        u_dv: io.2,
+        u_dv_count: io.3,
+        r: o.0,
+        v: o.1,
+        q: o.2,
+        w: o.3,
+        dv_total: o.4,
+        shadow: o.5,
     };
     let layout = Layout {
-        epoch, model, ephemeris_file, enable, rtol, atol, target_orbit, target_trajectory_file, target_r0, target_v0, target_q0, target_w0,
-        chaser_init_frame, chaser_x0_lvlh, chaser_v0_lvlh, chaser_r0, chaser_v0, chaser_att_init, chaser_q0, chaser_w0,
+        epoch,
+        model,
+        ephemeris_file,
+        enable,
+        rtol,
+        atol,
+        target_orbit,
+        target_trajectory_file,
+        target_r0,
+        target_v0,
+        target_q0,
+        target_w0,
+        chaser_init_frame,
+        chaser_x0_lvlh,
+        chaser_v0_lvlh,
+        chaser_r0,
+        chaser_v0,
+        chaser_att_init,
+        chaser_q0,
+        chaser_w0,
         crafts: [craft(tp, tio, to), craft(cp, cio, co)],
         rel_x: t.output_reals("rel.x", Some("m"), "relative position chaser - target, MCI axes (eq. 5)"),
         rel_xdot: t.output_reals("rel.xdot", Some("m/s"), "relative velocity, MCI axes and derivative"),
@@ -226,7 +312,11 @@ fn table() -> (Layout, Vec<Variable>) {
         rel_range: t.output_real("rel.range", Some("m"), "chaser-target distance"),
         rel_range_rate: t.output_real("rel.range_rate", Some("m/s"), "time derivative of the range"),
         h_ctrl: t.output_reals("chaser.h_ctrl", Some("N.m.s"), "integral of J u.alpha, chaser body axes"),
-        h_ctrl_total: t.output_real("chaser.h_ctrl_total", Some("N.m.s"), "angular momentum exchanged by attitude control: integral of |J u.alpha|"),
+        h_ctrl_total: t.output_real(
+            "chaser.h_ctrl_total",
+            Some("N.m.s"),
+            "angular momentum exchanged by attitude control: integral of |J u.alpha|",
+        ),
         earth_r: t.output_reals("earth.r", Some("m"), "Earth position relative to the Moon, MCI, as used by the model"),
         sun_r: t.output_reals("sun.r", Some("m"), "Sun position relative to the Moon, MCI (from the ephemeris)"),
     };
@@ -312,7 +402,9 @@ impl DynamicsModel {
             0 => {
                 let r = vec3(v, &l.target_r0);
                 if !(r.norm() > cislunar::constants::R_MOON) {
-                    return Err(err(format!("target.r0 = {r:?}: must lie outside the Moon (|r| > 1737.4 km) when target.orbit = 0")));
+                    return Err(err(format!(
+                        "target.r0 = {r:?}: must lie outside the Moon (|r| > 1737.4 km) when target.orbit = 0"
+                    )));
                 }
                 (r, vec3(v, &l.target_v0))
             }
@@ -374,7 +466,14 @@ impl DynamicsModel {
         let rows = |i: usize| -> [f64; 3] { s.fixed_rows::<3>(i).into_owned().into() };
         let rows4 = |i: usize| -> [f64; 4] { s.fixed_rows::<4>(i).into_owned().into() };
         for (c, r, vel, q, w, dv) in [
-            (&l.crafts[TARGET], r_t, s.fixed_rows::<3>(idx::V_T).into_owned(), idx::Q_T, idx::W_T, self.dv_total[TARGET]),
+            (
+                &l.crafts[TARGET],
+                r_t,
+                s.fixed_rows::<3>(idx::V_T).into_owned(),
+                idx::Q_T,
+                idx::W_T,
+                self.dv_total[TARGET],
+            ),
             (&l.crafts[CHASER], r_c, v_c, idx::Q_C, idx::W_C, self.dv_total[CHASER]),
         ] {
             v.set_reals(&c.r, r.into());
@@ -412,7 +511,16 @@ impl FmuModel for DynamicsModel {
     }
 
     fn new(_resources: Option<PathBuf>) -> Self {
-        Self { layout: layout(), plant: None, state: State::zeros(), ode: None, dv_count: [0; 2], dv_total: [0.0; 2], h_ctrl: Vector3::zeros(), h_ctrl_total: 0.0 }
+        Self {
+            layout: layout(),
+            plant: None,
+            state: State::zeros(),
+            ode: None,
+            dv_count: [0; 2],
+            dv_total: [0.0; 2],
+            h_ctrl: Vector3::zeros(),
+            h_ctrl_total: 0.0,
+        }
     }
 
     fn initialize(&mut self, v: &mut Values, ctx: &mut Context) -> Result<(), FmuError> {

@@ -56,7 +56,10 @@ fn table_passes_the_layer_checks() {
 
 #[test]
 fn checked_in_model_description_is_current() {
-    fmi2::testing::check_model_description::<DynamicsModel>(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/CislunarDynamics.xml")));
+    fmi2::testing::check_model_description::<DynamicsModel>(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../modelDescription/CislunarDynamics.xml"
+    )));
 }
 
 #[test]
@@ -139,16 +142,45 @@ fn init_error(f: impl FnOnce(&mut Sim)) -> String {
 
 #[test]
 fn bad_parameters_are_rejected_with_the_variable_named() {
-    assert!(init_error(|s| { s.set("chaser.mass", -1.0); }).contains("chaser.mass"));
-    assert!(init_error(|s| { s.set("target.mass", 0.0); }).contains("target.mass"));
-    assert!(init_error(|s| { s.set("target.inertia.xx", -5.0); }).contains("target.inertia"));
-    assert!(init_error(|s| { s.set("chaser.inertia.zz", 1e9); }).contains("chaser.inertia"));
-    assert!(init_error(|s| { s.set_int("model", 7); }).contains("model"));
-    assert!(init_error(|s| { s.set("rtol", 0.0); }).contains("rtol"));
-    assert!(init_error(|s| { s.set("atol.w", -1.0); }).contains("atol.w"));
-    assert!(init_error(|s| { s.set("target.q0[4]", 0.0); }).contains("target.q0"));
-    assert!(init_error(|s| { s.set_int("target.orbit", 0); }).contains("target.r0"));
-    let far = init_error(|s| { s.set("epoch", 3.0e9); });
+    assert!(init_error(|s| {
+        s.set("chaser.mass", -1.0);
+    })
+    .contains("chaser.mass"));
+    assert!(init_error(|s| {
+        s.set("target.mass", 0.0);
+    })
+    .contains("target.mass"));
+    assert!(init_error(|s| {
+        s.set("target.inertia.xx", -5.0);
+    })
+    .contains("target.inertia"));
+    assert!(init_error(|s| {
+        s.set("chaser.inertia.zz", 1e9);
+    })
+    .contains("chaser.inertia"));
+    assert!(init_error(|s| {
+        s.set_int("model", 7);
+    })
+    .contains("model"));
+    assert!(init_error(|s| {
+        s.set("rtol", 0.0);
+    })
+    .contains("rtol"));
+    assert!(init_error(|s| {
+        s.set("atol.w", -1.0);
+    })
+    .contains("atol.w"));
+    assert!(init_error(|s| {
+        s.set("target.q0[4]", 0.0);
+    })
+    .contains("target.q0"));
+    assert!(init_error(|s| {
+        s.set_int("target.orbit", 0);
+    })
+    .contains("target.r0"));
+    let far = init_error(|s| {
+        s.set("epoch", 3.0e9);
+    });
     assert!(far.contains("epoch") && far.contains("outside"), "{far}");
 }
 
@@ -178,7 +210,10 @@ fn missing_or_corrupt_ephemeris_file_is_named() {
 #[test]
 fn step_beyond_the_ephemeris_is_discarded_and_loses_nothing() {
     let mut s = Sim::new();
-    s.set("epoch", cislunar::ephemeris::Ephemeris::from_file(&cislunar::ephemeris::bundled_path()).unwrap().coverage().1 - 100.0);
+    s.set(
+        "epoch",
+        cislunar::ephemeris::Ephemeris::from_file(&cislunar::ephemeris::bundled_path()).unwrap().coverage().1 - 100.0,
+    );
     s.init().unwrap();
     let before = s.get3("target.r");
     match s.step(1000.0) {
@@ -193,7 +228,18 @@ fn step_beyond_the_ephemeris_is_discarded_and_loses_nothing() {
 /// scenario at 1 h steps. Regenerate deliberately with `CISLUNAR_UPDATE_REFERENCE=1`.
 #[test]
 fn reference_result_regression() {
-    const COLS: [&str; 10] = ["target.r[1]", "target.r[2]", "target.r[3]", "rel.x_lvlh[1]", "rel.x_lvlh[2]", "rel.x_lvlh[3]", "target.q[1]", "target.q[4]", "chaser.w[2]", "earth.r[1]"];
+    const COLS: [&str; 10] = [
+        "target.r[1]",
+        "target.r[2]",
+        "target.r[3]",
+        "rel.x_lvlh[1]",
+        "rel.x_lvlh[2]",
+        "rel.x_lvlh[3]",
+        "target.q[1]",
+        "target.q[4]",
+        "chaser.w[2]",
+        "earth.r[1]",
+    ];
     let mut s = Sim::new();
     s.init().unwrap();
     let mut rows = vec![];
@@ -210,7 +256,12 @@ fn reference_result_regression() {
     let header: Vec<String> = std::iter::once("time").chain(COLS).map(String::from).collect();
     // Positions to 1 mm, attitudes and rates to 1e-12: far below any physical effect, above fp noise.
     let tol = |c: &str, _: f64| if c.contains(".r[") || c.contains("x_lvlh") { 1e-3 } else { 1e-12 };
-    fmi2::testing::check_reference(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv")), &header, &rows, tol);
+    fmi2::testing::check_reference(
+        std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv")),
+        &header,
+        &rows,
+        tol,
+    );
 }
 
 /// `target.orbit = 3`: the target starts on the ephemeris NRHO of the multiple-shooting transition (issue 3) at
@@ -218,7 +269,8 @@ fn reference_result_regression() {
 #[test]
 fn target_from_an_ephemeris_trajectory_file_follows_it() {
     use cislunar::transition::{transition, write_binary, Config, NodeTrajectory};
-    let eph = std::sync::Arc::new(cislunar::ephemeris::Ephemeris::from_file(&cislunar::ephemeris::bundled_path()).unwrap());
+    let eph =
+        std::sync::Arc::new(cislunar::ephemeris::Ephemeris::from_file(&cislunar::ephemeris::bundled_path()).unwrap());
     let tr = transition(&Config { revolutions: 6, ..Config::default() }, eph.clone()).unwrap();
     let file = std::env::temp_dir().join(format!("dynamics-nrho-{}.bin", std::process::id()));
     write_binary(&file, &tr.nodes, false).unwrap();

@@ -25,21 +25,11 @@ pub struct Context<'a> {
 impl<'a> Context<'a> {
     /// A context not attached to an FMU instance: messages are kept, see [`Context::messages`].
     pub fn new(resources: Option<&'a Path>) -> Self {
-        Context {
-            resources,
-            logger: None,
-            messages: Vec::new(),
-            warned: false,
-        }
+        Context { resources, logger: None, messages: Vec::new(), warned: false }
     }
 
     pub(crate) fn attached(resources: Option<&'a Path>, logger: &'a Logger) -> Self {
-        Context {
-            resources,
-            logger: Some(logger),
-            messages: Vec::new(),
-            warned: false,
-        }
+        Context { resources, logger: Some(logger), messages: Vec::new(), warned: false }
     }
 
     /// The FMU's `resources` directory, if the master passed a usable URI.

@@ -46,11 +46,7 @@ unsafe fn instance<'a, M: FmuModel>(c: Fmi2Component) -> Option<&'a mut Instance
 }
 
 /// Run `f` on the instance behind `c` with panic protection.
-unsafe fn with<M: FmuModel>(
-    c: Fmi2Component,
-    func: &str,
-    f: impl FnOnce(&mut Instance<M>) -> Status,
-) -> Fmi2Status {
+unsafe fn with<M: FmuModel>(c: Fmi2Component, func: &str, f: impl FnOnce(&mut Instance<M>) -> Status) -> Fmi2Status {
     let Some(inst) = (unsafe { instance::<M>(c) }) else {
         eprintln!("{func}: invalid (NULL or foreign) fmi2Component");
         return ERROR;
@@ -119,18 +115,13 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
     unsafe {
         with::<M>(c, "fmi2SetDebugLogging", |inst| {
             let Ok(ptrs) = slice(categories, n) else {
-                return inst.fail(
-                    "fmi2SetDebugLogging",
-                    "categories is NULL with nCategories > 0",
-                );
+                return inst.fail("fmi2SetDebugLogging", "categories is NULL with nCategories > 0");
             };
             let mut names = Vec::with_capacity(n);
             for &p in ptrs {
                 match cstr(p).map(|s| s.to_str()) {
                     Some(Ok(s)) => names.push(s),
-                    _ => {
-                        return inst.fail("fmi2SetDebugLogging", "a category is NULL or not UTF-8")
-                    }
+                    _ => return inst.fail("fmi2SetDebugLogging", "a category is NULL or not UTF-8"),
                 }
             }
             inst.set_debug_logging(logging_on != 0, &names)
@@ -149,14 +140,8 @@ pub unsafe fn instantiate<M: FmuModel>(
     _visible: Fmi2Boolean,
     logging_on: Fmi2Boolean,
 ) -> Fmi2Component {
-    let callbacks = if functions.is_null() {
-        None
-    } else {
-        Some(unsafe { *functions })
-    };
-    let name = unsafe { cstr(instance_name) }
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_default();
+    let callbacks = if functions.is_null() { None } else { Some(unsafe { *functions }) };
+    let name = unsafe { cstr(instance_name) }.map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
     let boot = Logger::new(callbacks, &name, logging_on != 0);
     let fail = |m: String| {
         boot.log(Status::Error, &format!("fmi2Instantiate: {m}"));
@@ -182,7 +167,9 @@ pub unsafe fn instantiate<M: FmuModel>(
         if let (Some(u), None) = (&uri, &resources) {
             boot.log(
                 Status::Warning,
-                &format!("fmi2Instantiate: resource location \"{u}\" is not a usable file URI; continuing without resources"),
+                &format!(
+                    "fmi2Instantiate: resource location \"{u}\" is not a usable file URI; continuing without resources"
+                ),
             );
         }
         match Instance::<M>::new(&name, resources, callbacks, logging_on != 0) {
@@ -197,10 +184,7 @@ pub unsafe fn free_instance<M: FmuModel>(c: Fmi2Component) {
     unsafe {
         if instance::<M>(c).is_none() {
             if !c.is_null() {
-                eprintln!(
-                    "fmi2FreeInstance: not an instance of {}",
-                    M::MODEL_IDENTIFIER
-                );
+                eprintln!("fmi2FreeInstance: not an instance of {}", M::MODEL_IDENTIFIER);
             }
             return;
         }
@@ -231,19 +215,11 @@ pub unsafe fn setup_experiment<M: FmuModel>(
 }
 
 pub unsafe fn enter_initialization_mode<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
-    unsafe {
-        with::<M>(c, "fmi2EnterInitializationMode", |i| {
-            i.enter_initialization_mode()
-        })
-    }
+    unsafe { with::<M>(c, "fmi2EnterInitializationMode", |i| i.enter_initialization_mode()) }
 }
 
 pub unsafe fn exit_initialization_mode<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
-    unsafe {
-        with::<M>(c, "fmi2ExitInitializationMode", |i| {
-            i.exit_initialization_mode()
-        })
-    }
+    unsafe { with::<M>(c, "fmi2ExitInitializationMode", |i| i.exit_initialization_mode()) }
 }
 
 pub unsafe fn terminate<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
@@ -418,15 +394,8 @@ pub unsafe fn set_string<M: FmuModel>(
             for (&r, &p) in vrs.iter().zip(vals) {
                 match cstr(p).map(|s| s.to_str()) {
                     Some(Ok(s)) => strs.push(s),
-                    Some(Err(_)) => {
-                        return inst.fail(
-                            "fmi2SetString",
-                            &format!("value for vr {r} is not valid UTF-8"),
-                        )
-                    }
-                    None => {
-                        return inst.fail("fmi2SetString", &format!("value for vr {r} is NULL"))
-                    }
+                    Some(Err(_)) => return inst.fail("fmi2SetString", &format!("value for vr {r} is not valid UTF-8")),
+                    None => return inst.fail("fmi2SetString", &format!("value for vr {r} is NULL")),
                 }
             }
             inst.set_string(vrs, &strs)
@@ -437,10 +406,7 @@ pub unsafe fn set_string<M: FmuModel>(
 // ---------------------------------------------------------------- FMU state
 
 /// The snapshot behind an `fmi2FMUstate`, if it is one of ours for this model.
-unsafe fn state_box<'a, M: FmuModel>(
-    inst: &Instance<M>,
-    s: Fmi2FmuState,
-) -> Option<&'a mut StateBox<M>> {
+unsafe fn state_box<'a, M: FmuModel>(inst: &Instance<M>, s: Fmi2FmuState) -> Option<&'a mut StateBox<M>> {
     if s.is_null() {
         return None;
     }
@@ -463,11 +429,7 @@ unsafe fn store_state<M: FmuModel>(
 ) -> Status {
     unsafe {
         if (*slot).is_null() {
-            let b = Box::new(StateBox {
-                magic: STATE_MAGIC,
-                tag: state::tag_of(inst.guid()),
-                snap,
-            });
+            let b = Box::new(StateBox { magic: STATE_MAGIC, tag: state::tag_of(inst.guid()), snap });
             *slot = Box::into_raw(b) as Fmi2FmuState;
             return Status::Ok;
         }
@@ -476,18 +438,12 @@ unsafe fn store_state<M: FmuModel>(
                 b.snap = snap;
                 Status::Ok
             }
-            None => inst.fail(
-                "fmi2GetFMUstate",
-                "*FMUstate is neither NULL nor a state of this FMU",
-            ),
+            None => inst.fail("fmi2GetFMUstate", "*FMUstate is neither NULL nor a state of this FMU"),
         }
     }
 }
 
-pub unsafe fn get_fmu_state<M: FmuModel>(
-    c: Fmi2Component,
-    fmu_state: *mut Fmi2FmuState,
-) -> Fmi2Status {
+pub unsafe fn get_fmu_state<M: FmuModel>(c: Fmi2Component, fmu_state: *mut Fmi2FmuState) -> Fmi2Status {
     const F: &str = "fmi2GetFMUstate";
     unsafe {
         with::<M>(c, F, |inst| {
@@ -513,10 +469,7 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: Fmi2Component, fmu_state: Fmi2FmuSta
     }
 }
 
-pub unsafe fn free_fmu_state<M: FmuModel>(
-    c: Fmi2Component,
-    fmu_state: *mut Fmi2FmuState,
-) -> Fmi2Status {
+pub unsafe fn free_fmu_state<M: FmuModel>(c: Fmi2Component, fmu_state: *mut Fmi2FmuState) -> Fmi2Status {
     const F: &str = "fmi2FreeFMUstate";
     unsafe {
         with::<M>(c, F, |inst| {
@@ -578,13 +531,7 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
                 Err(e) => return inst.fail(F, &e),
             };
             if size < bytes.len() || serialized.is_null() {
-                return inst.fail(
-                    F,
-                    &format!(
-                        "buffer of {size} bytes is too small or NULL; need {}",
-                        bytes.len()
-                    ),
-                );
+                return inst.fail(F, &format!("buffer of {size} bytes is too small or NULL; need {}", bytes.len()));
             }
             std::ptr::copy_nonoverlapping(bytes.as_ptr(), serialized as *mut u8, bytes.len());
             Status::Ok
@@ -618,11 +565,7 @@ pub unsafe fn de_serialize_fmu_state<M: FmuModel>(
 // ---------------------------------------------------------------- unsupported
 
 unsafe fn unsupported<M: FmuModel>(c: Fmi2Component, func: &str, why: &'static str) -> Fmi2Status {
-    unsafe {
-        with::<M>(c, func, |inst| {
-            inst.fail(func, &format!("not supported ({why})"))
-        })
-    }
+    unsafe { with::<M>(c, func, |inst| inst.fail(func, &format!("not supported ({why})"))) }
 }
 
 pub unsafe fn get_directional_derivative<M: FmuModel>(
@@ -634,13 +577,7 @@ pub unsafe fn get_directional_derivative<M: FmuModel>(
     _dv_known: *const Fmi2Real,
     _dv_unknown: *mut Fmi2Real,
 ) -> Fmi2Status {
-    unsafe {
-        unsupported::<M>(
-            c,
-            "fmi2GetDirectionalDerivative",
-            "providesDirectionalDerivative=\"false\"",
-        )
-    }
+    unsafe { unsupported::<M>(c, "fmi2GetDirectionalDerivative", "providesDirectionalDerivative=\"false\"") }
 }
 
 pub unsafe fn set_real_input_derivatives<M: FmuModel>(
@@ -650,13 +587,7 @@ pub unsafe fn set_real_input_derivatives<M: FmuModel>(
     _order: *const Fmi2Integer,
     _value: *const Fmi2Real,
 ) -> Fmi2Status {
-    unsafe {
-        unsupported::<M>(
-            c,
-            "fmi2SetRealInputDerivatives",
-            "canInterpolateInputs=\"false\"",
-        )
-    }
+    unsafe { unsupported::<M>(c, "fmi2SetRealInputDerivatives", "canInterpolateInputs=\"false\"") }
 }
 
 pub unsafe fn get_real_output_derivatives<M: FmuModel>(
@@ -666,13 +597,7 @@ pub unsafe fn get_real_output_derivatives<M: FmuModel>(
     _order: *const Fmi2Integer,
     _value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    unsafe {
-        unsupported::<M>(
-            c,
-            "fmi2GetRealOutputDerivatives",
-            "maxOutputDerivativeOrder=\"0\"",
-        )
-    }
+    unsafe { unsupported::<M>(c, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder=\"0\"") }
 }
 
 // ---------------------------------------------------------------- co-simulation
@@ -683,21 +608,11 @@ pub unsafe fn do_step<M: FmuModel>(
     communication_step_size: Fmi2Real,
     _no_set_fmu_state_prior: Fmi2Boolean,
 ) -> Fmi2Status {
-    unsafe {
-        with::<M>(c, "fmi2DoStep", |i| {
-            i.do_step(current_communication_point, communication_step_size)
-        })
-    }
+    unsafe { with::<M>(c, "fmi2DoStep", |i| i.do_step(current_communication_point, communication_step_size)) }
 }
 
 pub unsafe fn cancel_step<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
-    unsafe {
-        unsupported::<M>(
-            c,
-            "fmi2CancelStep",
-            "fmi2DoStep is synchronous; there is never a step in progress",
-        )
-    }
+    unsafe { unsupported::<M>(c, "fmi2CancelStep", "fmi2DoStep is synchronous; there is never a step in progress") }
 }
 
 macro_rules! status_query {
@@ -720,29 +635,13 @@ macro_rules! status_query {
 }
 
 /// `fmi2DoStepStatus` → status of the last `fmi2DoStep`; other kinds → fmi2Error.
-pub unsafe fn get_status<M: FmuModel>(
-    c: Fmi2Component,
-    s: Fmi2StatusKind,
-    value: *mut Fmi2Status,
-) -> Fmi2Status {
-    status_query!(c, s, "fmi2GetStatus", value, get_status, |v: Status| v
-        .raw())
+pub unsafe fn get_status<M: FmuModel>(c: Fmi2Component, s: Fmi2StatusKind, value: *mut Fmi2Status) -> Fmi2Status {
+    status_query!(c, s, "fmi2GetStatus", value, get_status, |v: Status| v.raw())
 }
 
 /// `fmi2LastSuccessfulTime` → current time (end of the last successful step).
-pub unsafe fn get_real_status<M: FmuModel>(
-    c: Fmi2Component,
-    s: Fmi2StatusKind,
-    value: *mut Fmi2Real,
-) -> Fmi2Status {
-    status_query!(
-        c,
-        s,
-        "fmi2GetRealStatus",
-        value,
-        get_real_status,
-        |v: f64| v
-    )
+pub unsafe fn get_real_status<M: FmuModel>(c: Fmi2Component, s: Fmi2StatusKind, value: *mut Fmi2Real) -> Fmi2Status {
+    status_query!(c, s, "fmi2GetRealStatus", value, get_real_status, |v: f64| v)
 }
 
 /// No integer status kinds exist in FMI 2.0: always fmi2Error.
@@ -753,10 +652,7 @@ pub unsafe fn get_integer_status<M: FmuModel>(
 ) -> Fmi2Status {
     unsafe {
         with::<M>(c, "fmi2GetIntegerStatus", |inst| {
-            inst.fail(
-                "fmi2GetIntegerStatus",
-                &format!("status kind {s} is not provided (FMI 2.0 defines none)"),
-            )
+            inst.fail("fmi2GetIntegerStatus", &format!("status kind {s} is not provided (FMI 2.0 defines none)"))
         })
     }
 }
@@ -767,14 +663,11 @@ pub unsafe fn get_boolean_status<M: FmuModel>(
     s: Fmi2StatusKind,
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
-    status_query!(
-        c,
-        s,
-        "fmi2GetBooleanStatus",
-        value,
-        get_boolean_status,
-        |v: bool| if v { FMI2_TRUE } else { FMI2_FALSE }
-    )
+    status_query!(c, s, "fmi2GetBooleanStatus", value, get_boolean_status, |v: bool| if v {
+        FMI2_TRUE
+    } else {
+        FMI2_FALSE
+    })
 }
 
 /// `fmi2PendingStatus` is only meaningful for asynchronous FMUs: always fmi2Error.

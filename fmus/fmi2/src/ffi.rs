@@ -50,14 +50,8 @@ impl Status {
 
 /// `fmi2CallbackLogger`: printf-like and variadic. The layer always calls it as
 /// `logger(env, instanceName, status, category, "%s", message)`.
-pub type Fmi2CallbackLogger = unsafe extern "C" fn(
-    Fmi2ComponentEnvironment,
-    Fmi2String,
-    Fmi2Status,
-    Fmi2String,
-    Fmi2String,
-    ...
-);
+pub type Fmi2CallbackLogger =
+    unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, ...);
 pub type Fmi2CallbackAllocateMemory = unsafe extern "C" fn(usize, usize) -> *mut c_void;
 pub type Fmi2CallbackFreeMemory = unsafe extern "C" fn(*mut c_void);
 pub type Fmi2StepFinished = unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2Status);

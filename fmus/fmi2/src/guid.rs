@@ -13,18 +13,14 @@ use crate::FmuModel;
 pub fn fnv1a128(bytes: &[u8]) -> u128 {
     const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
     const PRIME: u128 = 0x0000000001000000000000000000013B;
-    bytes
-        .iter()
-        .fold(OFFSET, |h, &b| (h ^ b as u128).wrapping_mul(PRIME))
+    bytes.iter().fold(OFFSET, |h, &b| (h ^ b as u128).wrapping_mul(PRIME))
 }
 
 /// FNV-1a, 64 bit (checksum of serialized FMU states).
 pub fn fnv1a64(bytes: &[u8]) -> u64 {
     const OFFSET: u64 = 0xcbf29ce484222325;
     const PRIME: u64 = 0x100000001b3;
-    bytes
-        .iter()
-        .fold(OFFSET, |h, &b| (h ^ b as u64).wrapping_mul(PRIME))
+    bytes.iter().fold(OFFSET, |h, &b| (h ^ b as u64).wrapping_mul(PRIME))
 }
 
 /// Canonical text of the interface (identifier, experiment, table) that the GUID hashes.
@@ -37,13 +33,8 @@ pub fn canonical_interface(
     let f = |x: f64| format!("{:016x}", x.to_bits());
     let of = |x: Option<f64>| x.map_or("-".to_string(), f);
     let mut s = String::new();
-    let _ = writeln!(
-        s,
-        "fmi2-cs|{identifier}|{model_name}|{}|{}|{}",
-        f(experiment.0),
-        f(experiment.1),
-        f(experiment.2)
-    );
+    let _ =
+        writeln!(s, "fmi2-cs|{identifier}|{model_name}|{}|{}|{}", f(experiment.0), f(experiment.1), f(experiment.2));
     for (vr, v) in vars.iter().enumerate() {
         let start = match &v.start {
             None => "-".to_string(),
@@ -87,23 +78,11 @@ pub fn format_guid(h: u128) -> String {
 }
 
 /// GUID of a variable table (see the module doc).
-pub fn guid_of(
-    identifier: &str,
-    model_name: &str,
-    experiment: (f64, f64, f64),
-    vars: &[Variable],
-) -> String {
-    format_guid(fnv1a128(
-        canonical_interface(identifier, model_name, experiment, vars).as_bytes(),
-    ))
+pub fn guid_of(identifier: &str, model_name: &str, experiment: (f64, f64, f64), vars: &[Variable]) -> String {
+    format_guid(fnv1a128(canonical_interface(identifier, model_name, experiment, vars).as_bytes()))
 }
 
 /// The GUID of model `M`, as written to modelDescription.xml and checked by `fmi2Instantiate`.
 pub fn guid<M: FmuModel>() -> String {
-    guid_of(
-        M::MODEL_IDENTIFIER,
-        M::MODEL_NAME,
-        M::DEFAULT_EXPERIMENT,
-        &M::variables(),
-    )
+    guid_of(M::MODEL_IDENTIFIER, M::MODEL_NAME, M::DEFAULT_EXPERIMENT, &M::variables())
 }

@@ -66,13 +66,7 @@ impl Mode {
 
 use Mode::*;
 
-const GET_MODES: &[Mode] = &[
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-];
+const GET_MODES: &[Mode] = &[InitializationMode, StepComplete, StepFailed, Terminated, Error];
 const SET_MODES: &[Mode] = &[Instantiated, InitializationMode, StepComplete];
 const STATUS_MODES: &[Mode] = &[StepComplete, StepFailed, Terminated, Error];
 
@@ -129,17 +123,9 @@ impl<M: FmuModel> Instance<M> {
         logging_on: bool,
     ) -> Result<Self, String> {
         let vars = M::variables();
-        check_table(&vars)
-            .map_err(|e| format!("invalid variable table of {}:\n{e}", M::MODEL_IDENTIFIER))?;
-        let guid = guid::guid_of(
-            M::MODEL_IDENTIFIER,
-            M::MODEL_NAME,
-            M::DEFAULT_EXPERIMENT,
-            &vars,
-        );
-        let time_vr = vars
-            .iter()
-            .position(|v| v.causality == Causality::Independent);
+        check_table(&vars).map_err(|e| format!("invalid variable table of {}:\n{e}", M::MODEL_IDENTIFIER))?;
+        let guid = guid::guid_of(M::MODEL_IDENTIFIER, M::MODEL_NAME, M::DEFAULT_EXPERIMENT, &vars);
+        let time_vr = vars.iter().position(|v| v.causality == Causality::Independent);
         let values = Values::from_table(&vars);
         let model = M::new(resources.clone());
         let mut inst = Instance {
@@ -214,10 +200,7 @@ impl<M: FmuModel> Instance<M> {
     /// Log and enter the `error` state.
     fn enter_error(&mut self, func: &str, msg: &str) -> Status {
         self.mode = Error;
-        self.logger.log(
-            Status::Error,
-            &format!("{func}: {msg} (instance is now in state error)"),
-        );
+        self.logger.log(Status::Error, &format!("{func}: {msg} (instance is now in state error)"));
         Status::Error
     }
 
@@ -227,14 +210,8 @@ impl<M: FmuModel> Instance<M> {
             Ok(())
         } else {
             let names: Vec<_> = allowed.iter().map(|m| m.name()).collect();
-            Err(self.fail(
-                func,
-                &format!(
-                    "illegal call in state {} (allowed in: {})",
-                    self.mode.name(),
-                    names.join(", ")
-                ),
-            ))
+            Err(self
+                .fail(func, &format!("illegal call in state {} (allowed in: {})", self.mode.name(), names.join(", "))))
         }
     }
 
@@ -244,13 +221,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     fn run_initialize(&mut self) -> Result<bool, FmuError> {
-        let Instance {
-            model,
-            values,
-            logger,
-            resources,
-            ..
-        } = self;
+        let Instance { model, values, logger, resources, .. } = self;
         let mut ctx = Context::attached(resources.as_deref(), logger);
         model.initialize(values, &mut ctx)?;
         Ok(ctx.warned())
@@ -266,12 +237,7 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    pub fn setup_experiment(
-        &mut self,
-        tolerance: Option<f64>,
-        start: f64,
-        stop: Option<f64>,
-    ) -> Status {
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
         const F: &str = "fmi2SetupExperiment";
         if let Err(s) = self.require(F, &[Instantiated]) {
             return s;
@@ -281,10 +247,7 @@ impl<M: FmuModel> Instance<M> {
         }
         if let Some(t) = stop {
             if !t.is_finite() || t < start {
-                return self.fail(
-                    F,
-                    &format!("stopTime {t} must be finite and >= startTime {start}"),
-                );
+                return self.fail(F, &format!("stopTime {t} must be finite and >= startTime {start}"));
             }
         }
         self.tolerance = tolerance;
@@ -360,23 +323,14 @@ impl<M: FmuModel> Instance<M> {
     fn lookup(&self, func: &str, vr: u32, ty: VarType) -> Result<usize, Status> {
         let i = vr as usize;
         let Some(v) = self.vars.get(i) else {
-            return Err(self.fail(
-                func,
-                &format!(
-                    "unknown value reference {vr} (the FMU has {} variables)",
-                    self.vars.len()
-                ),
-            ));
+            return Err(
+                self.fail(func, &format!("unknown value reference {vr} (the FMU has {} variables)", self.vars.len()))
+            );
         };
         if v.ty != ty {
             return Err(self.fail(
                 func,
-                &format!(
-                    "variable \"{}\" (vr {vr}) is of type {}, not {}",
-                    v.name,
-                    v.ty.xml_name(),
-                    ty.xml_name()
-                ),
+                &format!("variable \"{}\" (vr {vr}) is of type {}, not {}", v.name, v.ty.xml_name(), ty.xml_name()),
             ));
         }
         Ok(i)
@@ -387,16 +341,12 @@ impl<M: FmuModel> Instance<M> {
         let approx = v.effective_initial() == Some(Initial::Approx);
         match self.mode {
             Instantiated => {
-                v.variability != Variability::Constant
-                    && (v.causality == Causality::Input || exact || approx)
+                v.variability != Variability::Constant && (v.causality == Causality::Input || exact || approx)
             }
-            InitializationMode => {
-                v.variability != Variability::Constant && (v.causality == Causality::Input || exact)
-            }
+            InitializationMode => v.variability != Variability::Constant && (v.causality == Causality::Input || exact),
             StepComplete => {
                 v.causality == Causality::Input
-                    || (v.causality == Causality::Parameter
-                        && v.variability == Variability::Tunable)
+                    || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
             }
             _ => false,
         }
@@ -497,8 +447,7 @@ impl<M: FmuModel> Instance<M> {
         self.str_buf.clear();
         for &vr in vrs {
             let t = self.values.string(vr as usize);
-            self.str_buf
-                .push(CString::new(t.replace('\0', " ")).expect("NULs replaced"));
+            self.str_buf.push(CString::new(t.replace('\0', " ")).expect("NULs replaced"));
         }
         Ok((s, &self.str_buf))
     }
@@ -511,12 +460,8 @@ impl<M: FmuModel> Instance<M> {
         for (&vr, &x) in vrs.iter().zip(vals) {
             if !x.is_finite() {
                 let n = &self.vars[vr as usize].name;
-                return self.fail(
-                    F,
-                    &format!(
-                        "value {x} for variable \"{n}\" (vr {vr}) is not finite; nothing stored"
-                    ),
-                );
+                return self
+                    .fail(F, &format!("value {x} for variable \"{n}\" (vr {vr}) is not finite; nothing stored"));
             }
         }
         for (&vr, &x) in vrs.iter().zip(vals) {
@@ -563,39 +508,26 @@ impl<M: FmuModel> Instance<M> {
             return s;
         }
         if !(h.is_finite() && h > 0.0) {
-            return self.fail(
-                F,
-                &format!("communication step size h = {h:?} must be finite and > 0"),
-            );
+            return self.fail(F, &format!("communication step size h = {h:?} must be finite and > 0"));
         }
         if !(tc.is_finite() && is_close(tc, self.time)) {
-            return self.fail(
-                F,
-                &format!(
-                    "currentCommunicationPoint {tc:?} does not match the FMU time {:?}",
-                    self.time
-                ),
-            );
+            return self
+                .fail(F, &format!("currentCommunicationPoint {tc:?} does not match the FMU time {:?}", self.time));
         }
         let end = tc + h;
         if let Some(stop) = self.stop_time {
             if end > stop && !is_close(end, stop) {
-                return self.fail(F, &format!("step from {tc:?} with h = {h:?} would end at {end:?}, after stopTime {stop:?}"));
+                return self.fail(
+                    F,
+                    &format!("step from {tc:?} with h = {h:?} would end at {end:?}, after stopTime {stop:?}"),
+                );
             }
         }
         let backup = (self.model.clone(), self.values.clone());
         let result = {
-            let Instance {
-                model,
-                values,
-                logger,
-                resources,
-                ..
-            } = self;
+            let Instance { model, values, logger, resources, .. } = self;
             let mut ctx = Context::attached(resources.as_deref(), logger);
-            model
-                .do_step(values, tc, h, &mut ctx)
-                .map(|()| ctx.warned())
+            model.do_step(values, tc, h, &mut ctx).map(|()| ctx.warned())
         };
         match result {
             Ok(warned) => {
@@ -629,10 +561,7 @@ impl<M: FmuModel> Instance<M> {
         if kind == ffi::FMI2_DO_STEP_STATUS {
             Ok(self.last_step)
         } else {
-            Err(self.fail(
-                F,
-                &format!("status kind {kind} is not provided (only fmi2DoStepStatus)"),
-            ))
+            Err(self.fail(F, &format!("status kind {kind} is not provided (only fmi2DoStepStatus)")))
         }
     }
 
@@ -642,10 +571,7 @@ impl<M: FmuModel> Instance<M> {
         if kind == ffi::FMI2_LAST_SUCCESSFUL_TIME {
             Ok(self.time)
         } else {
-            Err(self.fail(
-                F,
-                &format!("status kind {kind} is not provided (only fmi2LastSuccessfulTime)"),
-            ))
+            Err(self.fail(F, &format!("status kind {kind} is not provided (only fmi2LastSuccessfulTime)")))
         }
     }
 
@@ -657,10 +583,7 @@ impl<M: FmuModel> Instance<M> {
         if kind == ffi::FMI2_TERMINATED {
             Ok(matches!(self.mode, Error | Terminated))
         } else {
-            Err(self.fail(
-                F,
-                &format!("status kind {kind} is not provided (only fmi2Terminated)"),
-            ))
+            Err(self.fail(F, &format!("status kind {kind} is not provided (only fmi2Terminated)")))
         }
     }
 
@@ -681,11 +604,7 @@ impl<M: FmuModel> Instance<M> {
     /// Restore a snapshot, then let the model re-attach resources (`FmuModel::restored`).
     pub fn set_state(&mut self, s: &Snapshot<M>) -> Status {
         const F: &str = "fmi2SetFMUstate";
-        self.mode = if s.mode == StepFailed {
-            StepComplete
-        } else {
-            s.mode
-        };
+        self.mode = if s.mode == StepFailed { StepComplete } else { s.mode };
         self.time = s.time;
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
@@ -694,13 +613,7 @@ impl<M: FmuModel> Instance<M> {
         self.model = s.model.clone();
         self.last_step = Status::Ok;
         let r = {
-            let Instance {
-                model,
-                values,
-                logger,
-                resources,
-                ..
-            } = self;
+            let Instance { model, values, logger, resources, .. } = self;
             let mut ctx = Context::attached(resources.as_deref(), logger);
             model.restored(values, &mut ctx).map(|()| ctx.warned())
         };
@@ -719,10 +632,7 @@ impl<M: FmuModel> Instance<M> {
         if !s.values.matches(&self.vars) {
             return Err("the values do not match this FMU's variable table".into());
         }
-        if !s.time.is_finite()
-            || !s.start_time.is_finite()
-            || s.stop_time.is_some_and(|t| !t.is_finite())
-        {
+        if !s.time.is_finite() || !s.start_time.is_finite() || s.stop_time.is_some_and(|t| !t.is_finite()) {
             return Err("non-finite time in the state".into());
         }
         Ok(())

@@ -33,9 +33,7 @@ pub use context::{Context, LogKind};
 pub use guid::guid;
 pub use instance::{Instance, Mode, Snapshot};
 pub use values::{Value, Values};
-pub use variables::{
-    check_table, Causality, Initial, Start, TableBuilder, VarType, Variability, Variable,
-};
+pub use variables::{check_table, Causality, Initial, Start, TableBuilder, VarType, Variability, Variable};
 pub use xml::model_description;
 
 /// A model failure; the message names the variable and the reason.
@@ -59,9 +57,7 @@ impl std::fmt::Display for FmuError {
 impl std::error::Error for FmuError {}
 
 /// A model exported as an FMI 2.0 Co-Simulation FMU.
-pub trait FmuModel:
-    Clone + Send + serde::Serialize + serde::de::DeserializeOwned + 'static
-{
+pub trait FmuModel: Clone + Send + serde::Serialize + serde::de::DeserializeOwned + 'static {
     /// C identifier; names the shared library (`binaries/linux64/<id>.so`).
     const MODEL_IDENTIFIER: &'static str;
     const MODEL_NAME: &'static str;
@@ -76,13 +72,7 @@ pub trait FmuModel:
     /// and also lazily when an output is read in Initialization Mode after values changed.
     fn initialize(&mut self, v: &mut Values, ctx: &mut Context) -> Result<(), FmuError>;
     /// Advance from t to t+h (inputs already in `v`), writing outputs into `v`.
-    fn do_step(
-        &mut self,
-        v: &mut Values,
-        t: f64,
-        h: f64,
-        ctx: &mut Context,
-    ) -> Result<(), FmuError>;
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, ctx: &mut Context) -> Result<(), FmuError>;
     /// After fmi2SetFMUstate / DeSerialize: re-attach non-serialized resources (e.g. reload a file named by a
     /// parameter in `v`). Default: Ok(()).
     fn restored(&mut self, _v: &Values, _ctx: &mut Context) -> Result<(), FmuError> {
@@ -102,19 +92,14 @@ pub fn is_c_identifier(s: &str) -> bool {
 pub fn check_model<M: FmuModel>() -> Result<(), String> {
     let mut p = Vec::new();
     if !is_c_identifier(M::MODEL_IDENTIFIER) {
-        p.push(format!(
-            "MODEL_IDENTIFIER \"{}\" is not a C identifier",
-            M::MODEL_IDENTIFIER
-        ));
+        p.push(format!("MODEL_IDENTIFIER \"{}\" is not a C identifier", M::MODEL_IDENTIFIER));
     }
     if M::MODEL_NAME.is_empty() {
         p.push("MODEL_NAME is empty".to_string());
     }
     let (t0, t1, dt) = M::DEFAULT_EXPERIMENT;
     if !(t0.is_finite() && t1.is_finite() && dt.is_finite() && t1 > t0 && dt > 0.0) {
-        p.push(format!(
-            "DEFAULT_EXPERIMENT ({t0}, {t1}, {dt}) needs finite start < stop and step > 0"
-        ));
+        p.push(format!("DEFAULT_EXPERIMENT ({t0}, {t1}, {dt}) needs finite start < stop and step > 0"));
     }
     if let Err(e) = check_table(&M::variables()) {
         p.push(e);

@@ -10,23 +10,11 @@ use crate::ffi::{Fmi2CallbackFunctions, Status};
 
 /// The declared log categories: (name, description). `logAll` enables/disables all of them at once.
 pub const CATEGORIES: &[(&str, &str)] = &[
-    (
-        "logInfo",
-        "Informational messages from the model and the FMI layer",
-    ),
+    ("logInfo", "Informational messages from the model and the FMI layer"),
     ("logStatusWarning", "Messages reported with fmi2Warning"),
-    (
-        "logStatusDiscard",
-        "Messages reported with fmi2Discard (always logged)",
-    ),
-    (
-        "logStatusError",
-        "Messages reported with fmi2Error (always logged)",
-    ),
-    (
-        "logStatusFatal",
-        "Messages reported with fmi2Fatal (always logged)",
-    ),
+    ("logStatusDiscard", "Messages reported with fmi2Discard (always logged)"),
+    ("logStatusError", "Messages reported with fmi2Error (always logged)"),
+    ("logStatusFatal", "Messages reported with fmi2Fatal (always logged)"),
     ("logAll", "All categories above"),
 ];
 
@@ -58,11 +46,7 @@ fn cstring_lossy(s: &str) -> CString {
 
 impl Logger {
     /// `callbacks` is copied by value (the master's struct may die after `fmi2Instantiate`).
-    pub fn new(
-        callbacks: Option<Fmi2CallbackFunctions>,
-        instance_name: &str,
-        logging_on: bool,
-    ) -> Self {
+    pub fn new(callbacks: Option<Fmi2CallbackFunctions>, instance_name: &str, logging_on: bool) -> Self {
         Logger {
             callbacks,
             instance_name: cstring_lossy(instance_name),

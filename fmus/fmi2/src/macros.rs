@@ -72,14 +72,7 @@ macro_rules! export_fmi2_cs {
                 stop_time: Fmi2Real,
             ) -> Fmi2Status {
                 unsafe {
-                    e::setup_experiment::<M>(
-                        c,
-                        tolerance_defined,
-                        tolerance,
-                        start_time,
-                        stop_time_defined,
-                        stop_time,
-                    )
+                    e::setup_experiment::<M>(c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time)
                 }
             }
             #[unsafe(no_mangle)]
@@ -171,24 +164,15 @@ macro_rules! export_fmi2_cs {
                 unsafe { e::set_string::<M>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetFMUstate(
-                c: Fmi2Component,
-                s: *mut Fmi2FmuState,
-            ) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, s: *mut Fmi2FmuState) -> Fmi2Status {
                 unsafe { e::get_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetFMUstate(
-                c: Fmi2Component,
-                s: Fmi2FmuState,
-            ) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, s: Fmi2FmuState) -> Fmi2Status {
                 unsafe { e::set_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(
-                c: Fmi2Component,
-                s: *mut Fmi2FmuState,
-            ) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, s: *mut Fmi2FmuState) -> Fmi2Status {
                 unsafe { e::free_fmu_state::<M>(c, s) }
             }
             #[unsafe(no_mangle)]
@@ -228,9 +212,7 @@ macro_rules! export_fmi2_cs {
                 dv_unknown: *mut Fmi2Real,
             ) -> Fmi2Status {
                 unsafe {
-                    e::get_directional_derivative::<M>(
-                        c, unknown, n_unknown, known, n_known, dv_known, dv_unknown,
-                    )
+                    e::get_directional_derivative::<M>(c, unknown, n_unknown, known, n_known, dv_known, dv_unknown)
                 }
             }
             #[unsafe(no_mangle)]

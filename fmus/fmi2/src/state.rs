@@ -39,8 +39,7 @@ pub(crate) fn tag_of(guid: &str) -> u64 {
 
 /// Serialize a snapshot of `inst` (see the module doc).
 pub fn serialize<M: FmuModel>(inst: &Instance<M>, snap: &Snapshot<M>) -> Result<Vec<u8>, String> {
-    let payload =
-        postcard::to_allocvec(&(inst.guid(), snap)).map_err(|e| format!("postcard: {e}"))?;
+    let payload = postcard::to_allocvec(&(inst.guid(), snap)).map_err(|e| format!("postcard: {e}"))?;
     let mut out = Vec::with_capacity(HEADER + payload.len());
     out.extend_from_slice(MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
@@ -53,27 +52,19 @@ pub fn serialize<M: FmuModel>(inst: &Instance<M>, snap: &Snapshot<M>) -> Result<
 /// Parse and validate bytes produced by [`serialize`] for an instance of the same FMU.
 pub fn deserialize<M: FmuModel>(inst: &Instance<M>, bytes: &[u8]) -> Result<Snapshot<M>, String> {
     if bytes.len() < HEADER {
-        return Err(format!(
-            "{} bytes is shorter than the {HEADER}-byte header",
-            bytes.len()
-        ));
+        return Err(format!("{} bytes is shorter than the {HEADER}-byte header", bytes.len()));
     }
     if &bytes[0..8] != MAGIC {
         return Err("not a serialized state of this FMU layer (bad magic)".into());
     }
     let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
     if version != FORMAT_VERSION {
-        return Err(format!(
-            "state format version {version}, expected {FORMAT_VERSION}"
-        ));
+        return Err(format!("state format version {version}, expected {FORMAT_VERSION}"));
     }
     let len = u64::from_le_bytes(bytes[12..20].try_into().expect("8 bytes"));
     let payload = &bytes[HEADER..];
     if len != payload.len() as u64 {
-        return Err(format!(
-            "size mismatch: header says {len} payload bytes, got {}",
-            payload.len()
-        ));
+        return Err(format!("size mismatch: header says {len} payload bytes, got {}", payload.len()));
     }
     let sum = u64::from_le_bytes(bytes[20..28].try_into().expect("8 bytes"));
     if sum != fnv1a64(payload) {
@@ -85,10 +76,7 @@ pub fn deserialize<M: FmuModel>(inst: &Instance<M>, bytes: &[u8]) -> Result<Snap
         return Err(format!("{} trailing bytes after the state", rest.len()));
     }
     if guid != inst.guid() {
-        return Err(format!(
-            "state was saved by an FMU with GUID {guid}, this FMU has {}",
-            inst.guid()
-        ));
+        return Err(format!("state was saved by an FMU with GUID {guid}, this FMU has {}", inst.guid()));
     }
     inst.validate_snapshot(&snap)?;
     Ok(snap)

@@ -19,18 +19,7 @@ pub struct BaseUnit {
 }
 
 const fn b(kg: i32, m: i32, s: i32, rad: i32) -> BaseUnit {
-    BaseUnit {
-        kg,
-        m,
-        s,
-        a: 0,
-        k: 0,
-        mol: 0,
-        cd: 0,
-        rad,
-        factor: 1.0,
-        offset: 0.0,
-    }
+    BaseUnit { kg, m, s, a: 0, k: 0, mol: 0, cd: 0, rad, factor: 1.0, offset: 0.0 }
 }
 
 const fn scaled(u: BaseUnit, factor: f64) -> BaseUnit {
@@ -56,10 +45,7 @@ pub const UNITS: &[(&str, BaseUnit)] = &[
     ("rad/s", b(0, 0, -1, 1)),
     ("rad/s2", b(0, 0, -2, 1)),
     ("deg", scaled(b(0, 0, 0, 1), std::f64::consts::PI / 180.0)),
-    (
-        "deg/s",
-        scaled(b(0, 0, -1, 1), std::f64::consts::PI / 180.0),
-    ),
+    ("deg/s", scaled(b(0, 0, -1, 1), std::f64::consts::PI / 180.0)),
     ("kg", b(1, 0, 0, 0)),
     ("kg/s", b(1, 0, -1, 0)),
     ("kg.m2", b(1, 2, 0, 0)),

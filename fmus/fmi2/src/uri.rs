@@ -35,10 +35,7 @@ fn bytes_to_path(b: Vec<u8>) -> Option<PathBuf> {
 fn bytes_to_path(b: Vec<u8>) -> Option<PathBuf> {
     let s = String::from_utf8(b).ok()?;
     // `/C:/dir` -> `C:/dir`
-    let t = s
-        .strip_prefix('/')
-        .filter(|r| r.as_bytes().get(1) == Some(&b':'))
-        .unwrap_or(&s);
+    let t = s.strip_prefix('/').filter(|r| r.as_bytes().get(1) == Some(&b':')).unwrap_or(&s);
     Some(PathBuf::from(t))
 }
 

@@ -59,9 +59,7 @@ fn mismatch(vr: usize, want: VarType, got: Option<&Value>) -> ! {
 impl Values {
     /// Start values of a table.
     pub fn from_table(vars: &[Variable]) -> Self {
-        Values {
-            vals: vars.iter().map(Value::start_of).collect(),
-        }
+        Values { vals: vars.iter().map(Value::start_of).collect() }
     }
 
     /// Start values of model `M`.

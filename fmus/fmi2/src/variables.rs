@@ -144,9 +144,7 @@ pub fn initial_rule(c: Causality, v: Variability) -> (Option<Initial>, &'static 
         (Input, _) | (Independent, _) => (None, &[]),
         (_, Constant) => (Some(Exact), &[Exact]),
         (Parameter, _) => (Some(Exact), &[Exact]),
-        (CalculatedParameter, _) | (Local, Fixed | Tunable) => {
-            (Some(Calculated), &[Approx, Calculated])
-        }
+        (CalculatedParameter, _) | (Local, Fixed | Tunable) => (Some(Calculated), &[Approx, Calculated]),
         _ => (Some(Calculated), &[Exact, Approx, Calculated]),
     }
 }
@@ -154,8 +152,7 @@ pub fn initial_rule(c: Causality, v: Variability) -> (Option<Initial>, &'static 
 impl Variable {
     /// `initial` as given, else the spec default (`None` for inputs and the independent variable).
     pub fn effective_initial(&self) -> Option<Initial> {
-        self.initial
-            .or(initial_rule(self.causality, self.variability).0)
+        self.initial.or(initial_rule(self.causality, self.variability).0)
     }
 
     /// Does the spec require (`Some(true)`) or forbid (`Some(false)`) a start value? `None`: optional.
@@ -176,18 +173,14 @@ impl Variable {
     /// A "known" for InitialUnknowns: inputs, the independent variable and non-constant `initial="exact"` variables.
     pub fn is_initial_known(&self) -> bool {
         matches!(self.causality, Causality::Input | Causality::Independent)
-            || (self.variability != Variability::Constant
-                && self.effective_initial() == Some(Initial::Exact))
+            || (self.variability != Variability::Constant && self.effective_initial() == Some(Initial::Exact))
     }
 
     /// Member of `<InitialUnknowns>`: outputs with initial approx/calculated, and every calculatedParameter.
     pub fn is_initial_unknown(&self) -> bool {
         self.causality == Causality::CalculatedParameter
             || (self.causality == Causality::Output
-                && matches!(
-                    self.effective_initial(),
-                    Some(Initial::Approx | Initial::Calculated)
-                ))
+                && matches!(self.effective_initial(), Some(Initial::Approx | Initial::Calculated)))
     }
 }
 
@@ -259,22 +252,8 @@ impl TableBuilder {
 
     // ---- parameters (variability fixed; see `tunable`) ----
 
-    pub fn param_real(
-        &mut self,
-        name: &str,
-        start: f64,
-        unit: Option<&'static str>,
-        desc: &str,
-    ) -> usize {
-        self.add(
-            name,
-            desc,
-            VarType::Real,
-            Causality::Parameter,
-            Variability::Fixed,
-            Some(Start::Real(start)),
-            unit,
-        )
+    pub fn param_real(&mut self, name: &str, start: f64, unit: Option<&'static str>, desc: &str) -> usize {
+        self.add(name, desc, VarType::Real, Causality::Parameter, Variability::Fixed, Some(Start::Real(start)), unit)
     }
 
     /// `name[1]`..`name[N]`.
@@ -291,80 +270,29 @@ impl TableBuilder {
 
     pub fn param_integer(&mut self, name: &str, start: i32, desc: &str) -> usize {
         let s = Some(Start::Integer(start));
-        self.add(
-            name,
-            desc,
-            VarType::Integer,
-            Causality::Parameter,
-            Variability::Fixed,
-            s,
-            None,
-        )
+        self.add(name, desc, VarType::Integer, Causality::Parameter, Variability::Fixed, s, None)
     }
 
     pub fn param_boolean(&mut self, name: &str, start: bool, desc: &str) -> usize {
         let s = Some(Start::Boolean(start));
-        self.add(
-            name,
-            desc,
-            VarType::Boolean,
-            Causality::Parameter,
-            Variability::Fixed,
-            s,
-            None,
-        )
+        self.add(name, desc, VarType::Boolean, Causality::Parameter, Variability::Fixed, s, None)
     }
 
     pub fn param_string(&mut self, name: &str, start: &str, desc: &str) -> usize {
         let s = Some(Start::String(start.to_string()));
-        self.add(
-            name,
-            desc,
-            VarType::String,
-            Causality::Parameter,
-            Variability::Fixed,
-            s,
-            None,
-        )
+        self.add(name, desc, VarType::String, Causality::Parameter, Variability::Fixed, s, None)
     }
 
     /// A calculatedParameter (fixed, initial calculated): computed by `initialize`, no start value.
-    pub fn calculated_param_real(
-        &mut self,
-        name: &str,
-        unit: Option<&'static str>,
-        desc: &str,
-    ) -> usize {
-        self.add(
-            name,
-            desc,
-            VarType::Real,
-            Causality::CalculatedParameter,
-            Variability::Fixed,
-            None,
-            unit,
-        )
+    pub fn calculated_param_real(&mut self, name: &str, unit: Option<&'static str>, desc: &str) -> usize {
+        self.add(name, desc, VarType::Real, Causality::CalculatedParameter, Variability::Fixed, None, unit)
     }
 
     // ---- inputs (Real continuous, Integer/Boolean discrete) ----
 
-    pub fn input_real(
-        &mut self,
-        name: &str,
-        start: f64,
-        unit: Option<&'static str>,
-        desc: &str,
-    ) -> usize {
+    pub fn input_real(&mut self, name: &str, start: f64, unit: Option<&'static str>, desc: &str) -> usize {
         let s = Some(Start::Real(start));
-        self.add(
-            name,
-            desc,
-            VarType::Real,
-            Causality::Input,
-            Variability::Continuous,
-            s,
-            unit,
-        )
+        self.add(name, desc, VarType::Real, Causality::Input, Variability::Continuous, s, unit)
     }
 
     pub fn input_reals<const N: usize>(
@@ -380,76 +308,31 @@ impl TableBuilder {
 
     pub fn input_integer(&mut self, name: &str, start: i32, desc: &str) -> usize {
         let s = Some(Start::Integer(start));
-        self.add(
-            name,
-            desc,
-            VarType::Integer,
-            Causality::Input,
-            Variability::Discrete,
-            s,
-            None,
-        )
+        self.add(name, desc, VarType::Integer, Causality::Input, Variability::Discrete, s, None)
     }
 
     pub fn input_boolean(&mut self, name: &str, start: bool, desc: &str) -> usize {
         let s = Some(Start::Boolean(start));
-        self.add(
-            name,
-            desc,
-            VarType::Boolean,
-            Causality::Input,
-            Variability::Discrete,
-            s,
-            None,
-        )
+        self.add(name, desc, VarType::Boolean, Causality::Input, Variability::Discrete, s, None)
     }
 
     // ---- outputs (initial calculated: no start; Real continuous, Integer/Boolean discrete) ----
 
     pub fn output_real(&mut self, name: &str, unit: Option<&'static str>, desc: &str) -> usize {
-        self.add(
-            name,
-            desc,
-            VarType::Real,
-            Causality::Output,
-            Variability::Continuous,
-            None,
-            unit,
-        )
+        self.add(name, desc, VarType::Real, Causality::Output, Variability::Continuous, None, unit)
     }
 
-    pub fn output_reals<const N: usize>(
-        &mut self,
-        name: &str,
-        unit: Option<&'static str>,
-        desc: &str,
-    ) -> [usize; N] {
+    pub fn output_reals<const N: usize>(&mut self, name: &str, unit: Option<&'static str>, desc: &str) -> [usize; N] {
         let names = array_names::<N>(name);
         std::array::from_fn(|i| self.output_real(&names[i], unit, desc))
     }
 
     pub fn output_integer(&mut self, name: &str, desc: &str) -> usize {
-        self.add(
-            name,
-            desc,
-            VarType::Integer,
-            Causality::Output,
-            Variability::Discrete,
-            None,
-            None,
-        )
+        self.add(name, desc, VarType::Integer, Causality::Output, Variability::Discrete, None, None)
     }
 
     pub fn output_boolean(&mut self, name: &str, desc: &str) -> usize {
-        self.add(
-            name,
-            desc,
-            VarType::Boolean,
-            Causality::Output,
-            Variability::Discrete,
-            None,
-            None,
-        )
+        self.add(name, desc, VarType::Boolean, Causality::Output, Variability::Discrete, None, None)
     }
 
     /// The independent variable `time` (s). Optional in FMI 2.0; the layer keeps its value equal to the current time.
@@ -606,19 +489,11 @@ pub fn check_table(vars: &[Variable]) -> Result<(), String> {
         }
         if let Some(s) = &v.start {
             if s.ty() != v.ty {
-                p.push(format!(
-                    "{who}: start value type {:?} does not match {:?}",
-                    s.ty(),
-                    v.ty
-                ));
+                p.push(format!("{who}: start value type {:?} does not match {:?}", s.ty(), v.ty));
             }
             match s {
-                Start::Real(x) if !x.is_finite() => {
-                    p.push(format!("{who}: start value {x} is not finite"))
-                }
-                Start::String(s) if s.contains('\0') => {
-                    p.push(format!("{who}: start string contains NUL"))
-                }
+                Start::Real(x) if !x.is_finite() => p.push(format!("{who}: start value {x} is not finite")),
+                Start::String(s) if s.contains('\0') => p.push(format!("{who}: start string contains NUL")),
                 _ => {}
             }
         }
@@ -637,9 +512,7 @@ pub fn check_table(vars: &[Variable]) -> Result<(), String> {
             if let Some(b) = b {
                 if !b.is_finite() {
                     p.push(format!("{who}: {what} {b} is not finite"));
-                } else if v.ty == VarType::Integer
-                    && (b.fract() != 0.0 || b < i32::MIN as f64 || b > i32::MAX as f64)
-                {
+                } else if v.ty == VarType::Integer && (b.fract() != 0.0 || b < i32::MIN as f64 || b > i32::MAX as f64) {
                     p.push(format!("{who}: {what} {b} is not a 32-bit integer"));
                 }
             }
@@ -665,9 +538,7 @@ pub fn check_table(vars: &[Variable]) -> Result<(), String> {
                 p.push(format!("{who}: unit only allowed on Real"));
             }
             if units::lookup(u).is_none() {
-                p.push(format!(
-                    "{who}: unknown unit \"{u}\" (add it to fmi2::units)"
-                ));
+                p.push(format!("{who}: unknown unit \"{u}\" (add it to fmi2::units)"));
             }
         }
         // feedthrough
@@ -681,19 +552,15 @@ pub fn check_table(vars: &[Variable]) -> Result<(), String> {
             }
             match vars.get(d) {
                 None => p.push(format!("{who}: feedthrough vr {d} does not exist")),
-                Some(dv) if !matches!(dv.causality, Causality::Input | Causality::Independent) => p
-                    .push(format!(
-                        "{who}: feedthrough vr {d} (\"{}\") is not an input",
-                        dv.name
-                    )),
+                Some(dv) if !matches!(dv.causality, Causality::Input | Causality::Independent) => {
+                    p.push(format!("{who}: feedthrough vr {d} (\"{}\") is not an input", dv.name))
+                }
                 _ => {}
             }
         }
     }
     if independents > 1 {
-        p.push(format!(
-            "{independents} independent variables (at most one allowed)"
-        ));
+        p.push(format!("{independents} independent variables (at most one allowed)"));
     }
     if p.is_empty() {
         Ok(())

@@ -43,10 +43,7 @@ pub fn fmt_real(x: f64) -> String {
 }
 
 fn list(xs: &[usize]) -> String {
-    xs.iter()
-        .map(|i| i.to_string())
-        .collect::<Vec<_>>()
-        .join(" ")
+    xs.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" ")
 }
 
 fn kinds(n: usize) -> String {
@@ -61,29 +58,14 @@ pub fn output_dependencies(v: &Variable) -> Vec<usize> {
 
 /// 1-based indices of the knowns every InitialUnknown may depend on (conservative: all knowns).
 pub fn initial_known_indices(vars: &[Variable]) -> Vec<usize> {
-    vars.iter()
-        .enumerate()
-        .filter(|(_, v)| v.is_initial_known())
-        .map(|(i, _)| i + 1)
-        .collect()
+    vars.iter().enumerate().filter(|(_, v)| v.is_initial_known()).map(|(i, _)| i + 1).collect()
 }
 
 fn write_unit(o: &mut String, name: &str, b: &units::BaseUnit) {
-    let _ = write!(
-        o,
-        "    <Unit name=\"{}\">\n      <BaseUnit",
-        escape_attr(name)
-    );
-    for (attr, e) in [
-        ("kg", b.kg),
-        ("m", b.m),
-        ("s", b.s),
-        ("A", b.a),
-        ("K", b.k),
-        ("mol", b.mol),
-        ("cd", b.cd),
-        ("rad", b.rad),
-    ] {
+    let _ = write!(o, "    <Unit name=\"{}\">\n      <BaseUnit", escape_attr(name));
+    for (attr, e) in
+        [("kg", b.kg), ("m", b.m), ("s", b.s), ("A", b.a), ("K", b.k), ("mol", b.mol), ("cd", b.cd), ("rad", b.rad)]
+    {
         if e != 0 {
             let _ = write!(o, " {attr}=\"{e}\"");
         }
@@ -138,12 +120,7 @@ fn type_element(v: &Variable) -> String {
 /// The full modelDescription.xml of model `M`.
 pub fn model_description<M: FmuModel>() -> String {
     let vars = M::variables();
-    let guid = crate::guid::guid_of(
-        M::MODEL_IDENTIFIER,
-        M::MODEL_NAME,
-        M::DEFAULT_EXPERIMENT,
-        &vars,
-    );
+    let guid = crate::guid::guid_of(M::MODEL_IDENTIFIER, M::MODEL_NAME, M::DEFAULT_EXPERIMENT, &vars);
     let mut o = String::with_capacity(256 * (vars.len() + 8));
     o.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = write!(
@@ -190,12 +167,7 @@ pub fn model_description<M: FmuModel>() -> String {
 
     o.push_str("  <LogCategories>\n");
     for (n, d) in CATEGORIES {
-        let _ = writeln!(
-            o,
-            "    <Category name=\"{}\" description=\"{}\"/>",
-            escape_attr(n),
-            escape_norm(d)
-        );
+        let _ = writeln!(o, "    <Category name=\"{}\" description=\"{}\"/>", escape_attr(n), escape_norm(d));
     }
     o.push_str("  </LogCategories>\n");
 
@@ -211,20 +183,11 @@ pub fn model_description<M: FmuModel>() -> String {
     o.push_str("  <ModelVariables>\n");
     for (vr, v) in vars.iter().enumerate() {
         let _ = writeln!(o, "    <!-- index {} -->", vr + 1);
-        let _ = write!(
-            o,
-            "    <ScalarVariable name=\"{}\" valueReference=\"{vr}\"",
-            escape_norm(&v.name)
-        );
+        let _ = write!(o, "    <ScalarVariable name=\"{}\" valueReference=\"{vr}\"", escape_norm(&v.name));
         if !v.description.is_empty() {
             let _ = write!(o, " description=\"{}\"", escape_norm(&v.description));
         }
-        let _ = write!(
-            o,
-            " causality=\"{}\" variability=\"{}\"",
-            v.causality.xml_name(),
-            v.variability.xml_name()
-        );
+        let _ = write!(o, " causality=\"{}\" variability=\"{}\"", v.causality.xml_name(), v.variability.xml_name());
         if let Some(i) = v.initial {
             if !matches!(v.causality, Causality::Input | Causality::Independent) {
                 let _ = write!(o, " initial=\"{}\"", i.xml_name());
@@ -235,11 +198,8 @@ pub fn model_description<M: FmuModel>() -> String {
     o.push_str("  </ModelVariables>\n");
 
     o.push_str("  <ModelStructure>\n");
-    let outputs: Vec<(usize, &Variable)> = vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .collect();
+    let outputs: Vec<(usize, &Variable)> =
+        vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
     if !outputs.is_empty() {
         o.push_str("    <Outputs>\n");
         for (i, v) in &outputs {
@@ -254,12 +214,8 @@ pub fn model_description<M: FmuModel>() -> String {
         }
         o.push_str("    </Outputs>\n");
     }
-    let unknowns: Vec<usize> = vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.is_initial_unknown())
-        .map(|(i, _)| i + 1)
-        .collect();
+    let unknowns: Vec<usize> =
+        vars.iter().enumerate().filter(|(_, v)| v.is_initial_unknown()).map(|(i, _)| i + 1).collect();
     if !unknowns.is_empty() {
         let known = initial_known_indices(&vars);
         o.push_str("    <InitialUnknowns>\n");

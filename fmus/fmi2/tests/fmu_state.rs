@@ -68,10 +68,7 @@ fn serialize_then_deserialize_into_a_fresh_instance_is_bit_identical() {
     assert_eq!(b.mode(), Mode::StepComplete);
     assert!((b.inst().time() - 0.5).abs() < 1e-15);
     // restored() re-attached the non-serialized label cache
-    assert_eq!(
-        b.inst().model().label_cache.as_deref(),
-        Some("toy & \"friends\"")
-    );
+    assert_eq!(b.inst().model().label_cache.as_deref(), Some("toy & \"friends\""));
     run(&b, 5, 10);
     assert_eq!(outputs(&b), ref_t2);
     // serialization is deterministic
@@ -136,10 +133,7 @@ fn corrupted_truncated_or_foreign_bytes_are_rejected_without_panicking() {
     let other = postcard::to_allocvec(&("{11111111-2222-8333-8444-555555555555}", &snap)).unwrap();
     assert!(reject(&frame(other), "guid").contains("GUID"));
     let (vars, _) = table();
-    let wrong = Snapshot {
-        values: Values::from_table(&vars[..4]),
-        ..snap.clone()
-    };
+    let wrong = Snapshot { values: Values::from_table(&vars[..4]), ..snap.clone() };
     let p = postcard::to_allocvec(&(fmi2::guid::<Toy>(), &wrong)).unwrap();
     assert!(reject(&frame(p), "values").contains("variable table"));
     let mut trailing = postcard::to_allocvec(&(fmi2::guid::<Toy>(), &snap)).unwrap();
@@ -162,10 +156,7 @@ fn get_state_overwrites_a_given_state_and_bad_pointers_are_errors() {
     let first = st;
     run(&f, 0, 2);
     let t = f.inst().time();
-    assert_eq!(
-        unsafe { fmi2::export::get_fmu_state::<Toy>(f.c, &mut st) },
-        OK
-    );
+    assert_eq!(unsafe { fmi2::export::get_fmu_state::<Toy>(f.c, &mut st) }, OK);
     assert_eq!(st, first, "overwritten in place");
     run(&f, 2, 4);
     assert_eq!(f.set_state(st), OK);
@@ -173,29 +164,12 @@ fn get_state_overwrites_a_given_state_and_bad_pointers_are_errors() {
     // size / serialize with bad arguments
     let mut n = 0usize;
     unsafe {
-        assert_eq!(
-            fmi2::export::serialized_fmu_state_size::<Toy>(f.c, st, std::ptr::null_mut()),
-            ERROR
-        );
-        assert_eq!(
-            fmi2::export::serialized_fmu_state_size::<Toy>(f.c, st, &mut n),
-            OK
-        );
+        assert_eq!(fmi2::export::serialized_fmu_state_size::<Toy>(f.c, st, std::ptr::null_mut()), ERROR);
+        assert_eq!(fmi2::export::serialized_fmu_state_size::<Toy>(f.c, st, &mut n), OK);
         let mut buf = vec![0u8; n - 1];
-        assert_eq!(
-            fmi2::export::serialize_fmu_state::<Toy>(
-                f.c,
-                st,
-                buf.as_mut_ptr() as *mut Fmi2Byte,
-                n - 1
-            ),
-            ERROR
-        );
+        assert_eq!(fmi2::export::serialize_fmu_state::<Toy>(f.c, st, buf.as_mut_ptr() as *mut Fmi2Byte, n - 1), ERROR);
         assert!(f.logs.text().contains("too small"));
-        assert_eq!(
-            fmi2::export::get_fmu_state::<Toy>(f.c, std::ptr::null_mut()),
-            ERROR
-        );
+        assert_eq!(fmi2::export::get_fmu_state::<Toy>(f.c, std::ptr::null_mut()), ERROR);
     }
     assert_eq!(f.set_state(std::ptr::null_mut()), ERROR);
     let mut junk = [0u64; 8];
@@ -205,10 +179,7 @@ fn get_state_overwrites_a_given_state_and_bad_pointers_are_errors() {
     assert_eq!(f.free_state(&mut st), OK);
     assert!(st.is_null());
     assert_eq!(f.free_state(&mut st), OK, "freeing NULL is a no-op");
-    assert_eq!(
-        unsafe { fmi2::export::free_fmu_state::<Toy>(f.c, std::ptr::null_mut()) },
-        OK
-    );
+    assert_eq!(unsafe { fmi2::export::free_fmu_state::<Toy>(f.c, std::ptr::null_mut()) }, OK);
 }
 
 #[test]
@@ -221,11 +192,7 @@ fn states_restore_their_mode() {
     run(&f, 0, 1);
     assert_eq!(f.set_state(inst_st), OK);
     assert_eq!(f.mode(), Mode::Instantiated);
-    assert_eq!(
-        f.setup(0.0, None),
-        OK,
-        "back in instantiated: setup is legal again"
-    );
+    assert_eq!(f.setup(0.0, None), OK, "back in instantiated: setup is legal again");
     // a state saved in stepFailed restores as stepComplete
     assert_eq!(f.set_reals(&[v.h_max], &[0.05]), OK);
     f.init(None);

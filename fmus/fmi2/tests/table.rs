@@ -10,14 +10,9 @@ use fmi2::*;
 fn builder_assigns_indices_names_and_defaults() {
     let (vars, vr) = table();
     // vr == index: each returned vr points at the variable of that name
-    for (vr_i, name) in [
-        (vr.k, "k"),
-        (vr.label, "label"),
-        (vr.u, "u"),
-        (vr.x, "x"),
-        (vr.x_init, "xInit"),
-        (vr.time, "time"),
-    ] {
+    for (vr_i, name) in
+        [(vr.k, "k"), (vr.label, "label"), (vr.u, "u"), (vr.x, "x"), (vr.x_init, "xInit"), (vr.time, "time")]
+    {
         assert_eq!(vars[vr_i].name, name);
     }
     assert_eq!(vr.time, 0);
@@ -28,11 +23,7 @@ fn builder_assigns_indices_names_and_defaults() {
     let k = &vars[vr.k];
     assert_eq!(
         (k.causality, k.variability, k.start.clone()),
-        (
-            Causality::Parameter,
-            Variability::Fixed,
-            Some(Start::Real(1.0))
-        )
+        (Causality::Parameter, Variability::Fixed, Some(Start::Real(1.0)))
     );
     assert_eq!((k.min, k.max), (Some(0.0), Some(1e3)));
     assert_eq!(vars[vr.g].variability, Variability::Tunable);
@@ -69,10 +60,7 @@ fn broken_tables_are_rejected_with_the_variable_named() {
     let e = broken(|v| v[vr.x0].name = "1x".into());
     assert!(e.contains("\"1x\"") && e.contains("structured"), "{e}");
     let e = broken(|v| v[vr.k].unit = Some("furlong/fortnight"));
-    assert!(
-        e.contains("unknown unit \"furlong/fortnight\"") && e.contains("\"k\""),
-        "{e}"
-    );
+    assert!(e.contains("unknown unit \"furlong/fortnight\"") && e.contains("\"k\""), "{e}");
     let e = broken(|v| v[vr.steps].variability = Variability::Continuous);
     assert!(e.contains("\"steps\"") && e.contains("only Real"), "{e}");
     let e = broken(|v| v[vr.k].variability = Variability::Continuous);
@@ -84,17 +72,11 @@ fn broken_tables_are_rejected_with_the_variable_named() {
     let e = broken(|v| v[vr.k].variability = Variability::Constant);
     assert!(e.contains("\"k\""), "{e}");
     let e = broken(|v| v[vr.k].initial = Some(Initial::Calculated));
-    assert!(
-        e.contains("\"k\"") && e.contains("initial=\"calculated\""),
-        "{e}"
-    );
+    assert!(e.contains("\"k\"") && e.contains("initial=\"calculated\""), "{e}");
     let e = broken(|v| v[vr.u].initial = Some(Initial::Exact));
     assert!(e.contains("\"u\"") && e.contains("initial"), "{e}");
     let e = broken(|v| v[vr.u].start = None);
-    assert!(
-        e.contains("\"u\"") && e.contains("start value is required"),
-        "{e}"
-    );
+    assert!(e.contains("\"u\"") && e.contains("start value is required"), "{e}");
     let e = broken(|v| v[vr.k].start = None);
     assert!(e.contains("\"k\"") && e.contains("required"), "{e}");
     let e = broken(|v| v[vr.x].start = Some(Start::Real(1.0)));
@@ -118,16 +100,10 @@ fn broken_tables_are_rejected_with_the_variable_named() {
     let e = broken(|v| v[vr.y].feedthrough = vec![999]);
     assert!(e.contains("999") && e.contains("does not exist"), "{e}");
     let e = broken(|v| v[vr.x0].feedthrough = vec![vr.u]);
-    assert!(
-        e.contains("\"x0\"") && e.contains("only meaningful for outputs"),
-        "{e}"
-    );
+    assert!(e.contains("\"x0\"") && e.contains("only meaningful for outputs"), "{e}");
     let e = broken(|v| {
         let t = v[vr.time].clone();
-        v.push(Variable {
-            name: "time2".into(),
-            ..t
-        })
+        v.push(Variable { name: "time2".into(), ..t })
     });
     assert!(e.contains("independent"), "{e}");
     assert!(check_table(&[]).is_err());
@@ -135,31 +111,18 @@ fn broken_tables_are_rejected_with_the_variable_named() {
 
 #[test]
 fn structured_names() {
-    for ok in [
-        "x",
-        "_a1",
-        "r[1]",
-        "a.b[2].c",
-        "m[1,2]",
-        "der(x)",
-        "der(a.b[3],2)",
-        "der(m[1,2])",
-    ] {
+    for ok in ["x", "_a1", "r[1]", "a.b[2].c", "m[1,2]", "der(x)", "der(a.b[3],2)", "der(m[1,2])"] {
         assert!(is_structured_name(ok), "{ok}");
     }
-    for bad in [
-        "", "1x", "a..b", "a.", "r[]", "r[1", "r[a]", "a b", "der()", "der(x,)", "x-y", "'q'",
-    ] {
+    for bad in ["", "1x", "a..b", "a.", "r[]", "r[1", "r[a]", "a b", "der()", "der(x,)", "x-y", "'q'"] {
         assert!(!is_structured_name(bad), "{bad}");
     }
 }
 
 #[test]
 fn unit_table_covers_the_required_units_with_si_exponents() {
-    let req = [
-        "m", "m/s", "m/s2", "m2", "rad", "rad/s", "rad/s2", "kg", "kg.m2", "N", "N.m", "N.m.s",
-        "N/m2", "s", "1",
-    ];
+    let req =
+        ["m", "m/s", "m/s2", "m2", "rad", "rad/s", "rad/s2", "kg", "kg.m2", "N", "N.m", "N.m.s", "N/m2", "s", "1"];
     for u in req {
         assert!(units::is_known(u), "{u}");
     }
@@ -197,22 +160,12 @@ fn guid_is_deterministic_formatted_and_tracks_the_interface() {
     }
     assert_eq!(&g[15..16], "8", "version nibble: {g}");
     let (vars, vr) = table();
-    let base = fmi2::guid::guid_of(
-        Toy::MODEL_IDENTIFIER,
-        Toy::MODEL_NAME,
-        Toy::DEFAULT_EXPERIMENT,
-        &vars,
-    );
+    let base = fmi2::guid::guid_of(Toy::MODEL_IDENTIFIER, Toy::MODEL_NAME, Toy::DEFAULT_EXPERIMENT, &vars);
     assert_eq!(base, g);
     let changed = |f: &dyn Fn(&mut Vec<Variable>)| {
         let mut v = vars.clone();
         f(&mut v);
-        fmi2::guid::guid_of(
-            Toy::MODEL_IDENTIFIER,
-            Toy::MODEL_NAME,
-            Toy::DEFAULT_EXPERIMENT,
-            &v,
-        )
+        fmi2::guid::guid_of(Toy::MODEL_IDENTIFIER, Toy::MODEL_NAME, Toy::DEFAULT_EXPERIMENT, &v)
     };
     assert_ne!(changed(&|v| v[vr.k].name = "kk".into()), base);
     assert_ne!(changed(&|v| v[vr.k].start = Some(Start::Real(2.0))), base);
@@ -225,10 +178,7 @@ fn guid_is_deterministic_formatted_and_tracks_the_interface() {
         }),
         base
     );
-    assert_ne!(
-        fmi2::guid::guid_of("Other", Toy::MODEL_NAME, Toy::DEFAULT_EXPERIMENT, &vars),
-        base
-    );
+    assert_ne!(fmi2::guid::guid_of("Other", Toy::MODEL_NAME, Toy::DEFAULT_EXPERIMENT, &vars), base);
 }
 
 #[test]
@@ -255,13 +205,7 @@ fn detached_context_keeps_messages() {
     ctx.log_info("a");
     ctx.log_warning("b");
     assert_eq!(ctx.resources(), Some(std::path::Path::new("/tmp")));
-    assert_eq!(
-        ctx.messages(),
-        &[
-            (LogKind::Info, "a".to_string()),
-            (LogKind::Warning, "b".to_string())
-        ]
-    );
+    assert_eq!(ctx.messages(), &[(LogKind::Info, "a".to_string()), (LogKind::Warning, "b".to_string())]);
     assert!(ctx.warned());
 }
 

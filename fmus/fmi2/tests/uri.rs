@@ -10,48 +10,30 @@ fn p(s: &str) -> Option<PathBuf> {
 
 #[test]
 fn triple_slash_as_fmpy_and_rust_fmi_pass_it() {
-    assert_eq!(
-        resource_path("file:///tmp/fmu/resources"),
-        p("/tmp/fmu/resources")
-    );
+    assert_eq!(resource_path("file:///tmp/fmu/resources"), p("/tmp/fmu/resources"));
 }
 
 #[test]
 fn trailing_slash_as_fmusim_passes_it() {
-    assert_eq!(
-        resource_path("file:///tmp/fmu/resources/"),
-        p("/tmp/fmu/resources")
-    );
-    assert_eq!(
-        resource_path("file:///tmp/fmu/resources//"),
-        p("/tmp/fmu/resources")
-    );
+    assert_eq!(resource_path("file:///tmp/fmu/resources/"), p("/tmp/fmu/resources"));
+    assert_eq!(resource_path("file:///tmp/fmu/resources//"), p("/tmp/fmu/resources"));
     assert_eq!(resource_path("file:///"), p("/"));
 }
 
 #[test]
 fn single_slash_form() {
-    assert_eq!(
-        resource_path("file:/tmp/fmu/resources"),
-        p("/tmp/fmu/resources")
-    );
+    assert_eq!(resource_path("file:/tmp/fmu/resources"), p("/tmp/fmu/resources"));
 }
 
 #[test]
 fn localhost_authority() {
-    assert_eq!(
-        resource_path("file://localhost/tmp/fmu/resources"),
-        p("/tmp/fmu/resources")
-    );
+    assert_eq!(resource_path("file://localhost/tmp/fmu/resources"), p("/tmp/fmu/resources"));
     assert_eq!(resource_path("FILE://LOCALHOST/tmp/x/"), p("/tmp/x"));
 }
 
 #[test]
 fn percent_decoding() {
-    assert_eq!(
-        resource_path("file:///tmp/my%20fmu/res%2Fources"),
-        p("/tmp/my fmu/res/ources")
-    );
+    assert_eq!(resource_path("file:///tmp/my%20fmu/res%2Fources"), p("/tmp/my fmu/res/ources"));
     assert_eq!(resource_path("file:///tmp/%C3%A9t%C3%A9"), p("/tmp/été"));
     assert_eq!(resource_path("file:///tmp/100%"), p("/tmp/100%")); // malformed escape kept literally
     assert_eq!(resource_path("file:///tmp/a%zzb"), p("/tmp/a%zzb"));
@@ -65,10 +47,7 @@ fn query_and_fragment_are_dropped() {
 
 #[test]
 fn bare_absolute_path_is_accepted() {
-    assert_eq!(
-        resource_path("/tmp/fmu/resources/"),
-        p("/tmp/fmu/resources")
-    );
+    assert_eq!(resource_path("/tmp/fmu/resources/"), p("/tmp/fmu/resources"));
 }
 
 #[test]

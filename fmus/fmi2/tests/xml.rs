@@ -74,10 +74,7 @@ fn child<'a, 'i>(n: Node<'a, 'i>, name: &str) -> Option<Node<'a, 'i>> {
 }
 
 fn indices(s: Option<&str>) -> Vec<usize> {
-    s.expect("attribute present")
-        .split_whitespace()
-        .map(|x| x.parse().unwrap())
-        .collect()
+    s.expect("attribute present").split_whitespace().map(|x| x.parse().unwrap()).collect()
 }
 
 /// Check every rule of fmi2.md §2.2–2.4 that a validator would, against the table of `M`.
@@ -90,42 +87,21 @@ fn check_structure<M: FmuModel>() {
     assert_eq!(root.attribute("fmiVersion"), Some("2.0"));
     assert_eq!(root.attribute("modelName"), Some(M::MODEL_NAME));
     assert_eq!(root.attribute("guid"), Some(guid::<M>().as_str()));
-    assert_eq!(
-        root.attribute("variableNamingConvention"),
-        Some("structured")
-    );
-    assert_eq!(
-        root.attribute("description"),
-        (!M::DESCRIPTION.is_empty()).then_some(M::DESCRIPTION)
-    );
+    assert_eq!(root.attribute("variableNamingConvention"), Some("structured"));
+    assert_eq!(root.attribute("description"), (!M::DESCRIPTION.is_empty()).then_some(M::DESCRIPTION));
     assert!(root.attribute("generationTool").is_some());
 
     // element order per XSD
     let order: Vec<&str> = elems(root).iter().map(|n| n.tag_name().name()).collect();
-    let xsd = [
-        "CoSimulation",
-        "UnitDefinitions",
-        "LogCategories",
-        "DefaultExperiment",
-        "ModelVariables",
-        "ModelStructure",
-    ];
+    let xsd =
+        ["CoSimulation", "UnitDefinitions", "LogCategories", "DefaultExperiment", "ModelVariables", "ModelStructure"];
     let mut last = 0;
     for o in &order {
-        let pos = xsd
-            .iter()
-            .position(|x| x == o)
-            .unwrap_or_else(|| panic!("unexpected element {o}"));
+        let pos = xsd.iter().position(|x| x == o).unwrap_or_else(|| panic!("unexpected element {o}"));
         assert!(pos >= last, "order {order:?}");
         last = pos;
     }
-    for required in [
-        "CoSimulation",
-        "LogCategories",
-        "DefaultExperiment",
-        "ModelVariables",
-        "ModelStructure",
-    ] {
+    for required in ["CoSimulation", "LogCategories", "DefaultExperiment", "ModelVariables", "ModelStructure"] {
         assert!(order.contains(&required), "{required}");
     }
 
@@ -151,55 +127,29 @@ fn check_structure<M: FmuModel>() {
 
     // units: exactly those used, with the table's exponents
     let used: std::collections::BTreeSet<&str> = vars.iter().filter_map(|v| v.unit).collect();
-    let declared: Vec<Node> = child(root, "UnitDefinitions")
-        .map(elems)
-        .unwrap_or_default();
-    let names: std::collections::BTreeSet<&str> = declared
-        .iter()
-        .map(|u| u.attribute("name").unwrap())
-        .collect();
+    let declared: Vec<Node> = child(root, "UnitDefinitions").map(elems).unwrap_or_default();
+    let names: std::collections::BTreeSet<&str> = declared.iter().map(|u| u.attribute("name").unwrap()).collect();
     assert_eq!(names, used);
     for u in &declared {
         let b = units::lookup(u.attribute("name").unwrap()).unwrap();
         let bu = child(*u, "BaseUnit").expect("BaseUnit");
         let exp = |a: &str| bu.attribute(a).map_or(0, |x| x.parse::<i32>().unwrap());
         assert_eq!(
-            (
-                exp("kg"),
-                exp("m"),
-                exp("s"),
-                exp("A"),
-                exp("K"),
-                exp("mol"),
-                exp("cd"),
-                exp("rad")
-            ),
+            (exp("kg"), exp("m"), exp("s"), exp("A"), exp("K"), exp("mol"), exp("cd"), exp("rad")),
             (b.kg, b.m, b.s, b.a, b.k, b.mol, b.cd, b.rad)
         );
-        assert_eq!(
-            bu.attribute("factor")
-                .map_or(1.0, |x| x.parse::<f64>().unwrap()),
-            b.factor
-        );
+        assert_eq!(bu.attribute("factor").map_or(1.0, |x| x.parse::<f64>().unwrap()), b.factor);
     }
 
     // log categories
-    let cats: Vec<&str> = elems(child(root, "LogCategories").unwrap())
-        .iter()
-        .map(|c| c.attribute("name").unwrap())
-        .collect();
-    assert_eq!(
-        cats,
-        logger::CATEGORIES.iter().map(|c| c.0).collect::<Vec<_>>()
-    );
+    let cats: Vec<&str> =
+        elems(child(root, "LogCategories").unwrap()).iter().map(|c| c.attribute("name").unwrap()).collect();
+    assert_eq!(cats, logger::CATEGORIES.iter().map(|c| c.0).collect::<Vec<_>>());
 
     // default experiment
     let de = child(root, "DefaultExperiment").unwrap();
     let f = |a| de.attribute(a).unwrap().parse::<f64>().unwrap();
-    assert_eq!(
-        (f("startTime"), f("stopTime"), f("stepSize")),
-        M::DEFAULT_EXPERIMENT
-    );
+    assert_eq!((f("startTime"), f("stopTime"), f("stepSize")), M::DEFAULT_EXPERIMENT);
 
     // variables in table order
     let svs = elems(child(root, "ModelVariables").unwrap());
@@ -244,23 +194,13 @@ fn check_structure<M: FmuModel>() {
     assert!(!parts.contains(&"Derivatives"));
     for p in &parts {
         assert!(["Outputs", "InitialUnknowns"].contains(p));
-        assert!(
-            !elems(child(ms, p).unwrap()).is_empty(),
-            "{p} must not be empty"
-        );
+        assert!(!elems(child(ms, p).unwrap()).is_empty(), "{p} must not be empty");
     }
-    let outputs: Vec<usize> = vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, _)| i + 1)
-        .collect();
+    let outputs: Vec<usize> =
+        vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i + 1).collect();
     let out_nodes = child(ms, "Outputs").map(elems).unwrap_or_default();
     assert_eq!(
-        out_nodes
-            .iter()
-            .map(|u| u.attribute("index").unwrap().parse().unwrap())
-            .collect::<Vec<usize>>(),
+        out_nodes.iter().map(|u| u.attribute("index").unwrap().parse().unwrap()).collect::<Vec<usize>>(),
         outputs
     );
     for u in &out_nodes {
@@ -269,18 +209,9 @@ fn check_structure<M: FmuModel>() {
         let mut want: Vec<usize> = vars[idx - 1].feedthrough.iter().map(|d| d + 1).collect();
         want.sort();
         assert_eq!(deps, want, "Outputs {idx}");
-        assert_eq!(
-            u.attribute("dependenciesKind")
-                .unwrap()
-                .split_whitespace()
-                .count(),
-            deps.len()
-        );
+        assert_eq!(u.attribute("dependenciesKind").unwrap().split_whitespace().count(), deps.len());
         for d in deps {
-            assert!(matches!(
-                vars[d - 1].causality,
-                Causality::Input | Causality::Independent
-            ));
+            assert!(matches!(vars[d - 1].causality, Causality::Input | Causality::Independent));
         }
     }
     let expected_iu: Vec<usize> = vars
@@ -289,19 +220,13 @@ fn check_structure<M: FmuModel>() {
         .filter(|(_, v)| {
             v.causality == Causality::CalculatedParameter
                 || (v.causality == Causality::Output
-                    && matches!(
-                        v.effective_initial(),
-                        Some(Initial::Approx | Initial::Calculated)
-                    ))
+                    && matches!(v.effective_initial(), Some(Initial::Approx | Initial::Calculated)))
         })
         .map(|(i, _)| i + 1)
         .collect();
     let iu_nodes = child(ms, "InitialUnknowns").map(elems).unwrap_or_default();
     assert_eq!(
-        iu_nodes
-            .iter()
-            .map(|u| u.attribute("index").unwrap().parse().unwrap())
-            .collect::<Vec<usize>>(),
+        iu_nodes.iter().map(|u| u.attribute("index").unwrap().parse().unwrap()).collect::<Vec<usize>>(),
         expected_iu
     );
     for u in &iu_nodes {
@@ -316,11 +241,7 @@ fn check_structure<M: FmuModel>() {
                 k.name
             );
         }
-        let kinds: Vec<&str> = u
-            .attribute("dependenciesKind")
-            .unwrap()
-            .split_whitespace()
-            .collect();
+        let kinds: Vec<&str> = u.attribute("dependenciesKind").unwrap().split_whitespace().collect();
         assert_eq!(kinds.len(), deps.len());
         assert!(kinds.iter().all(|k| *k == "dependent"));
     }
@@ -332,10 +253,7 @@ fn toy_model_description_follows_the_rules() {
     let xml = model_description::<Toy>();
     let doc = Document::parse(&xml).unwrap();
     // escaping round-trips
-    assert_eq!(
-        doc.root_element().attribute("modelName"),
-        Some("Toy Dahlquist <test>")
-    );
+    assert_eq!(doc.root_element().attribute("modelName"), Some("Toy Dahlquist <test>"));
     assert!(xml.contains("start=\"toy &amp; &quot;friends&quot;\""));
     // y depends on u; x on nothing: `dependencies=""` is explicit
     let vr = common::vr();
@@ -344,15 +262,9 @@ fn toy_model_description_follows_the_rules() {
         vr.y + 1,
         vr.u + 1
     )));
-    assert!(xml.contains(&format!(
-        "<Unknown index=\"{}\" dependencies=\"\" dependenciesKind=\"\"/>",
-        vr.x + 1
-    )));
+    assert!(xml.contains(&format!("<Unknown index=\"{}\" dependencies=\"\" dependenciesKind=\"\"/>", vr.x + 1)));
     assert!(!xml.contains("Derivatives"));
-    assert!(
-        xml.contains("start=\"1.0\""),
-        "shortest round-trip formatting"
-    );
+    assert!(xml.contains("start=\"1.0\""), "shortest round-trip formatting");
 }
 
 #[test]
@@ -365,43 +277,21 @@ fn edge_case_models_follow_the_rules() {
     // only the approx output is an initial unknown; the exact output is a known it may depend on
     assert!(x.contains("<InitialUnknowns>\n      <Unknown index=\"3\" dependencies=\"1 2\" dependenciesKind=\"dependent dependent\"/>\n    </InitialUnknowns>"), "{x}");
     assert!(!x.contains("UnitDefinitions"));
-    assert!(
-        x.contains("description=\"line one line two\""),
-        "controls in normalizedString replaced"
-    );
+    assert!(x.contains("description=\"line one line two\""), "controls in normalizedString replaced");
     assert!(x.contains("<Integer start=\"-4\" min=\"-10\" max=\"10\"/>"));
     assert!(x.contains("start=\"2.5e-7\"") && x.contains("start=\"-0.0\""));
     let b = model_description::<Bare>();
-    assert!(
-        !b.contains("<Outputs>")
-            && !b.contains("<InitialUnknowns>")
-            && !b.contains("<UnitDefinitions>")
-    );
+    assert!(!b.contains("<Outputs>") && !b.contains("<InitialUnknowns>") && !b.contains("<UnitDefinitions>"));
 }
 
 #[test]
 fn real_formatting_round_trips() {
-    for x in [
-        0.0,
-        -0.0,
-        1.0,
-        0.1,
-        1.0 / 3.0,
-        6.02214076e23,
-        4.9e-324,
-        f64::MAX,
-        -1e-300,
-        384400e3,
-        3.986004418e14,
-    ] {
+    for x in [0.0, -0.0, 1.0, 0.1, 1.0 / 3.0, 6.02214076e23, 4.9e-324, f64::MAX, -1e-300, 384400e3, 3.986004418e14] {
         let s = xml::fmt_real(x);
         assert_eq!(s.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{s}");
         assert!(!s.contains("inf") && !s.contains("NaN"));
     }
-    assert_eq!(
-        xml::escape_attr("a<b>&\"c\"'\n"),
-        "a&lt;b&gt;&amp;&quot;c&quot;&apos;&#10;"
-    );
+    assert_eq!(xml::escape_attr("a<b>&\"c\"'\n"), "a&lt;b&gt;&amp;&quot;c&quot;&apos;&#10;");
 }
 
 fn python() -> Option<PathBuf> {
@@ -421,23 +311,10 @@ fn fmpy_problems(name: &str, xml: &str) -> Option<String> {
                   md = read_model_description(sys.argv[1], validate=True, validate_variable_names=True, validate_model_structure=True)\n\
                   assert md.guid and md.coSimulation.modelIdentifier\nprint('checked', len(md.modelVariables), 'variables')\n\
                   sys.exit(1 if p else 0)\n";
-    let out = std::process::Command::new(py)
-        .arg("-c")
-        .arg(script)
-        .arg(&dir)
-        .current_dir(&dir)
-        .output()
-        .unwrap();
+    let out = std::process::Command::new(py).arg("-c").arg(script).arg(&dir).current_dir(&dir).output().unwrap();
     let _ = std::fs::remove_dir_all(&dir);
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(
-        out.status.success(),
-        "fmpy found problems in {name}:\n{text}\n{xml}"
-    );
+    let text = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "fmpy found problems in {name}:\n{text}\n{xml}");
     Some(text)
 }
 
@@ -464,13 +341,8 @@ fn fmpy_detects_a_broken_description() {
         println!("note: fmpy absent; skipped");
         return;
     }
-    let broken = model_description::<Toy>().replace(
-        "<Unknown index=\"11\" dependencies=\"\" dependenciesKind=\"\"/>\n",
-        "",
-    );
+    let broken =
+        model_description::<Toy>().replace("<Unknown index=\"11\" dependencies=\"\" dependenciesKind=\"\"/>\n", "");
     let r = std::panic::catch_unwind(|| fmpy_problems("broken", &broken));
-    assert!(
-        r.is_err(),
-        "fmpy should reject an Outputs list that misses an output"
-    );
+    assert!(r.is_err(), "fmpy should reject an Outputs list that misses an output");
 }

@@ -25,16 +25,32 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10);
     for tilt_deg in [1.0_f64, 5.0] {
         let t = tilt_deg.to_radians();
-        let s0 = scenario::state(&plant, Vector3::new(-1000.0, 0.0, 0.0), Vector3::zeros(), UnitQuaternion::from_euler_angles(t, -t, t));
+        let s0 = scenario::state(
+            &plant,
+            Vector3::new(-1000.0, 0.0, 0.0),
+            Vector3::zeros(),
+            UnitQuaternion::from_euler_angles(t, -t, t),
+        );
         let prob = cfg.phase_problem(Phase::Closing, 0.0, &s0, 3600.0);
-        report(&format!("closing cold, attitude error {tilt_deg}° per axis"), &nlp::solve(&plant, &prob, None, &opts).unwrap());
-        g.bench_function(format!("closing cold solve (tilt {tilt_deg} deg)"), |b| b.iter(|| nlp::solve(&plant, &prob, None, &opts).unwrap()));
+        report(
+            &format!("closing cold, attitude error {tilt_deg}° per axis"),
+            &nlp::solve(&plant, &prob, None, &opts).unwrap(),
+        );
+        g.bench_function(format!("closing cold solve (tilt {tilt_deg} deg)"), |b| {
+            b.iter(|| nlp::solve(&plant, &prob, None, &opts).unwrap())
+        });
     }
     // Warm replan 600 s into the closing: the state reached by the cold plan with a 5 mm/s velocity error.
-    let s0 = scenario::state(&plant, Vector3::new(-1000.0, 0.0, 0.0), Vector3::zeros(), UnitQuaternion::from_euler_angles(0.0175, -0.0175, 0.0175));
+    let s0 = scenario::state(
+        &plant,
+        Vector3::new(-1000.0, 0.0, 0.0),
+        Vector3::zeros(),
+        UnitQuaternion::from_euler_angles(0.0175, -0.0175, 0.0175),
+    );
     let prob = cfg.phase_problem(Phase::Closing, 0.0, &s0, 3600.0);
     let cold = nlp::solve(&plant, &prob, None, &opts).unwrap();
-    let shot = shooting::propagate(&plant, &cfg.par, &cold.p, 0.0, &s0, &[600.0 / 3600.0], &nlp::shot_tolerances()).unwrap();
+    let shot =
+        shooting::propagate(&plant, &cfg.par, &cold.p, 0.0, &s0, &[600.0 / 3600.0], &nlp::shot_tolerances()).unwrap();
     let mut s1: State = shot.samples[0].1;
     s1[idx::XDOT] += 0.005;
     let warm = shift(&cfg.par, &cold.p, 600.0 / 3600.0, 3000.0);

@@ -223,7 +223,11 @@ impl Parametrisation {
         let kk = self.fourier_order;
         for j in 0..3 {
             // Local parameters [α_0, α_1..α_K, β_1..β_K, τ] of axis j.
-            let ids: Vec<usize> = (0..=kk).map(|k| o.alpha + 3 * k + j).chain((1..=kk).map(|k| o.beta + 3 * (k - 1) + j)).chain([o.tau + j]).collect();
+            let ids: Vec<usize> = (0..=kk)
+                .map(|k| o.alpha + 3 * k + j)
+                .chain((1..=kk).map(|k| o.beta + 3 * (k - 1) + j))
+                .chain([o.tau + j])
+                .collect();
             let it = 2 * kk + 1;
             let tau = p[o.tau + j];
             let mut grad = vec![0.0; it + 1];

@@ -24,7 +24,9 @@
 //! motion, which the mission design keeps outside the KOS (issue 3's safety analysis).
 
 use crate::control::Parametrisation;
-use crate::nlp::{self, AttitudeForm, Corridor, Frame, PathConstraints, PhaseProblem, Solution, SolveOptions, Terminal};
+use crate::nlp::{
+    self, AttitudeForm, Corridor, Frame, PathConstraints, PhaseProblem, Solution, SolveOptions, Terminal,
+};
 use cislunar::attitude::from_xyzw;
 use cislunar::plant::{idx, Plant, State};
 use cislunar::targeting::{self, two_impulse};
@@ -121,7 +123,11 @@ impl Default for Config {
             tof: [36_000.0, 3_600.0, 3_600.0, 72_000.0],
             hp2_x: Vector3::new(-1000.0, 0.0, 0.0),
             hp2_v: Vector3::zeros(),
-            docking: Docking { port_t: Vector3::new(0.0, 0.0, -10.0), port_c: Vector3::new(0.0, 0.0, 3.0), axis_t: Vector3::new(0.0, 0.0, -1.0) },
+            docking: Docking {
+                port_t: Vector3::new(0.0, 0.0, -10.0),
+                port_c: Vector3::new(0.0, 0.0, 3.0),
+                axis_t: Vector3::new(0.0, 0.0, -1.0),
+            },
             fas: 200.0,
             v_max: 0.1,
             corridor: 1.0,
@@ -152,7 +158,14 @@ impl Config {
                 return Err(format!("tof.phase{} = {t} s: must be finite and > 0", k + 1));
             }
         }
-        let pos = [("fas", self.fas), ("v_max", self.v_max), ("corridor", self.corridor), ("replan", self.replan), ("cam.factor", self.cam_factor), ("cam.miss", self.cam_miss)];
+        let pos = [
+            ("fas", self.fas),
+            ("v_max", self.v_max),
+            ("corridor", self.corridor),
+            ("replan", self.replan),
+            ("cam.factor", self.cam_factor),
+            ("cam.miss", self.cam_miss),
+        ];
         for (name, v) in pos {
             if !(v > 0.0 && v.is_finite()) {
                 return Err(format!("{name} = {v}: must be finite and > 0"));
@@ -161,7 +174,9 @@ impl Config {
         if !(self.min_horizon >= 0.0 && self.cam_dv >= 0.0) {
             return Err(format!("min_horizon = {}, cam.dv = {}: must be ≥ 0", self.min_horizon, self.cam_dv));
         }
-        if !(self.docking.axis_t.norm() > 0.0) || !self.docking.port_t.iter().chain(self.docking.port_c.iter()).all(|v| v.is_finite()) {
+        if !(self.docking.axis_t.norm() > 0.0)
+            || !self.docking.port_t.iter().chain(self.docking.port_c.iter()).all(|v| v.is_finite())
+        {
             return Err("dock.axis must be non-zero and the ports finite".into());
         }
         if !self.hp2_x.iter().chain(self.hp2_v.iter()).all(|v| v.is_finite()) {
@@ -176,13 +191,27 @@ impl Config {
         let d = &self.docking;
         let none = PathConstraints { speed_max: None, corridor: None, keep_out: None, nodes: 0 };
         let (terminal, path) = match phase {
-            Phase::CloseRange | Phase::Impulsive => (Terminal { frame: Frame::Lvlh, x: self.hp2_x, v: self.hp2_v, attitude: None, form: self.form }, none),
+            Phase::CloseRange | Phase::Impulsive => {
+                (Terminal { frame: Frame::Lvlh, x: self.hp2_x, v: self.hp2_v, attitude: None, form: self.form }, none)
+            }
             Phase::Closing => (
-                Terminal { frame: Frame::TargetBody, x: d.on_axis(self.fas), v: Vector3::zeros(), attitude: aligned, form: self.form },
+                Terminal {
+                    frame: Frame::TargetBody,
+                    x: d.on_axis(self.fas),
+                    v: Vector3::zeros(),
+                    attitude: aligned,
+                    form: self.form,
+                },
                 PathConstraints { keep_out: Some(self.fas), nodes: self.path_nodes, ..none },
             ),
             Phase::Final => (
-                Terminal { frame: Frame::TargetBody, x: d.on_axis(0.0), v: Vector3::zeros(), attitude: aligned, form: self.form },
+                Terminal {
+                    frame: Frame::TargetBody,
+                    x: d.on_axis(0.0),
+                    v: Vector3::zeros(),
+                    attitude: aligned,
+                    form: self.form,
+                },
                 PathConstraints {
                     speed_max: Some(self.v_max),
                     corridor: Some(Corridor { origin: d.on_axis(0.0), axis: d.axis_t, radius: self.corridor }),
@@ -279,7 +308,21 @@ pub struct Guidance {
 impl Guidance {
     pub fn new(cfg: Config, t0: f64) -> Result<Self, String> {
         cfg.validate()?;
-        Ok(Self { cfg, stage: 0, phase_start: t0, plan: None, last_solve: None, status: Status::Ok, cam: false, cmd: Command::default(), pending: None, solves: 0, failures: 0, dv_used: 0.0, message: None })
+        Ok(Self {
+            cfg,
+            stage: 0,
+            phase_start: t0,
+            plan: None,
+            last_solve: None,
+            status: Status::Ok,
+            cam: false,
+            cmd: Command::default(),
+            pending: None,
+            solves: 0,
+            failures: 0,
+            dv_used: 0.0,
+            message: None,
+        })
     }
 
     /// Current phase id (0 done, 5 CAM).
@@ -335,7 +378,8 @@ impl Guidance {
         }
         let end = self.phase_end().unwrap_or(t);
         let remaining = end - t;
-        let due = self.last_solve.is_none_or(|l| t - l >= self.cfg.replan - 1e-9) && (self.plan.is_none() || remaining >= self.cfg.min_horizon);
+        let due = self.last_solve.is_none_or(|l| t - l >= self.cfg.replan - 1e-9)
+            && (self.plan.is_none() || remaining >= self.cfg.min_horizon);
         if due && remaining > 0.0 {
             self.replan(plant, phase, t, s, remaining);
         }
@@ -362,7 +406,13 @@ impl Guidance {
                 self.status = Status::Ok;
                 self.plan = Some(sol);
             }
-            Ok(sol) => self.solve_failed(plant, phase, t, s, format!("{} after {} iterations, defects {:?}", sol.status, sol.iterations, sol.defects)),
+            Ok(sol) => self.solve_failed(
+                plant,
+                phase,
+                t,
+                s,
+                format!("{} after {} iterations, defects {:?}", sol.status, sol.iterations, sol.defects),
+            ),
             Err(e) => self.solve_failed(plant, phase, t, s, e),
         }
     }
@@ -385,7 +435,10 @@ impl Guidance {
             })
         });
         if miss.is_none_or(|m| m > self.cfg.cam_miss) {
-            self.collision_avoidance(s, format!("final-translation replan failed and the last plan misses the port by {miss:?} m"));
+            self.collision_avoidance(
+                s,
+                format!("final-translation replan failed and the last plan misses the port by {miss:?} m"),
+            );
         }
     }
 
@@ -401,7 +454,10 @@ impl Guidance {
         let vb = q_t.inverse() * (s.fixed_rows::<3>(idx::XDOT) - w_i.cross(&x));
         let limit = self.cfg.cam_factor * self.cfg.v_max;
         if vb.norm() > limit {
-            self.collision_avoidance(s, format!("relative speed {:.4} m/s inside the FAS exceeds {limit} m/s", vb.norm()));
+            self.collision_avoidance(
+                s,
+                format!("relative speed {:.4} m/s inside the FAS exceeds {limit} m/s", vb.norm()),
+            );
             return true;
         }
         if phase == Phase::Final {
@@ -409,7 +465,13 @@ impl Guidance {
             let e = xb - self.cfg.docking.on_axis(0.0);
             let lateral = (e - a * a.dot(&e)).norm();
             if lateral > self.cfg.cam_factor * self.cfg.corridor {
-                self.collision_avoidance(s, format!("lateral distance {lateral:.3} m from the docking axis exceeds {} m", self.cfg.cam_factor * self.cfg.corridor));
+                self.collision_avoidance(
+                    s,
+                    format!(
+                        "lateral distance {lateral:.3} m from the docking axis exceeds {} m",
+                        self.cfg.cam_factor * self.cfg.corridor
+                    ),
+                );
                 return true;
             }
         }
@@ -439,7 +501,14 @@ impl Guidance {
         self.last_solve = Some(t);
         self.solves += 1;
         let tof = self.cfg.tof[Phase::Impulsive as usize - 1];
-        let chaser = match Plant::new(plant.model, plant.epoch, plant.ephemeris.clone(), plant.chaser, plant.chaser, plant.switches) {
+        let chaser = match Plant::new(
+            plant.model,
+            plant.epoch,
+            plant.ephemeris.clone(),
+            plant.chaser,
+            plant.chaser,
+            plant.switches,
+        ) {
             Ok(c) => c,
             Err(e) => return self.impulsive_failed(t, e.to_string()),
         };
@@ -476,7 +545,13 @@ impl Guidance {
 
 /// Chaser 26-state from the guidance inputs: target absolute state, navigation relative state
 /// (x, ẋ in MCI, δq, δω in chaser axes); q_C = q_T ⊗ δq and ω_C = δω + R_TC ω_T (eqs. 7, 11).
-pub fn estimated_state(target: &[f64; 13], x: &Vector3<f64>, xdot: &Vector3<f64>, dq: &Vector4<f64>, dw: &Vector3<f64>) -> State {
+pub fn estimated_state(
+    target: &[f64; 13],
+    x: &Vector3<f64>,
+    xdot: &Vector3<f64>,
+    dq: &Vector4<f64>,
+    dw: &Vector3<f64>,
+) -> State {
     let mut s = State::zeros();
     s.rows_mut(0, 13).copy_from_slice(target);
     let q_t = from_xyzw(&Vector4::new(target[6], target[7], target[8], target[9]));

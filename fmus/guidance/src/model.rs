@@ -63,7 +63,12 @@ struct Layout {
 
 /// Names and defaults of the real settings in `Layout::reals` (order of `REAL_NAMES`).
 const REAL_NAMES: [(&str, f64, Option<&str>, &str); 9] = [
-    ("fas", 200.0, Some("m"), "final-approach sphere: HP3 puts the chaser port this far from the target port along the docking axis"),
+    (
+        "fas",
+        200.0,
+        Some("m"),
+        "final-approach sphere: HP3 puts the chaser port this far from the target port along the docking axis",
+    ),
     ("v_max", 0.1, Some("m/s"), "speed limit inside the FAS (final-translation path constraint)"),
     ("corridor", 1.0, Some("m"), "final-translation corridor radius about the docking axis"),
     ("replan", 120.0, Some("s"), "replanning interval of the closed loop"),
@@ -87,24 +92,47 @@ fn table() -> (Layout, Vec<Variable>) {
     let epoch = t.param_real("epoch", DEFAULT_EPOCH, Some("s"), "scenario epoch at t = 0, TDB seconds past J2000");
     let ephemeris_file = t.param_string("ephemeris_file", "", "SPK type-2 kernel path; empty = bundled DE421 excerpt");
     let crafts = [CraftParams::declare(&mut t, 0), CraftParams::declare(&mut t, 1)];
-    let sequence = t.param_string("phase.sequence", "2,3", "phases in order: 1 close range continuous, 2 closing, 3 final translation, 4 impulsive close range");
+    let sequence = t.param_string(
+        "phase.sequence",
+        "2,3",
+        "phases in order: 1 close range continuous, 2 closing, 3 final translation, 4 impulsive close range",
+    );
     let tof_default = Config::default().tof;
-    let tof = std::array::from_fn(|k| t.param_real(&format!("tof.phase{}", k + 1), tof_default[k], Some("s"), "time of flight of the phase"));
-    let hp2_x = t.param_reals("hp2.x_lvlh", [-1000.0, 0.0, 0.0], Some("m"), "HP2 (end of phases 1 and 4), LVLH position");
+    let tof = std::array::from_fn(|k| {
+        t.param_real(&format!("tof.phase{}", k + 1), tof_default[k], Some("s"), "time of flight of the phase")
+    });
+    let hp2_x =
+        t.param_reals("hp2.x_lvlh", [-1000.0, 0.0, 0.0], Some("m"), "HP2 (end of phases 1 and 4), LVLH position");
     let hp2_v = t.param_reals("hp2.v_lvlh", [0.0; 3], Some("m/s"), "HP2 velocity seen in LVLH");
     let d = Config::default().docking;
-    let port_t = t.param_reals("dock.port_target", d.port_t.into(), Some("m"), "docking port on the target, target body axes");
-    let port_c = t.param_reals("dock.port_chaser", d.port_c.into(), Some("m"), "docking port on the chaser, chaser body axes");
-    let axis_t = t.param_reals("dock.axis", d.axis_t.into(), None, "docking axis, target body axes, from the target port towards the chaser");
+    let port_t =
+        t.param_reals("dock.port_target", d.port_t.into(), Some("m"), "docking port on the target, target body axes");
+    let port_c =
+        t.param_reals("dock.port_chaser", d.port_c.into(), Some("m"), "docking port on the chaser, chaser body axes");
+    let axis_t = t.param_reals(
+        "dock.axis",
+        d.axis_t.into(),
+        None,
+        "docking axis, target body axes, from the target port towards the chaser",
+    );
     let reals = REAL_NAMES.map(|(n, v, u, desc)| t.param_real(n, v, u, desc));
-    let form = t.param_integer("attitude_constraint", 0, "terminal attitude constraint: 0 scalar H = 1 - dq_e4^2 (paper 3.1.4), 1 vector dq_e,v = 0");
+    let form = t.param_integer(
+        "attitude_constraint",
+        0,
+        "terminal attitude constraint: 0 scalar H = 1 - dq_e4^2 (paper 3.1.4), 1 vector dq_e,v = 0",
+    );
     t.with_min_max(form, 0.0, 1.0);
     let ints = INT_NAMES.map(|(n, v, desc)| t.param_integer(n, v, desc));
     let a_max = t.param_real("a_max", 1.0, Some("m/s2"), "translational control scale (eq. 17)");
     let alpha_max = t.param_real("alpha_max", 1.0, Some("rad/s2"), "rotational control scale (eq. 17)");
-    let nav_source = t.param_integer("nav.source", 2, "relative state used: 0 truth inputs, 1 navigation estimate, 2 estimate within nav.range else truth");
+    let nav_source = t.param_integer(
+        "nav.source",
+        2,
+        "relative state used: 0 truth inputs, 1 navigation estimate, 2 estimate within nav.range else truth",
+    );
     t.with_min_max(nav_source, 0.0, 2.0);
-    let nav_range = t.param_real("nav.range", 250.0, Some("m"), "range below which nav.source = 2 uses the vision estimate");
+    let nav_range =
+        t.param_real("nav.range", 250.0, Some("m"), "range below which nav.source = 2 uses the vision estimate");
     let tr = t.input_reals("target.r", [0.0, 0.0, -7.0e7], Some("m"), "target position, MCI");
     let tv = t.input_reals("target.v", [0.0; 3], Some("m/s"), "target velocity, MCI");
     let tq = t.input_reals("target.q", [0.0, 0.0, 0.0, 1.0], None, "target q_IB, scalar last");
@@ -114,15 +142,44 @@ fn table() -> (Layout, Vec<Variable>) {
     target[3..6].copy_from_slice(&tv);
     target[6..10].copy_from_slice(&tq);
     target[10..13].copy_from_slice(&tw);
-    let est = [t.input_reals("est.x", [0.0, 0.0, -200.0], Some("m"), "navigation estimate of x = r_C - r_T, MCI"), t.input_reals("est.xdot", [0.0; 3], Some("m/s"), "navigation estimate of xdot, MCI")];
-    let est_dq = t.input_reals("est.dq", [0.0, 0.0, 0.0, 1.0], None, "navigation estimate of dq = q_T^-1 q_C, scalar last");
+    let est = [
+        t.input_reals("est.x", [0.0, 0.0, -200.0], Some("m"), "navigation estimate of x = r_C - r_T, MCI"),
+        t.input_reals("est.xdot", [0.0; 3], Some("m/s"), "navigation estimate of xdot, MCI"),
+    ];
+    let est_dq =
+        t.input_reals("est.dq", [0.0, 0.0, 0.0, 1.0], None, "navigation estimate of dq = q_T^-1 q_C, scalar last");
     let est_dw = t.input_reals("est.dw", [0.0; 3], Some("rad/s"), "navigation estimate of dw_C, chaser axes");
-    let truth = [t.input_reals("truth.x", [0.0, 0.0, -200.0], Some("m"), "true x (guidance-only runs, nav.source 0/2)"), t.input_reals("truth.xdot", [0.0; 3], Some("m/s"), "true xdot")];
+    let truth = [
+        t.input_reals("truth.x", [0.0, 0.0, -200.0], Some("m"), "true x (guidance-only runs, nav.source 0/2)"),
+        t.input_reals("truth.xdot", [0.0; 3], Some("m/s"), "true xdot"),
+    ];
     let truth_dq = t.input_reals("truth.dq", [0.0, 0.0, 0.0, 1.0], None, "true dq");
     let truth_dw = t.input_reals("truth.dw", [0.0; 3], Some("rad/s"), "true dw_C");
     let layout = Layout {
-        epoch, ephemeris_file, crafts, sequence, tof, hp2_x, hp2_v, port_t, port_c, axis_t, reals, form, ints, a_max, alpha_max, nav_source, nav_range,
-        target, est, est_dq, est_dw, truth, truth_dq, truth_dw,
+        epoch,
+        ephemeris_file,
+        crafts,
+        sequence,
+        tof,
+        hp2_x,
+        hp2_v,
+        port_t,
+        port_c,
+        axis_t,
+        reals,
+        form,
+        ints,
+        a_max,
+        alpha_max,
+        nav_source,
+        nav_range,
+        target,
+        est,
+        est_dq,
+        est_dw,
+        truth,
+        truth_dq,
+        truth_dw,
         u_a: t.output_reals("u.a", Some("m/s2"), "commanded chaser acceleration, MCI (held over the next step)"),
         u_alpha: t.output_reals("u.alpha", Some("rad/s2"), "commanded chaser angular acceleration, chaser body axes"),
         u_dv: t.output_reals("u.dv", Some("m/s"), "latest commanded impulse, MCI"),
@@ -132,17 +189,26 @@ fn table() -> (Layout, Vec<Variable>) {
         iterations: t.output_integer("solver.iterations", "SQP iterations of the last solve"),
         solves: t.output_integer("solver.solves", "solves so far"),
         failures: t.output_integer("solver.failures", "failed solves so far"),
-        cost: t.output_real("plan.cost", Some("s"), "energy cost 1/2 int u^T u dt of the current plan (eq. 21, normalised u)"),
+        cost: t.output_real(
+            "plan.cost",
+            Some("s"),
+            "energy cost 1/2 int u^T u dt of the current plan (eq. 21, normalised u)",
+        ),
         plan_dv: t.output_real("plan.dv", Some("m/s"), "delta-v int |a| dt of the current plan"),
         dv_used: t.output_real("dv.impulses", Some("m/s"), "sum of the commanded impulse magnitudes"),
-        using_estimate: t.output_boolean("nav.used", "the last step planned from the navigation estimate (false: truth)"),
+        using_estimate: t
+            .output_boolean("nav.used", "the last step planned from the navigation estimate (false: truth)"),
         pred_x: t.output_reals("pred.x", Some("m"), "predicted x at the end of the current plan, MCI"),
         pred_xdot: t.output_reals("pred.xdot", Some("m/s"), "predicted xdot at the end of the current plan, MCI"),
         pred_dq: t.output_reals("pred.dq", None, "predicted dq at the end of the current plan"),
         dock_err: [
             t.output_real("dock.err_pos", Some("m"), "port-to-port distance from the relative state used"),
             t.output_real("dock.err_vel", Some("m/s"), "port-to-port relative speed"),
-            t.output_real("dock.err_att", Some("rad"), "attitude error angle of dq from the docking attitude (aligned)"),
+            t.output_real(
+                "dock.err_att",
+                Some("rad"),
+                "attitude error angle of dq from the docking attitude (aligned)",
+            ),
         ],
     };
     (layout, t.finish())
@@ -174,7 +240,12 @@ impl GuidanceModel {
         let sequence = v
             .string(l.sequence)
             .split(',')
-            .map(|p| p.trim().parse::<i64>().map_err(|e| format!("phase.sequence '{}': {e}", v.string(l.sequence))).and_then(Phase::from_id))
+            .map(|p| {
+                p.trim()
+                    .parse::<i64>()
+                    .map_err(|e| format!("phase.sequence '{}': {e}", v.string(l.sequence)))
+                    .and_then(Phase::from_id)
+            })
             .collect::<Result<Vec<_>, _>>()
             .map_err(err)?;
         let r = l.reals.map(|vr| v.real(vr));
@@ -189,7 +260,12 @@ impl GuidanceModel {
         };
         let v3 = |vrs: &[usize; 3]| Vector3::from(v.reals(vrs));
         let cfg = Config {
-            par: crate::control::Parametrisation { poly_degree: n[0] as usize, fourier_order: n[1] as usize, a_max: v.real(l.a_max), alpha_max: v.real(l.alpha_max) },
+            par: crate::control::Parametrisation {
+                poly_degree: n[0] as usize,
+                fourier_order: n[1] as usize,
+                a_max: v.real(l.a_max),
+                alpha_max: v.real(l.alpha_max),
+            },
             sequence,
             tof: l.tof.map(|vr| v.real(vr)),
             hp2_x: v3(&l.hp2_x),
@@ -223,7 +299,8 @@ impl GuidanceModel {
         let chaser = l.crafts[1].read(v, "chaser")?;
         let sw = crate::scenario::switches();
         let epoch = v.real(l.epoch);
-        Plant::new(Model::Fer4bp, epoch, Arc::new(eph), target, chaser, sw).map_err(|e| err(format!("epoch = {epoch} s TDB: {e}")))
+        Plant::new(Model::Fer4bp, epoch, Arc::new(eph), target, chaser, sw)
+            .map_err(|e| err(format!("epoch = {epoch} s TDB: {e}")))
     }
 
     /// The 26-state the guidance plans from, with the check that every input used is finite.
@@ -232,7 +309,11 @@ impl GuidanceModel {
         let finite = |vrs: &[usize], name: &str| -> Result<Vec<f64>, FmuError> {
             let x: Vec<f64> = vrs.iter().map(|vr| v.real(*vr)).collect();
             match x.iter().position(|c| !c.is_finite()) {
-                Some(k) => Err(FmuError::Discard(format!("input {name}[{}] = {}: must be finite; holding the last command", k + 1, x[k]))),
+                Some(k) => Err(FmuError::Discard(format!(
+                    "input {name}[{}] = {}: must be finite; holding the last command",
+                    k + 1,
+                    x[k]
+                ))),
                 None => Ok(x),
             }
         };
@@ -250,7 +331,8 @@ impl GuidanceModel {
             1 => true,
             _ => truth_x.norm() <= self.nav_range,
         };
-        let (pre, xs, dq, dw) = if use_est { ("est", &l.est, &l.est_dq, &l.est_dw) } else { ("truth", &l.truth, &l.truth_dq, &l.truth_dw) };
+        let (pre, xs, dq, dw) =
+            if use_est { ("est", &l.est, &l.est_dq, &l.est_dw) } else { ("truth", &l.truth, &l.truth_dq, &l.truth_dw) };
         let x = Vector3::from_column_slice(&finite(&xs[0], &format!("{pre}.x"))?);
         let xdot = Vector3::from_column_slice(&finite(&xs[1], &format!("{pre}.xdot"))?);
         let dq = Vector4::from_column_slice(&finite(dq, &format!("{pre}.dq"))?);

@@ -165,7 +165,10 @@ fn rotate_back(q: &Vector4<f64>, v: &Vector3<f64>) -> (Vector3<f64>, nalgebra::M
     let qv = q.xyz();
     let qw = q[3];
     let f = v * (qw * qw - qv.dot(&qv)) + qv * (2.0 * qv.dot(v)) - qv.cross(v) * (2.0 * qw);
-    let dqv = -v * qv.transpose() * 2.0 + qv * v.transpose() * 2.0 + Matrix3::identity() * (2.0 * qv.dot(v)) + v.cross_matrix() * (2.0 * qw);
+    let dqv = -v * qv.transpose() * 2.0
+        + qv * v.transpose() * 2.0
+        + Matrix3::identity() * (2.0 * qv.dot(v))
+        + v.cross_matrix() * (2.0 * qw);
     let dqw = v * (2.0 * qw) - qv.cross(v) * 2.0;
     let mut j = nalgebra::Matrix3x4::zeros();
     j.fixed_columns_mut::<3>(0).copy_from(&dqv);
@@ -288,13 +291,17 @@ impl<'a> Nlp<'a> {
         // Scales: the constant acceleration that covers the initial position error in t_f, and the angular
         // acceleration that turns 1 mrad (or the initial attitude error) in t_f.
         let (x_d, v_d) = desired(plant, prob.t0, &prob.s0, &prob.terminal);
-        let dx = (prob.s0.fixed_rows::<3>(idx::X) - x_d).norm() + (prob.s0.fixed_rows::<3>(idx::XDOT) - v_d).norm() * prob.tof;
+        let dx = (prob.s0.fixed_rows::<3>(idx::X) - x_d).norm()
+            + (prob.s0.fixed_rows::<3>(idx::XDOT) - v_d).norm() * prob.tof;
         let tf2 = prob.tof * prob.tof;
         let s_a = (4.0 * dx.max(1.0) / tf2 / par.a_max).max(1e-12);
         // Attitude to turn: the initial error from δq_d plus the relative rate over the arc (≥ 10 mrad).
         let dth = prob.terminal.attitude.map_or(0.0, |(dq_d, _)| {
             let q = |i| from_xyzw(&prob.s0.fixed_rows::<4>(i).into_owned());
-            let dw = (prob.s0.fixed_rows::<3>(idx::W_C) - cislunar::relative::target_to_chaser(&(q(idx::Q_T).inverse() * q(idx::Q_C))) * prob.s0.fixed_rows::<3>(idx::W_T)).norm();
+            let dw = (prob.s0.fixed_rows::<3>(idx::W_C)
+                - cislunar::relative::target_to_chaser(&(q(idx::Q_T).inverse() * q(idx::Q_C)))
+                    * prob.s0.fixed_rows::<3>(idx::W_T))
+            .norm();
             cislunar::attitude::angle(&(q(idx::Q_T).inverse() * q(idx::Q_C) * dq_d.inverse())) + dw * prob.tof
         });
         let s_r = (4.0 * dth.max(1e-2) / tf2 / par.alpha_max).max(1e-12);
@@ -330,7 +337,11 @@ impl<'a> Nlp<'a> {
                 return Err(format!("keep-out radius {r} m: must be > 0"));
             }
         }
-        let samples = if prob.path.speed_max.is_some() || prob.path.corridor.is_some() || prob.path.keep_out.is_some() { (1..=k).map(|i| i as f64 / (k + 1) as f64).collect() } else { Vec::new() };
+        let samples = if prob.path.speed_max.is_some() || prob.path.corridor.is_some() || prob.path.keep_out.is_some() {
+            (1..=k).map(|i| i as f64 / (k + 1) as f64).collect()
+        } else {
+            Vec::new()
+        };
         Ok(Self { plant, prob, free, scale, base, cost_scale, samples, propagations: 0 })
     }
 
@@ -350,7 +361,15 @@ impl<'a> Nlp<'a> {
 
     fn shoot(&mut self, p: &[f64]) -> Result<Shot, String> {
         self.propagations += 1;
-        shooting::propagate(self.plant, &self.prob.par, p, self.prob.t0, &self.prob.s0, &self.samples, &shot_tolerances())
+        shooting::propagate(
+            self.plant,
+            &self.prob.par,
+            p,
+            self.prob.t0,
+            &self.prob.s0,
+            &self.samples,
+            &shot_tolerances(),
+        )
     }
 
     /// Terminal rows (unscaled) and their Jacobian w.r.t. the full p, from a shot.
@@ -465,7 +484,9 @@ impl<'a> Nlp<'a> {
             ji.push(jb.row(r).transpose());
         }
         let nf = self.free.len();
-        let sel = |row: &DVector<f64>| DVector::from_iterator(nf, self.free.iter().zip(&self.scale).map(|(&i, s)| row[i] * s));
+        let sel = |row: &DVector<f64>| {
+            DVector::from_iterator(nf, self.free.iter().zip(&self.scale).map(|(&i, s)| row[i] * s))
+        };
         let grad = sel(&g) / self.cost_scale;
         let mut j_eq = DMatrix::zeros(ce.len(), nf);
         let mut c_eq = DVector::zeros(ce.len());
@@ -562,7 +583,11 @@ pub struct SolveOptions {
 impl Default for SolveOptions {
     fn default() -> Self {
         // KKT 1e-6 (scaled): the integration noise floor of the gradients is ~1e-8, where BFGS then drifts.
-        Self { sqp: Options { max_iter: 60, tol_con: ROW_TOL, tol_kkt: 1e-6, ..Options::default() }, starts: 3, seed: 1 }
+        Self {
+            sqp: Options { max_iter: 60, tol_con: ROW_TOL, tol_kkt: 1e-6, ..Options::default() },
+            starts: 3,
+            seed: 1,
+        }
     }
 }
 
@@ -588,7 +613,10 @@ pub fn solve(plant: &Plant, prob: &PhaseProblem, p0: Option<&[f64]>, opts: &Solv
     }
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
     for _ in 0..opts.starts {
-        let y = DVector::from_iterator(check.n(), (0..check.n()).map(|_| 0.3 * Distribution::<f64>::sample(&StandardNormal, &mut rng)));
+        let y = DVector::from_iterator(
+            check.n(),
+            (0..check.n()).map(|_| 0.3 * Distribution::<f64>::sample(&StandardNormal, &mut rng)),
+        );
         attempts.push((prob, keep_tau(&check, y)));
     }
     let mut best: Option<Solution> = None;
@@ -656,7 +684,11 @@ pub fn accept(d: &Defects, term: &Terminal) -> bool {
         AttitudeForm::Scalar => TOL_H,
         AttitudeForm::Vector => TOL_QV,
     };
-    d.pos <= 10.0 * TOL_POS && d.vel <= 10.0 * TOL_VEL && d.att <= 10.0 * att_tol && d.rate <= 10.0 * TOL_W && d.path <= 1e-2
+    d.pos <= 10.0 * TOL_POS
+        && d.vel <= 10.0 * TOL_VEL
+        && d.att <= 10.0 * att_tol
+        && d.rate <= 10.0 * TOL_W
+        && d.path <= 1e-2
 }
 
 /// Applies the plan's control at FMU time `t` (zero outside the arc).
@@ -668,4 +700,3 @@ pub fn command(par: &Parametrisation, sol: &Solution, t: f64) -> (Vector3<f64>, 
     }
     par.eval(&sol.p, tau)
 }
-

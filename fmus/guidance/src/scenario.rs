@@ -20,7 +20,13 @@ pub fn switches() -> Switches {
 pub fn spacecraft(k: usize) -> Spacecraft {
     let (_, m, [a, b, c], area, cp_z) = DEFAULT_CRAFT[k];
     let [xx, yy, zz, ..] = box_inertia(m, a, b, c);
-    Spacecraft { mass: m, inertia: Matrix3::from_diagonal(&Vector3::new(xx, yy, zz)), srp_area: area, srp_cr: 1.3, cp: Vector3::new(0.0, 0.0, cp_z) }
+    Spacecraft {
+        mass: m,
+        inertia: Matrix3::from_diagonal(&Vector3::new(xx, yy, zz)),
+        srp_area: area,
+        srp_cr: 1.3,
+        cp: Vector3::new(0.0, 0.0, cp_z),
+    }
 }
 
 /// The guidance model at `epoch` with the bundled ephemeris.
@@ -38,7 +44,11 @@ pub fn default_plant() -> Plant {
 pub fn lvlh_flipped(l: &Lvlh) -> UnitQuaternion<f64> {
     let (xl, zl) = (l.c.row(0).transpose(), l.c.row(2).transpose());
     let zb = -zl;
-    UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[xl, zb.cross(&xl), zb])))
+    UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[
+        xl,
+        zb.cross(&xl),
+        zb,
+    ])))
 }
 
 /// Target attitude whose body axes are the LVLH of `s` turned 180° about V-bar ([`lvlh_flipped`]).

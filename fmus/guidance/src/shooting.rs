@@ -54,7 +54,8 @@ fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
 fn rotate_to_body_gradient(q: &Vector4<f64>, d: &Vector3<f64>) -> Matrix3x4<f64> {
     let v = q.xyz();
     let s = q[3];
-    let dv = (v * d.transpose() - d * v.transpose()) * 2.0 + Matrix3::identity() * (2.0 * v.dot(d)) + skew(d) * (2.0 * s);
+    let dv =
+        (v * d.transpose() - d * v.transpose()) * 2.0 + Matrix3::identity() * (2.0 * v.dot(d)) + skew(d) * (2.0 * s);
     let ds = d * (2.0 * s) - v.cross(d) * 2.0;
     let mut g = Matrix3x4::zeros();
     g.fixed_columns_mut::<3>(0).copy_from(&dv);
@@ -138,7 +139,15 @@ fn renormalised(mut s: State) -> State {
 /// `par.eval(p, t − t0)`, with the sensitivities of the chaser's 13 states to `p`. `samples` are fractions of
 /// t_f in [0, 1] where states and sensitivities are also returned (from the dense output: they do not alter the
 /// integration). `tol` are the 26-state tolerances (e.g. `cislunar::plant::tolerances`). FER4BP only.
-pub fn propagate(plant: &Plant, par: &Parametrisation, p: &[f64], t0: f64, s0: &State, samples: &[f64], tol: &Tolerances<N>) -> Result<Shot, String> {
+pub fn propagate(
+    plant: &Plant,
+    par: &Parametrisation,
+    p: &[f64],
+    t0: f64,
+    s0: &State,
+    samples: &[f64],
+    tol: &Tolerances<N>,
+) -> Result<Shot, String> {
     par.validate()?;
     let n = par.n();
     if p.len() != n {
@@ -155,7 +164,9 @@ pub fn propagate(plant: &Plant, par: &Parametrisation, p: &[f64], t0: f64, s0: &
         return Err(format!("sample fraction {f} outside [0, 1]"));
     }
     plant.check_span(t0, t0 + tf).map_err(|e| e.to_string())?;
-    let chaser_plant = Plant::new(plant.model, plant.epoch, plant.ephemeris.clone(), plant.chaser, plant.chaser, plant.switches).map_err(|e| e.to_string())?;
+    let chaser_plant =
+        Plant::new(plant.model, plant.epoch, plant.ephemeris.clone(), plant.chaser, plant.chaser, plant.switches)
+            .map_err(|e| e.to_string())?;
 
     let evals = Cell::new(0usize);
     let control = |t: f64| {
@@ -216,7 +227,8 @@ pub fn propagate(plant: &Plant, par: &Parametrisation, p: &[f64], t0: f64, s0: &
                         break;
                     }
                     let y = if t == step.t1 { step.y1 } else { dense.eval(t) };
-                    found[order[next]] = Some((t, renormalised(y.fixed_rows::<N>(0).into_owned()), sensitivity(t, &y, frac)));
+                    found[order[next]] =
+                        Some((t, renormalised(y.fixed_rows::<N>(0).into_owned()), sensitivity(t, &y, frac)));
                     next += 1;
                 }
             }
@@ -231,4 +243,3 @@ pub fn propagate(plant: &Plant, par: &Parametrisation, p: &[f64], t0: f64, s0: &
         rhs_evals: evals.get(),
     })
 }
-

@@ -18,9 +18,7 @@
 //! Deterministic: no randomness, no threads. Scale variables to ~[−1, 1] and constraint rows to O(1).
 
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
-};
+use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use nalgebra::{DMatrix, DVector};
 
 /// Values and first derivatives at one point. `c_in ≤ 0` is feasible; Jacobian rows = constraints.
@@ -112,7 +110,14 @@ fn csc(m: &DMatrix<f64>, triu: bool) -> CscMatrix<f64> {
 }
 
 /// Solves the QP subproblem; `penalty = Some(ρ)` for elastic mode. `None` if clarabel fails.
-fn qp(b: &DMatrix<f64>, e: &Eval, x: &DVector<f64>, lo: &DVector<f64>, hi: &DVector<f64>, penalty: Option<f64>) -> Option<Step> {
+fn qp(
+    b: &DMatrix<f64>,
+    e: &Eval,
+    x: &DVector<f64>,
+    lo: &DVector<f64>,
+    hi: &DVector<f64>,
+    penalty: Option<f64>,
+) -> Option<Step> {
     let (n, me, mi) = (x.len(), e.c_eq.len(), e.c_in.len());
     let ns = if penalty.is_some() { 2 * me + mi } else { 0 };
     let nv = n + ns;
@@ -161,7 +166,8 @@ fn qp(b: &DMatrix<f64>, e: &Eval, x: &DVector<f64>, lo: &DVector<f64>, hi: &DVec
         .tol_gap_rel(1e-10)
         .build()
         .ok()?;
-    let mut s = DefaultSolver::new(&csc(&p, true), q.as_slice(), &csc(&a, false), rhs.as_slice(), &cones, settings).ok()?;
+    let mut s =
+        DefaultSolver::new(&csc(&p, true), q.as_slice(), &csc(&a, false), rhs.as_slice(), &cones, settings).ok()?;
     s.solve();
     if !matches!(s.solution.status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
         return None;
@@ -200,7 +206,11 @@ fn checked_eval<P: Problem>(p: &mut P, x: &DVector<f64>, count: &mut usize) -> R
     *count += 1;
     let e = p.eval(x)?;
     let finite = |v: &[f64]| v.iter().all(|v| v.is_finite());
-    if e.f.is_finite() && [e.grad.as_slice(), e.c_eq.as_slice(), e.j_eq.as_slice(), e.c_in.as_slice(), e.j_in.as_slice()].iter().all(|s| finite(s)) {
+    if e.f.is_finite()
+        && [e.grad.as_slice(), e.c_eq.as_slice(), e.j_eq.as_slice(), e.c_in.as_slice(), e.j_in.as_slice()]
+            .iter()
+            .all(|s| finite(s))
+    {
         Ok(e)
     } else {
         Err("non-finite evaluation".into())
@@ -221,9 +231,15 @@ pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Soluti
         Ok(e) => e,
         Err(msg) => {
             return Solution {
-                f: f64::INFINITY, status: Status::EvalFailed(msg), iterations: 0, evaluations: evals,
-                con_violation: f64::INFINITY, kkt: f64::INFINITY,
-                lambda_eq: DVector::zeros(0), lambda_in: DVector::zeros(0), x,
+                f: f64::INFINITY,
+                status: Status::EvalFailed(msg),
+                iterations: 0,
+                evaluations: evals,
+                con_violation: f64::INFINITY,
+                kkt: f64::INFINITY,
+                lambda_eq: DVector::zeros(0),
+                lambda_in: DVector::zeros(0),
+                x,
             }
         }
     };
@@ -232,7 +248,9 @@ pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Soluti
     let eig = ((&h0 + h0.transpose()) * 0.5).symmetric_eigen();
     let lmax = eig.eigenvalues.max();
     let floor = if lmax > 0.0 { 1e-4 * lmax } else { 1.0 };
-    let mut b = &eig.eigenvectors * DMatrix::from_diagonal(&eig.eigenvalues.map(|v| v.max(floor))) * eig.eigenvectors.transpose();
+    let mut b = &eig.eigenvectors
+        * DMatrix::from_diagonal(&eig.eigenvalues.map(|v| v.max(floor)))
+        * eig.eigenvectors.transpose();
     let (mut rho, mut kkt, mut iter) = (0.0_f64, f64::INFINITY, 0);
     let (mut lam, mut mu) = (DVector::zeros(e.c_eq.len()), DVector::zeros(e.c_in.len()));
     let status = loop {
@@ -250,7 +268,12 @@ pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Soluti
         let (m0, md) = (viol1(&e, &DVector::zeros(x.len())), viol1(&e, &st.d));
         let small_step = st.d.amax() <= opts.tol_step * (1.0 + x.amax());
         if opts.verbose {
-            eprintln!("sqp {iter:3} f {:.10e} viol {viol:.2e} kkt {kkt:.2e} |d| {:.2e} rho {rho:.2e} elastic {}", e.f, st.d.amax(), st.elastic);
+            eprintln!(
+                "sqp {iter:3} f {:.10e} viol {viol:.2e} kkt {kkt:.2e} |d| {:.2e} rho {rho:.2e} elastic {}",
+                e.f,
+                st.d.amax(),
+                st.elastic
+            );
         }
         if viol <= opts.tol_con && (kkt <= opts.tol_kkt || small_step) {
             break Status::Converged;
@@ -291,7 +314,8 @@ pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Soluti
                     // Second-order correction of a rejected full step (Maratos effect): re-solve the QP
                     // with the constraint values at x + d, i.e. constants c(x + d) − J(x)d.
                     if alpha == 1.0 && !st.elastic && evals < opts.max_eval {
-                        let soc = Eval { c_eq: &et.c_eq - &e.j_eq * &st.d, c_in: &et.c_in - &e.j_in * &st.d, ..e.clone() };
+                        let soc =
+                            Eval { c_eq: &et.c_eq - &e.j_eq * &st.d, c_in: &et.c_in - &e.j_in * &st.d, ..e.clone() };
                         if let Some(d2) = qp(&b, &soc, &x, &lo, &hi, None) {
                             let x2 = (&x + &d2.d).zip_zip_map(&lo, &hi, |x, l, h| x.max(l).min(h));
                             if let Ok(e2) = checked_eval(p, &x2, &mut evals) {
@@ -328,7 +352,14 @@ pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Soluti
         (x, e) = (xn, en);
     };
     Solution {
-        f: e.f, status, iterations: iter, evaluations: evals, con_violation: viol_inf(&e, &x, &lo, &hi), kkt,
-        lambda_eq: lam, lambda_in: mu, x,
+        f: e.f,
+        status,
+        iterations: iter,
+        evaluations: evals,
+        con_violation: viol_inf(&e, &x, &lo, &hi),
+        kkt,
+        lambda_eq: lam,
+        lambda_in: mu,
+        x,
     }
 }

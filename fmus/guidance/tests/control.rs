@@ -15,7 +15,11 @@ fn sample_p(par: &Parametrisation) -> Vec<f64> {
 
 /// Central-difference step for parameter `i`.
 fn step(par: &Parametrisation, i: usize) -> f64 {
-    if i == par.tf_index() { 1e-2 } else { 1e-6 }
+    if i == par.tf_index() {
+        1e-2
+    } else {
+        1e-6
+    }
 }
 
 fn fd<F: Fn(&[f64]) -> DVector<f64>>(f: F, p: &[f64], par: &Parametrisation) -> DMatrix<f64> {
@@ -54,7 +58,9 @@ fn default_layout_has_40_parameters_and_validation_names_fields() {
 #[test]
 fn jacobian_matches_central_differences_at_fixed_time() {
     let mut worst: f64 = 0.0;
-    for par in [Parametrisation::default(), Parametrisation { poly_degree: 3, fourier_order: 2, a_max: 0.5, alpha_max: 2.0 }] {
+    for par in
+        [Parametrisation::default(), Parametrisation { poly_degree: 3, fourier_order: 2, a_max: 0.5, alpha_max: 2.0 }]
+    {
         let p = sample_p(&par);
         for t in [0.0, 700.0, 2345.6, 3600.0] {
             let eval = |q: &[f64]| {
@@ -147,6 +153,11 @@ fn delta_v_max_u_and_bound_constraints() {
     for r in (0..c.len()).step_by(2) {
         assert!((c[r] + c[r + 1] + 2.0).abs() < 1e-14);
     }
-    let umax = c.iter().step_by(2).map(|x| x + 1.0).chain(c.iter().skip(1).step_by(2).map(|x| -(x + 1.0))).fold(0.0f64, |m, x| m.max(x.abs()));
+    let umax = c
+        .iter()
+        .step_by(2)
+        .map(|x| x + 1.0)
+        .chain(c.iter().skip(1).step_by(2).map(|x| -(x + 1.0)))
+        .fold(0.0f64, |m, x| m.max(x.abs()));
     assert!(umax <= par.max_abs_u(&p, 7) + 1e-15);
 }

@@ -10,7 +10,16 @@ use std::path::Path;
 
 /// Copies the dynamics outputs the guidance reads (target state, true relative state).
 fn feed(g: &mut Sim<GuidanceModel>, d: &Sim<DynamicsModel>) {
-    for (from, to, n) in [("target.r", "target.r", 3), ("target.v", "target.v", 3), ("target.q", "target.q", 4), ("target.w", "target.w", 3), ("rel.x", "truth.x", 3), ("rel.xdot", "truth.xdot", 3), ("rel.dq", "truth.dq", 4), ("rel.dw", "truth.dw", 3)] {
+    for (from, to, n) in [
+        ("target.r", "target.r", 3),
+        ("target.v", "target.v", 3),
+        ("target.q", "target.q", 4),
+        ("target.w", "target.w", 3),
+        ("rel.x", "truth.x", 3),
+        ("rel.xdot", "truth.xdot", 3),
+        ("rel.dq", "truth.dq", 4),
+        ("rel.dw", "truth.dw", 3),
+    ] {
         for k in 1..=n {
             g.set(&format!("{to}[{k}]"), d.get(&format!("{from}[{k}]")));
         }
@@ -34,7 +43,11 @@ fn system() -> (Sim<DynamicsModel>, Sim<GuidanceModel>) {
     // Target attitude: z_B = −R-bar, x_B = V-bar (rebuild from the LVLH outputs of a probe).
     let r: [f64; 3] = d.get_vec("target.r");
     let v: [f64; 3] = d.get_vec("target.v");
-    let q = cislunar_guidance::scenario::lvlh_flipped(&cislunar::frames::Lvlh::new(&r.into(), &v.into(), &nalgebra::Vector3::zeros()));
+    let q = cislunar_guidance::scenario::lvlh_flipped(&cislunar::frames::Lvlh::new(
+        &r.into(),
+        &v.into(),
+        &nalgebra::Vector3::zeros(),
+    ));
     let mut d = Sim::<DynamicsModel>::default();
     d.set_vec("chaser.x0_lvlh", &[-1000.0, 0.0, 0.0]).set_vec("target.q0", q.as_ref().coords.as_slice());
     d.init().unwrap();
@@ -65,11 +78,29 @@ fn closed_loop_on_truth_docks_within_tolerance() {
             vmax_fas = vmax_fas.max(nalgebra::Vector3::from(vl).norm());
         }
         if std::env::var("GUIDANCE_TRACE").is_ok() && (d.t % 100.0).abs() < 1e-9 {
-            eprintln!("t {} phase {} status {} x_lvlh {xl:?} v {vl:?} dock {:.3} solves {}", d.t, g.int("phase"), g.int("status"), g.get("dock.err_pos"), g.int("solver.solves"));
+            eprintln!(
+                "t {} phase {} status {} x_lvlh {xl:?} v {vl:?} dock {:.3} solves {}",
+                d.t,
+                g.int("phase"),
+                g.int("status"),
+                g.get("dock.err_pos"),
+                g.int("solver.solves")
+            );
         }
         if (d.t % 600.0).abs() < 1e-9 {
             let a: [f64; 3] = g.get_vec("u.a");
-            rows.push(vec![d.t, g.int("phase") as f64, g.int("status") as f64, xl[0], xl[1], xl[2], a[0], a[1], a[2], g.get("plan.dv")]);
+            rows.push(vec![
+                d.t,
+                g.int("phase") as f64,
+                g.int("status") as f64,
+                xl[0],
+                xl[1],
+                xl[2],
+                a[0],
+                a[1],
+                a[2],
+                g.get("plan.dv"),
+            ]);
         }
         for name in ["u.a", "u.alpha"] {
             let u: [f64; 3] = g.get_vec(name);
@@ -83,16 +114,27 @@ fn closed_loop_on_truth_docks_within_tolerance() {
     assert!(pos < 0.05 && vel < 0.01 && att.to_degrees() < 0.5, "docking errors {pos} m, {vel} m/s, {att} rad");
     assert!(vmax_fas <= 0.1, "speed inside the FAS {vmax_fas}");
     assert!(h_ex < 100.0, "angular momentum exchanged {h_ex}");
-    let header: Vec<String> = ["time", "phase", "status", "x_lvlh", "y_lvlh", "z_lvlh", "u.a[1]", "u.a[2]", "u.a[3]", "plan.dv"].iter().map(|s| s.to_string()).collect();
-    fmi2::testing::check_reference(&Path::new(env!("CARGO_MANIFEST_DIR")).join("reference.csv"), &header, &rows, |c, v| match c {
-        "x_lvlh" | "y_lvlh" | "z_lvlh" => 1e-3 + 1e-6 * v.abs(),
-        _ => 1e-9 + 1e-5 * v.abs(),
-    });
+    let header: Vec<String> =
+        ["time", "phase", "status", "x_lvlh", "y_lvlh", "z_lvlh", "u.a[1]", "u.a[2]", "u.a[3]", "plan.dv"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+    fmi2::testing::check_reference(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("reference.csv"),
+        &header,
+        &rows,
+        |c, v| match c {
+            "x_lvlh" | "y_lvlh" | "z_lvlh" => 1e-3 + 1e-6 * v.abs(),
+            _ => 1e-9 + 1e-5 * v.abs(),
+        },
+    );
 }
 
 #[test]
 fn model_description_is_current() {
-    fmi2::testing::check_model_description::<GuidanceModel>(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/RendezvousGuidance.xml"));
+    fmi2::testing::check_model_description::<GuidanceModel>(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/RendezvousGuidance.xml"),
+    );
 }
 
 #[test]

@@ -18,7 +18,12 @@ fn hp2() -> Vector3<f64> {
 #[test]
 fn nlp_jacobians_match_finite_differences() {
     let p = common::plant();
-    let s0 = common::state(&p, Vector3::new(3.0, -1.0, 200.0), Vector3::new(0.001, 0.0, -0.05), UnitQuaternion::from_euler_angles(0.02, -0.01, 0.03));
+    let s0 = common::state(
+        &p,
+        Vector3::new(3.0, -1.0, 200.0),
+        Vector3::new(0.001, 0.0, -0.05),
+        UnitQuaternion::from_euler_angles(0.02, -0.01, 0.03),
+    );
     let cfg = Config::default();
     for (phase, tof_free) in [(Phase::Closing, false), (Phase::Final, false), (Phase::Closing, true)] {
         let mut prob = cfg.phase_problem(phase, 0.0, &s0, 1800.0);
@@ -42,9 +47,16 @@ fn nlp_jacobians_match_finite_differences() {
             let an_eq = e.j_eq.column(k);
             let an_in = e.j_in.column(k);
             let scale = 1.0 + fd_eq.amax();
-            assert!((&an_eq - &fd_eq).amax() < 1e-4 * scale, "{phase:?} (free t_f {tof_free}) eq column {k}: {an_eq} vs {fd_eq}");
+            assert!(
+                (&an_eq - &fd_eq).amax() < 1e-4 * scale,
+                "{phase:?} (free t_f {tof_free}) eq column {k}: {an_eq} vs {fd_eq}"
+            );
             let scale = 1.0 + fd_in.amax();
-            assert!((&an_in - &fd_in).amax() < 1e-4 * scale, "{phase:?} ineq column {k}: max diff {}", (&an_in - &fd_in).amax());
+            assert!(
+                (&an_in - &fd_in).amax() < 1e-4 * scale,
+                "{phase:?} ineq column {k}: max diff {}",
+                (&an_in - &fd_in).amax()
+            );
         }
     }
 }
@@ -89,7 +101,12 @@ fn final_translation_docks_inside_the_corridor_below_the_speed_limit() {
     let p = common::plant();
     let cfg = Config::default();
     let hp3 = cfg.docking.on_axis(cfg.fas);
-    let s0 = common::state(&p, cislunar_guidance::scenario::body_to_lvlh(&hp3), Vector3::zeros(), UnitQuaternion::identity());
+    let s0 = common::state(
+        &p,
+        cislunar_guidance::scenario::body_to_lvlh(&hp3),
+        Vector3::zeros(),
+        UnitQuaternion::identity(),
+    );
     let (sol, prob) = solve(Phase::Final, &s0, 3600.0);
     assert!(sol.converged, "{sol:?}");
     let fr: Vec<f64> = (1..200).map(|k| k as f64 / 200.0).collect();

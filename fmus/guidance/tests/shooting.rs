@@ -15,8 +15,20 @@ use std::sync::Arc;
 /// Gateway-like target and a 10 t chaser.
 fn plant(switches: Switches) -> Plant {
     let eph = Arc::new(Ephemeris::from_file(&bundled_path()).unwrap());
-    let target = Spacecraft { mass: 4e5, inertia: Matrix3::from_diagonal(&Vector3::new(1.2e7, 1.1e7, 0.9e7)), srp_area: 1000.0, srp_cr: 1.3, cp: Vector3::new(0.0, 0.0, 0.1) };
-    let chaser = Spacecraft { mass: 1e4, inertia: Matrix3::from_diagonal(&Vector3::new(2.5e4, 2.0e4, 1.5e4)), srp_area: 50.0, srp_cr: 1.3, cp: Vector3::new(0.02, -0.03, 0.05) };
+    let target = Spacecraft {
+        mass: 4e5,
+        inertia: Matrix3::from_diagonal(&Vector3::new(1.2e7, 1.1e7, 0.9e7)),
+        srp_area: 1000.0,
+        srp_cr: 1.3,
+        cp: Vector3::new(0.0, 0.0, 0.1),
+    };
+    let chaser = Spacecraft {
+        mass: 1e4,
+        inertia: Matrix3::from_diagonal(&Vector3::new(2.5e4, 2.0e4, 1.5e4)),
+        srp_area: 50.0,
+        srp_cr: 1.3,
+        cp: Vector3::new(0.02, -0.03, 0.05),
+    };
     Plant::new(Model::Fer4bp, DEFAULT_EPOCH, eph, target, chaser, switches).unwrap()
 }
 
@@ -99,7 +111,8 @@ fn uncontrolled_shot_equals_plant_propagation() {
     p[par.tf_index()] = 3600.0;
     let s0 = start(&pl);
     let shot = propagate(&pl, &par, &p, 0.0, &s0, &[], &tight()).unwrap();
-    let reference = pl.propagate(&mut Dop853::new(tight()), 0.0, &s0, 3600.0, &Control::default(), &Control::default()).unwrap();
+    let reference =
+        pl.propagate(&mut Dop853::new(tight()), 0.0, &s0, 3600.0, &Control::default(), &Control::default()).unwrap();
     let dx = (shot.s_f.fixed_rows::<3>(idx::X) - reference.fixed_rows::<3>(idx::X)).norm();
     let dq = (shot.s_f.fixed_rows::<4>(idx::Q_C) - reference.fixed_rows::<4>(idx::Q_C)).amax();
     println!("p = 0 vs Plant::propagate: |Δx| = {dx:.2e} m, |Δq_C| = {dq:.2e}");
@@ -129,7 +142,8 @@ fn sensitivities_match_central_differences_of_the_shot() {
         fd_f.set_column(i, &((chaser13(&a.s_f) - chaser13(&b.s_f)) / (2.0 * h)).column(0));
         fd_half.set_column(i, &((chaser13(&a.samples[0].1) - chaser13(&b.samples[0].1)) / (2.0 * h)).column(0));
     }
-    let ((e_f, z_f), (e_half, z_half)) = (compare(&shot.sens_f, &fd_f, &steps), compare(&shot.samples[0].2, &fd_half, &steps));
+    let ((e_f, z_f), (e_half, z_half)) =
+        (compare(&shot.sens_f, &fd_f, &steps), compare(&shot.samples[0].2, &fd_half, &steps));
     let tf = par.tf_index();
     let e_tf = (shot.sens_f.column(tf) - fd_f.column(tf)).amax() / fd_f.column(tf).amax();
     println!("sens_f vs FD: worst block-relative {e_f:.2e} (t_f column {e_tf:.2e}); sample at t_f/2: {e_half:.2e}");
@@ -176,7 +190,10 @@ fn one_hour_shot_cost() {
     let par = Parametrisation::default();
     let p = sample_p(&par);
     let s0 = start(&pl);
-    for (name, tol) in [("guidance (rtol 1e-11; 1e-5 m, 1e-8 m/s)", tolerances(1e-11, [1e-5, 1e-8, 1e-12, 1e-13])), ("tight (rtol 1e-13; 1e-7 m, 1e-10 m/s)", tight())] {
+    for (name, tol) in [
+        ("guidance (rtol 1e-11; 1e-5 m, 1e-8 m/s)", tolerances(1e-11, [1e-5, 1e-8, 1e-12, 1e-13])),
+        ("tight (rtol 1e-13; 1e-7 m, 1e-10 m/s)", tight()),
+    ] {
         let clock = std::time::Instant::now();
         let shot = propagate(&pl, &par, &p, 0.0, &s0, &[0.25, 0.5, 0.75], &tol).unwrap();
         println!("1 h shot, {name}: {} rhs evaluations, {:.1} ms", shot.rhs_evals, clock.elapsed().as_secs_f64() * 1e3);

@@ -47,7 +47,16 @@ fn ev(f: f64, grad: DVector<f64>, c_eq: Vec<f64>, j_eq: Vec<Vec<f64>>, c_in: Vec
 fn run(p: &mut Fns, x0: DVector<f64>) -> Solution {
     let opts = Options { verbose: std::env::var_os("SQP_VERBOSE").is_some(), ..Options::default() };
     let s = solve(p, &x0, &opts);
-    eprintln!("{:?} it {} ev {} f {:.12} viol {:.1e} kkt {:.1e} x {:?}", s.status, s.iterations, s.evaluations, s.f, s.con_violation, s.kkt, &s.x.as_slice()[..s.x.len().min(4)]);
+    eprintln!(
+        "{:?} it {} ev {} f {:.12} viol {:.1e} kkt {:.1e} x {:?}",
+        s.status,
+        s.iterations,
+        s.evaluations,
+        s.f,
+        s.con_violation,
+        s.kkt,
+        &s.x.as_slice()[..s.x.len().min(4)]
+    );
     s
 }
 
@@ -67,7 +76,14 @@ fn toy() -> Fns {
         hi: v(&[10.0, 10.0]),
         eval: |x| {
             let (a, b) = (x[0], x[1]);
-            Ok(ev(a * a + b * b, v(&[2.0 * a, 2.0 * b]), vec![a + b - 1.0], vec![vec![1.0, 1.0]], vec![-2.0 - a * b], vec![vec![-b, -a]]))
+            Ok(ev(
+                a * a + b * b,
+                v(&[2.0 * a, 2.0 * b]),
+                vec![a + b - 1.0],
+                vec![vec![1.0, 1.0]],
+                vec![-2.0 - a * b],
+                vec![vec![-b, -a]],
+            ))
         },
         h0: |_| DMatrix::identity(2, 2) * 2.0,
     }
@@ -136,7 +152,16 @@ fn hs006() {
     let mut p = Fns {
         lo: DVector::from_element(2, -INF),
         hi: DVector::from_element(2, INF),
-        eval: |x| Ok(ev((1.0 - x[0]).powi(2), v(&[2.0 * (x[0] - 1.0), 0.0]), vec![10.0 * (x[1] - x[0] * x[0])], vec![vec![-20.0 * x[0], 10.0]], vec![], vec![])),
+        eval: |x| {
+            Ok(ev(
+                (1.0 - x[0]).powi(2),
+                v(&[2.0 * (x[0] - 1.0), 0.0]),
+                vec![10.0 * (x[1] - x[0] * x[0])],
+                vec![vec![-20.0 * x[0], 10.0]],
+                vec![],
+                vec![],
+            ))
+        },
         h0: |_| DMatrix::from_diagonal(&v(&[2.0, 0.0])),
     };
     let s = run(&mut p, v(&[-1.2, 1.0]));
@@ -174,7 +199,16 @@ fn infeasible_linearisation_elastic_mode() {
     let mut p = Fns {
         lo: v(&[-INF]),
         hi: v(&[INF]),
-        eval: |x| Ok(ev((x[0] - 1.0).powi(2), v(&[2.0 * (x[0] - 1.0)]), vec![x[0] * x[0] - 4.0], vec![vec![2.0 * x[0]]], vec![x[0] + 1.0], vec![vec![1.0]])),
+        eval: |x| {
+            Ok(ev(
+                (x[0] - 1.0).powi(2),
+                v(&[2.0 * (x[0] - 1.0)]),
+                vec![x[0] * x[0] - 4.0],
+                vec![vec![2.0 * x[0]]],
+                vec![x[0] + 1.0],
+                vec![vec![1.0]],
+            ))
+        },
         h0: |_| DMatrix::from_element(1, 1, 2.0),
     };
     let s = run(&mut p, v(&[0.1]));
@@ -187,7 +221,9 @@ fn truly_infeasible() {
     let mut p = Fns {
         lo: v(&[-10.0]),
         hi: v(&[10.0]),
-        eval: |x| Ok(ev(x[0] * x[0], v(&[2.0 * x[0]]), vec![], vec![], vec![1.0 - x[0], x[0]], vec![vec![-1.0], vec![1.0]])),
+        eval: |x| {
+            Ok(ev(x[0] * x[0], v(&[2.0 * x[0]]), vec![], vec![], vec![1.0 - x[0], x[0]], vec![vec![-1.0], vec![1.0]]))
+        },
         h0: |_| DMatrix::from_element(1, 1, 2.0),
     };
     let s = run(&mut p, v(&[3.0]));
@@ -207,7 +243,14 @@ fn eval_errors_shrink_the_step() {
             if x[0] > 3.0 {
                 return Err("integrator failed".into());
             }
-            Ok(ev((x[0] - 2.0).powi(2) + (x[1] - 1.0).powi(2), v(&[2.0 * (x[0] - 2.0), 2.0 * (x[1] - 1.0)]), vec![], vec![], vec![x[0] + x[1] - 2.5], vec![vec![1.0, 1.0]]))
+            Ok(ev(
+                (x[0] - 2.0).powi(2) + (x[1] - 1.0).powi(2),
+                v(&[2.0 * (x[0] - 2.0), 2.0 * (x[1] - 1.0)]),
+                vec![],
+                vec![],
+                vec![x[0] + x[1] - 2.5],
+                vec![vec![1.0, 1.0]],
+            ))
         },
         h0: |_| DMatrix::identity(2, 2) * 0.1,
     };
@@ -230,7 +273,14 @@ fn paper_sized_qp() {
             let a = DMatrix::from_fn(10, 40, |i, j| ((i * j + 1) as f64).cos());
             let g = DMatrix::from_fn(200, 40, |k, j| (k as f64 + 0.3 * j as f64).sin());
             let r = x - &t;
-            Ok(Eval { f: 0.5 * r.norm_squared(), grad: r, c_eq: &a * x - DVector::from_element(10, 0.1), j_eq: a, c_in: &g * x - DVector::from_element(200, 1.0), j_in: g })
+            Ok(Eval {
+                f: 0.5 * r.norm_squared(),
+                grad: r,
+                c_eq: &a * x - DVector::from_element(10, 0.1),
+                j_eq: a,
+                c_in: &g * x - DVector::from_element(200, 1.0),
+                j_in: g,
+            })
         },
         h0: |_| DMatrix::identity(40, 40),
     };
@@ -251,7 +301,14 @@ fn maratos_example() {
         hi: DVector::from_element(2, INF),
         eval: |x| {
             let c = x[0] * x[0] + x[1] * x[1] - 1.0;
-            Ok(ev(2.0 * c - x[0], v(&[4.0 * x[0] - 1.0, 4.0 * x[1]]), vec![c], vec![vec![2.0 * x[0], 2.0 * x[1]]], vec![], vec![]))
+            Ok(ev(
+                2.0 * c - x[0],
+                v(&[4.0 * x[0] - 1.0, 4.0 * x[1]]),
+                vec![c],
+                vec![vec![2.0 * x[0], 2.0 * x[1]]],
+                vec![],
+                vec![],
+            ))
         },
         h0: |_| DMatrix::identity(2, 2) * 4.0,
     };

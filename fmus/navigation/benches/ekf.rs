@@ -9,12 +9,42 @@ use std::hint::black_box;
 fn bench(c: &mut Criterion) {
     let i_c = Matrix3::from_diagonal(&Vector3::new(3.75e4, 3.75e4, 1.5e4));
     let i_t = Matrix3::from_diagonal(&Vector3::new(1.3867e6, 1.3867e6, 1.0667e5));
-    let rig = StereoRig { f_px: 0.03 / 5.5e-6, c: [1024.0; 2], size: [2048.0; 2], baseline: 1.0, mount_q: UnitQuaternion::identity(), mount_r: Vector3::zeros(), fov_limit: true };
-    let m = FilterModel { rig, markers: random_markers(25, 1, PAPER_BOX.0, PAPER_BOX.1), i_c_inv: i_c.try_inverse().unwrap(), i_t_inv: i_t.try_inverse().unwrap(), i_c, i_t, sigma_pix: 1.0, q_acc: 7e-14, q_alpha: 3e-17, gate: 18.47 };
+    let rig = StereoRig {
+        f_px: 0.03 / 5.5e-6,
+        c: [1024.0; 2],
+        size: [2048.0; 2],
+        baseline: 1.0,
+        mount_q: UnitQuaternion::identity(),
+        mount_r: Vector3::zeros(),
+        fov_limit: true,
+    };
+    let m = FilterModel {
+        rig,
+        markers: random_markers(25, 1, PAPER_BOX.0, PAPER_BOX.1),
+        i_c_inv: i_c.try_inverse().unwrap(),
+        i_t_inv: i_t.try_inverse().unwrap(),
+        i_c,
+        i_t,
+        sigma_pix: 1.0,
+        q_acc: 7e-14,
+        q_alpha: 3e-17,
+        gate: 18.47,
+    };
     let q_c = UnitQuaternion::from_euler_angles(0.3, -0.2, 0.8);
-    let ob = Onboard { q_c, w_c: Vector3::new(1e-4, -2e-4, 5e-5), xi: xi(&Vector3::new(3e6, -1e7, -6.9e7), &Vector3::new(-3.2e8, -2e8, -5e7)), a_c: Vector3::zeros() };
+    let ob = Onboard {
+        q_c,
+        w_c: Vector3::new(1e-4, -2e-4, 5e-5),
+        xi: xi(&Vector3::new(3e6, -1e7, -6.9e7), &Vector3::new(-3.2e8, -2e8, -5e7)),
+        a_c: Vector3::zeros(),
+    };
     let x = -(q_c * Vector3::new(0.2, -0.1, 50.0));
-    let e0 = Estimate { x, v: Vector3::zeros(), dq: UnitQuaternion::from_euler_angles(0.01, 0.0, -0.01), dw: Vector3::zeros(), p: Mat12::identity() * 1e-4 };
+    let e0 = Estimate {
+        x,
+        v: Vector3::zeros(),
+        dq: UnitQuaternion::from_euler_angles(0.01, 0.0, -0.01),
+        dw: Vector3::zeros(),
+        p: Mat12::identity() * 1e-4,
+    };
     // Measurements of a truth close to the estimate (all 25 accepted).
     let a_ci = q_c.inverse().to_rotation_matrix().into_inner();
     let mut truth = e0.clone();

@@ -45,7 +45,17 @@ pub fn xi(r_t: &Vector3<f64>, earth_r: &Vector3<f64>) -> Matrix3<f64> {
 /// Eq. (12): relative angular acceleration in chaser axes, written term by term as printed, with `r` = R_TC and
 /// the torques n_C (chaser axes) and n_T (target axes).
 #[allow(clippy::too_many_arguments)]
-pub fn eq12(r: &Matrix3<f64>, dw: &Vector3<f64>, w_t: &Vector3<f64>, i_c: &Matrix3<f64>, i_c_inv: &Matrix3<f64>, i_t: &Matrix3<f64>, i_t_inv: &Matrix3<f64>, n_c: &Vector3<f64>, n_t: &Vector3<f64>) -> Vector3<f64> {
+pub fn eq12(
+    r: &Matrix3<f64>,
+    dw: &Vector3<f64>,
+    w_t: &Vector3<f64>,
+    i_c: &Matrix3<f64>,
+    i_c_inv: &Matrix3<f64>,
+    i_t: &Matrix3<f64>,
+    i_t_inv: &Matrix3<f64>,
+    n_c: &Vector3<f64>,
+    n_t: &Vector3<f64>,
+) -> Vector3<f64> {
     let rw = r * w_t;
     let d = r.transpose() * i_c * r - i_t;
     let brace = -dw.cross(&(i_c * dw)) - dw.cross(&(i_c * rw)) + i_c * dw.cross(&rw) - rw.cross(&(i_c * dw)) + n_c
@@ -139,7 +149,13 @@ impl FilterModel {
 
     /// One RK4 step of the rotational state (δq, δω) together with its 6×6 error-state transition matrix
     /// (Φ̇ = F Φ, F from [`Self::rot_jacobian`] at each stage).
-    fn rot_step(&self, dq: &UnitQuaternion<f64>, dw: &Vector3<f64>, w_c: &Vector3<f64>, dt: f64) -> (UnitQuaternion<f64>, Vector3<f64>, Mat6) {
+    fn rot_step(
+        &self,
+        dq: &UnitQuaternion<f64>,
+        dw: &Vector3<f64>,
+        w_c: &Vector3<f64>,
+        dt: f64,
+    ) -> (UnitQuaternion<f64>, Vector3<f64>, Mat6) {
         let rhs = |q: &Vector4<f64>, w: &Vector3<f64>, phi: &Mat6| {
             let uq = cislunar::attitude::from_xyzw(q);
             (cislunar::attitude::quaternion_rate(q, w), self.dw_rate(&uq, w, w_c), self.rot_jacobian(&uq, w, w_c) * phi)
@@ -203,7 +219,12 @@ impl FilterModel {
 
     /// Predicted measurement of marker `i` and its 4×12 Jacobian, or `None` if the marker is predicted behind
     /// the camera.
-    pub fn predict_marker(&self, e: &Estimate, a_ci: &Matrix3<f64>, i: usize) -> Option<([f64; 4], SMatrix<f64, 4, 12>)> {
+    pub fn predict_marker(
+        &self,
+        e: &Estimate,
+        a_ci: &Matrix3<f64>,
+        i: usize,
+    ) -> Option<([f64; 4], SMatrix<f64, 4, 12>)> {
         let r_tc = cislunar::relative::target_to_chaser(&e.dq);
         let rp = r_tc * self.markers[i];
         let rho = rp - a_ci * e.x;
@@ -349,13 +370,24 @@ mod tests {
     fn estimate(q_c: &UnitQuaternion<f64>) -> Estimate {
         let dq = UnitQuaternion::from_euler_angles(0.2, -0.1, 0.4);
         let x = -(q_c * Vector3::new(0.4, -0.2, 30.0));
-        Estimate { x, v: Vector3::new(0.01, -0.02, 0.05), dq, dw: Vector3::new(0.02, -0.015, 0.01), p: Mat12::identity() * 1e-3 }
+        Estimate {
+            x,
+            v: Vector3::new(0.01, -0.02, 0.05),
+            dq,
+            dw: Vector3::new(0.02, -0.015, 0.01),
+            p: Mat12::identity() * 1e-3,
+        }
     }
 
     fn onboard() -> Onboard {
         let r_t = Vector3::new(3.0e6, -1.0e7, -6.9e7);
         let earth = Vector3::new(-3.2e8, -2.0e8, -0.5e8);
-        Onboard { q_c: UnitQuaternion::from_euler_angles(-0.3, 0.6, 1.1), w_c: Vector3::new(0.03, -0.01, 0.02), xi: xi(&r_t, &earth), a_c: Vector3::zeros() }
+        Onboard {
+            q_c: UnitQuaternion::from_euler_angles(-0.3, 0.6, 1.1),
+            w_c: Vector3::new(0.03, -0.01, 0.02),
+            xi: xi(&r_t, &earth),
+            a_c: Vector3::zeros(),
+        }
     }
 
     /// Applies an error-state perturbation to an estimate (the inverse of [`Estimate::error`]).
@@ -419,7 +451,9 @@ mod tests {
         let mut samples = vec![dw_of(&q_t, &q_c, &w_t, &w_c)];
         let mut at_mid = None;
         for step in 0..2 {
-            let f = |q: &Vector4<f64>, w: &Vector3<f64>, j: &Matrix3<f64>, ji: &Matrix3<f64>| (quaternion_rate(q, w), euler_rate(j, ji, w, &z));
+            let f = |q: &Vector4<f64>, w: &Vector3<f64>, j: &Matrix3<f64>, ji: &Matrix3<f64>| {
+                (quaternion_rate(q, w), euler_rate(j, ji, w, &z))
+            };
             for (q, w, j, ji) in [(&mut q_t, &mut w_t, m.i_t, m.i_t_inv), (&mut q_c, &mut w_c, m.i_c, m.i_c_inv)] {
                 let (a1, b1) = f(q, w, &j, &ji);
                 let (a2, b2) = f(&(*q + a1 * h / 2.0), &(*w + b1 * h / 2.0), &j, &ji);
@@ -542,7 +576,12 @@ mod tests {
         assert!((rep.nis - direct).abs() < 1e-6 * direct, "{} vs {direct}", rep.nis);
         let dx = e0.error(&e.x, &e.v, &e.dq, &e.dw);
         for r in 0..12 {
-            assert!((dx[r] - dx_direct[r]).abs() < 1e-9 * (1.0 + dx_direct.amax()), "row {r}: {} vs {}", dx[r], dx_direct[r]);
+            assert!(
+                (dx[r] - dx_direct[r]).abs() < 1e-9 * (1.0 + dx_direct.amax()),
+                "row {r}: {} vs {}",
+                dx[r],
+                dx_direct[r]
+            );
         }
     }
 }

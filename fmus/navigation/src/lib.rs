@@ -69,40 +69,90 @@ pub const P0_PAPER: [f64; 4] = [1.0, 0.1, 1e-5, 0.1 * (std::f64::consts::PI / 18
 fn table() -> (Layout, Vec<Variable>) {
     let mut t = TableBuilder::new();
     let rig = params::declare(&mut t);
-    let sigma_pix = t.param_real("sigma_pix", 1.0, Some("px"), "pixel noise sigma of the measurement model (R = sigma^2 I)");
+    let sigma_pix =
+        t.param_real("sigma_pix", 1.0, Some("px"), "pixel noise sigma of the measurement model (R = sigma^2 I)");
     let rate = t.param_real("rate", 1.0, Some("Hz"), "filter rate: predict/update at t = k / rate");
     let var = [
         t.param_reals("P0.var_x", [P0_PAPER[0]; 3], Some("m2"), "initial variance of x (eq. 33)"),
         t.param_reals("P0.var_xdot", [P0_PAPER[1]; 3], Some("m2/s2"), "initial variance of xdot (eq. 33)"),
-        t.param_reals("P0.var_q", [P0_PAPER[2]; 3], None, "initial variance of the vector part of dq (eq. 33); attitude-error variance is 4x this"),
-        t.param_reals("P0.var_w", [P0_PAPER[3]; 3], Some("rad2/s2"), "initial variance of dw_C (eq. 33: 0.1 (deg/s)^2)"),
+        t.param_reals(
+            "P0.var_q",
+            [P0_PAPER[2]; 3],
+            None,
+            "initial variance of the vector part of dq (eq. 33); attitude-error variance is 4x this",
+        ),
+        t.param_reals(
+            "P0.var_w",
+            [P0_PAPER[3]; 3],
+            Some("rad2/s2"),
+            "initial variance of dw_C (eq. 33: 0.1 (deg/s)^2)",
+        ),
     ];
     let q_acc = t.param_real("Q.acc", 7e-14, Some("m2/s3"), "process noise: white relative acceleration PSD");
-    let q_alpha = t.param_real("Q.alpha", 3e-17, Some("rad2/s3"), "process noise: white relative angular acceleration PSD");
-    let gate = t.param_real("gate.chi2", 18.47, None, "chi-square gate on a marker's 4-dof normalised innovation (18.47 = 99.9 %)");
+    let q_alpha =
+        t.param_real("Q.alpha", 3e-17, Some("rad2/s3"), "process noise: white relative angular acceleration PSD");
+    let gate = t.param_real(
+        "gate.chi2",
+        18.47,
+        None,
+        "chi-square gate on a marker's 4-dof normalised innovation (18.47 = 99.9 %)",
+    );
     let inertia = ["chaser", "target"].map(|who| {
-        let d = if who == "chaser" { box_inertia(10_000.0, 3.0, 3.0, 6.0) } else { box_inertia(40_000.0, 4.0, 4.0, 20.0) };
+        let d =
+            if who == "chaser" { box_inertia(10_000.0, 3.0, 3.0, 6.0) } else { box_inertia(40_000.0, 4.0, 4.0, 20.0) };
         let names = ["xx", "yy", "zz", "xy", "xz", "yz"];
-        std::array::from_fn(|k| t.param_real(&format!("{who}.inertia.{}", names[k]), d[k], Some("kg.m2"), "inertia tensor used by eq. (12), body axes"))
+        std::array::from_fn(|k| {
+            t.param_real(
+                &format!("{who}.inertia.{}", names[k]),
+                d[k],
+                Some("kg.m2"),
+                "inertia tensor used by eq. (12), body axes",
+            )
+        })
     });
-    let init_x = t.param_reals("init.x", [0.0, 0.0, -200.0], Some("m"), "initial estimate of x = r_C - r_T, inertial axes");
+    let init_x =
+        t.param_reals("init.x", [0.0, 0.0, -200.0], Some("m"), "initial estimate of x = r_C - r_T, inertial axes");
     let init_v = t.param_reals("init.xdot", [0.0; 3], Some("m/s"), "initial estimate of xdot");
-    let init_dq = t.param_reals("init.dq", [0.0, 0.0, 0.0, 1.0], None, "initial estimate of dq = q_T^-1 q_C, scalar last");
+    let init_dq =
+        t.param_reals("init.dq", [0.0, 0.0, 0.0, 1.0], None, "initial estimate of dq = q_T^-1 q_C, scalar last");
     let init_dw = t.param_reals("init.dw", [0.0; 3], Some("rad/s"), "initial estimate of dw_C");
     let meas_t = t.input_real("meas.t", -1.0, Some("s"), "time tag of the camera measurement");
     let meas = (1..=MAX_MARKERS)
         .map(|i| {
             (
-                std::array::from_fn(|k| t.input_real(&format!("meas[{i}].{}", PIXEL_NAMES[k]), 0.0, Some("px"), "camera pixel coordinate of the marker")),
+                std::array::from_fn(|k| {
+                    t.input_real(
+                        &format!("meas[{i}].{}", PIXEL_NAMES[k]),
+                        0.0,
+                        Some("px"),
+                        "camera pixel coordinate of the marker",
+                    )
+                }),
                 t.input_boolean(&format!("meas[{i}].valid"), false, "the camera reports the marker as valid"),
             )
         })
         .collect();
-    let chaser_q = t.input_reals("chaser.q", [0.0, 0.0, 0.0, 1.0], None, "onboard chaser attitude q_IC (attitude determination)");
+    let chaser_q =
+        t.input_reals("chaser.q", [0.0, 0.0, 0.0, 1.0], None, "onboard chaser attitude q_IC (attitude determination)");
     let chaser_w = t.input_reals("chaser.w", [0.0; 3], Some("rad/s"), "onboard chaser body rate (gyro)");
-    let u_a = t.input_reals("u.a", [0.0; 3], Some("m/s2"), "commanded chaser acceleration, MCI: the known control of the prediction (eq. 15)");
-    let target_r = t.input_reals("target.r", [0.0, 0.0, -7.0e7], Some("m"), "onboard target position relative to the Moon, MCI (orbit knowledge, eq. 14)");
-    let earth_r = t.input_reals("earth.r", [-3.844e8, 0.0, 0.0], Some("m"), "Earth position relative to the Moon, MCI (ephemeris, eq. 14)");
+    let u_a = t.input_reals(
+        "u.a",
+        [0.0; 3],
+        Some("m/s2"),
+        "commanded chaser acceleration, MCI: the known control of the prediction (eq. 15)",
+    );
+    let target_r = t.input_reals(
+        "target.r",
+        [0.0, 0.0, -7.0e7],
+        Some("m"),
+        "onboard target position relative to the Moon, MCI (orbit knowledge, eq. 14)",
+    );
+    let earth_r = t.input_reals(
+        "earth.r",
+        [-3.844e8, 0.0, 0.0],
+        Some("m"),
+        "Earth position relative to the Moon, MCI (ephemeris, eq. 14)",
+    );
     let truth_x = t.input_reals("truth.x", [0.0; 3], Some("m"), "evaluation only: true x (for err.rho, nees)");
     let truth_v = t.input_reals("truth.xdot", [0.0; 3], Some("m/s"), "evaluation only: true xdot");
     let truth_dq = t.input_reals("truth.dq", [0.0, 0.0, 0.0, 1.0], None, "evaluation only: true dq");
@@ -114,7 +164,11 @@ fn table() -> (Layout, Vec<Variable>) {
     let sig = [
         t.output_reals("sigma.x", Some("m"), "1-sigma of x"),
         t.output_reals("sigma.xdot", Some("m/s"), "1-sigma of xdot"),
-        t.output_reals("sigma.theta", Some("rad"), "1-sigma of the attitude error angle about each chaser axis (sigma of dq[i] = half of it)"),
+        t.output_reals(
+            "sigma.theta",
+            Some("rad"),
+            "1-sigma of the attitude error angle about each chaser axis (sigma of dq[i] = half of it)",
+        ),
         t.output_reals("sigma.dw", Some("rad/s"), "1-sigma of dw_C"),
     ];
     let nis = t.output_real("nis", None, "normalised innovation squared of the last update");
@@ -122,12 +176,52 @@ fn table() -> (Layout, Vec<Variable>) {
     let used = t.output_integer("markers.used", "markers used in the last update");
     let gated = t.output_integer("markers.gated", "markers rejected by the chi-square gate in the last update");
     let invalid = t.output_integer("markers.invalid", "markers not valid or not finite in the last measurement");
-    let update_t = t.output_real("update.t", Some("s"), "time of the last filter step with a measurement (-1 before the first)");
+    let update_t =
+        t.output_real("update.t", Some("s"), "time of the last filter step with a measurement (-1 before the first)");
     let err_rho = t.output_real("err.rho", Some("m"), "eq. (31): |truth.x - est.x|");
     let err_theta = t.output_real("err.theta", Some("rad"), "eq. (32): 2 atan2(|q_v|, |q_w|) of truth.dq est.dq^-1");
-    let nees = t.output_real("nees", None, "normalised estimation error squared (12 dof, multiplicative attitude error)");
+    let nees =
+        t.output_real("nees", None, "normalised estimation error squared (12 dof, multiplicative attitude error)");
     (
-        Layout { rig, sigma_pix, rate, var, q_acc, q_alpha, gate, inertia, init_x, init_v, init_dq, init_dw, meas_t, meas, chaser_q, chaser_w, u_a, target_r, earth_r, truth_x, truth_v, truth_dq, truth_dw, est_x, est_v, est_dq, est_dw, sig, nis, nis_dof, used, gated, invalid, update_t, err_rho, err_theta, nees },
+        Layout {
+            rig,
+            sigma_pix,
+            rate,
+            var,
+            q_acc,
+            q_alpha,
+            gate,
+            inertia,
+            init_x,
+            init_v,
+            init_dq,
+            init_dw,
+            meas_t,
+            meas,
+            chaser_q,
+            chaser_w,
+            u_a,
+            target_r,
+            earth_r,
+            truth_x,
+            truth_v,
+            truth_dq,
+            truth_dw,
+            est_x,
+            est_v,
+            est_dq,
+            est_dw,
+            sig,
+            nis,
+            nis_dof,
+            used,
+            gated,
+            invalid,
+            update_t,
+            err_rho,
+            err_theta,
+            nees,
+        },
         t.finish(),
     )
 }
@@ -187,7 +281,9 @@ impl NavigationModel {
         let r_t = Vector3::from(finite(v, &l.target_r, "target.r")?);
         let e_r = Vector3::from(finite(v, &l.earth_r, "earth.r")?);
         if !(r_t.norm() > cislunar::constants::R_MOON && (r_t - e_r).norm() > cislunar::constants::R_EARTH) {
-            return Err(FmuError::Discard(format!("inputs target.r = {r_t:?}, earth.r = {e_r:?}: the target must lie outside the Moon and the Earth")));
+            return Err(FmuError::Discard(format!(
+                "inputs target.r = {r_t:?}, earth.r = {e_r:?}: the target must lie outside the Moon and the Earth"
+            )));
         }
         let a_c = Vector3::from(finite(v, &l.u_a, "u.a")?);
         Ok(Onboard { q_c, w_c, xi: ekf::xi(&r_t, &e_r), a_c })
@@ -250,7 +346,17 @@ impl FmuModel for NavigationModel {
     }
 
     fn new(_resources: Option<std::path::PathBuf>) -> Self {
-        Self { layout: layout(), model: None, est: None, rate: 1.0, t: 0.0, k: 0, last_tag: None, report: UpdateReport::default(), update_t: -1.0 }
+        Self {
+            layout: layout(),
+            model: None,
+            est: None,
+            rate: 1.0,
+            t: 0.0,
+            k: 0,
+            last_tag: None,
+            report: UpdateReport::default(),
+            update_t: -1.0,
+        }
     }
 
     fn initialize(&mut self, v: &mut Values, _ctx: &mut Context) -> Result<(), FmuError> {
@@ -259,14 +365,22 @@ impl FmuModel for NavigationModel {
         let markers = l.rig.markers(v)?;
         let positive = |vr: usize, name: &str| {
             let x = v.real(vr);
-            if x > 0.0 && x.is_finite() { Ok(x) } else { Err(error(format!("{name} = {x}: must be finite and > 0"))) }
+            if x > 0.0 && x.is_finite() {
+                Ok(x)
+            } else {
+                Err(error(format!("{name} = {x}: must be finite and > 0")))
+            }
         };
         let sigma_pix = positive(l.sigma_pix, "sigma_pix")?;
         let rate = positive(l.rate, "rate")?;
         let gate = positive(l.gate, "gate.chi2")?;
         let nonneg = |vr: usize, name: &str| {
             let x = v.real(vr);
-            if x >= 0.0 && x.is_finite() { Ok(x) } else { Err(error(format!("{name} = {x}: must be finite and >= 0"))) }
+            if x >= 0.0 && x.is_finite() {
+                Ok(x)
+            } else {
+                Err(error(format!("{name} = {x}: must be finite and >= 0")))
+            }
         };
         let q_acc = nonneg(l.q_acc, "Q.acc")?;
         let q_alpha = nonneg(l.q_alpha, "Q.alpha")?;
@@ -284,10 +398,20 @@ impl FmuModel for NavigationModel {
         }
         let vec3 = |vrs: &[usize; 3], name: &str| {
             let x = v.reals(vrs);
-            if x.iter().all(|c| c.is_finite()) { Ok(Vector3::from(x)) } else { Err(error(format!("{name} = {x:?}: must be finite"))) }
+            if x.iter().all(|c| c.is_finite()) {
+                Ok(Vector3::from(x))
+            } else {
+                Err(error(format!("{name} = {x:?}: must be finite")))
+            }
         };
         let dq = params::unit_quaternion(v.reals(&l.init_dq), "init.dq").map_err(error)?;
-        self.est = Some(Estimate { x: vec3(&l.init_x, "init.x")?, v: vec3(&l.init_v, "init.xdot")?, dq, dw: vec3(&l.init_dw, "init.dw")?, p });
+        self.est = Some(Estimate {
+            x: vec3(&l.init_x, "init.x")?,
+            v: vec3(&l.init_v, "init.xdot")?,
+            dq,
+            dw: vec3(&l.init_dw, "init.dw")?,
+            p,
+        });
         self.model = Some(FilterModel { rig, markers, i_c, i_t, i_c_inv, i_t_inv, sigma_pix, q_acc, q_alpha, gate });
         self.rate = rate;
         self.t = 0.0;

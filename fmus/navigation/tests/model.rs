@@ -44,7 +44,12 @@ struct Sim {
 
 impl Sim {
     fn new() -> Self {
-        Self { vars: NavigationModel::variables(), v: Values::start::<NavigationModel>(), m: NavigationModel::new(None), t: 0.0 }
+        Self {
+            vars: NavigationModel::variables(),
+            v: Values::start::<NavigationModel>(),
+            m: NavigationModel::new(None),
+            t: 0.0,
+        }
     }
     fn set(&mut self, name: &str, x: f64) -> &mut Self {
         let i = vr(&self.vars, name);
@@ -92,7 +97,15 @@ impl Sim {
 }
 
 fn rig() -> StereoRig {
-    StereoRig { f_px: 0.03 / 5.5e-6, c: [1024.0, 1024.0], size: [2048.0, 2048.0], baseline: 1.0, mount_q: UnitQuaternion::identity(), mount_r: Vector3::zeros(), fov_limit: true }
+    StereoRig {
+        f_px: 0.03 / 5.5e-6,
+        c: [1024.0, 1024.0],
+        size: [2048.0, 2048.0],
+        baseline: 1.0,
+        mount_q: UnitQuaternion::identity(),
+        mount_r: Vector3::zeros(),
+        fov_limit: true,
+    }
 }
 
 /// The noisy measurement of the 25 default markers (markers.seed = 1) at time t.
@@ -122,7 +135,11 @@ fn started(truth: &Truth) -> Sim {
 }
 
 fn all_finite(s: &Sim) -> bool {
-    s.vars.iter().enumerate().filter(|(_, v)| v.ty == fmi2::VarType::Real && !v.name.starts_with("marker[") && !v.name.starts_with("meas[")).all(|(i, _)| s.v.real(i).is_finite())
+    s.vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.ty == fmi2::VarType::Real && !v.name.starts_with("marker[") && !v.name.starts_with("meas["))
+        .all(|(i, _)| s.v.real(i).is_finite())
 }
 
 #[test]
@@ -132,7 +149,10 @@ fn table_passes_the_layer_checks() {
 
 #[test]
 fn checked_in_model_description_is_current() {
-    fmi2::testing::check_model_description::<NavigationModel>(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/VisionNavigation.xml")));
+    fmi2::testing::check_model_description::<NavigationModel>(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../modelDescription/VisionNavigation.xml"
+    )));
 }
 
 #[test]
@@ -188,7 +208,11 @@ fn predicts_through_a_30_s_outage_and_recovers() {
         s.step(1.0).unwrap();
         assert_eq!(s.int("markers.used"), 25, "all markers accepted again at t = {k}");
     }
-    assert!(s.get("err.rho") < 2.0 * rho_before.max(0.05), "e_rho {} after recovery vs {rho_before} before", s.get("err.rho"));
+    assert!(
+        s.get("err.rho") < 2.0 * rho_before.max(0.05),
+        "e_rho {} after recovery vs {rho_before} before",
+        s.get("err.rho")
+    );
     assert!(all_finite(&s));
 }
 
@@ -268,13 +292,34 @@ fn bad_parameters_are_rejected_with_the_variable_named() {
         s.v.set_integer(i, x);
     };
     assert!(init_error(|s| int(s, "markers.count", 65)).contains("markers.count"));
-    assert!(init_error(|s| { s.set("baseline", 0.0); }).contains("baseline"));
-    assert!(init_error(|s| { s.set("focal_length", 0.0); }).contains("focal_length"));
-    assert!(init_error(|s| { s.set("sigma_pix", 0.0); }).contains("sigma_pix"));
-    assert!(init_error(|s| { s.set("P0.var_x[2]", -1.0); }).contains("P0.var_x[2]"));
-    assert!(init_error(|s| { s.set("Q.acc", f64::NAN); }).contains("Q.acc"));
-    assert!(init_error(|s| { s.set("target.inertia.xx", -1.0); }).contains("target.inertia"));
-    assert!(init_error(|s| { s.set_vec("init.dq", &[0.0; 4]); }).contains("init.dq"));
+    assert!(init_error(|s| {
+        s.set("baseline", 0.0);
+    })
+    .contains("baseline"));
+    assert!(init_error(|s| {
+        s.set("focal_length", 0.0);
+    })
+    .contains("focal_length"));
+    assert!(init_error(|s| {
+        s.set("sigma_pix", 0.0);
+    })
+    .contains("sigma_pix"));
+    assert!(init_error(|s| {
+        s.set("P0.var_x[2]", -1.0);
+    })
+    .contains("P0.var_x[2]"));
+    assert!(init_error(|s| {
+        s.set("Q.acc", f64::NAN);
+    })
+    .contains("Q.acc"));
+    assert!(init_error(|s| {
+        s.set("target.inertia.xx", -1.0);
+    })
+    .contains("target.inertia"));
+    assert!(init_error(|s| {
+        s.set_vec("init.dq", &[0.0; 4]);
+    })
+    .contains("init.dq"));
     let dir = std::env::temp_dir().join(format!("nav-markers-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let bad = dir.join("bad.txt");
@@ -302,7 +347,19 @@ fn non_finite_onboard_input_discards_the_step_naming_it() {
 /// closing approach with seeded measurements. Regenerate deliberately with `CISLUNAR_UPDATE_REFERENCE=1`.
 #[test]
 fn reference_result_regression() {
-    const COLS: [&str; 11] = ["est.x[1]", "est.x[2]", "est.x[3]", "est.xdot[3]", "est.dq[1]", "est.dq[4]", "sigma.x[3]", "sigma.theta[1]", "nis", "err.rho", "err.theta"];
+    const COLS: [&str; 11] = [
+        "est.x[1]",
+        "est.x[2]",
+        "est.x[3]",
+        "est.xdot[3]",
+        "est.dq[1]",
+        "est.dq[4]",
+        "sigma.x[3]",
+        "sigma.theta[1]",
+        "nis",
+        "err.rho",
+        "err.theta",
+    ];
     let truth = Truth::new();
     let mut s = started(&truth);
     let mut rng = ChaCha8Rng::seed_from_u64(5);
@@ -318,5 +375,10 @@ fn reference_result_regression() {
     }
     let header: Vec<String> = std::iter::once("time").chain(COLS).map(String::from).collect();
     // Relative 1e-9: far below the filter's uncertainty, above floating-point noise.
-    fmi2::testing::check_reference(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv")), &header, &rows, |_, y| 1e-9 * y.abs().max(1e-3));
+    fmi2::testing::check_reference(
+        std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/reference.csv")),
+        &header,
+        &rows,
+        |_, y| 1e-9 * y.abs().max(1e-3),
+    );
 }

@@ -25,9 +25,7 @@ pub const PAPER_BOX: ([f64; 3], [f64; 3]) = ([-1.2, -2.0, -1.2], [1.2, 2.0, 1.2]
 /// (x, y, z per marker, in that order).
 pub fn random_markers(count: usize, seed: u64, lo: [f64; 3], hi: [f64; 3]) -> Vec<Vector3<f64>> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    (0..count)
-        .map(|_| Vector3::from_fn(|k, _| lo[k] + (hi[k] - lo[k]) * rng.random::<f64>()))
-        .collect()
+    (0..count).map(|_| Vector3::from_fn(|k, _| lo[k] + (hi[k] - lo[k]) * rng.random::<f64>())).collect()
 }
 
 /// Parses a marker file: one marker per line, three numbers `x y z` in metres (target body axes), separated by
@@ -41,7 +39,11 @@ pub fn parse_markers(text: &str) -> Result<Vec<Vector3<f64>>, String> {
         }
         let fields: Vec<&str> = line.split(|c: char| c == ',' || c.is_whitespace()).filter(|s| !s.is_empty()).collect();
         if fields.len() != 3 {
-            return Err(format!("line {}: expected 3 numbers (x y z in m), found {} fields in '{raw}'", n + 1, fields.len()));
+            return Err(format!(
+                "line {}: expected 3 numbers (x y z in m), found {} fields in '{raw}'",
+                n + 1,
+                fields.len()
+            ));
         }
         let mut p = [0.0; 3];
         for (k, f) in fields.iter().enumerate() {

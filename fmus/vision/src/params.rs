@@ -37,20 +37,55 @@ pub fn declare(t: &mut TableBuilder) -> RigVars {
         t.param_integer("image.width", 2048, "image width, pixels"),
         t.param_integer("image.height", 2048, "image height, pixels"),
     ];
-    let principal_point = t.param_reals("principal_point", [1024.0, 1024.0], Some("px"), "principal point (u, v), pixels from the image corner");
-    let baseline = t.param_real("baseline", 1.0, Some("m"), "stereo baseline b: right camera centre at -b along the left camera x axis (eq. 28)");
-    let mount_q = t.param_reals("mount.q", [0.0, 0.0, 0.0, 1.0], None, "left camera to chaser body rotation q_CK, scalar last");
+    let principal_point = t.param_reals(
+        "principal_point",
+        [1024.0, 1024.0],
+        Some("px"),
+        "principal point (u, v), pixels from the image corner",
+    );
+    let baseline = t.param_real(
+        "baseline",
+        1.0,
+        Some("m"),
+        "stereo baseline b: right camera centre at -b along the left camera x axis (eq. 28)",
+    );
+    let mount_q =
+        t.param_reals("mount.q", [0.0, 0.0, 0.0, 1.0], None, "left camera to chaser body rotation q_CK, scalar last");
     let mount_r = t.param_reals("mount.r", [0.0; 3], Some("m"), "left camera centre of projection in chaser body axes");
     let fov_limit = t.param_boolean("fov_limit", true, "markers projecting outside either image are invalid");
     let count = t.param_integer("markers.count", 25, "number of target markers (<= 64 slots)");
     let seed = t.param_integer("markers.seed", 1, "seed of the uniform marker draw (ChaCha8)");
-    let file = t.param_string("markers.file", "", "marker file (x y z per line, m, target body axes); empty = random draw");
+    let file =
+        t.param_string("markers.file", "", "marker file (x y z per line, m, target body axes); empty = random draw");
     let lo = t.param_reals("markers.lo", PAPER_BOX.0, Some("m"), "lower corner of the marker box (paper 5.2.4)");
     let hi = t.param_reals("markers.hi", PAPER_BOX.1, Some("m"), "upper corner of the marker box (paper 5.2.4)");
     let marker_p = (1..=MAX_MARKERS)
-        .map(|i| std::array::from_fn(|k| t.calculated_param_real(&format!("marker[{i}].P[{}]", k + 1), Some("m"), "marker position in target body axes (NaN for an unused slot)")))
+        .map(|i| {
+            std::array::from_fn(|k| {
+                t.calculated_param_real(
+                    &format!("marker[{i}].P[{}]", k + 1),
+                    Some("m"),
+                    "marker position in target body axes (NaN for an unused slot)",
+                )
+            })
+        })
         .collect();
-    RigVars { focal_length, pixel_pitch, image_size, principal_point, baseline, mount_q, mount_r, fov_limit, count, seed, file, lo, hi, marker_p }
+    RigVars {
+        focal_length,
+        pixel_pitch,
+        image_size,
+        principal_point,
+        baseline,
+        mount_q,
+        mount_r,
+        fov_limit,
+        count,
+        seed,
+        file,
+        lo,
+        hi,
+        marker_p,
+    }
 }
 
 fn positive(v: &Values, vr: usize, name: &str) -> Result<f64, FmuError> {
@@ -105,7 +140,8 @@ impl RigVars {
         }
         let file = v.string(self.file);
         if !file.is_empty() {
-            let text = std::fs::read_to_string(file).map_err(|e| err(format!("markers.file '{file}': cannot be read: {e}")))?;
+            let text = std::fs::read_to_string(file)
+                .map_err(|e| err(format!("markers.file '{file}': cannot be read: {e}")))?;
             let m = parse_markers(&text).map_err(|e| err(format!("markers.file '{file}': {e}")))?;
             if m.len() != n as usize {
                 return Err(err(format!("markers.file '{file}' holds {} markers but markers.count = {n}: they must agree (at most {MAX_MARKERS})", m.len())));
@@ -118,7 +154,12 @@ impl RigVars {
         }
         let (lo, hi) = (v.reals(&self.lo), v.reals(&self.hi));
         if let Some(k) = (0..3).find(|&k| !(lo[k].is_finite() && hi[k].is_finite() && lo[k] <= hi[k])) {
-            return Err(err(format!("markers.lo[{0}] = {1}, markers.hi[{0}] = {2}: need finite lo <= hi", k + 1, lo[k], hi[k])));
+            return Err(err(format!(
+                "markers.lo[{0}] = {1}, markers.hi[{0}] = {2}: need finite lo <= hi",
+                k + 1,
+                lo[k],
+                hi[k]
+            )));
         }
         Ok(random_markers(n as usize, seed as u64, lo, hi))
     }

@@ -113,7 +113,15 @@ pub struct RunResult {
 }
 
 /// Port-to-port position and velocity errors (m, m/s) and the attitude error (deg) from the truth outputs.
-fn docking_errors(x: [f64; 3], xdot: [f64; 3], dq: [f64; 4], q_c: [f64; 4], w_c: [f64; 3], q_t: [f64; 4], w_t: [f64; 3]) -> (f64, f64, f64) {
+fn docking_errors(
+    x: [f64; 3],
+    xdot: [f64; 3],
+    dq: [f64; 4],
+    q_c: [f64; 4],
+    w_c: [f64; 3],
+    q_t: [f64; 4],
+    w_t: [f64; 3],
+) -> (f64, f64, f64) {
     let (ac, at) = (cislunar::attitude::from_xyzw(&q_c.into()), cislunar::attitude::from_xyzw(&q_t.into()));
     let (pc, pt) = (Vector3::from(PORT_CHASER), Vector3::from(PORT_TARGET));
     let pos = Vector3::from(x) + ac * pc - at * pt;
@@ -123,14 +131,29 @@ fn docking_errors(x: [f64; 3], xdot: [f64; 3], dq: [f64; 4], q_c: [f64; 4], w_c:
 }
 
 /// One closed-loop run.
-fn run_one(plan: &Plan, q_t0: [f64; 4], seed: u64, run: usize, record: Option<&Path>) -> Res<(ApproachSeries, RunResult)> {
+fn run_one(
+    plan: &Plan,
+    q_t0: [f64; 4],
+    seed: u64,
+    run: usize,
+    record: Option<&Path>,
+) -> Res<(ApproachSeries, RunResult)> {
     let (dyn_i, nav_i, gui_i) = (plan.index("dynamics")?, plan.index("navigation")?, plan.index("guidance")?);
     let point = Point { sigma_pix: 1.0, markers: 25 };
     let mut sys = start_run(plan, q_t0, &point, seed, run)?;
     let (steps, h) = (sys.steps(), plan.spec.step);
     let mut rec = record.map(|_| Recorder::new(&plan.fmus[gui_i], "guidance", &GUIDANCE_RECORDED_OUTPUTS));
     let mut s = ApproachSeries::default();
-    let dyn_vrs = plan.fmus[dyn_i].vrs(&["rel.range", "rel.x_lvlh[1]", "rel.x_lvlh[2]", "rel.x_lvlh[3]", "rel.v_lvlh[1]", "rel.v_lvlh[2]", "rel.v_lvlh[3]", "chaser.dv_total"])?;
+    let dyn_vrs = plan.fmus[dyn_i].vrs(&[
+        "rel.range",
+        "rel.x_lvlh[1]",
+        "rel.x_lvlh[2]",
+        "rel.x_lvlh[3]",
+        "rel.v_lvlh[1]",
+        "rel.v_lvlh[2]",
+        "rel.v_lvlh[3]",
+        "chaser.dv_total",
+    ])?;
     let nav_vrs = plan.fmus[nav_i].vrs(&["err.rho", "err.theta"])?;
     let gui_real = plan.fmus[gui_i].vrs(&["u.a[1]", "u.a[2]", "u.a[3]", "plan.dv"])?;
     let gui_int = plan.fmus[gui_i].vrs(&["phase", "status"])?;
@@ -178,7 +201,12 @@ fn run_one(plan: &Plan, q_t0: [f64; 4], seed: u64, run: usize, record: Option<&P
     }
     let dm = &mut sys.members[dyn_i];
     let (x, xdot, dq) = (reals::<3>(dm, "rel.x")?, reals::<3>(dm, "rel.xdot")?, reals::<4>(dm, "rel.dq")?);
-    let (q_c, w_c, q_t, w_t) = (reals::<4>(dm, "chaser.q")?, reals::<3>(dm, "chaser.w")?, reals::<4>(dm, "target.q")?, reals::<3>(dm, "target.w")?);
+    let (q_c, w_c, q_t, w_t) = (
+        reals::<4>(dm, "chaser.q")?,
+        reals::<3>(dm, "chaser.w")?,
+        reals::<4>(dm, "target.q")?,
+        reals::<3>(dm, "target.w")?,
+    );
     let [dv_total, h_ex] = reals_named(dm, ["chaser.dv_total", "chaser.h_ctrl_total"])?;
     let counts = sys.members[gui_i].inst.get_integer(&plan.fmus[gui_i].vrs(&["solver.failures", "solver.solves"])?)?;
     sys.terminate()?;
@@ -215,14 +243,21 @@ fn run_one(plan: &Plan, q_t0: [f64; 4], seed: u64, run: usize, record: Option<&P
         final_e_theta_deg: s.e_theta.last().expect("samples").to_degrees(),
         failures: String::new(),
     };
-    let mut failures: Vec<String> = CRITERIA.iter().filter(|c| !(c.2(&result) <= c.3)).map(|c| format!("{} {:.4} > {}", c.1, c.2(&result), c.3)).collect();
+    let mut failures: Vec<String> = CRITERIA
+        .iter()
+        .filter(|c| !(c.2(&result) <= c.3))
+        .map(|c| format!("{} {:.4} > {}", c.1, c.2(&result), c.3))
+        .collect();
     if let Some(t_cam) = time_of(&|i| s.status[i] == 2) {
         failures.push(format!("CAM commanded at t = {t_cam} s (phase {})", s.phase[(t_cam / h) as usize]));
     }
     result.docked = failures.is_empty();
     if !result.docked {
         // The guidance docks its estimate: the navigation error at contact is the floor of the docking error.
-        failures.push(format!("navigation error at docking: {:.4} m, {:.3} deg", result.final_e_rho_m, result.final_e_theta_deg));
+        failures.push(format!(
+            "navigation error at docking: {:.4} m, {:.3} deg",
+            result.final_e_rho_m, result.final_e_theta_deg
+        ));
     }
     result.failures = failures.join("; ");
     Ok((s, result))
@@ -240,11 +275,18 @@ pub fn run(system_file: &Path, fmu_dir: &Path, cfg: &ApproachCampaign) -> Res<(f
     let base = system_file.parent().unwrap_or(Path::new("."));
     let plan = Plan::new(spec, &system_file.display().to_string(), base, fmu_dir)?;
     let q_t0 = target_attitude(&plan)?;
-    let pb = ProgressBar::new(cfg.runs as u64).with_style(ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left)").expect("template").progress_chars("=> "));
+    let pb = ProgressBar::new(cfg.runs as u64).with_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left)")
+            .expect("template")
+            .progress_chars("=> "),
+    );
     let runs = (0..cfg.runs)
         .into_par_iter()
         .progress_with(pb.clone())
-        .map(|r| run_one(&plan, q_t0, cfg.seed, r, if r == 0 { cfg.record.as_deref() } else { None }).map_err(|e| format!("run {r}: {e}")))
+        .map(|r| {
+            run_one(&plan, q_t0, cfg.seed, r, if r == 0 { cfg.record.as_deref() } else { None })
+                .map_err(|e| format!("run {r}: {e}"))
+        })
         .collect::<Result<_, String>>()?;
     pb.finish_and_clear();
     Ok((plan.spec.step, runs))
@@ -278,16 +320,34 @@ pub struct PhaseRow {
 
 fn phase_rows(results: &[RunResult]) -> Vec<PhaseRow> {
     let measured: [(Stat, Stat, Stat); 2] = [
-        (stat(results.iter().map(|r| r.dv_closing_mps)), stat(results.iter().map(|r| r.planned_dv_closing_mps)), stat(results.iter().filter_map(|r| r.tof_closing_s))),
-        (stat(results.iter().map(|r| r.dv_final_mps)), stat(results.iter().map(|r| r.planned_dv_final_mps)), stat(results.iter().filter_map(|r| r.tof_final_s))),
+        (
+            stat(results.iter().map(|r| r.dv_closing_mps)),
+            stat(results.iter().map(|r| r.planned_dv_closing_mps)),
+            stat(results.iter().filter_map(|r| r.tof_closing_s)),
+        ),
+        (
+            stat(results.iter().map(|r| r.dv_final_mps)),
+            stat(results.iter().map(|r| r.planned_dv_final_mps)),
+            stat(results.iter().filter_map(|r| r.tof_final_s)),
+        ),
     ];
     PAPER
         .iter()
         .zip(measured)
         .map(|(&(phase, paper_dv_mps, paper_tof_s), (dv_mps, planned_dv_mps, tof_s))| {
             let excess = dv_mps.mean / paper_dv_mps - 1.0;
-            let explanation = (excess > 0.2).then(|| explain(phase, dv_mps.mean, planned_dv_mps.mean, paper_dv_mps, excess));
-            PhaseRow { phase, dv_mps, planned_dv_mps, tof_s, paper_dv_mps, paper_tof_s, dv_excess_vs_paper: excess, explanation }
+            let explanation =
+                (excess > 0.2).then(|| explain(phase, dv_mps.mean, planned_dv_mps.mean, paper_dv_mps, excess));
+            PhaseRow {
+                phase,
+                dv_mps,
+                planned_dv_mps,
+                tof_s,
+                paper_dv_mps,
+                paper_tof_s,
+                dv_excess_vs_paper: excess,
+                explanation,
+            }
         })
         .collect()
 }
@@ -299,7 +359,11 @@ fn explain(phase: &str, dv: f64, planned: f64, paper: f64, excess: f64) -> Strin
     } else {
         format!("closed-loop corrections (replans on the navigation estimate, the one-step command delay) change the ΔV from the first plan's {planned:.3} m/s to {dv:.3} m/s; the plan itself:")
     };
-    let constraint = if phase == "closing" { "the closing must also stay outside the 200 m FAS sphere on its way from V-bar to R-bar" } else { "under the |v| ≤ 10 cm/s path constraint" };
+    let constraint = if phase == "closing" {
+        "the closing must also stay outside the 200 m FAS sphere on its way from V-bar to R-bar"
+    } else {
+        "under the |v| ≤ 10 cm/s path constraint"
+    };
     let why = format!("the guidance minimises the energy ½∫uᵀu dt, not the ΔV ∫|a| dt, and {constraint}");
     format!("{phase}: ΔV {dv:.3} m/s is {:.0} % above Table 2's {paper} m/s; {split} {why}.", 100.0 * excess)
 }
@@ -317,7 +381,8 @@ pub fn approach_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ap
     }
     w.flush()?;
     let wall = start.elapsed().as_secs_f64();
-    let failed: Vec<_> = results.iter().filter(|r| !r.docked).map(|r| serde_json::json!({ "run": r.run, "why": r.failures })).collect();
+    let failed: Vec<_> =
+        results.iter().filter(|r| !r.docked).map(|r| serde_json::json!({ "run": r.run, "why": r.failures })).collect();
     let criteria: serde_json::Map<String, serde_json::Value> = CRITERIA
         .iter()
         .map(|c| (c.0.to_string(), serde_json::json!({ "limit": c.3, "stat": stat(results.iter().map(c.2)), "runs_over": results.iter().filter(|r| !(c.2(r) <= c.3)).count() })))
@@ -330,7 +395,11 @@ pub fn approach_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ap
         stat(results.iter().map(|r| r.final_e_rho_m)),
         stat(results.iter().map(|r| r.final_e_theta_deg)),
     ];
-    let (cam_runs, solver_failures, solves) = (results.iter().filter(|r| r.cam_steps > 0).count(), results.iter().map(|r| r.solver_failures as i64).sum::<i64>(), results.iter().map(|r| r.solver_solves as i64).sum::<i64>());
+    let (cam_runs, solver_failures, solves) = (
+        results.iter().filter(|r| r.cam_steps > 0).count(),
+        results.iter().map(|r| r.solver_failures as i64).sum::<i64>(),
+        results.iter().map(|r| r.solver_solves as i64).sum::<i64>(),
+    );
     let summary = serde_json::json!({
         "system_file": system_file.display().to_string(),
         "seed": cfg.seed,
@@ -349,15 +418,27 @@ pub fn approach_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ap
         "paper": "§5.1.3 / Table 2: closing 0.81 m/s, 1 h; final translation 0.16 m/s, 1 h; docking < 5 cm, < 1 cm/s, < 0.5 deg; |v| <= 10 cm/s in the FAS; exchanged angular momentum < 100 N m s",
     });
     std::fs::write(out.join("summary.json"), serde_json::to_string_pretty(&summary)?)?;
-    let mut text = format!("{} runs in {wall:.1} s on {} threads: {} docked, {} failed\n", results.len(), rayon::current_num_threads(), results.len() - failed.len(), failed.len());
+    let mut text = format!(
+        "{} runs in {wall:.1} s on {} threads: {} docked, {} failed\n",
+        results.len(),
+        rayon::current_num_threads(),
+        results.len() - failed.len(),
+        failed.len()
+    );
     text += &format!("  {:<32} {:>10} {:>10} {:>8}\n", "criterion", "mean", "max", "limit");
     for (_, label, f, limit) in CRITERIA {
         let st = stat(results.iter().map(f));
         text += &format!("  {label:<32} {:>10.4} {:>10.4} {limit:>8}\n", st.mean, st.max);
     }
-    text += &format!("  {:<18} {:>12} {:>11} {:>8} {:>12} {:>8}\n", "phase", "dV mean m/s", "dV max m/s", "Table 2", "TOF mean s", "Table 2");
+    text += &format!(
+        "  {:<18} {:>12} {:>11} {:>8} {:>12} {:>8}\n",
+        "phase", "dV mean m/s", "dV max m/s", "Table 2", "TOF mean s", "Table 2"
+    );
     for p in &phases {
-        text += &format!("  {:<18} {:>12.3} {:>11.3} {:>8} {:>12.0} {:>8}\n", p.phase, p.dv_mps.mean, p.dv_mps.max, p.paper_dv_mps, p.tof_s.mean, p.paper_tof_s);
+        text += &format!(
+            "  {:<18} {:>12.3} {:>11.3} {:>8} {:>12.0} {:>8}\n",
+            p.phase, p.dv_mps.mean, p.dv_mps.max, p.paper_dv_mps, p.tof_s.mean, p.paper_tof_s
+        );
         if let Some(e) = &p.explanation {
             text += &format!("    {e}\n");
         }
@@ -367,6 +448,9 @@ pub fn approach_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ap
     for r in results.iter().filter(|r| !r.docked) {
         text += &format!("  run {} failed: {}\n", r.run, r.failures);
     }
-    text += &format!("  wrote {}/{{summary.json, runs.csv, fig11_trajectory_lvlh.png, fig12a_range.png, fig12b_speed.png}}", out.display());
+    text += &format!(
+        "  wrote {}/{{summary.json, runs.csv, fig11_trajectory_lvlh.png, fig12a_range.png, fig12b_speed.png}}",
+        out.display()
+    );
     Ok(text)
 }

@@ -62,7 +62,9 @@ pub enum Campaign {
 /// Builds the global thread pool of `--threads`.
 fn threads(n: Option<usize>) -> Result<(), String> {
     match n {
-        Some(n) => rayon::ThreadPoolBuilder::new().num_threads(n).build_global().map_err(|e| format!("--threads {n}: {e}")),
+        Some(n) => {
+            rayon::ThreadPoolBuilder::new().num_threads(n).build_global().map_err(|e| format!("--threads {n}: {e}"))
+        }
         None => Ok(()),
     }
 }
@@ -97,7 +99,16 @@ pub fn main(what: Campaign, fmu_dir: &Path, runs_dir: &Path) -> ExitCode {
                 Some(Sweep::Sigma) => "nav_sigma".into(),
                 Some(Sweep::Markers) => "nav_markers".into(),
             });
-            report(&name, nav_command(&system, fmu_dir, &runs_dir.join(&name), &NavCampaign { runs, seed, duration, record }, sweep))
+            report(
+                &name,
+                nav_command(
+                    &system,
+                    fmu_dir,
+                    &runs_dir.join(&name),
+                    &NavCampaign { runs, seed, duration, record },
+                    sweep,
+                ),
+            )
         }
         Campaign::Approach { name, runs, seed, threads: n, system, record } => {
             if runs == 0 {
@@ -108,7 +119,10 @@ pub fn main(what: Campaign, fmu_dir: &Path, runs_dir: &Path) -> ExitCode {
                 eprintln!("error: {e}");
                 return ExitCode::FAILURE;
             }
-            report(&name, approach_command(&system, fmu_dir, &runs_dir.join(&name), &ApproachCampaign { runs, seed, record }))
+            report(
+                &name,
+                approach_command(&system, fmu_dir, &runs_dir.join(&name), &ApproachCampaign { runs, seed, record }),
+            )
         }
     }
 }

@@ -7,7 +7,14 @@ use std::path::Path;
 
 type Res = Result<(), Box<dyn std::error::Error + Send + Sync>>;
 
-const COLORS: [RGBColor; 6] = [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189), RGBColor(255, 127, 14), RGBColor(23, 190, 207)];
+const COLORS: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(23, 190, 207),
+];
 
 /// Curves of (x, y) points.
 type Curve = Vec<(f64, f64)>;
@@ -17,17 +24,32 @@ fn bounds<'a>(v: impl Iterator<Item = &'a f64>) -> (f64, f64) {
 }
 
 /// One chart on axes `x` × `y`: thin grey `thin` curves and labelled `thick` curves.
-fn plot<Y>(path: &Path, caption: &str, labels: (&str, &str), x: std::ops::Range<f64>, y: Y, thin: &[Curve], thick: &[(String, Curve)]) -> Res
+fn plot<Y>(
+    path: &Path,
+    caption: &str,
+    labels: (&str, &str),
+    x: std::ops::Range<f64>,
+    y: Y,
+    thin: &[Curve],
+    thick: &[(String, Curve)],
+) -> Res
 where
     Y: plotters::coord::ranged1d::AsRangedCoord<Value = f64>,
     Y::CoordDescType: plotters::coord::ranged1d::ValueFormatter<f64>,
 {
     let root = BitMapBackend::new(path, (1000, 600)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let mut c = ChartBuilder::on(&root).caption(caption, ("sans-serif", 22)).margin(12).x_label_area_size(40).y_label_area_size(70).build_cartesian_2d(x, y).map_err(|e| e.to_string())?;
+    let mut c = ChartBuilder::on(&root)
+        .caption(caption, ("sans-serif", 22))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x, y)
+        .map_err(|e| e.to_string())?;
     c.configure_mesh().x_desc(labels.0).y_desc(labels.1).draw().map_err(|e| e.to_string())?;
     for s in thin {
-        c.draw_series(LineSeries::new(s.iter().copied(), RGBColor(190, 190, 190).stroke_width(1))).map_err(|e| e.to_string())?;
+        c.draw_series(LineSeries::new(s.iter().copied(), RGBColor(190, 190, 190).stroke_width(1)))
+            .map_err(|e| e.to_string())?;
     }
     for (k, (label, s)) in thick.iter().enumerate() {
         let col = COLORS[k % COLORS.len()];
@@ -36,7 +58,11 @@ where
             .label(label.as_str())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2)));
     }
-    c.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(|e| e.to_string())?;
+    c.configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|e| e.to_string())?;
     root.present().map_err(|e| e.to_string())?;
     Ok(())
 }
@@ -48,7 +74,15 @@ fn chart(path: &Path, caption: &str, ylabel: &str, t: &[f64], thin: &[Vec<f64>],
     let thick: Vec<(String, Curve)> = thick.iter().map(|(l, s)| (l.clone(), positive(s))).collect();
     let (lo, hi) = bounds(thin.iter().chain(thick.iter().map(|c| &c.1)).flatten().map(|p| &p.1));
     let (lo, hi) = (lo.max(hi * 1e-6) * 0.8, hi * 1.2);
-    plot(path, caption, ("time from 200 m, s", ylabel), t[0]..*t.last().expect("samples"), (lo..hi).log_scale(), &thin, &thick)
+    plot(
+        path,
+        caption,
+        ("time from 200 m, s", ylabel),
+        t[0]..*t.last().expect("samples"),
+        (lo..hi).log_scale(),
+        &thin,
+        &thick,
+    )
 }
 
 /// A linear chart of `thin` and `thick`, axes padded by 5 %.
@@ -64,15 +98,40 @@ fn linear(path: &Path, caption: &str, labels: (&str, &str), thin: &[Curve], thic
 pub fn approach(dir: &Path, step: f64, runs: &[super::approach::ApproachSeries]) -> Res {
     let n = runs.len();
     let traj = |r: &super::approach::ApproachSeries| r.x_lvlh.iter().map(|x| (x[0], x[2])).collect::<Curve>();
-    let fas: Curve = (0..=180).map(|k| (k as f64 * std::f64::consts::TAU / 180.0).sin_cos()).map(|(s, c)| (200.0 * c, 200.0 * s)).collect();
+    let fas: Curve = (0..=180)
+        .map(|k| (k as f64 * std::f64::consts::TAU / 180.0).sin_cos())
+        .map(|(s, c)| (200.0 * c, 200.0 * s))
+        .collect();
     let all: Vec<Curve> = runs.iter().map(traj).collect();
-    linear(&dir.join("fig11_trajectory_lvlh.png"), &format!("Fig. 11: closing and final translation in LVLH, {n} runs"), ("V-bar x, m", "R-bar z, m"), &all, &[("run 0".into(), traj(&runs[0])), ("FAS, 200 m".into(), fas)])?;
-    let series = |f: &dyn Fn(&super::approach::ApproachSeries, usize) -> f64| runs.iter().map(|r| (0..r.range.len()).map(|i| (i as f64 * step, f(r, i))).collect::<Curve>()).collect::<Vec<_>>();
+    linear(
+        &dir.join("fig11_trajectory_lvlh.png"),
+        &format!("Fig. 11: closing and final translation in LVLH, {n} runs"),
+        ("V-bar x, m", "R-bar z, m"),
+        &all,
+        &[("run 0".into(), traj(&runs[0])), ("FAS, 200 m".into(), fas)],
+    )?;
+    let series = |f: &dyn Fn(&super::approach::ApproachSeries, usize) -> f64| {
+        runs.iter()
+            .map(|r| (0..r.range.len()).map(|i| (i as f64 * step, f(r, i))).collect::<Curve>())
+            .collect::<Vec<_>>()
+    };
     let range = series(&|r, i| r.range[i]);
-    linear(&dir.join("fig12a_range.png"), &format!("Fig. 12: range, {n} runs"), ("time from HP2, s", "range, m"), &range, &[("run 0".into(), range[0].clone())])?;
+    linear(
+        &dir.join("fig12a_range.png"),
+        &format!("Fig. 12: range, {n} runs"),
+        ("time from HP2, s", "range, m"),
+        &range,
+        &[("run 0".into(), range[0].clone())],
+    )?;
     let speed = series(&|r, i| (r.v_lvlh[i][0].powi(2) + r.v_lvlh[i][1].powi(2) + r.v_lvlh[i][2].powi(2)).sqrt());
     let t_end = speed[0].last().map_or(0.0, |p| p.0);
-    linear(&dir.join("fig12b_speed.png"), &format!("Fig. 12: speed in LVLH, {n} runs"), ("time from HP2, s", "|v|, m/s"), &speed, &[("run 0".into(), speed[0].clone()), ("10 cm/s limit inside the FAS".into(), vec![(0.0, 0.1), (t_end, 0.1)])])?;
+    linear(
+        &dir.join("fig12b_speed.png"),
+        &format!("Fig. 12: speed in LVLH, {n} runs"),
+        ("time from HP2, s", "|v|, m/s"),
+        &speed,
+        &[("run 0".into(), speed[0].clone()), ("10 cm/s limit inside the FAS".into(), vec![(0.0, 0.1), (t_end, 0.1)])],
+    )?;
     Ok(())
 }
 
@@ -82,18 +141,58 @@ pub fn nominal(dir: &Path, s: &PointSummary) -> Res {
     let col = |k: usize| s.curves.iter().map(|c| c[k]).collect::<Vec<f64>>();
     let rho: Vec<Vec<f64>> = s.series.iter().map(|r| r.e_rho.clone()).collect();
     let th: Vec<Vec<f64>> = s.series.iter().map(|r| r.e_theta.iter().map(|x| x.to_degrees()).collect()).collect();
-    chart(&dir.join("fig14a_position_error.png"), &format!("Fig. 14a: relative position error e_rho, {} runs", s.runs), "e_rho, m", &t, &rho, &[("mean".into(), col(1))])?;
-    chart(&dir.join("fig14b_attitude_error.png"), &format!("Fig. 14b: relative attitude error e_theta, {} runs", s.runs), "e_theta, deg", &t, &th, &[("mean".into(), col(2))])?;
+    chart(
+        &dir.join("fig14a_position_error.png"),
+        &format!("Fig. 14a: relative position error e_rho, {} runs", s.runs),
+        "e_rho, m",
+        &t,
+        &rho,
+        &[("mean".into(), col(1))],
+    )?;
+    chart(
+        &dir.join("fig14b_attitude_error.png"),
+        &format!("Fig. 14b: relative attitude error e_theta, {} runs", s.runs),
+        "e_theta, deg",
+        &t,
+        &th,
+        &[("mean".into(), col(2))],
+    )?;
     let (lo, hi) = s.nees_bounds;
-    chart(&dir.join("nees.png"), &format!("Run-averaged NEES (12 dof), {} runs, 95 % bounds", s.runs), "NEES", &t, &[], &[("mean NEES".into(), col(3)), ("lower 95 %".into(), vec![lo; t.len()]), ("upper 95 %".into(), vec![hi; t.len()])])?;
+    chart(
+        &dir.join("nees.png"),
+        &format!("Run-averaged NEES (12 dof), {} runs, 95 % bounds", s.runs),
+        "NEES",
+        &t,
+        &[],
+        &[
+            ("mean NEES".into(), col(3)),
+            ("lower 95 %".into(), vec![lo; t.len()]),
+            ("upper 95 %".into(), vec![hi; t.len()]),
+        ],
+    )?;
     Ok(())
 }
 
 /// Fig. 15/16: mean e_ρ and e_θ per sweep point.
 pub fn sweep(dir: &Path, name: &str, label: impl Fn(&PointSummary) -> String, points: &[PointSummary]) -> Res {
     let t: Vec<f64> = points[0].curves.iter().map(|c| c[0]).collect();
-    let curves = |k: usize| points.iter().map(|p| (label(p), p.curves.iter().map(|c| c[k]).collect())).collect::<Vec<_>>();
-    chart(&dir.join(format!("{name}_position_error.png")), &format!("{name}: mean e_rho"), "e_rho, m", &t, &[], &curves(1))?;
-    chart(&dir.join(format!("{name}_attitude_error.png")), &format!("{name}: mean e_theta"), "e_theta, deg", &t, &[], &curves(2))?;
+    let curves =
+        |k: usize| points.iter().map(|p| (label(p), p.curves.iter().map(|c| c[k]).collect())).collect::<Vec<_>>();
+    chart(
+        &dir.join(format!("{name}_position_error.png")),
+        &format!("{name}: mean e_rho"),
+        "e_rho, m",
+        &t,
+        &[],
+        &curves(1),
+    )?;
+    chart(
+        &dir.join(format!("{name}_attitude_error.png")),
+        &format!("{name}: mean e_theta"),
+        "e_theta, deg",
+        &t,
+        &[],
+        &curves(2),
+    )?;
     Ok(())
 }

@@ -100,7 +100,10 @@ pub struct PointSummary {
     pub series: Vec<RunSeries>,
 }
 
-pub(crate) fn reals<const N: usize>(m: &mut Member, name: &str) -> Result<[f64; N], Box<dyn std::error::Error + Send + Sync>> {
+pub(crate) fn reals<const N: usize>(
+    m: &mut Member,
+    name: &str,
+) -> Result<[f64; N], Box<dyn std::error::Error + Send + Sync>> {
     let names: Vec<String> = (1..=N).map(|k| format!("{name}[{k}]")).collect();
     let refs: Vec<&str> = names.iter().map(String::as_str).collect();
     let vrs = m.fmu.vrs(&refs)?;
@@ -116,7 +119,8 @@ fn vec_params(name: &str, x: &[f64]) -> Vec<(String, Value)> {
 /// from a probe instance of the dynamics FMU.
 pub(crate) fn target_attitude(plan: &Plan) -> Result<[f64; 4], Box<dyn std::error::Error + Send + Sync>> {
     let d = plan.index("dynamics")?;
-    let mut m = Member { name: "probe".into(), fmu: plan.fmus[d].clone(), inst: plan.fmus[d].instantiate("probe", false)? };
+    let mut m =
+        Member { name: "probe".into(), fmu: plan.fmus[d].clone(), inst: plan.fmus[d].instantiate("probe", false)? };
     m.inst.setup_experiment(None, 0.0, None)?;
     m.inst.enter_initialization_mode()?;
     m.inst.exit_initialization_mode()?;
@@ -155,7 +159,8 @@ impl Recorder {
         let mut names = vec!["time".to_string()];
         let (mut real, mut integer, mut boolean) = (Vec::new(), Vec::new(), Vec::new());
         for v in &md.variables {
-            let out = v.causality == "output" && outputs.iter().any(|p| v.name == *p || v.name.starts_with(&format!("{p}[")));
+            let out =
+                v.causality == "output" && outputs.iter().any(|p| v.name == *p || v.name.starts_with(&format!("{p}[")));
             if v.causality == "input" || out {
                 let col = (names.len(), v.value_reference);
                 names.push(v.name.clone());
@@ -187,7 +192,11 @@ impl Recorder {
         Ok(())
     }
 
-    pub(crate) fn write(&self, dir: &Path, params: &[(String, Value)]) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+    pub(crate) fn write(
+        &self,
+        dir: &Path,
+        params: &[(String, Value)],
+    ) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
         std::fs::create_dir_all(dir)?;
         let mut w = csv::Writer::from_path(dir.join(format!("{}_io.csv", self.stem)))?;
         w.write_record(&self.names)?;
@@ -215,7 +224,13 @@ impl Recorder {
 /// Instantiates and initialises run `run` of a system holding `dynamics`, `camera` and `navigation`: the target
 /// attitude `q_t0`, the point's markers and σ_pix, the seeds of the module doc, and the navigation's initial
 /// estimate = truth + a P0 draw when it starts.
-pub(crate) fn start_run<'p>(plan: &'p Plan, q_t0: [f64; 4], point: &Point, seed: u64, run: usize) -> Result<System<'p>, Box<dyn std::error::Error + Send + Sync>> {
+pub(crate) fn start_run<'p>(
+    plan: &'p Plan,
+    q_t0: [f64; 4],
+    point: &Point,
+    seed: u64,
+    run: usize,
+) -> Result<System<'p>, Box<dyn std::error::Error + Send + Sync>> {
     let mut sys = System::instantiate(plan, &format!("r{run}"))?;
     let (dyn_i, cam_i, nav_i) = (plan.index("dynamics")?, plan.index("camera")?, plan.index("navigation")?);
     let markers_seed = Value::Integer((seed as i32).wrapping_mul(100_000).wrapping_add(run as i32));
@@ -244,7 +259,9 @@ pub(crate) fn start_run<'p>(plan: &'p Plan, q_t0: [f64; 4], point: &Point, seed:
             let mut rng = ChaCha8Rng::seed_from_u64(seed ^ INIT_SALT);
             rng.set_stream(run as u64);
             let s = p0_sigmas();
-            let mut draw = |sd: f64| Vector3::from_fn(|_, _| sd * <StandardNormal as Distribution<f64>>::sample(&StandardNormal, &mut rng));
+            let mut draw = |sd: f64| {
+                Vector3::from_fn(|_, _| sd * <StandardNormal as Distribution<f64>>::sample(&StandardNormal, &mut rng))
+            };
             let (dx, dv, dth, dw) = (draw(s[0]), draw(s[1]), draw(s[2]), draw(s[3]));
             let dq = cislunar::attitude::from_xyzw(&q.into()) * UnitQuaternion::from_scaled_axis(dth);
             p.extend(vec_params("init.x", (x + dx).as_slice()));
@@ -258,7 +275,14 @@ pub(crate) fn start_run<'p>(plan: &'p Plan, q_t0: [f64; 4], point: &Point, seed:
 }
 
 /// One Monte Carlo run of a point.
-fn run_one(plan: &Plan, q_t0: [f64; 4], point: &Point, seed: u64, run: usize, record: Option<&Path>) -> Result<RunSeries, Box<dyn std::error::Error + Send + Sync>> {
+fn run_one(
+    plan: &Plan,
+    q_t0: [f64; 4],
+    point: &Point,
+    seed: u64,
+    run: usize,
+    record: Option<&Path>,
+) -> Result<RunSeries, Box<dyn std::error::Error + Send + Sync>> {
     let (dyn_i, nav_i) = (plan.index("dynamics")?, plan.index("navigation")?);
     let mut sys = start_run(plan, q_t0, point, seed, run)?;
     let steps = sys.steps();
@@ -268,7 +292,10 @@ fn run_one(plan: &Plan, q_t0: [f64; 4], point: &Point, seed: u64, run: usize, re
     let nav_vrs = plan.fmus[nav_i].vrs(&["err.rho", "err.theta", "nees"])?;
     let cnt_vrs = plan.fmus[nav_i].vrs(&["markers.used", "markers.gated"])?;
     let dyn_vrs = plan.fmus[dyn_i].vrs(&["rel.range", "rel.x_lvlh[1]", "rel.x_lvlh[2]"])?;
-    let sample = |sys: &mut System, out: &mut RunSeries, rec: &mut Option<Recorder>| -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+    let sample = |sys: &mut System,
+                  out: &mut RunSeries,
+                  rec: &mut Option<Recorder>|
+     -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
         let e = sys.members[nav_i].inst.get_real(&nav_vrs)?;
         let c = sys.members[nav_i].inst.get_integer(&cnt_vrs)?;
         let g = sys.members[dyn_i].inst.get_real(&dyn_vrs)?;
@@ -298,7 +325,12 @@ fn run_one(plan: &Plan, q_t0: [f64; 4], point: &Point, seed: u64, run: usize, re
 }
 
 /// Loads the system (with an optional stop-time override) and runs every point; `progress` shows one bar.
-pub fn run(system_file: &Path, fmu_dir: &Path, cfg: &NavCampaign, points: &[Point]) -> Result<Vec<PointSummary>, Box<dyn std::error::Error + Send + Sync>> {
+pub fn run(
+    system_file: &Path,
+    fmu_dir: &Path,
+    cfg: &NavCampaign,
+    points: &[Point],
+) -> Result<Vec<PointSummary>, Box<dyn std::error::Error + Send + Sync>> {
     let mut spec = SystemSpec::load(system_file)?;
     if let Some(d) = cfg.duration {
         spec.stop = d;
@@ -307,7 +339,11 @@ pub fn run(system_file: &Path, fmu_dir: &Path, cfg: &NavCampaign, points: &[Poin
     let plan = Plan::new(spec, &system_file.display().to_string(), base, fmu_dir)?;
     let q_t0 = target_attitude(&plan)?;
     let total = (cfg.runs * points.len()) as u64;
-    let pb = ProgressBar::new(total).with_style(ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left)").expect("template").progress_chars("=> "));
+    let pb = ProgressBar::new(total).with_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left)")
+            .expect("template")
+            .progress_chars("=> "),
+    );
     let mut out = Vec::new();
     for (pi, point) in points.iter().enumerate() {
         let series: Vec<RunSeries> = (0..cfg.runs)
@@ -334,7 +370,13 @@ pub enum Sweep {
 }
 
 /// `harness campaign nav`: runs the nominal case or a sweep and writes figures and `summary.json` into `out`.
-pub fn nav_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &NavCampaign, sweep: Option<Sweep>) -> Result<String, Box<dyn std::error::Error + Send + Sync>> {
+pub fn nav_command(
+    system_file: &Path,
+    fmu_dir: &Path,
+    out: &Path,
+    cfg: &NavCampaign,
+    sweep: Option<Sweep>,
+) -> Result<String, Box<dyn std::error::Error + Send + Sync>> {
     let start = std::time::Instant::now();
     let points: Vec<Point> = match sweep {
         None => vec![Point { sigma_pix: 1.0, markers: 25 }],
@@ -345,8 +387,12 @@ pub fn nav_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &NavCamp
     let summaries = run(system_file, fmu_dir, cfg, &points)?;
     match sweep {
         None => figures::nominal(out, &summaries[0])?,
-        Some(Sweep::Sigma) => figures::sweep(out, "fig15_sigma", |p| format!("sigma_pix = {} px", p.point.sigma_pix), &summaries)?,
-        Some(Sweep::Markers) => figures::sweep(out, "fig16_markers", |p| format!("{} markers", p.point.markers), &summaries)?,
+        Some(Sweep::Sigma) => {
+            figures::sweep(out, "fig15_sigma", |p| format!("sigma_pix = {} px", p.point.sigma_pix), &summaries)?
+        }
+        Some(Sweep::Markers) => {
+            figures::sweep(out, "fig16_markers", |p| format!("{} markers", p.point.markers), &summaries)?
+        }
     }
     let mut w = csv::Writer::from_path(out.join("mean_errors.csv"))?;
     let mut header = vec!["t".to_string()];
@@ -365,9 +411,10 @@ pub fn nav_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &NavCamp
     w.flush()?;
     let wall = start.elapsed().as_secs_f64();
     // "Up to 40 %" (§5.2.8): improvement of the mean errors after 300 s relative to 10 markers.
-    let improvement = (sweep == Some(Sweep::Markers)).then(|| {
-        let base = &summaries[0];
-        summaries
+    let improvement =
+        (sweep == Some(Sweep::Markers)).then(|| {
+            let base = &summaries[0];
+            summaries
             .iter()
             .map(|p| serde_json::json!({
                 "markers": p.point.markers,
@@ -375,7 +422,7 @@ pub fn nav_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &NavCamp
                 "e_theta_improvement_vs_10": 1.0 - p.mean_e_theta_after_300s_deg / base.mean_e_theta_after_300s_deg,
             }))
             .collect::<Vec<_>>()
-    });
+        });
     let summary = serde_json::json!({
         "system_file": system_file.display().to_string(),
         "seed": cfg.seed,
@@ -387,7 +434,12 @@ pub fn nav_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &NavCamp
         "paper": "§5.2.6: after convergence e_rho < 0.1 m, e_theta < 0.2 deg; §5.2.8: up to 40 % better with 25-30 markers than 10",
     });
     std::fs::write(out.join("summary.json"), serde_json::to_string_pretty(&summary)?)?;
-    let mut text = format!("{} runs x {} point(s) in {wall:.1} s on {} threads\n", cfg.runs, points.len(), rayon::current_num_threads());
+    let mut text = format!(
+        "{} runs x {} point(s) in {wall:.1} s on {} threads\n",
+        cfg.runs,
+        points.len(),
+        rayon::current_num_threads()
+    );
     for p in &summaries {
         text += &format!(
             "  sigma_pix {:.1} px, {} markers: mean e_rho(t>=300 s) {:.4} m (max {:.4}), mean e_theta {:.4} deg (max {:.4}); final {:.4} m / {:.4} deg; NEES inside 95 % bounds {:.1} % of steps ({:.1} % after 300 s); range {:.1} -> {:.1} m\n",

@@ -33,7 +33,13 @@ impl OrbitArgs {
         if self.revs < 6 {
             return Err(format!("--revs {} : the transition needs at least 6 revolutions", self.revs).into());
         }
-        Ok(Config { orbit: orbit(&self.orbit)?, revolutions: self.revs, epoch: self.epoch, srp: self.srp, ..Config::default() })
+        Ok(Config {
+            orbit: orbit(&self.orbit)?,
+            revolutions: self.revs,
+            epoch: self.epoch,
+            srp: self.srp,
+            ..Config::default()
+        })
     }
 }
 
@@ -136,7 +142,17 @@ fn dispatch(d: Design, runs: &Path) -> Result<String, Error> {
         }
         Design::FarRange { o, runs: r, seed, days_before, tofs, nominal_days_before, nominal_tof, hp0_phase } => {
             let n = name(&o, "far-range");
-            let cfg = FarRange { hp0_phase, transition: o.config()?, days_before, tofs, nominal_days_before, nominal_tof, runs: r, seed, sigma: 0.005 };
+            let cfg = FarRange {
+                hp0_phase,
+                transition: o.config()?,
+                days_before,
+                tofs,
+                nominal_days_before,
+                nominal_tof,
+                runs: r,
+                seed,
+                sigma: 0.005,
+            };
             (n.clone(), json(&super::far_range::run(&cfg, runs, &n)?))
         }
         Design::CloseRange { o, tof_h } => {

@@ -64,7 +64,12 @@ pub fn plan(target: &Target, rev: f64, tof: f64) -> Result<Plan, Error> {
 }
 
 /// Relative path (FMU time, LVLH position m) after the first burn of `plan`, from t1 to `t_end`, every `dt`.
-pub fn arc_lvlh(target: &Target, plan: &Plan, t_end: f64, dt: f64) -> Result<Vec<(f64, nalgebra::Vector3<f64>)>, Error> {
+pub fn arc_lvlh(
+    target: &Target,
+    plan: &Plan,
+    t_end: f64,
+    dt: f64,
+) -> Result<Vec<(f64, nalgebra::Vector3<f64>)>, Error> {
     let m = target.relative();
     let mut rel = plan.hp1.rel();
     for i in 0..3 {
@@ -76,7 +81,11 @@ pub fn arc_lvlh(target: &Target, plan: &Plan, t_end: f64, dt: f64) -> Result<Vec
     let mut out = Vec::new();
     loop {
         let r = y.fixed_rows::<3>(0).into_owned();
-        let l = cislunar::frames::Lvlh::new(&r, &y.fixed_rows::<3>(3).into_owned(), &p.acceleration(&r, &p.target, &p.bodies(t)));
+        let l = cislunar::frames::Lvlh::new(
+            &r,
+            &y.fixed_rows::<3>(3).into_owned(),
+            &p.acceleration(&r, &p.target, &p.bodies(t)),
+        );
         out.push((t, l.c * y.fixed_rows::<3>(6)));
         if t >= t_end {
             break;
@@ -119,9 +128,18 @@ pub fn run(transition: &Config, tof_h: f64, runs: &Path, name: &str) -> Result<C
     let km = |i: usize, j: usize| path.iter().map(|p| (p.1[i] / 1e3, p.1[j] / 1e3)).collect::<Vec<_>>();
     figs::panels(
         &dir.join("close_range.png"),
-        &format!("Close range HP1 (100 km) -> HP2 (1 km), TOF {tof_h} h, ΔV {:.3} m/s (paper: 2.78)", plan.transfer.dv_total),
+        &format!(
+            "Close range HP1 (100 km) -> HP2 (1 km), TOF {tof_h} h, ΔV {:.3} m/s (paper: 2.78)",
+            plan.transfer.dv_total
+        ),
         &[
-            ("LVLH V-bar / R-bar", "x V-bar (km)", "z R-bar (km)", vec![Line::new("impulsive arc", km(0, 2)), Line::markers("HP2", vec![(last[0] / 1e3, last[2] / 1e3)])], true),
+            (
+                "LVLH V-bar / R-bar",
+                "x V-bar (km)",
+                "z R-bar (km)",
+                vec![Line::new("impulsive arc", km(0, 2)), Line::markers("HP2", vec![(last[0] / 1e3, last[2] / 1e3)])],
+                true,
+            ),
             ("LVLH V-bar / H-bar", "x V-bar (km)", "y H-bar (km)", vec![Line::new("impulsive arc", km(0, 1))], true),
         ],
     )?;

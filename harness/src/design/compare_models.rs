@@ -47,7 +47,9 @@ pub fn run(transition: &Config, runs: &Path, name: &str) -> Result<Vec<Case>, Er
     let dir = out_dir(runs, name)?;
     let target = Target::build(transition)?;
     let (_, apsides) = target.traj.sample(86_400.0)?;
-    let find = |peri: bool| apsides.iter().find(|a| a.perilune == peri && a.et > target.traj.span().0 + target.period).copied();
+    let find = |peri: bool| {
+        apsides.iter().find(|a| a.perilune == peri && a.et > target.traj.span().0 + target.period).copied()
+    };
     let mut cases = Vec::new();
     let mut panels = Vec::new();
     let (dt, steps) = (60.0, 60);
@@ -61,8 +63,14 @@ pub fn run(transition: &Config, runs: &Path, name: &str) -> Result<Vec<Case>, Er
         s0.fixed_rows_mut::<3>(idx::X).copy_from(&(xhat * 1000.0));
         s0[idx::Q_T + 3] = 1.0;
         s0[idx::Q_C + 3] = 1.0;
-        let runs_: Vec<Vec<State>> = [Model::Cr3bp, Model::Er3bp, Model::Fer4bp].iter().map(|m| propagate(*m, apse.et, &target, &s0, dt, steps)).collect::<Result<_, _>>()?;
-        let mut w = CsvWriter::create(&dir.join(format!("{label}.csv")), &["t_s", "rel_diff_cr3bp_m", "rel_diff_er3bp_m", "abs_div_cr3bp_m", "abs_div_er3bp_m"])?;
+        let runs_: Vec<Vec<State>> = [Model::Cr3bp, Model::Er3bp, Model::Fer4bp]
+            .iter()
+            .map(|m| propagate(*m, apse.et, &target, &s0, dt, steps))
+            .collect::<Result<_, _>>()?;
+        let mut w = CsvWriter::create(
+            &dir.join(format!("{label}.csv")),
+            &["t_s", "rel_diff_cr3bp_m", "rel_diff_er3bp_m", "abs_div_cr3bp_m", "abs_div_er3bp_m"],
+        )?;
         let (mut rel, mut abs) = ([0.0_f64; 2], [0.0_f64; 2]);
         let (mut rel_lines, mut abs_lines) = (vec![Vec::new(), Vec::new()], vec![Vec::new(), Vec::new()]);
         for k in 0..=steps {
@@ -85,7 +93,13 @@ pub fn run(transition: &Config, runs: &Path, name: &str) -> Result<Vec<Case>, Er
         }
         w.finish()?;
         let drift = (runs_[2][steps].fixed_rows::<3>(idx::X) - s0.fixed_rows::<3>(idx::X)).norm();
-        cases.push(Case { apse: label.into(), moon_distance_km: apse.radius / 1e3, relative_difference_m: rel, absolute_divergence_m: abs, fer4bp_relative_drift_m: drift });
+        cases.push(Case {
+            apse: label.into(),
+            moon_distance_km: apse.radius / 1e3,
+            relative_difference_m: rel,
+            absolute_divergence_m: abs,
+            fer4bp_relative_drift_m: drift,
+        });
         let [r0, r1] = [std::mem::take(&mut rel_lines[0]), std::mem::take(&mut rel_lines[1])];
         let [a0, a1] = [std::mem::take(&mut abs_lines[0]), std::mem::take(&mut abs_lines[1])];
         panels.push((label, r0, r1, a0, a1));
@@ -93,11 +107,24 @@ pub fn run(transition: &Config, runs: &Path, name: &str) -> Result<Vec<Case>, Er
     let mut p = Vec::new();
     let titles = ["near aposelene", "near periselene"];
     for (k, (_, r0, r1, a0, a1)) in panels.into_iter().enumerate() {
-        p.push((titles[k], "t (min)", "difference to FER4BP (m)", vec![
-            Line::new("relative, CR3BP", r0), Line::new("relative, ER3BP", r1), Line::new("absolute, CR3BP", a0), Line::new("absolute, ER3BP", a1),
-        ], false));
+        p.push((
+            titles[k],
+            "t (min)",
+            "difference to FER4BP (m)",
+            vec![
+                Line::new("relative, CR3BP", r0),
+                Line::new("relative, ER3BP", r1),
+                Line::new("absolute, CR3BP", a0),
+                Line::new("absolute, ER3BP", a1),
+            ],
+            false,
+        ));
     }
-    figs::panels(&dir.join("compare_models.png"), "Model comparison, chaser 1 km along synodic x, 1 h (paper Fig. 3)", &p)?;
+    figs::panels(
+        &dir.join("compare_models.png"),
+        "Model comparison, chaser 1 km along synodic x, 1 h (paper Fig. 3)",
+        &p,
+    )?;
     write_summary(&dir, &cases)?;
     Ok(cases)
 }

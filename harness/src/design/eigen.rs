@@ -32,7 +32,13 @@ pub struct EigenSummary {
 }
 
 /// Runs the subcommand with `samples` arrows per period.
-pub fn run(orbit: &PeriodicOrbit, transition: &Config, samples: usize, runs: &Path, name: &str) -> Result<EigenSummary, Error> {
+pub fn run(
+    orbit: &PeriodicOrbit,
+    transition: &Config,
+    samples: usize,
+    runs: &Path,
+    name: &str,
+) -> Result<EigenSummary, Error> {
     let dir = out_dir(runs, name)?;
     let m = cislunar::periodic::monodromy(orbit, 1e-13)?;
     let spec = Spectrum::new(&m)?;
@@ -43,7 +49,26 @@ pub fn run(orbit: &PeriodicOrbit, transition: &Config, samples: usize, runs: &Pa
     let tol = variational::tolerances::<42>(1e-13, [1e-14, 1e-14], 1e-11);
     let mut w = CsvWriter::create(
         &dir.join("unstable_direction.csv"),
-        &["t_days", "x_km", "y_km", "z_km", "pos_syn_x", "pos_syn_y", "pos_syn_z", "vel_syn_x", "vel_syn_y", "vel_syn_z", "pos_norm_nd", "vel_norm_nd", "pos_lvlh_x", "pos_lvlh_y", "pos_lvlh_z", "vel_lvlh_x", "vel_lvlh_y", "vel_lvlh_z"],
+        &[
+            "t_days",
+            "x_km",
+            "y_km",
+            "z_km",
+            "pos_syn_x",
+            "pos_syn_y",
+            "pos_syn_z",
+            "vel_syn_x",
+            "vel_syn_y",
+            "vel_syn_z",
+            "pos_norm_nd",
+            "vel_norm_nd",
+            "pos_lvlh_x",
+            "pos_lvlh_y",
+            "pos_lvlh_z",
+            "vel_lvlh_x",
+            "vel_lvlh_y",
+            "vel_lvlh_z",
+        ],
     )?;
     let (mut path, mut pos_arrows, mut vel_arrows) = (Vec::new(), Vec::new(), Vec::new());
     let (mut ratio_apo, mut ratio_peri) = (f64::NAN, f64::NAN);
@@ -68,23 +93,62 @@ pub fn run(orbit: &PeriodicOrbit, transition: &Config, samples: usize, runs: &Pa
             ratio_peri = ratio;
         }
         w.row(&[
-            t * TU / DAY, km(s[0] - 1.0 + MU), km(s[1]), km(s[2]), syn.pos[0], syn.pos[1], syn.pos[2], syn.vel[0], syn.vel[1], syn.vel[2],
-            syn.pos_norm, syn.vel_norm, lvlh.pos[0], lvlh.pos[1], lvlh.pos[2], lvlh.vel[0], lvlh.vel[1], lvlh.vel[2],
+            t * TU / DAY,
+            km(s[0] - 1.0 + MU),
+            km(s[1]),
+            km(s[2]),
+            syn.pos[0],
+            syn.pos[1],
+            syn.pos[2],
+            syn.vel[0],
+            syn.vel[1],
+            syn.vel[2],
+            syn.pos_norm,
+            syn.vel_norm,
+            lvlh.pos[0],
+            lvlh.pos[1],
+            lvlh.pos[2],
+            lvlh.vel[0],
+            lvlh.vel[1],
+            lvlh.vel[2],
         ])?;
     }
     w.finish()?;
     // Ephemeris orbit: one-revolution spectrum at the second apolune.
     let target = Target::build(&Config { orbit: *orbit, ..*transition })?;
     let ls = target.spectrum(target.apolune(1.0)?)?;
-    let circle: Vec<(f64, f64)> = (0..=120).map(|k| (k as f64 * std::f64::consts::TAU / 120.0).sin_cos()).map(|(s, c)| (c, s)).collect();
+    let circle: Vec<(f64, f64)> =
+        (0..=120).map(|k| (k as f64 * std::f64::consts::TAU / 120.0).sin_cos()).map(|(s, c)| (c, s)).collect();
     let ev = |s: &Spectrum| s.eigenvalues.iter().map(|z| (z.re, z.im)).collect::<Vec<_>>();
     figs::panels(
         &dir.join("eigen.png"),
         "Unstable eigenvector along the NRHO (paper Fig. 2), synodic x-z, and monodromy eigenvalues",
         &[
-            ("Position part", "x (km, Moon-centred)", "z (km)", vec![Line::new("orbit", path.clone()), Line::segments("unstable, position", pos_arrows)], true),
-            ("Velocity part", "x (km, Moon-centred)", "z (km)", vec![Line::new("orbit", path), Line::segments("unstable, velocity", vel_arrows)], true),
-            ("Eigenvalues", "Re", "Im", vec![Line::new("unit circle", circle), Line::markers("CR3BP monodromy", ev(&spec)), Line::markers("FER4BP one revolution", ev(&ls.spectrum))], true),
+            (
+                "Position part",
+                "x (km, Moon-centred)",
+                "z (km)",
+                vec![Line::new("orbit", path.clone()), Line::segments("unstable, position", pos_arrows)],
+                true,
+            ),
+            (
+                "Velocity part",
+                "x (km, Moon-centred)",
+                "z (km)",
+                vec![Line::new("orbit", path), Line::segments("unstable, velocity", vel_arrows)],
+                true,
+            ),
+            (
+                "Eigenvalues",
+                "Re",
+                "Im",
+                vec![
+                    Line::new("unit circle", circle),
+                    Line::markers("CR3BP monodromy", ev(&spec)),
+                    Line::markers("FER4BP one revolution", ev(&ls.spectrum)),
+                ],
+                true,
+            ),
         ],
     )?;
     let mut w = CsvWriter::create(&dir.join("eigenvalues.csv"), &["model", "re", "im", "modulus"])?;

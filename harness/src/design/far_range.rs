@@ -180,7 +180,15 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
     let solved: Vec<(Cell, Option<String>)> = pairs
         .par_iter()
         .map(|&(d, tof)| {
-            let mut cell = Cell { days_before: d, tof, dv_mps: f64::NAN, dv1_mps: f64::NAN, hp0_speed_mps: f64::NAN, linear_axis_to_velocity_deg: f64::NAN, crosses_perilune: crosses(d, tof) };
+            let mut cell = Cell {
+                days_before: d,
+                tof,
+                dv_mps: f64::NAN,
+                dv1_mps: f64::NAN,
+                hp0_speed_mps: f64::NAN,
+                linear_axis_to_velocity_deg: f64::NAN,
+                crosses_perilune: crosses(d, tof),
+            };
             let r = case(&target, apo, d, tof, cfg.hp0_phase).and_then(|c| {
                 cell.hp0_speed_mps = c.hp0.fixed_rows::<3>(3).norm();
                 let t = solve(&target, &c)?;
@@ -189,7 +197,8 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
             });
             match r {
                 Ok((t, a)) => {
-                    (cell.dv_mps, cell.dv1_mps, cell.linear_axis_to_velocity_deg) = (t.dv_total, Vector3::from(t.dv1).norm(), a);
+                    (cell.dv_mps, cell.dv1_mps, cell.linear_axis_to_velocity_deg) =
+                        (t.dv_total, Vector3::from(t.dv1).norm(), a);
                     (cell, None)
                 }
                 Err(e) => (cell, Some(format!("HP1 {d} d before aposelene, TOF {tof} d: {e}"))),
@@ -198,14 +207,31 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
         .collect();
     let cells: Vec<Cell> = solved.iter().map(|s| s.0).collect();
     let grid: Vec<(f64, f64, f64)> = cells.iter().map(|c| (c.days_before, c.tof, c.dv_mps)).collect();
-    let perilune_cells: Vec<(f64, f64)> = cells.iter().filter(|c| c.crosses_perilune).map(|c| (c.days_before, c.tof)).collect();
+    let perilune_cells: Vec<(f64, f64)> =
+        cells.iter().filter(|c| c.crosses_perilune).map(|c| (c.days_before, c.tof)).collect();
     let failed_cells: Vec<String> = solved.into_iter().filter_map(|s| s.1).collect();
     let mut w = CsvWriter::create(
         &dir.join("dv_grid.csv"),
-        &["days_before_aposelene", "tof_days", "dv_mps", "dv1_mps", "hp0_speed_mps", "linear_axis_to_velocity_deg", "crosses_perilune"],
+        &[
+            "days_before_aposelene",
+            "tof_days",
+            "dv_mps",
+            "dv1_mps",
+            "hp0_speed_mps",
+            "linear_axis_to_velocity_deg",
+            "crosses_perilune",
+        ],
     )?;
     for c in &cells {
-        w.row(&[c.days_before, c.tof, c.dv_mps, c.dv1_mps, c.hp0_speed_mps, c.linear_axis_to_velocity_deg, c.crosses_perilune as u8 as f64])?;
+        w.row(&[
+            c.days_before,
+            c.tof,
+            c.dv_mps,
+            c.dv1_mps,
+            c.hp0_speed_mps,
+            c.linear_axis_to_velocity_deg,
+            c.crosses_perilune as u8 as f64,
+        ])?;
     }
     w.finish()?;
     // Monte Carlo.
@@ -258,7 +284,10 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
     let along: Vec<f64> = devs.iter().map(|d| d.dot(&vhat)).collect();
     let am = along.iter().sum::<f64>() / n;
     let asd = (along.iter().map(|a| (a - am).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
-    let mut w = CsvWriter::create(&dir.join("monte_carlo.csv"), &["run", "dx_vbar_m", "dy_hbar_m", "dz_rbar_m", "along_track_m"])?;
+    let mut w = CsvWriter::create(
+        &dir.join("monte_carlo.csv"),
+        &["run", "dx_vbar_m", "dy_hbar_m", "dz_rbar_m", "along_track_m"],
+    )?;
     for (k, d) in devs.iter().enumerate() {
         w.row(&[k as f64, d[0], d[1], d[2], along[k]])?;
     }
@@ -268,7 +297,12 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
     let lines: Vec<Line> = cfg
         .tofs
         .iter()
-        .map(|tof| Line::new(format!("TOF {tof} d"), grid.iter().filter(|g| g.1 == *tof).filter(|g| g.2.is_finite()).map(|g| (g.0, g.2)).collect()))
+        .map(|tof| {
+            Line::new(
+                format!("TOF {tof} d"),
+                grid.iter().filter(|g| g.1 == *tof).filter(|g| g.2.is_finite()).map(|g| (g.0, g.2)).collect(),
+            )
+        })
         .collect();
     let (hist, _) = figs::histogram_line(&along, 30);
     let scale = 3.0 * sig(0);
@@ -277,10 +311,16 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
         "Far range HP0 (10 000 km) -> HP1 (100 km): ΔV map (Fig. 6) and HP0-burn Monte Carlo (Fig. 7)",
         &[
             ("Two-impulse ΔV", "HP1 location: days before aposelene", "ΔV (m/s)", lines, false),
-            ("Arrival dispersion, LVLH V-bar/R-bar", "x V-bar (m)", "z R-bar (m)", vec![
-                Line::markers("runs", devs.iter().map(|d| (d[0], d[2])).collect()),
-                Line::segments("relative velocity", vec![(0.0, 0.0), (scale * vhat[0], scale * vhat[2])]),
-            ], true),
+            (
+                "Arrival dispersion, LVLH V-bar/R-bar",
+                "x V-bar (m)",
+                "z R-bar (m)",
+                vec![
+                    Line::markers("runs", devs.iter().map(|d| (d[0], d[2])).collect()),
+                    Line::segments("relative velocity", vec![(0.0, 0.0), (scale * vhat[0], scale * vhat[2])]),
+                ],
+                true,
+            ),
             ("Signed along-track distance", "along-track (m)", "runs", vec![Line::new("histogram", hist)], false),
         ],
     )?;

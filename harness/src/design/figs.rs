@@ -3,8 +3,14 @@
 use plotters::prelude::*;
 use std::path::Path;
 
-const COLORS: [RGBColor; 6] =
-    [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189), RGBColor(255, 127, 14), RGBColor(23, 190, 207)];
+const COLORS: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(23, 190, 207),
+];
 
 /// How a [`Line`] is drawn.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -51,7 +57,11 @@ fn bounds(lines: &[Line], equal: bool, w: f64, h: f64) -> (f64, f64, f64, f64) {
 }
 
 /// Draws `panels` (title, x label, y label, lines, equal axes) side by side into one PNG.
-pub fn panels(path: &Path, title: &str, panels: &[(&str, &str, &str, Vec<Line>, bool)]) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
+pub fn panels(
+    path: &Path,
+    title: &str,
+    panels: &[(&str, &str, &str, Vec<Line>, bool)],
+) -> Result<(), Box<dyn std::error::Error + Send + Sync>> {
     let width = 800 * panels.len() as u32;
     let root = BitMapBackend::new(path, (width, 760)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
@@ -71,7 +81,12 @@ pub fn panels(path: &Path, title: &str, panels: &[(&str, &str, &str, Vec<Line>, 
             let c = COLORS[k % COLORS.len()];
             if l.style == Style::Segments {
                 chart
-                    .draw_series(l.points.chunks(2).filter(|p| p.len() == 2).map(|p| PathElement::new(vec![p[0], p[1]], c.stroke_width(2))))
+                    .draw_series(
+                        l.points
+                            .chunks(2)
+                            .filter(|p| p.len() == 2)
+                            .map(|p| PathElement::new(vec![p[0], p[1]], c.stroke_width(2))),
+                    )
                     .map_err(|e| e.to_string())?
                     .label(l.name.as_str())
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
@@ -89,7 +104,12 @@ pub fn panels(path: &Path, title: &str, panels: &[(&str, &str, &str, Vec<Line>, 
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
             }
         }
-        chart.configure_series_labels().border_style(BLACK).background_style(WHITE.mix(0.8)).draw().map_err(|e| e.to_string())?;
+        chart
+            .configure_series_labels()
+            .border_style(BLACK)
+            .background_style(WHITE.mix(0.8))
+            .draw()
+            .map_err(|e| e.to_string())?;
     }
     root.present().map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     Ok(())

@@ -83,6 +83,7 @@ pub fn out_dir(runs: &Path, name: &str) -> Result<std::path::PathBuf, Error> {
 /// Writes `value` as pretty JSON to `dir/summary.json`.
 pub fn write_summary<T: serde::Serialize>(dir: &Path, value: &T) -> Result<(), Error> {
     let p = dir.join("summary.json");
-    std::fs::write(&p, serde_json::to_string_pretty(value)?).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+    std::fs::write(&p, serde_json::to_string_pretty(value)?)
+        .map_err(|e| format!("cannot write {}: {e}", p.display()))?;
     Ok(())
 }

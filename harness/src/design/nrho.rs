@@ -53,7 +53,15 @@ pub fn run(cfg: &Nrho, runs: &Path, name: &str) -> Result<NrhoSummary, Error> {
     // CR3BP: correct a rounded seed, continue in z0 to the requested period.
     let set = Settings::default();
     let o = cfg.orbit;
-    let seed = periodic::correct(&PeriodicOrbit { x0: (o.x0 * 100.0).round() / 100.0, z0: (o.z0 * 100.0).round() / 100.0, vy0: (o.vy0 * 100.0).round() / 100.0, period: o.period }, &set)?;
+    let seed = periodic::correct(
+        &PeriodicOrbit {
+            x0: (o.x0 * 100.0).round() / 100.0,
+            z0: (o.z0 * 100.0).round() / 100.0,
+            vy0: (o.vy0 * 100.0).round() / 100.0,
+            period: o.period,
+        },
+        &set,
+    )?;
     let target_period = cfg.period_days * DAY / TU;
     let dz = if target_period > seed.orbit.period { -0.001 } else { 0.001 };
     let (c, _) = periodic::continue_to_period(&seed, target_period, dz, &set)?;
@@ -66,12 +74,16 @@ pub fn run(cfg: &Nrho, runs: &Path, name: &str) -> Result<NrhoSummary, Error> {
     let (samples, apsides) = target.traj.sample(1800.0)?;
     let (pmax, vmax) = tr.final_defects.iter().fold((0.0_f64, 0.0_f64), |a, d| (a.0.max(d.0), a.1.max(d.1)));
     // Files.
-    let mut w = CsvWriter::create(&dir.join("fer4bp.csv"), &["et_tdb_s", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps"])?;
+    let mut w =
+        CsvWriter::create(&dir.join("fer4bp.csv"), &["et_tdb_s", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps"])?;
     for (et, s) in &samples {
         w.row(&[*et, s[0], s[1], s[2], s[3], s[4], s[5]])?;
     }
     w.finish()?;
-    let mut w = CsvWriter::create(&dir.join("nodes.csv"), &["et_tdb_s", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "guess_dr_km", "defect_m", "defect_mps"])?;
+    let mut w = CsvWriter::create(
+        &dir.join("nodes.csv"),
+        &["et_tdb_s", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "guess_dr_km", "defect_m", "defect_mps"],
+    )?;
     for (k, n) in tr.nodes.iter().enumerate() {
         let (dp, dv) = if k > 0 { tr.final_defects[k - 1] } else { (0.0, 0.0) };
         let dr = (n.state - tr.guess[k].state).fixed_rows::<3>(0).norm() / 1e3;
@@ -116,12 +128,31 @@ pub fn run(cfg: &Nrho, runs: &Path, name: &str) -> Result<NrhoSummary, Error> {
         &dir.join("nrho.png"),
         &format!("Target NRHO: CR3BP {:.4} d and FER4BP transition ({} rev)", sm.period_days, tcfg.revolutions),
         &[
-            ("Moon-centred J2000 X-Y", "X (km)", "Y (km)", vec![Line::new("CR3BP mapped", proj(&cr, 0, 1)), Line::new("FER4BP", proj(&fer, 0, 1))], true),
-            ("Moon-centred J2000 X-Z", "X (km)", "Z (km)", vec![Line::new("CR3BP mapped", proj(&cr, 0, 2)), Line::new("FER4BP", proj(&fer, 0, 2))], true),
-            ("Synodic (Moon-centred) x-z", "x (km)", "z (km)", vec![Line::new("CR3BP", proj(&syn, 0, 2)), Line::new("FER4BP", proj(&fer_syn, 0, 2))], true),
+            (
+                "Moon-centred J2000 X-Y",
+                "X (km)",
+                "Y (km)",
+                vec![Line::new("CR3BP mapped", proj(&cr, 0, 1)), Line::new("FER4BP", proj(&fer, 0, 1))],
+                true,
+            ),
+            (
+                "Moon-centred J2000 X-Z",
+                "X (km)",
+                "Z (km)",
+                vec![Line::new("CR3BP mapped", proj(&cr, 0, 2)), Line::new("FER4BP", proj(&fer, 0, 2))],
+                true,
+            ),
+            (
+                "Synodic (Moon-centred) x-z",
+                "x (km)",
+                "z (km)",
+                vec![Line::new("CR3BP", proj(&syn, 0, 2)), Line::new("FER4BP", proj(&fer_syn, 0, 2))],
+                true,
+            ),
         ],
     )?;
-    let radii = |p: bool| apsides.iter().filter(|a: &&Apsis| a.perilune == p).map(|a| a.radius / 1e3).collect::<Vec<_>>();
+    let radii =
+        |p: bool| apsides.iter().filter(|a: &&Apsis| a.perilune == p).map(|a| a.radius / 1e3).collect::<Vec<_>>();
     let summary = NrhoSummary {
         cr3bp: sm,
         corrector_iterations: c.iterations,

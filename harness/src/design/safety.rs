@@ -40,7 +40,8 @@ pub fn run(transition: &Config, tof_h: f64, runs: &Path, name: &str) -> Result<S
     let after: Vec<_> = missed.iter().filter(|p| p.0 >= t2).collect();
     let mb_min = after.iter().map(|p| p.1.norm()).fold(f64::INFINITY, f64::min);
     let mb_fin = missed[missed.len() - 1].1.norm();
-    let mut w = CsvWriter::create(&dir.join("missed_burn.csv"), &["t_h", "x_vbar_m", "y_hbar_m", "z_rbar_m", "range_m"])?;
+    let mut w =
+        CsvWriter::create(&dir.join("missed_burn.csv"), &["t_h", "x_vbar_m", "y_hbar_m", "z_rbar_m", "range_m"])?;
     for (t, x) in &missed {
         w.row(&[(t - plan.t1) / 3600.0, x[0], x[1], x[2], x.norm()])?;
     }
@@ -50,20 +51,39 @@ pub fn run(transition: &Config, tof_h: f64, runs: &Path, name: &str) -> Result<S
         w.row(&[(t - t2) / 3600.0, x.fixed_rows::<3>(0).norm()])?;
     }
     w.finish()?;
-    let kos: Vec<(f64, f64)> = (0..=90).map(|k| (k as f64 * std::f64::consts::TAU / 90.0).sin_cos()).map(|(s, c)| (c, s)).collect();
+    let kos: Vec<(f64, f64)> =
+        (0..=90).map(|k| (k as f64 * std::f64::consts::TAU / 90.0).sin_cos()).map(|(s, c)| (c, s)).collect();
     figs::panels(
         &dir.join("safety.png"),
         "Passive safety over one period (paper Fig. 8), KOS 1 km",
         &[
-            ("Range from the target", "t after HP2 epoch (h)", "range (km)", vec![
-                Line::new("HP2, no departure burn", drift.iter().map(|p| ((p.0 - t2) / 3600.0, p.1.fixed_rows::<3>(0).norm() / 1e3)).collect()),
-                Line::new("missed braking burn", after.iter().map(|p| ((p.0 - t2) / 3600.0, p.1.norm() / 1e3)).collect()),
-                Line::new("KOS", vec![(0.0, KOS / 1e3), (target.period / 3600.0, KOS / 1e3)]),
-            ], false),
-            ("Missed burn, LVLH V-bar / R-bar", "x V-bar (km)", "z R-bar (km)", vec![
-                Line::new("arc", missed.iter().map(|p| (p.1[0] / 1e3, p.1[2] / 1e3)).collect()),
-                Line::new("KOS", kos),
-            ], true),
+            (
+                "Range from the target",
+                "t after HP2 epoch (h)",
+                "range (km)",
+                vec![
+                    Line::new(
+                        "HP2, no departure burn",
+                        drift.iter().map(|p| ((p.0 - t2) / 3600.0, p.1.fixed_rows::<3>(0).norm() / 1e3)).collect(),
+                    ),
+                    Line::new(
+                        "missed braking burn",
+                        after.iter().map(|p| ((p.0 - t2) / 3600.0, p.1.norm() / 1e3)).collect(),
+                    ),
+                    Line::new("KOS", vec![(0.0, KOS / 1e3), (target.period / 3600.0, KOS / 1e3)]),
+                ],
+                false,
+            ),
+            (
+                "Missed burn, LVLH V-bar / R-bar",
+                "x V-bar (km)",
+                "z R-bar (km)",
+                vec![
+                    Line::new("arc", missed.iter().map(|p| (p.1[0] / 1e3, p.1[2] / 1e3)).collect()),
+                    Line::new("KOS", kos),
+                ],
+                true,
+            ),
         ],
     )?;
     let s = SafetySummary {

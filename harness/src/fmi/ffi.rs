@@ -7,9 +7,9 @@ use super::FmiError;
 
 // The C types of the FMI 2.0 ABI have one definition in the workspace, in the export layer.
 pub use fmi2::ffi::{
-    Fmi2Boolean, Fmi2Byte, Fmi2CallbackFunctions, Fmi2Component, Fmi2ComponentEnvironment,
-    Fmi2FmuState, Fmi2Integer, Fmi2Real, Fmi2Status, Fmi2StatusKind, Fmi2String, Fmi2Type, Fmi2ValueReference,
-    FMI2_COSIMULATION, FMI2_FALSE, FMI2_TRUE,
+    Fmi2Boolean, Fmi2Byte, Fmi2CallbackFunctions, Fmi2Component, Fmi2ComponentEnvironment, Fmi2FmuState, Fmi2Integer,
+    Fmi2Real, Fmi2Status, Fmi2StatusKind, Fmi2String, Fmi2Type, Fmi2ValueReference, FMI2_COSIMULATION, FMI2_FALSE,
+    FMI2_TRUE,
 };
 
 extern "C" {

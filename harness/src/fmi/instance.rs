@@ -315,7 +315,9 @@ impl Instance {
     pub fn get_integer(&mut self, vrs: &[u32]) -> Result<Vec<i32>, FmiError> {
         let mut out = vec![0; vrs.len()];
         // SAFETY: `out` has room for `vrs.len()` values.
-        self.call_ok("fmi2GetInteger", |f, c| unsafe { (f.get_integer)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) })?;
+        self.call_ok("fmi2GetInteger", |f, c| unsafe {
+            (f.get_integer)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        })?;
         Ok(out)
     }
 
@@ -323,7 +325,9 @@ impl Instance {
     pub fn get_boolean(&mut self, vrs: &[u32]) -> Result<Vec<bool>, FmiError> {
         let mut out = vec![FMI2_FALSE; vrs.len()];
         // SAFETY: `out` has room for `vrs.len()` values.
-        self.call_ok("fmi2GetBoolean", |f, c| unsafe { (f.get_boolean)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) })?;
+        self.call_ok("fmi2GetBoolean", |f, c| unsafe {
+            (f.get_boolean)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        })?;
         Ok(out.into_iter().map(|b| b != FMI2_FALSE).collect())
     }
 
@@ -554,7 +558,9 @@ impl Instance {
         self.call_ok("fmi2SerializedFMUstateSize", |f, c| unsafe { (f.serialized_fmu_state_size)(c, p, &mut size) })?;
         let mut buf = vec![0u8; size];
         // SAFETY: `buf` has `size` bytes.
-        self.call_ok(call, |f, c| unsafe { (f.serialize_fmu_state)(c, p, buf.as_mut_ptr() as *mut ffi::Fmi2Byte, size) })?;
+        self.call_ok(call, |f, c| unsafe {
+            (f.serialize_fmu_state)(c, p, buf.as_mut_ptr() as *mut ffi::Fmi2Byte, size)
+        })?;
         Ok(buf)
     }
 

@@ -166,14 +166,9 @@ impl Fmu {
         })?;
 
         let (plat, ext) = PLATFORM;
-        let lib_path: PathBuf =
-            dir.path().join("binaries").join(plat).join(format!("{}.{ext}", md.model_identifier));
+        let lib_path: PathBuf = dir.path().join("binaries").join(plat).join(format!("{}.{ext}", md.model_identifier));
         if !lib_path.is_file() {
-            return Err(lerr(format!(
-                "{} has no binaries/{plat}/{}.{ext}",
-                path.display(),
-                md.model_identifier
-            )));
+            return Err(lerr(format!("{} has no binaries/{plat}/{}.{ext}", path.display(), md.model_identifier)));
         }
         // SAFETY: loading a library runs its initialisers; an FMU's shared library is trusted
         // code by the nature of co-simulation.
@@ -283,7 +278,10 @@ mod tests {
 
     #[test]
     fn file_uri_encodes() {
-        assert_eq!(file_uri(Path::new("/tmp/a b/résumé%/resources")), "file:///tmp/a%20b/r%C3%A9sum%C3%A9%25/resources");
+        assert_eq!(
+            file_uri(Path::new("/tmp/a b/résumé%/resources")),
+            "file:///tmp/a%20b/r%C3%A9sum%C3%A9%25/resources"
+        );
         assert_eq!(file_uri(Path::new("/x/y_z-1.2~")), "file:///x/y_z-1.2~");
     }
 

@@ -84,8 +84,8 @@ impl ModelDescription {
         let guid = req(root, "guid")?;
 
         let child = |name: &str| root.children().find(|n| n.is_element() && n.tag_name().name() == name);
-        let cs = child("CoSimulation")
-            .ok_or_else(|| err("no <CoSimulation> element: not a Co-Simulation FMU".into()))?;
+        let cs =
+            child("CoSimulation").ok_or_else(|| err("no <CoSimulation> element: not a Co-Simulation FMU".into()))?;
         let model_identifier = req(cs, "modelIdentifier")?;
         if model_identifier.is_empty()
             || !model_identifier.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
@@ -104,7 +104,11 @@ impl ModelDescription {
 
         let num = |node: roxmltree::Node, a: &str| -> Result<Option<f64>, FmiError> {
             node.attribute(a)
-                .map(|v| v.trim().parse::<f64>().map_err(|_| err(format!("{}/@{a} = \"{v}\" is not a number", node.tag_name().name()))))
+                .map(|v| {
+                    v.trim()
+                        .parse::<f64>()
+                        .map_err(|_| err(format!("{}/@{a} = \"{v}\" is not a number", node.tag_name().name())))
+                })
                 .transpose()
         };
         let (default_experiment, default_tolerance) = match child("DefaultExperiment") {
@@ -183,7 +187,12 @@ impl ModelDescription {
                 for u in el.children().filter(|n| n.is_element() && n.tag_name().name() == "Unknown") {
                     let idx = req(u, "index")?;
                     let i = idx.trim().parse::<usize>().ok().filter(|&i| i >= 1 && i <= variables.len()).ok_or_else(
-                        || err(format!("ModelStructure/{list_name}: index \"{idx}\" is not in 1..={}", variables.len())),
+                        || {
+                            err(format!(
+                                "ModelStructure/{list_name}: index \"{idx}\" is not in 1..={}",
+                                variables.len()
+                            ))
+                        },
                     )?;
                     list.push(i - 1);
                 }

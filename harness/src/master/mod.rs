@@ -21,7 +21,7 @@
 //! values until the first step. An FMU with `"start": t_s` is initialised at the step that reaches t_s instead
 //! (e.g. a filter started when its sensor sees the target), the same way, on its own time axis from 0.
 
-use crate::fmi::{Fmu, FmiError, Instance, VarType};
+use crate::fmi::{FmiError, Fmu, Instance, VarType};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -88,13 +88,15 @@ pub enum Value {
 impl SystemSpec {
     /// Reads and checks a system file (every FMU named in `order` exactly once, positive step and stop).
     pub fn load(path: &Path) -> Result<SystemSpec, MasterError> {
-        let text = std::fs::read_to_string(path).map_err(|e| MasterError(format!("system file {}: cannot be read: {e}", path.display())))?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| MasterError(format!("system file {}: cannot be read: {e}", path.display())))?;
         Self::parse(&text, &path.display().to_string())
     }
 
     /// Parses a system file's text; `origin` names it in errors.
     pub fn parse(text: &str, origin: &str) -> Result<SystemSpec, MasterError> {
-        let spec: SystemSpec = serde_json::from_str(text).map_err(|e| MasterError(format!("system file {origin}: {e}")))?;
+        let spec: SystemSpec =
+            serde_json::from_str(text).map_err(|e| MasterError(format!("system file {origin}: {e}")))?;
         let bad = |key: &str, why: String| MasterError(format!("system file {origin}: {key}: {why}"));
         if !(spec.step > 0.0 && spec.step.is_finite()) {
             return Err(bad("step", format!("{} must be finite and > 0", spec.step)));
@@ -120,7 +122,12 @@ impl SystemSpec {
             for (end, s) in [("from", &c.from), ("to", &c.to)] {
                 match s.split_once('.') {
                     Some((fmu, var)) if spec.fmus.contains_key(fmu) && !var.is_empty() => {}
-                    _ => return Err(bad(&format!("connections[{i}].{end}"), format!("'{s}' must be <fmu>.<variable> with <fmu> a key of \"fmus\""))),
+                    _ => {
+                        return Err(bad(
+                            &format!("connections[{i}].{end}"),
+                            format!("'{s}' must be <fmu>.<variable> with <fmu> a key of \"fmus\""),
+                        ))
+                    }
                 }
             }
         }
@@ -130,8 +137,12 @@ impl SystemSpec {
     /// Expands a JSON parameter into scalar settings (arrays → `name[k]`).
     fn expand(name: &str, v: &serde_json::Value) -> Result<Vec<(String, serde_json::Value)>, String> {
         match v {
-            serde_json::Value::Array(a) => Ok(a.iter().enumerate().map(|(k, x)| (format!("{name}[{}]", k + 1), x.clone())).collect()),
-            serde_json::Value::Null | serde_json::Value::Object(_) => Err("must be a number, boolean, string or array".into()),
+            serde_json::Value::Array(a) => {
+                Ok(a.iter().enumerate().map(|(k, x)| (format!("{name}[{}]", k + 1), x.clone())).collect())
+            }
+            serde_json::Value::Null | serde_json::Value::Object(_) => {
+                Err("must be a number, boolean, string or array".into())
+            }
             x => Ok(vec![(name.to_string(), x.clone())]),
         }
     }
@@ -141,7 +152,9 @@ impl SystemSpec {
 fn typed(ty: VarType, v: &serde_json::Value) -> Option<Value> {
     match (ty, v) {
         (VarType::Real, serde_json::Value::Number(n)) => n.as_f64().map(Value::Real),
-        (VarType::Integer, serde_json::Value::Number(n)) => n.as_i64().and_then(|i| i32::try_from(i).ok()).map(Value::Integer),
+        (VarType::Integer, serde_json::Value::Number(n)) => {
+            n.as_i64().and_then(|i| i32::try_from(i).ok()).map(Value::Integer)
+        }
         (VarType::Boolean, serde_json::Value::Bool(b)) => Some(Value::Boolean(*b)),
         (VarType::String, serde_json::Value::String(s)) => Some(Value::String(s.clone())),
         _ => None,
@@ -192,7 +205,13 @@ impl Plan {
         let mut fmus = Vec::new();
         for n in &names {
             let p = PathBuf::from(&spec.fmus[n].path);
-            let path = if p.is_absolute() { p } else if base_dir.join(&p).is_file() { base_dir.join(&p) } else { fmu_dir.join(&p) };
+            let path = if p.is_absolute() {
+                p
+            } else if base_dir.join(&p).is_file() {
+                base_dir.join(&p)
+            } else {
+                fmu_dir.join(&p)
+            };
             fmus.push(Fmu::load(&path).map_err(|e| MasterError(format!("system file {origin}: fmus.{n}.path: {e}")))?);
         }
         let idx = |n: &str| names.iter().position(|m| m == n).expect("checked by parse");
@@ -200,10 +219,14 @@ impl Plan {
         for (n, fmu) in names.iter().zip(&fmus) {
             let mut list = Vec::new();
             for (key, v) in &spec.fmus[n].parameters {
-                let key_err = |why: String| MasterError(format!("system file {origin}: fmus.{n}.parameters.{key}: {why}"));
+                let key_err =
+                    |why: String| MasterError(format!("system file {origin}: fmus.{n}.parameters.{key}: {why}"));
                 for (name, x) in SystemSpec::expand(key, v).map_err(key_err)? {
-                    let var = fmu.variable(&name).map_err(|_| key_err(format!("no variable '{name}' in {}", fmu.model_description().model_name)))?;
-                    let val = typed(var.ty, &x).ok_or_else(|| key_err(format!("{x} does not fit the {:?} variable '{name}'", var.ty)))?;
+                    let var = fmu.variable(&name).map_err(|_| {
+                        key_err(format!("no variable '{name}' in {}", fmu.model_description().model_name))
+                    })?;
+                    let val = typed(var.ty, &x)
+                        .ok_or_else(|| key_err(format!("{x} does not fit the {:?} variable '{name}'", var.ty)))?;
                     list.push((name, var.value_reference, val));
                 }
             }
@@ -214,7 +237,9 @@ impl Plan {
             let (sf, sv) = c.from.split_once('.').expect("checked by parse");
             let (df, dv) = c.to.split_once('.').expect("checked by parse");
             let (s, d) = (idx(sf), idx(df));
-            let err = |why: String| MasterError(format!("system file {origin}: connections[{i}] ({} -> {}): {why}", c.from, c.to));
+            let err = |why: String| {
+                MasterError(format!("system file {origin}: connections[{i}] ({} -> {}): {why}", c.from, c.to))
+            };
             let src_md = fmus[s].model_description();
             // Exact name; else a pattern with one `*` (any non-empty text, substituted into the `to` name);
             // else `name` stands for the array `name[*`.
@@ -230,7 +255,12 @@ impl Plan {
                     .variables
                     .iter()
                     .filter(|v| v.causality == "output" && v.name.len() > pre.len() + post.len())
-                    .filter_map(|v| v.name.strip_prefix(pre.as_str()).and_then(|r| r.strip_suffix(post.as_str())).map(|mid| (v.name.clone(), to.replacen('*', mid, 1))))
+                    .filter_map(|v| {
+                        v.name
+                            .strip_prefix(pre.as_str())
+                            .and_then(|r| r.strip_suffix(post.as_str()))
+                            .map(|mid| (v.name.clone(), to.replacen('*', mid, 1)))
+                    })
                     .collect()
             };
             if pairs.is_empty() {
@@ -247,7 +277,10 @@ impl Plan {
                 let va = fmus[s].variable(&a).map_err(|e| err(e.to_string()))?;
                 let vb = fmus[d].variable(&b).map_err(|_| err(format!("no variable '{b}' in FMU '{df}'")))?;
                 if va.causality != "output" || vb.causality != "input" {
-                    return Err(err(format!("'{a}' must be an output ({}) and '{b}' an input ({})", va.causality, vb.causality)));
+                    return Err(err(format!(
+                        "'{a}' must be an output ({}) and '{b}' an input ({})",
+                        va.causality, vb.causality
+                    )));
                 }
                 if va.ty != vb.ty {
                     return Err(err(format!("'{a}' is {:?} but '{b}' is {:?}", va.ty, vb.ty)));
@@ -273,7 +306,10 @@ impl Plan {
 
     /// Index of an FMU by name.
     pub fn index(&self, name: &str) -> Result<usize, MasterError> {
-        self.names.iter().position(|n| n == name).ok_or_else(|| MasterError(format!("system file {}: no FMU '{name}'", self.origin)))
+        self.names
+            .iter()
+            .position(|n| n == name)
+            .ok_or_else(|| MasterError(format!("system file {}: no FMU '{name}'", self.origin)))
     }
 }
 
@@ -300,9 +336,18 @@ impl<'p> System<'p> {
             .names
             .iter()
             .zip(&plan.fmus)
-            .map(|(n, f)| Ok(Member { name: n.clone(), fmu: f.clone(), inst: f.instantiate(&format!("{n}_{tag}"), false)? }))
+            .map(|(n, f)| {
+                Ok(Member { name: n.clone(), fmu: f.clone(), inst: f.instantiate(&format!("{n}_{tag}"), false)? })
+            })
             .collect::<Result<Vec<_>, FmiError>>()?;
-        Ok(System { plan, members, t: 0.0, parameters: vec![Vec::new(); plan.names.len()], live: vec![false; plan.names.len()], hook: Box::new(|_, _| Ok(Vec::new())) })
+        Ok(System {
+            plan,
+            members,
+            t: 0.0,
+            parameters: vec![Vec::new(); plan.names.len()],
+            live: vec![false; plan.names.len()],
+            hook: Box::new(|_, _| Ok(Vec::new())),
+        })
     }
 
     /// Whether FMU `d` is initialised (its start time reached).
@@ -355,7 +400,10 @@ impl<'p> System<'p> {
     }
 
     /// Initialises the FMUs that start at 0, in order; `hook` also serves the FMUs started later.
-    pub fn initialize(&mut self, hook: impl FnMut(usize, &mut [Member]) -> Result<Vec<(String, Value)>, MasterError> + 'p) -> Result<(), MasterError> {
+    pub fn initialize(
+        &mut self,
+        hook: impl FnMut(usize, &mut [Member]) -> Result<Vec<(String, Value)>, MasterError> + 'p,
+    ) -> Result<(), MasterError> {
         self.hook = Box::new(hook);
         self.t = 0.0;
         for d in 0..self.members.len() {
@@ -379,7 +427,10 @@ impl<'p> System<'p> {
             let name = &self.plan.names[d];
             self.pull(d).map_err(|e| MasterError(format!("FMU '{name}' at t = {t} s: {e}")))?;
             let local = t - self.start_of(d);
-            self.members[d].inst.do_step(local, h, true).map_err(|e| MasterError(format!("FMU '{name}' step at t = {t} s: {e}")))?;
+            self.members[d]
+                .inst
+                .do_step(local, h, true)
+                .map_err(|e| MasterError(format!("FMU '{name}' step at t = {t} s: {e}")))?;
         }
         self.t += h;
         Ok(())
@@ -414,7 +465,8 @@ mod tests {
 
     #[test]
     fn errors_name_the_file_the_key_and_the_reason() {
-        let e = SystemSpec::parse(&OK.replace(r#""order": ["a", "b"]"#, r#""order": ["a", "c"]"#), "t.json").unwrap_err().0;
+        let e =
+            SystemSpec::parse(&OK.replace(r#""order": ["a", "b"]"#, r#""order": ["a", "c"]"#), "t.json").unwrap_err().0;
         assert!(e.contains("t.json") && e.contains("order[1]") && e.contains("'c'"), "{e}");
         let e = SystemSpec::parse(&OK.replace(r#""order": ["a", "b"]"#, r#""order": ["a"]"#), "t.json").unwrap_err().0;
         assert!(e.contains("order") && e.contains("'b' is missing"), "{e}");

@@ -48,12 +48,7 @@ pub fn table() -> (Vec<Variable>, Vr) {
     let x0 = b.param_real("x0", 1.0, Some("m"), "Initial state");
     let g = b.param_real("g", 0.5, Some("1"), "Feedthrough gain <y = x + g*u>");
     b.tunable(g);
-    let h_max = b.param_real(
-        "hMax",
-        1.0,
-        Some("s"),
-        "Largest accepted step; larger steps are discarded",
-    );
+    let h_max = b.param_real("hMax", 1.0, Some("s"), "Largest accepted step; larger steps are discarded");
     let fail_mode = b.param_integer(
         "failMode",
         0,
@@ -71,25 +66,7 @@ pub fn table() -> (Vec<Variable>, Vr) {
     let positive = b.output_boolean("positive", "x > 0");
     let label_len = b.output_integer("labelLen", "Length of the label cache (-1 if not attached)");
     let x_init = b.calculated_param_real("xInit", Some("m"), "x at start (calculated parameter)");
-    let vr = Vr {
-        time,
-        k,
-        x0,
-        g,
-        h_max,
-        fail_mode,
-        label,
-        enabled,
-        u,
-        n,
-        x,
-        y,
-        r,
-        steps,
-        positive,
-        label_len,
-        x_init,
-    };
+    let vr = Vr { time, k, x0, g, h_max, fail_mode, label, enabled, u, n, x, y, r, steps, positive, label_len, x_init };
     (b.finish(), vr)
 }
 
@@ -116,10 +93,7 @@ impl Toy {
         v.set_reals(&r.r, [self.x, 2.0 * self.x, 3.0 * self.x]);
         v.set_integer(r.steps, self.steps);
         v.set_boolean(r.positive, self.x > 0.0);
-        v.set_integer(
-            r.label_len,
-            self.label_cache.as_ref().map_or(-1, |s| s.len() as i32),
-        );
+        v.set_integer(r.label_len, self.label_cache.as_ref().map_or(-1, |s| s.len() as i32));
     }
 }
 
@@ -134,12 +108,7 @@ impl FmuModel for Toy {
     }
 
     fn new(resources: Option<PathBuf>) -> Self {
-        Toy {
-            x: 0.0,
-            steps: 0,
-            label_cache: None,
-            resources,
-        }
+        Toy { x: 0.0, steps: 0, label_cache: None, resources }
     }
 
     fn initialize(&mut self, v: &mut Values, ctx: &mut Context) -> Result<(), FmuError> {
@@ -149,15 +118,10 @@ impl FmuModel for Toy {
         }
         let k = v.real(r.k);
         if k <= 0.0 {
-            return Err(FmuError::Error(format!(
-                "parameter \"k\" = {k} must be > 0"
-            )));
+            return Err(FmuError::Error(format!("parameter \"k\" = {k} must be > 0")));
         }
         if v.real(r.h_max) <= 0.0 {
-            return Err(FmuError::Error(format!(
-                "parameter \"hMax\" = {} must be > 0",
-                v.real(r.h_max)
-            )));
+            return Err(FmuError::Error(format!("parameter \"hMax\" = {} must be > 0", v.real(r.h_max))));
         }
         self.x = v.real(r.x0);
         self.steps = 0;
@@ -168,18 +132,10 @@ impl FmuModel for Toy {
         Ok(())
     }
 
-    fn do_step(
-        &mut self,
-        v: &mut Values,
-        _t: f64,
-        h: f64,
-        ctx: &mut Context,
-    ) -> Result<(), FmuError> {
+    fn do_step(&mut self, v: &mut Values, _t: f64, h: f64, ctx: &mut Context) -> Result<(), FmuError> {
         let r = vr();
         match v.integer(r.fail_mode) {
-            FAIL_STEP_ERROR => {
-                return Err(FmuError::Error("failMode = 1 asks for an error".into()))
-            }
+            FAIL_STEP_ERROR => return Err(FmuError::Error("failMode = 1 asks for an error".into())),
             FAIL_STEP_PANIC => panic!("failMode = 2 asks for a panic"),
             FAIL_STEP_WARN => ctx.log_warning("failMode = 3 asks for a warning"),
             _ => {}
@@ -190,9 +146,7 @@ impl FmuModel for Toy {
             self.x = f64::NAN;
             self.steps = -999;
             v.set_real(r.x, f64::NAN);
-            return Err(FmuError::Discard(format!(
-                "h = {h} exceeds parameter \"hMax\" = {h_max}"
-            )));
+            return Err(FmuError::Discard(format!("h = {h} exceeds parameter \"hMax\" = {h_max}")));
         }
         if v.boolean(r.enabled) {
             let k = v.real(r.k);
@@ -246,15 +200,8 @@ unsafe extern "C" fn capture(
     message: *const c_char,
 ) {
     let log = unsafe { &*(env as *const Mutex<Vec<LogMsg>>) };
-    let m = unsafe {
-        LogMsg {
-            instance: s(name),
-            status,
-            category: s(category),
-            format: s(format),
-            message: s(message),
-        }
-    };
+    let m =
+        unsafe { LogMsg { instance: s(name), status, category: s(category), format: s(format), message: s(message) } };
     log.lock().unwrap().push(m);
 }
 
@@ -265,23 +212,14 @@ pub struct Logs {
 
 impl Logs {
     pub fn new() -> Self {
-        Logs {
-            log: Box::new(Mutex::new(Vec::new())),
-        }
+        Logs { log: Box::new(Mutex::new(Vec::new())) }
     }
 
     pub fn callbacks(&self) -> Fmi2CallbackFunctions {
         // SAFETY: see `capture`.
         let logger: Fmi2CallbackLogger = unsafe {
             std::mem::transmute::<
-                unsafe extern "C" fn(
-                    *mut c_void,
-                    *const c_char,
-                    c_int,
-                    *const c_char,
-                    *const c_char,
-                    *const c_char,
-                ),
+                unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char),
                 Fmi2CallbackLogger,
             >(capture)
         };
@@ -300,12 +238,7 @@ impl Logs {
 
     /// All messages so far, joined (for `contains` checks).
     pub fn text(&self) -> String {
-        self.log
-            .lock()
-            .unwrap()
-            .iter()
-            .map(|m| format!("[{}|{}] {}\n", m.status, m.category, m.message))
-            .collect()
+        self.log.lock().unwrap().iter().map(|m| format!("[{}|{}] {}\n", m.status, m.category, m.message)).collect()
     }
 
     pub fn clear(&self) {
@@ -340,14 +273,7 @@ impl Fmu {
 
     pub fn with_uri(name: &str, uri: Option<&str>) -> Fmu {
         let logs = Logs::new();
-        let c = instantiate(
-            &logs,
-            name,
-            FMI2_COSIMULATION,
-            &fmi2::guid::<Toy>(),
-            uri,
-            true,
-        );
+        let c = instantiate(&logs, name, FMI2_COSIMULATION, &fmi2::guid::<Toy>(), uri, true);
         assert!(!c.is_null(), "instantiate failed: {}", logs.text());
         Fmu { c, logs }
     }
@@ -357,16 +283,7 @@ impl Fmu {
     }
 
     pub fn setup(&self, start: f64, stop: Option<f64>) -> Fmi2Status {
-        unsafe {
-            e::setup_experiment::<Toy>(
-                self.c,
-                0,
-                0.0,
-                start,
-                stop.is_some() as i32,
-                stop.unwrap_or(0.0),
-            )
-        }
+        unsafe { e::setup_experiment::<Toy>(self.c, 0, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0)) }
     }
     pub fn enter(&self) -> Fmi2Status {
         unsafe { e::enter_initialization_mode::<Toy>(self.c) }
@@ -449,20 +366,13 @@ impl Fmu {
             return (s, vec![]);
         }
         let mut buf = vec![0u8; n];
-        let s = unsafe {
-            e::serialize_fmu_state::<Toy>(self.c, st, buf.as_mut_ptr() as *mut Fmi2Byte, n)
-        };
+        let s = unsafe { e::serialize_fmu_state::<Toy>(self.c, st, buf.as_mut_ptr() as *mut Fmi2Byte, n) };
         (s, buf)
     }
     pub fn deserialize(&self, bytes: &[u8]) -> (Fmi2Status, Fmi2FmuState) {
         let mut st: Fmi2FmuState = std::ptr::null_mut();
         let s = unsafe {
-            e::de_serialize_fmu_state::<Toy>(
-                self.c,
-                bytes.as_ptr() as *const Fmi2Byte,
-                bytes.len(),
-                &mut st,
-            )
+            e::de_serialize_fmu_state::<Toy>(self.c, bytes.as_ptr() as *const Fmi2Byte, bytes.len(), &mut st)
         };
         (s, st)
     }
