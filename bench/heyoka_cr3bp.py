@@ -1,6 +1,6 @@
 """heyoka peer for the criterion benchmark `cr3bp_nrho_period_rtol1e-12` (BENCHMARKS.md).
 
-Propagates the 9:2 L2 southern NRHO (astro.md §1.4) over one period in the non-dimensional CR3BP with heyoka's
+Propagates the 9:2 L2 southern NRHO (docs/constants.md §NRHO) over one period in the non-dimensional CR3BP with heyoka's
 Taylor integrator at the same tolerance, times it (best of N), and prints the closure error so the two runs can be
 compared at like accuracy. Usage: python bench/heyoka_cr3bp.py [tol]   (venv from bench/requirements.txt)
 """

@@ -194,7 +194,7 @@ def verify(path, consts, jd0, jd1):
         print("max position error: %.3e km (tolerance %.0e km)" % (worst, TOL_KM))
         if not worst < TOL_KM:
             raise SystemExit("verification FAILED")
-        # 2027-01-01 00:00 TDB spot check (astro.md §2.2)
+        # 2027-01-01 00:00 TDB spot check (docs/constants.md §Ephemeris)
         t = 2461406.5
         geo = kernel[3, 301].compute(t) - kernel[3, 399].compute(t)
         print("2027-01-01 TDB: |Moon - Earth| = %.3f km" % np.linalg.norm(geo))

@@ -1,6 +1,6 @@
 //! Rigid-body attitude: quaternion kinematics (eq. 4), Euler equations (eq. 3) with a full inertia tensor, and
 //! gravity-gradient torques. Quaternions are Hamilton `q_IB` (body → inertial), stored scalar-last `[x, y, z, w]`;
-//! these are numerically the paper's `^I q^T`, so eq. (4) holds unchanged (rust-deps.md §(c)).
+//! these are numerically the paper's `^I q^T`, so eq. (4) holds unchanged (docs/conventions.md §Quaternions).
 
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3, Vector4};
 

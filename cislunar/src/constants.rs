@@ -1,5 +1,5 @@
 //! Physical constants in SI units (m, s, kg). Gravitational parameters are those of DE421
-//! (astro.md §2.1, §4), so that the FER4BP model is consistent with the ephemeris it reads.
+//! (docs/constants.md §GM), so that the FER4BP model is consistent with the ephemeris it reads.
 
 /// GM of the Sun, m³/s² (DE421 GMS).
 pub const GM_SUN: f64 = 1.327_124_400_409_445_95e20;

@@ -1,4 +1,4 @@
-//! Circular and elliptic restricted three-body models (astro.md §1, §4) and their mapping to the Moon-centred
+//! Circular and elliptic restricted three-body models (docs/constants.md §CR3BP) and their mapping to the Moon-centred
 //! inertial frame (MCI) that the plant integrates in.
 //!
 //! Mapping: the synodic frame at FMU time t has axes `M(t) = C₀ Rz(n t)`, where C₀ are the real Earth–Moon
@@ -37,10 +37,10 @@ impl PeriodicOrbit {
     }
 }
 
-/// L2 southern 9:2 synodic-resonant NRHO, apolune (astro.md §1.4).
+/// L2 southern 9:2 synodic-resonant NRHO, apolune (docs/constants.md §NRHO).
 pub const NRHO_9_2: PeriodicOrbit =
     PeriodicOrbit { x0: 1.022028212292215, z0: -0.182101400516527, vy0: -0.103270948781423, period: 1.511199419270581 };
-/// L2 southern NRHO with a 7.000 d period, apolune (the paper's literal reading, astro.md §1.4).
+/// L2 southern NRHO with a 7.000 d period, apolune (the paper's literal reading, docs/constants.md §NRHO).
 pub const NRHO_7D: PeriodicOrbit =
     PeriodicOrbit { x0: 1.029653939795376, z0: -0.186897736270031, vy0: -0.119293980376272, period: 1.611982136353091 };
 

@@ -13,7 +13,8 @@ pub struct Lvlh {
 }
 
 impl Lvlh {
-    /// ẑ = −r/|r|, ŷ = −h/|h|, x̂ = ŷ × ẑ with h = r × v; `ω = −(|h|/|r|²) ŷ − (|r|/|h|²)(h·a) ẑ` (astro.md §6.4).
+    /// ẑ = −r/|r|, ŷ = −h/|h|, x̂ = ŷ × ẑ with h = r × v; `ω = −(|h|/|r|²) ŷ − (|r|/|h|²)(h·a) ẑ`
+    /// (docs/conventions.md §LVLH).
     pub fn new(r: &Vector3<f64>, v: &Vector3<f64>, a: &Vector3<f64>) -> Self {
         let h = r.cross(v);
         let (rn, hn) = (r.norm(), h.norm());

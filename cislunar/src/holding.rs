@@ -251,7 +251,7 @@ mod tests {
         let period = tr.config.orbit.period * crate::cr3bp::TU;
         let apo = nearest_apolune(&traj, traj.span().0 + 2.0 * period).unwrap();
         let ls = local_spectrum(&traj, apo, period).unwrap();
-        // The ephemeris one-revolution spectrum stays close to the CR3BP one (λ_u = −2.19, astro.md §1.4).
+        // The ephemeris one-revolution spectrum stays close to the CR3BP one (λ_u = −2.19, docs/constants.md §NRHO).
         assert!(
             (ls.spectrum.lambda_u + 2.19).abs() < 0.6,
             "λ_u = {} {:?}",

@@ -3,8 +3,8 @@
 //!
 //! Hand-written rather than taken from a crate because the FMUs need: fixed-size `SVector` states with no heap
 //! allocation per step, per-component absolute tolerances, a step-size state the caller owns (so an FMU state
-//! snapshot restores bit-identical stepping), and a correct dense output (the crates reviewed in rust-deps.md
-//! §(a) have dense-output bugs). The coefficients are those of Hairer's `dop853.f`.
+//! snapshot restores bit-identical stepping), and a correct dense output (the crates reviewed in docs/dependencies.md
+//! §Integrator have dense-output bugs). The coefficients are those of Hairer's `dop853.f`.
 
 // The coefficients are kept to the digits Hairer publishes, beyond f64 precision, so they can be checked.
 #![allow(clippy::excessive_precision)]
@@ -580,8 +580,8 @@ mod tests {
         assert!((y2 - y0).amax() < 1e-10, "{:e}", (y2 - y0).amax());
     }
 
-    /// Regression test for the dense-output bug class noted in rust-deps.md §(a): the interpolant inside each
-    /// step must be as accurate as the step points (1e-7 there vs 4e-11 in the buggy crate).
+    /// Regression test for the dense-output bug class noted in docs/dependencies.md §Integrator: the interpolant
+    /// inside each step must be as accurate as the step points (1e-7 there vs 4e-11 in the buggy crate).
     #[test]
     fn dense_output_is_as_accurate_as_step_points() {
         let e = 0.5;

@@ -1,5 +1,5 @@
-//! CR3BP symmetric periodic orbits (paper §2.3; astro.md §1): xz-plane single shooting and natural-parameter
-//! continuation in z₀ to a prescribed period.
+//! CR3BP symmetric periodic orbits (paper §2.3; docs/constants.md §NRHO): xz-plane single shooting and
+//! natural-parameter continuation in z₀ to a prescribed period.
 //!
 //! An orbit symmetric about the xz-plane starts at `(x₀, 0, z₀, 0, ẏ₀, 0)` and is periodic when the next y = 0
 //! crossing (at t = T/2) is perpendicular: ẋ = ż = 0. With z₀ fixed, `(x₀, ẏ₀)` are corrected by Newton with
@@ -276,7 +276,7 @@ mod tests {
     use super::*;
     use crate::cr3bp::{NRHO_7D, NRHO_9_2};
 
-    /// The mean synodic month (astro.md §1.1) gives the 9:2 period independently of the tabulated T.
+    /// The mean synodic month (docs/constants.md §CR3BP) gives the 9:2 period independently of the tabulated T.
     const SYNODIC_MONTH_DAYS: f64 = 29.530588853;
 
     fn seed() -> Corrected {
@@ -296,7 +296,7 @@ mod tests {
         {
             let (c, _) = continue_to_period(&s, target, -0.001, &set).unwrap();
             let o = c.orbit;
-            // astro.md §1.4 gives T to 16 digits; its T itself comes from the synodic month to ~1e-9.
+            // docs/constants.md §NRHO gives T to 16 digits; its T itself comes from the synodic month to ~1e-9.
             assert!(
                 (o.period - reference.period).abs() < 1e-8 * reference.period,
                 "T {} vs {}",

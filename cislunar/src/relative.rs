@@ -1,6 +1,6 @@
 //! Relative attitude of the chaser C with respect to the target T (paper §2.2, eqs. 7–11).
-//! Conventions (DEVELOPERS.md): eq. (7) is `q_T⁻¹ ⊗ q_C` in nalgebra's Hamilton product; the T→C matrix that
-//! eqs. (11), (12) and (26–30) use is the transpose of eq. (9) as printed, i.e. `R(q_C)ᵀ R(q_T)`.
+//! Conventions (docs/conventions.md §Relative attitude): eq. (7) is `q_T⁻¹ ⊗ q_C` in nalgebra's Hamilton product;
+//! the T→C matrix that eqs. (11), (12) and (26–30) use is the transpose of eq. (9) as printed, i.e. `R(q_C)ᵀ R(q_T)`.
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 

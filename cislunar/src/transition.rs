@@ -1,5 +1,5 @@
 //! CR3BP → full-ephemeris (FER4BP) transition of an NRHO by multiple shooting (paper §2.4; recipe and pitfalls
-//! in astro.md §6.1–6.3).
+//! in docs/constants.md §Ephemeris NRHO).
 //!
 //! 1. The CR3BP orbit is propagated over N revolutions and sampled at `nodes_per_rev` patch points per
 //!    revolution, offset by half a node spacing from apolune so that perilune falls mid-arc (a patch point at
@@ -28,7 +28,7 @@ use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
 use std::path::Path;
 use std::sync::Arc;
 
-/// Gateway-class target of astro.md §5.3: 40 t, box 4 × 4 × 20 m, SRP A/m = 0.01 m²/kg, C_R = 1.3.
+/// Gateway-class target of docs/constants.md §Spacecraft: 40 t, box 4 × 4 × 20 m, SRP A/m = 0.01 m²/kg, C_R = 1.3.
 pub fn default_target() -> Spacecraft {
     Spacecraft {
         mass: 40_000.0,
@@ -39,7 +39,7 @@ pub fn default_target() -> Spacecraft {
     }
 }
 
-/// 10 t chaser of astro.md §5.3, A/m = 0.005 m²/kg.
+/// 10 t chaser of docs/constants.md §Spacecraft, A/m = 0.005 m²/kg.
 pub fn default_chaser() -> Spacecraft {
     Spacecraft {
         mass: 10_000.0,
@@ -464,7 +464,8 @@ mod tests {
     }
 
     /// Six revolutions (the minimum): continuity < 1 m / 1 mm/s re-checked by independent
-    /// state-only propagation, apsides near the CR3BP values (astro.md §6.3: 3257–3630 km, 70 526–71 620 km).
+    /// state-only propagation, apsides near the CR3BP values (3257–3630 km, 70 526–71 620 km:
+    /// docs/constants.md §Ephemeris NRHO).
     #[test]
     fn six_revolution_transition_is_continuous() {
         let cfg = Config { revolutions: 6, ..Config::default() };

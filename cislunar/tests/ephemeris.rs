@@ -1,5 +1,5 @@
 //! Tests of the SPK type-2 reader against independent references:
-//! published DE421 values (astro.md §2.2, computed with jplephem/spiceypy/skyfield), finite
+//! DE421 check values (docs/constants.md §Ephemeris, computed with jplephem/spiceypy/skyfield), finite
 //! differences, record-boundary continuity, analytic polynomials written into synthetic kernels,
 //! and malformed input.
 
@@ -36,7 +36,7 @@ fn tmp_path(tag: &str) -> PathBuf {
 }
 
 // ---------------------------------------------------------------------------------------------
-// (a) Reference values at 2027-01-01 00:00 TDB (astro.md §2.2, EMB-relative, ICRF/J2000, km).
+// (a) Reference values at 2027-01-01 00:00 TDB (docs/constants.md §Ephemeris, EMB-relative, ICRF/J2000, km).
 
 #[test]
 fn reference_values_2027_01_01() {
@@ -147,7 +147,7 @@ fn agrees_with_jplephem_across_the_decade() {
 
 #[test]
 fn geometry_is_plausible_over_the_whole_excerpt() {
-    // Independent physical bounds (astro.md §4): Earth-Moon 356 000..407 000 km, Sun 0.98..1.02 AU.
+    // Independent physical bounds (docs/constants.md §Ephemeris): Earth-Moon 356 000..407 000 km, Sun 0.98..1.02 AU.
     let eph = bundled();
     let au = 149_597_870.7e3;
     let mut et = ET_2026;
