@@ -72,7 +72,7 @@ fn default_chaser_is_one_km_behind_on_vbar_and_aligned() {
     assert!(v.iter().all(|c| c.abs() < 1e-12), "{v:?}");
     assert!((s.get("rel.range") - 1000.0).abs() < 1e-9);
     assert_eq!(s.get("rel.dq[4]"), 1.0);
-    // The target starts at the 9:2 NRHO apolune: r_a = 71 222 km (astro.md §1.4).
+    // The target starts at the 9:2 NRHO apolune: r_a = 71 222 km (docs/constants.md §NRHO).
     let r = s.get3("target.r");
     let rn = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
     assert!((rn / 1e3 - 71_222.1).abs() < 1.0, "apolune radius {} km", rn / 1e3);

@@ -1,4 +1,4 @@
-//! One FMU instance and its FMI 2.0 Co-Simulation state machine (spec §4.2.4; fmi2.md §2.5, §2.8).
+//! One FMU instance and its FMI 2.0 Co-Simulation state machine (spec §4.2.4; docs/fmi.md §State machine).
 //!
 //! States: `instantiated` → `initializationMode` → `stepComplete` ⇄ (`stepFailed`) → `terminated`, plus `error`.
 //! `stepInProgress`/`stepCanceled` never occur (synchronous FMU); there is no `fatal` state (a panic is reported

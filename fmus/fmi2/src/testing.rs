@@ -1,5 +1,5 @@
 //! Test support for model crates: the stale-modelDescription check, and the reference-result regression that
-//! every FMU folder's `reference.csv` is checked with (DEVELOPERS.md: each FMU folder carries a small
+//! every FMU folder's `reference.csv` is checked with (docs/fmi.md §Reference results: each FMU folder carries a small
 //! reference result).
 
 use std::path::Path;

@@ -123,7 +123,7 @@ impl Start {
     }
 }
 
-/// Is (causality, variability) a legal combination (spec table, fmi2.md §2.3)?
+/// Is (causality, variability) a legal combination (spec table, docs/fmi.md §Variables)?
 pub fn legal_combination(c: Causality, v: Variability) -> bool {
     use Causality::*;
     use Variability::*;

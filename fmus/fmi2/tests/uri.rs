@@ -1,4 +1,4 @@
-//! Resource-location URI forms (fmi2.md §2.6).
+//! Resource-location URI forms (docs/fmi.md §Resources).
 
 use std::path::PathBuf;
 

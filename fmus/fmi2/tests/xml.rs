@@ -77,7 +77,7 @@ fn indices(s: Option<&str>) -> Vec<usize> {
     s.expect("attribute present").split_whitespace().map(|x| x.parse().unwrap()).collect()
 }
 
-/// Check every rule of fmi2.md §2.2–2.4 that a validator would, against the table of `M`.
+/// Check every rule of docs/fmi.md §Variables–§ModelStructure that a validator would, against the table of `M`.
 fn check_structure<M: FmuModel>() {
     let xml = model_description::<M>();
     let doc = Document::parse(&xml).expect("well-formed XML");

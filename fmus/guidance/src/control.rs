@@ -13,7 +13,7 @@
 //! Normalised control (eq. 17), with s = t/t_f ∈ [0, 1]:
 //! - translation: `u_trans(s) = Σ_l a_l P_l(s)`, P_l the shifted Legendre polynomials on [0, 1]. They span the
 //!   same space as the monomials (t/t_ref)^l of eq. (22) but are orthogonal, which makes the objective diagonal
-//!   in the a_l and the NLP much better conditioned (rust-deps.md §b point 8);
+//!   in the a_l and the NLP much better conditioned (docs/dependencies.md §SQP);
 //! - rotation, per body axis j: `u_rot,j(s) = α_0j/2 + Σ_k [α_kj cos(k τ_j s) + β_kj sin(k τ_j s)]` (eq. 23).
 //!
 //! The physical controls are `a_C = a_max u_trans` (m/s², MCI) and `α_C = alpha_max u_rot` (rad/s², body).

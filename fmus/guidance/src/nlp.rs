@@ -5,7 +5,7 @@
 //! Desired relative states are given in a frame attached to the target (its body axes, or LVLH) with constant
 //! components, and mapped to MCI at t_f from the propagated target. Decision variables are the free entries of
 //! the parameter vector p, each scaled to O(1); constraint rows are scaled to O(1) with the tolerances below
-//! (rust-deps.md §b: SQP has no internal scaling).
+//! (docs/dependencies.md §SQP: SQP has no internal scaling).
 
 use crate::control::Parametrisation;
 use crate::shooting::{self, Shot};
@@ -597,7 +597,7 @@ impl Default for SolveOptions {
 /// see BENCHMARKS.md), then seeded random guesses with the configured form (paper §3.1.2). Returns the first
 /// converged feasible attempt, else the cheapest feasible one, else the least-violating one. Defects are those
 /// of the configured problem from a fresh shot at the returned parameters (never the solver's word alone;
-/// rust-deps.md §b point 3).
+/// docs/dependencies.md §SQP).
 pub fn solve(plant: &Plant, prob: &PhaseProblem, p0: Option<&[f64]>, opts: &SolveOptions) -> Result<Solution, String> {
     let mut check = Nlp::new(plant, prob)?;
     let first = match p0 {

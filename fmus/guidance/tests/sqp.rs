@@ -69,7 +69,7 @@ fn assert_opt(s: &Solution, x: &[f64], f: f64, tol: f64) {
     assert!(s.con_violation <= 1e-8);
 }
 
-/// min x²+y² s.t. x+y = 1, x·y ≥ −2, −10 ≤ x,y ≤ 10 (rust-deps.md §b).
+/// min x²+y² s.t. x+y = 1, x·y ≥ −2, −10 ≤ x,y ≤ 10 (docs/dependencies.md §SQP).
 fn toy() -> Fns {
     Fns {
         lo: v(&[-10.0, -10.0]),

@@ -6,7 +6,7 @@
 //! +z boresight, +x towards increasing u, +y towards increasing v). The right camera sits at `−b x̂_K`, so a point
 //! at `ρ_K = (x, y, z)` has `x + b` in right-camera axes (eq. 28). Pixel coordinates have their origin at the image
 //! corner: `u = c_u + f_px x/z`, `v = c_v + f_px y/z` with `f_px = f / pitch` (eqs. 26–29 scaled to pixels).
-//! Feature vector (DEVELOPERS.md conventions): `ρ_C = R_TC P − ᶜAᴵ x`, x = r_C − r_T in inertial axes.
+//! Feature vector (docs/conventions.md §Feature vector): `ρ_C = R_TC P − ᶜAᴵ x`, x = r_C − r_T in inertial axes.
 
 pub mod params;
 
