@@ -9,7 +9,7 @@ MCI states, printed at round-trip precision).  The binary is
 
 1. CR3BP 9:2 NRHO: the symmetric single-shooting corrector is re-implemented in
    scipy (STM from the variational equations, crossing-time variation), started from
-   the astro.md §1.4 state rounded to 2 decimals, with z0 fixed at the harness's final
+   the docs/constants.md §NRHO state rounded to 2 decimals, with z0 fixed at the harness's final
    z0.  Period agreement < 1e-9 relative; x0, vy0 and Jacobi constant too.
 2. FER4BP: the first transition arc (patch point 0 -> 1, ~1.1 d across apolune) is
    propagated with DOP853 in the Moon-centred J2000 point-mass model (Earth + Sun with
@@ -72,7 +72,7 @@ def test_nrho_9_2_correction(nrho_run):
     assert rel < 1e-9, msg
     assert abs(ref["x0"] - rs["x0"]) < 1e-9 and abs(ref["vy0"] - rs["vy0"]) < 1e-9, msg
     assert abs(R.jacobi(s0) - rs["jacobi"]) < 1e-9, msg
-    # the harness continued to the 9:2 resonance (2/9 synodic month, astro.md §1.1)
+    # the harness continued to the 9:2 resonance (2/9 synodic month, docs/constants.md §CR3BP)
     assert abs(rs["period_days"] - 2.0 / 9.0 * 29.530588853) < 1e-5, msg
 
 

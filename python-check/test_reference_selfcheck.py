@@ -96,7 +96,7 @@ def test_ephemeris_velocity_and_frames():
     re0, rs0 = L.earth_sun_rel_moon(et - h)
     assert np.allclose((re1 - re0) / (2 * h), ve, atol=1e-6)
     assert np.allclose((rs1 - rs0) / (2 * h), vs, atol=1e-5)
-    # astro.md §2.2 (verified there with four readers): Moon wrt Earth at 2027-01-01
+    # docs/constants.md §Ephemeris (check values): Moon wrt Earth at 2027-01-01
     r0, _ = L.earth_sun_rel_moon(D.DEFAULT_EPOCH)
     assert abs(np.linalg.norm(r0) - 391495397.0) < 5.0
 

@@ -39,7 +39,7 @@ def test_simulate_jittered_steps_all_ok(dynamics_dir):
     not_ok = [m for m in steps if not m.endswith("-> OK")]
     assert not not_ok, f"{len(not_ok)} doStep calls not OK, first: {not_ok[0]}"
     sizes = sorted({float(re.search(r"communicationStepSize=([^,)]+)", m).group(1)) for m in steps})
-    assert len(sizes) > 1, "expected jittered step sizes"  # fmi2.md §2.8
+    assert len(sizes) > 1, "expected jittered step sizes"  # docs/fmi.md §Time and stop time
     status = re.compile(r" -> (OK|WARNING|DISCARD|ERROR|FATAL|PENDING|-?\d+)$")
     statuses = [m for m in log if status.search(m)]
     assert len(statuses) > 36000

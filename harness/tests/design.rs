@@ -1,5 +1,5 @@
 //! `harness design …` on reduced settings (6 revolutions, small grids), asserting the key numbers against
-//! independent references: astro.md §1.4 orbit constants, continuity, paper §2.3/§5.1 statements.
+//! independent references: docs/constants.md §NRHO orbit constants, continuity, paper §2.3/§5.1 statements.
 
 use cislunar::cr3bp::NRHO_9_2;
 use cislunar::transition::Config;
@@ -30,7 +30,7 @@ fn files(dir: &std::path::Path, names: &[&str]) {
 #[test]
 fn nrho_reproduces_orbit_constants_and_a_continuous_transition() {
     let r = runs();
-    let period_days = 2.0 / 9.0 * 29.530588853; // 2/9 synodic month (astro.md §1.1)
+    let period_days = 2.0 / 9.0 * 29.530588853; // 2/9 synodic month (docs/constants.md §CR3BP)
     let s = design::nrho::run(&Nrho { orbit: NRHO_9_2, period_days, transition: cfg6() }, &r, "nrho").unwrap();
     assert!((s.cr3bp.period - NRHO_9_2.period).abs() < 1e-9 * NRHO_9_2.period, "{}", s.cr3bp.period);
     assert!((s.cr3bp.jacobi - 3.046493752).abs() < 1e-9);
@@ -72,7 +72,8 @@ fn compare_models_relative_difference_is_far_below_absolute_divergence() {
     assert_eq!(cases.len(), 2);
     for c in &cases {
         for m in 0..2 {
-            // astro.md §5.2: consistently mapped relative motion differs far less than the absolute paths.
+            // docs/conventions.md §Paper readings: consistently mapped relative motion differs far less than the
+            // absolute paths.
             assert!(c.relative_difference_m[m] < 0.1 * c.absolute_divergence_m[m], "{c:?}");
         }
     }

@@ -2,7 +2,7 @@
 //! same CislunarDynamics FMU, runs the same steps, and must give bit-identical outputs to the
 //! harness importer.
 //!
-//! Known `fmi` 0.8 pitfalls avoided here (shared/reference/fmi2.md §1.2, §1.5): only the
+//! Known `fmi` 0.8 pitfalls avoided here (docs/dependencies.md §Second importer): only the
 //! `Common` and `CoSimulation` traits are imported (with `traits::FmiInstance` in scope too the
 //! calls are ambiguous), and the `Fmi2Import` (owner of the unzipped directory) lives longer
 //! than its instance.

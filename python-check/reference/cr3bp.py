@@ -15,7 +15,7 @@ MU = 0.012150585609624
 LU = 384400000.0
 TU = 375190.2620
 
-# 9:2 and 7.0 d NRHO apolune states (astro.md §1.4, independent of the Rust code)
+# 9:2 and 7.0 d NRHO apolune states (docs/constants.md §NRHO, independent of the Rust code)
 NRHO_9_2 = (1.022028212292215, 0.0, -0.182101400516527, 0.0, -0.103270948781423, 0.0)
 NRHO_7D = (1.029653939795376, 0.0, -0.186897736270031, 0.0, -0.119293980376272, 0.0)
 

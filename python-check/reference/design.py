@@ -1,8 +1,8 @@
-"""Mission-design references (issue 3), written from the paper §2.3-2.4 and astro.md §1, §6.
+"""Mission-design references (issue 3), written from the paper §2.3-2.4 and docs/constants.md §CR3BP, §NRHO.
 
 Nothing here imports or calls the Rust code.
 
-* ``correct_symmetric``: symmetric xz-plane single shooting in the CR3BP (astro.md §1.1):
+* ``correct_symmetric``: symmetric xz-plane single shooting in the CR3BP (docs/constants.md §NRHO):
   z0 fixed, (x0, vy0) varied so that the next y = 0 crossing (t = T/2) has vx = vz = 0,
   with the crossing-time variation included:
       d(vx, vz) = [Phi_{(3,5),(0,4)} - (ax, az)^T Phi_{1,(0,4)} / vy] d(x0, vy0).

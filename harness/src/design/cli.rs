@@ -14,7 +14,7 @@ pub struct OrbitArgs {
     /// Run name: results go to `<runs-dir>/<name>/` (default: the subcommand name).
     #[arg(long)]
     pub name: Option<String>,
-    /// CR3BP seed orbit: 9:2 (default, astro.md §1.4) or 7d (the literal-reading variant).
+    /// CR3BP seed orbit: 9:2 (default, docs/constants.md §NRHO) or 7d (the literal-reading variant).
     #[arg(long, default_value = "9:2")]
     pub orbit: String,
     /// Revolutions of the ephemeris transition (≥ 6).

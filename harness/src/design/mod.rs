@@ -22,7 +22,7 @@ use std::sync::Arc;
 
 pub type Error = Box<dyn std::error::Error + Send + Sync>;
 
-/// Target orbit choice (astro.md §1.4): the 9:2 NRHO (default) or the literal-reading 7.0 d member.
+/// Target orbit choice (docs/constants.md §NRHO): the 9:2 NRHO (default) or the literal-reading 7.0 d member.
 pub fn orbit(name: &str) -> Result<PeriodicOrbit, Error> {
     match name {
         "9:2" | "9-2" => Ok(NRHO_9_2),

@@ -1,4 +1,4 @@
-//! `harness design nrho`: the CR3BP target orbit (corrector + continuation to the period of astro.md §1.4) and
+//! `harness design nrho`: the CR3BP target orbit (corrector, continuation to the period of docs/constants.md §NRHO) and
 //! its FER4BP ephemeris transition (paper §2.4): Moon-centred and synodic plots, perilune/apolune table,
 //! trajectory files (`fer4bp.csv`, `target.bin` — the patch points in the compact binary of
 //! [`cislunar::transition::write_binary`]).

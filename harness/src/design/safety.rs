@@ -1,7 +1,7 @@
 //! `harness design safety`: paper §5.1.2, Fig. 8 — passive safety in FER4BP over one orbital period:
 //! (a) the chaser left at HP2 with no departure burn; (b) the HP1 → HP2 arc with the braking burn at HP2
 //! missed. Reports the minimum distance (KOS 1 km) and the drift after one period next to the paper's
-//! "~10 km per 7 d" (an order of magnitude, astro.md §5.2).
+//! "~10 km per 7 d" (an order of magnitude, docs/conventions.md §Paper readings).
 
 use super::close_range::{arc_lvlh, plan, SAFETY_DT};
 use super::figs::{self, Line};
