@@ -441,11 +441,11 @@ mod tests {
         rev.reverse();
         assert_eq!(a, fmu_zip(rev).unwrap());
         let z = zip::ZipArchive::new(std::io::Cursor::new(a)).unwrap();
-        let names: Vec<&str> = z.file_names().collect();
+        let names: Vec<String> = z.file_names().map(|n| n.unwrap().into_owned()).collect();
         let mut sorted = names.clone();
         sorted.sort();
         assert_eq!(names, sorted);
-        assert!(names.contains(&"binaries/linux64/") && names.contains(&"resources/"));
+        assert!(["binaries/linux64/", "resources/"].iter().all(|d| names.iter().any(|n| n == d)));
     }
 
     #[test]
