@@ -1,7 +1,7 @@
 //! Reference frames: the target-centred LVLH of paper §2.2 (Moon-pointing R-bar) and the Earth–Moon synodic
 //! frame used to map CR3BP states into the Moon-centred inertial frame (MCI).
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 
 /// LVLH frame of a target with Moon-centred inertial position `r`, velocity `v` and total acceleration `a`.
 #[derive(Debug, Clone, Copy)]
@@ -37,6 +37,22 @@ impl Lvlh {
         let ct = self.c.transpose();
         (ct * xl, ct * (vl + self.omega.cross(xl)))
     }
+}
+
+/// Attitude q_IB whose body axes are the LVLH `l` turned 180° about V-bar: x_B = V-bar, z_B = −R-bar.
+pub fn lvlh_flipped(l: &Lvlh) -> UnitQuaternion<f64> {
+    let (xl, zl) = (l.c.row(0).transpose(), l.c.row(2).transpose());
+    let zb = -zl;
+    UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[
+        xl,
+        zb.cross(&xl),
+        zb,
+    ])))
+}
+
+/// Target-body components → LVLH components for a target in the [`lvlh_flipped`] attitude: (x, −y, −z).
+pub fn body_to_lvlh(v: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(v[0], -v[1], -v[2])
 }
 
 /// Earth–Moon synodic axes at one instant: x̂ Earth → Moon, ẑ along the Earth–Moon angular momentum.

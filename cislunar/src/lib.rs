@@ -5,6 +5,7 @@
 pub mod attitude;
 pub mod constants;
 pub mod cr3bp;
+pub mod docking;
 pub mod eigen;
 pub mod ephemeris;
 pub mod forces;
@@ -14,6 +15,7 @@ pub mod integrate;
 pub mod periodic;
 pub mod plant;
 pub mod relative;
+pub mod spacecraft;
 pub mod targeting;
 pub mod transition;
 pub mod variational;

@@ -5,31 +5,14 @@ use cislunar::constants::DEFAULT_EPOCH;
 use cislunar::cr3bp::{jacobi, NRHO_9_2, TU};
 use cislunar::ephemeris::{bundled_path, Ephemeris};
 use cislunar::integrate::Dop853;
-use cislunar::plant::{idx, tolerances, Control, Model, Plant, Spacecraft, State, Switches};
+use cislunar::plant::{idx, tolerances, Control, Model, Plant, State, Switches};
+use cislunar::spacecraft::default_spacecraft;
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use std::sync::Arc;
 
-fn box_inertia(m: f64, a: f64, b: f64, c: f64) -> Matrix3<f64> {
-    Matrix3::from_diagonal(&Vector3::new(b * b + c * c, a * a + c * c, a * a + b * b)) * (m / 12.0)
-}
-
 fn plant(model: Model, switches: Switches) -> Plant {
     let eph = Arc::new(Ephemeris::from_file(&bundled_path()).unwrap());
-    let target = Spacecraft {
-        mass: 40_000.0,
-        inertia: box_inertia(40_000.0, 4.0, 4.0, 20.0),
-        srp_area: 400.0,
-        srp_cr: 1.3,
-        cp: Vector3::new(0.0, 0.0, 0.1),
-    };
-    let chaser = Spacecraft {
-        mass: 10_000.0,
-        inertia: box_inertia(10_000.0, 3.0, 3.0, 6.0),
-        srp_area: 50.0,
-        srp_cr: 1.3,
-        cp: Vector3::new(0.0, 0.0, 0.05),
-    };
-    Plant::new(model, DEFAULT_EPOCH, eph, target, chaser, switches).unwrap()
+    Plant::new(model, DEFAULT_EPOCH, eph, default_spacecraft(0), default_spacecraft(1), switches).unwrap()
 }
 
 fn ode() -> Dop853<26> {
