@@ -17,7 +17,7 @@ CubicSpline-interpolated). Checks:
   * the Rust p propagated here: terminal residuals < 1e-3 m, < 1e-6 m/s, H < 1e-8,
     |δω_ε| < 1e-7 rad/s, the control bounds and the path constraints hold (speed seen in
     the target body frame, keep-out sphere, corridor, at k interior nodes i/(k+1) as in
-    fmus/guidance/src/nlp.rs), and its cost (closed-form / Gauss-Legendre quadrature
+    fmus/rendezvous/src/nlp.rs), and its cost (closed-form / Gauss-Legendre quadrature
     here) equals result.cost to 1e-6;
   * our own SLSQP solve from zero coefficients: converged, its own terminal residuals are
     tiny, and its cost agrees with result.cost to < 1 %.

@@ -8,11 +8,12 @@
 //! KOS on the unstable direction, arrival at the aposelene of revolution 2) over 10 h.
 
 use crate::design::{close_range, Error, Target};
+use cislunar::frames::body_to_lvlh;
 use cislunar::plant::{idx, Control, State};
 use cislunar::transition::Config as TransitionConfig;
-use cislunar_guidance::guidance::{Config, Phase};
-use cislunar_guidance::nlp::{self, PhaseProblem, SolveOptions};
-use cislunar_guidance::scenario;
+use cislunar_rendezvous::guidance::{Config, Phase};
+use cislunar_rendezvous::nlp::{self, PhaseProblem, SolveOptions};
+use cislunar_rendezvous::scenario;
 use nalgebra::{UnitQuaternion, Vector3};
 use serde_json::json;
 use std::path::Path;
@@ -69,7 +70,7 @@ fn problem(args: &NlpArgs, cfg: &mut Config) -> Result<(cislunar::plant::Plant, 
             let plant = scenario::default_plant();
             let (x_l, phase) = match args.phase {
                 NlpPhase::Closing => (Vector3::new(-1000.0, 0.0, 0.0), Phase::Closing),
-                _ => (scenario::body_to_lvlh(&cfg.docking.on_axis(cfg.fas)), Phase::Final),
+                _ => (body_to_lvlh(&cfg.docking.on_axis(cfg.fas)), Phase::Final),
             };
             let s0 = scenario::state(&plant, x_l, Vector3::zeros(), tilt);
             (plant, phase, 0.0, s0)

@@ -339,7 +339,7 @@ class Problem:
         self.dw_d = np.zeros(3) if self.att_free else np.asarray(tm["dw_d"], float)
         self.bound_nodes = int(js["bound_nodes"])
         path = js.get("path") or {}
-        # path constraints (fmus/guidance/src/nlp.rs): at k interior nodes s_i = i/(k+1):
+        # path constraints (fmus/rendezvous/src/nlp.rs): at k interior nodes s_i = i/(k+1):
         # speed of x seen in the target body frame |R_T^T (xdot - w_T,I × x)| <= speed_max,
         # keep-out |x| >= keep_out, corridor |P (R_T^T x - origin)| <= radius (target body)
         self.speed_max = path.get("speed_max")

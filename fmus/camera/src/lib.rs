@@ -2,8 +2,8 @@
 //! Co-Simulation model. Truth relative pose in, noisy stereo pixel coordinates of the target markers out.
 //! Geometry in [`cislunar_vision`]; interface and sampling rules in this folder's readme.md.
 
-use cislunar_vision::params::{self, RigVars};
-use cislunar_vision::{StereoRig, MAX_MARKERS};
+use cislunar_fmu_params::rig::{self, RigVars};
+use cislunar_vision::{StereoRig, MAX_MARKERS, PIXEL_NAMES};
 use fmi2::{Context, FmuError, FmuModel, TableBuilder, Values, Variable};
 use nalgebra::{UnitQuaternion, Vector3};
 use rand::{RngExt, SeedableRng};
@@ -27,9 +27,6 @@ pub struct SlotVars {
 /// finite fill is needed to pass the outputs on; −1 lies outside every image.
 pub const NO_PIXEL: f64 = -1.0;
 
-/// The output names of slot `i` (1-based): `meas[i].uL`, … — shared with the navigation FMU's inputs.
-pub const PIXEL_NAMES: [&str; 4] = ["uL", "vL", "uR", "vR"];
-
 #[derive(Debug, Clone)]
 struct Layout {
     rig: RigVars,
@@ -48,7 +45,7 @@ struct Layout {
 
 fn table() -> (Layout, Vec<Variable>) {
     let mut t = TableBuilder::new();
-    let rig = params::declare(&mut t);
+    let rig = rig::declare(&mut t);
     let sigma_pix =
         t.param_real("sigma_pix", 1.0, Some("px"), "standard deviation of the Gaussian pixel noise on each coordinate");
     let noise_seed = t.param_integer("noise.seed", 1, "seed of the pixel-noise ChaCha8 generator");
@@ -156,9 +153,9 @@ impl CameraModel {
     fn sample(&mut self, v: &Values, t: f64, k: i64) -> Result<Measurement, FmuError> {
         let l = &self.layout;
         let x = Vector3::from(finite_input(v, &l.rel_x, "rel.x")?);
-        let q_c = params::unit_quaternion(finite_input(v, &l.chaser_q, "chaser.q")?, "input chaser.q")
+        let q_c = rig::unit_quaternion(finite_input(v, &l.chaser_q, "chaser.q")?, "input chaser.q")
             .map_err(FmuError::Discard)?;
-        let q_t = params::unit_quaternion(finite_input(v, &l.target_q, "target.q")?, "input target.q")
+        let q_t = rig::unit_quaternion(finite_input(v, &l.target_q, "target.q")?, "input target.q")
             .map_err(FmuError::Discard)?;
         let rig = self.rig.as_ref().expect("rig built at initialisation");
         let mut z = Self::ideal(rig, &self.markers, &x, &q_c, &q_t);

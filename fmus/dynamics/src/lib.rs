@@ -5,12 +5,14 @@
 use cislunar::attitude::{from_xyzw, to_xyzw};
 use cislunar::constants::DEFAULT_EPOCH;
 use cislunar::cr3bp::{NRHO_7D, NRHO_9_2};
-use cislunar::ephemeris::{bundled_path, Ephemeris, DEFAULT_FILE_NAME};
+use cislunar::ephemeris::Ephemeris;
 use cislunar::integrate::Dop853;
-use cislunar::plant::{idx, tolerances, Control, Model, Plant, Spacecraft, State, Switches, N};
+use cislunar::plant::{idx, tolerances, Control, Model, Plant, State, Switches, N};
 use cislunar::transition::{read_binary, NodeTrajectory};
+use cislunar_fmu_params::craft::CraftParams;
+use cislunar_fmu_params::ephemeris_path;
 use fmi2::{Context, FmuError, FmuModel, TableBuilder, Values, Variable};
-use nalgebra::{Matrix3, Vector3, Vector4};
+use nalgebra::{Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -74,84 +76,6 @@ struct Layout {
 
 const TARGET: usize = 0;
 const CHASER: usize = 1;
-
-/// Box inertia `m (b² + c², a² + c², a² + b²)/12` as (xx, yy, zz, xy, xz, yz).
-pub fn box_inertia(m: f64, a: f64, b: f64, c: f64) -> [f64; 6] {
-    [m * (b * b + c * c) / 12.0, m * (a * a + c * c) / 12.0, m * (a * a + b * b) / 12.0, 0.0, 0.0, 0.0]
-}
-
-/// Default spacecraft (astro.md §5.3): (name, mass kg, box a × b × c m, SRP area m², centre of pressure z m).
-pub const DEFAULT_CRAFT: [(&str, f64, [f64; 3], f64, f64); 2] =
-    [("target", 40_000.0, [4.0, 4.0, 20.0], 400.0, 0.1), ("chaser", 10_000.0, [3.0, 3.0, 6.0], 50.0, 0.05)];
-
-/// Value references of one spacecraft's mass-property and SRP parameters (`<name>.mass`, `.inertia.*`,
-/// `.srp.area`, `.srp.cr`, `.srp.cp`); shared with the guidance FMU, whose internal model takes the same data.
-#[derive(Debug, Clone, Copy)]
-pub struct CraftParams {
-    mass: usize,
-    inertia: [usize; 6],
-    srp_area: usize,
-    srp_cr: usize,
-    srp_cp: [usize; 3],
-}
-
-impl CraftParams {
-    /// Declares the parameters of spacecraft `k` of [`DEFAULT_CRAFT`] with its defaults.
-    pub fn declare(t: &mut TableBuilder, k: usize) -> Self {
-        let (name, mass, [a, b, c], area, cp_z) = DEFAULT_CRAFT[k];
-        let inertia = box_inertia(mass, a, b, c);
-        let mass_vr = t.param_real(&format!("{name}.mass"), mass, Some("kg"), "mass");
-        let inertia_vr = ["xx", "yy", "zz", "xy", "xz", "yz"]
-            .iter()
-            .zip(inertia)
-            .map(|(c, j)| {
-                t.param_real(
-                    &format!("{name}.inertia.{c}"),
-                    j,
-                    Some("kg.m2"),
-                    &format!("inertia tensor component J_{c}, body axes"),
-                )
-            })
-            .collect::<Vec<_>>()
-            .try_into()
-            .expect("six components");
-        let area_vr = t.param_real(&format!("{name}.srp.area"), area, Some("m2"), "cannonball SRP area");
-        let cr_vr = t.param_real(&format!("{name}.srp.cr"), 1.3, None, "SRP reflectivity coefficient C_R");
-        let cp_vr = t.param_reals(
-            &format!("{name}.srp.cp"),
-            [0.0, 0.0, cp_z],
-            Some("m"),
-            "centre of pressure relative to the centre of mass, body axes",
-        );
-        Self { mass: mass_vr, inertia: inertia_vr, srp_area: area_vr, srp_cr: cr_vr, srp_cp: cp_vr }
-    }
-
-    /// The spacecraft from the parameter values, validated (the error names the parameter).
-    pub fn read(&self, v: &Values, name: &str) -> Result<Spacecraft, FmuError> {
-        let [xx, yy, zz, xy, xz, yz] = v.reals(&self.inertia);
-        let sc = Spacecraft {
-            mass: v.real(self.mass),
-            inertia: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
-            srp_area: v.real(self.srp_area),
-            srp_cr: v.real(self.srp_cr),
-            cp: vec3(v, &self.srp_cp),
-        };
-        sc.validate(name).map_err(err)?;
-        Ok(sc)
-    }
-}
-
-/// The ephemeris kernel: the user's `ephemeris_file`, else the copy in the FMU's resources, else (linked
-/// in-process without a resources folder: tests, tools) the crate's own copy.
-pub fn ephemeris_path(user: &str, resources: Option<&Path>) -> PathBuf {
-    if !user.is_empty() {
-        return PathBuf::from(user);
-    }
-    match resources {
-        Some(dir) => dir.join(DEFAULT_FILE_NAME),
-        None => bundled_path(),
-    }
-}
 
 fn craft_io(t: &mut TableBuilder, name: &str) -> ([usize; 3], [usize; 3], [usize; 3], usize) {
     let a = t.input_reals(

@@ -1,21 +1,10 @@
-//! RendezvousGuidance: energy-optimal 6-DOF direct guidance and control (paper §3, eqs. 15–24), closed loop
-//! over the rendezvous phases of §5.1, as an FMI 2.0 Co-Simulation FMU. Interface in this folder's readme.md.
+//! RendezvousGuidance: the energy-optimal 6-DOF direct guidance and control of [`cislunar_rendezvous`] (paper §3,
+//! eqs. 15–24), closed loop over the rendezvous phases of §5.1, as an FMI 2.0 Co-Simulation FMU. Interface in
+//! this folder's readme.md.
 //!
-//! - [`control`]: the control parametrisation of eqs. (22)–(23) and the objective of eq. (21).
-//! - [`shooting`]: controlled FER4BP 6-DOF propagation with sensitivities to the parameters.
-//! - [`sqp`]: a dense SQP (BFGS, L1 merit, QP subproblems by clarabel).
-//! - [`nlp`]: one phase's NLP (eqs. 17–24) on top of the three.
-//! - [`guidance`]: the phase sequencer, shrinking-horizon replanning, impulses and the CAM.
 //! - [`model`]: the FMU model (variables, inputs → commands).
-//! - [`scenario`]: the default scenario (spacecraft, target orbit and attitude) for tests and tools.
 
-pub mod control;
-pub mod guidance;
 pub mod model;
-pub mod nlp;
-pub mod scenario;
-pub mod shooting;
-pub mod sqp;
 
 pub use model::GuidanceModel;
 

@@ -5,12 +5,14 @@
 //! already hold values at t + h, and writes the commands the plant holds over [t + h, t + 2h]; initialisation
 //! plans from the inputs at t = 0.
 
-use crate::guidance::{estimated_state, Config, Docking, Guidance, Phase};
-use crate::nlp::AttitudeForm;
 use cislunar::constants::DEFAULT_EPOCH;
+use cislunar::docking::{Docking, FAS_RADIUS};
 use cislunar::ephemeris::Ephemeris;
 use cislunar::plant::{idx, Model, Plant, State};
-use cislunar_dynamics::{ephemeris_path, CraftParams};
+use cislunar_fmu_params::craft::CraftParams;
+use cislunar_fmu_params::ephemeris_path;
+use cislunar_rendezvous::guidance::{estimated_state, Config, Guidance, Phase, Status};
+use cislunar_rendezvous::nlp::AttitudeForm;
 use fmi2::{Context, FmuError, FmuModel, TableBuilder, Values, Variable};
 use nalgebra::{Vector3, Vector4};
 use serde::{Deserialize, Serialize};
@@ -65,7 +67,7 @@ struct Layout {
 const REAL_NAMES: [(&str, f64, Option<&str>, &str); 9] = [
     (
         "fas",
-        200.0,
+        FAS_RADIUS,
         Some("m"),
         "final-approach sphere: HP3 puts the chaser port this far from the target port along the docking axis",
     ),
@@ -260,7 +262,7 @@ impl GuidanceModel {
         };
         let v3 = |vrs: &[usize; 3]| Vector3::from(v.reals(vrs));
         let cfg = Config {
-            par: crate::control::Parametrisation {
+            par: cislunar_rendezvous::control::Parametrisation {
                 poly_degree: n[0] as usize,
                 fourier_order: n[1] as usize,
                 a_max: v.real(l.a_max),
@@ -297,7 +299,7 @@ impl GuidanceModel {
         let eph = Ephemeris::from_file(&path).map_err(|e| err(format!("ephemeris_file '{}': {e}", path.display())))?;
         let target = l.crafts[0].read(v, "target")?;
         let chaser = l.crafts[1].read(v, "chaser")?;
-        let sw = crate::scenario::switches();
+        let sw = cislunar_rendezvous::scenario::switches();
         let epoch = v.real(l.epoch);
         Plant::new(Model::Fer4bp, epoch, Arc::new(eph), target, chaser, sw)
             .map_err(|e| err(format!("epoch = {epoch} s TDB: {e}")))
@@ -379,7 +381,7 @@ impl GuidanceModel {
         let g = self.guidance.as_mut().expect("guidance built at initialisation");
         g.step(plant, t, &s);
         if let Some(m) = &g.message {
-            if g.status == crate::guidance::Status::Ok || g.status == crate::guidance::Status::Done {
+            if g.status == Status::Ok || g.status == Status::Done {
                 ctx.log_info(m);
             } else {
                 ctx.log_warning(m);

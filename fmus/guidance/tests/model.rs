@@ -43,11 +43,8 @@ fn system() -> (Sim<DynamicsModel>, Sim<GuidanceModel>) {
     // Target attitude: z_B = −R-bar, x_B = V-bar (rebuild from the LVLH outputs of a probe).
     let r: [f64; 3] = d.get_vec("target.r");
     let v: [f64; 3] = d.get_vec("target.v");
-    let q = cislunar_guidance::scenario::lvlh_flipped(&cislunar::frames::Lvlh::new(
-        &r.into(),
-        &v.into(),
-        &nalgebra::Vector3::zeros(),
-    ));
+    let q =
+        cislunar::frames::lvlh_flipped(&cislunar::frames::Lvlh::new(&r.into(), &v.into(), &nalgebra::Vector3::zeros()));
     let mut d = Sim::<DynamicsModel>::default();
     d.set_vec("chaser.x0_lvlh", &[-1000.0, 0.0, 0.0]).set_vec("target.q0", q.as_ref().coords.as_slice());
     d.init().unwrap();

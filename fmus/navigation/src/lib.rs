@@ -4,8 +4,10 @@
 
 pub mod ekf;
 
-use cislunar_vision::params::{self, RigVars};
-use cislunar_vision::MAX_MARKERS;
+use cislunar::spacecraft::{box_inertia, DEFAULT_CRAFT};
+use cislunar_fmu_params::craft::declare_inertia;
+use cislunar_fmu_params::rig::{self, RigVars};
+use cislunar_vision::{MAX_MARKERS, PIXEL_NAMES};
 use ekf::{Estimate, FilterModel, Mat12, Onboard, UpdateReport, ITH, IV, IW, IX};
 use fmi2::{Context, FmuError, FmuModel, TableBuilder, Values, Variable};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
@@ -13,9 +15,6 @@ use serde::{Deserialize, Serialize};
 
 #[cfg(feature = "export")]
 mod fmu;
-
-/// Names of the per-marker pixel inputs, as the camera's outputs.
-pub const PIXEL_NAMES: [&str; 4] = ["uL", "vL", "uR", "vR"];
 
 #[derive(Debug, Clone)]
 struct Layout {
@@ -58,17 +57,12 @@ struct Layout {
     nees: usize,
 }
 
-/// Box inertia `m (b² + c², a² + c², a² + b²)/12` (xx, yy, zz): the dynamics FMU's default spacecraft.
-fn box_inertia(m: f64, a: f64, b: f64, c: f64) -> [f64; 6] {
-    [m * (b * b + c * c) / 12.0, m * (a * a + c * c) / 12.0, m * (a * a + b * b) / 12.0, 0.0, 0.0, 0.0]
-}
-
 /// Eq. (33) as printed, read as variances: σ_ρ² = 1 m², σ_ρ̇² = 0.1 (m/s)², σ_q² = 1e-5, σ_ω² = 0.1 (deg/s)².
 pub const P0_PAPER: [f64; 4] = [1.0, 0.1, 1e-5, 0.1 * (std::f64::consts::PI / 180.0) * (std::f64::consts::PI / 180.0)];
 
 fn table() -> (Layout, Vec<Variable>) {
     let mut t = TableBuilder::new();
-    let rig = params::declare(&mut t);
+    let rig = rig::declare(&mut t);
     let sigma_pix =
         t.param_real("sigma_pix", 1.0, Some("px"), "pixel noise sigma of the measurement model (R = sigma^2 I)");
     let rate = t.param_real("rate", 1.0, Some("Hz"), "filter rate: predict/update at t = k / rate");
@@ -97,18 +91,10 @@ fn table() -> (Layout, Vec<Variable>) {
         None,
         "chi-square gate on a marker's 4-dof normalised innovation (18.47 = 99.9 %)",
     );
-    let inertia = ["chaser", "target"].map(|who| {
-        let d =
-            if who == "chaser" { box_inertia(10_000.0, 3.0, 3.0, 6.0) } else { box_inertia(40_000.0, 4.0, 4.0, 20.0) };
-        let names = ["xx", "yy", "zz", "xy", "xz", "yz"];
-        std::array::from_fn(|k| {
-            t.param_real(
-                &format!("{who}.inertia.{}", names[k]),
-                d[k],
-                Some("kg.m2"),
-                "inertia tensor used by eq. (12), body axes",
-            )
-        })
+    // Chaser (DEFAULT_CRAFT[1]) first, then target.
+    let inertia = [1, 0].map(|k| {
+        let (who, m, [a, b, c], ..) = DEFAULT_CRAFT[k];
+        declare_inertia(&mut t, who, box_inertia(m, a, b, c), |_| "inertia tensor used by eq. (12), body axes".into())
     });
     let init_x =
         t.param_reals("init.x", [0.0, 0.0, -200.0], Some("m"), "initial estimate of x = r_C - r_T, inertial axes");
@@ -259,7 +245,7 @@ fn finite<const N: usize>(v: &Values, vrs: &[usize; N], name: &str) -> Result<[f
 }
 
 fn quaternion(v: &Values, vrs: &[usize; 4], name: &str) -> Result<UnitQuaternion<f64>, FmuError> {
-    params::unit_quaternion(finite(v, vrs, name)?, &format!("input {name}")).map_err(FmuError::Discard)
+    rig::unit_quaternion(finite(v, vrs, name)?, &format!("input {name}")).map_err(FmuError::Discard)
 }
 
 fn inertia(v: &Values, vrs: &[usize; 6], who: &str) -> Result<(Matrix3<f64>, Matrix3<f64>), FmuError> {
@@ -314,7 +300,7 @@ impl NavigationModel {
         // Evaluation against the truth inputs (not used by the filter); non-finite truth gives NaN-free zeros.
         let tx = Vector3::from(v.reals(&l.truth_x));
         let tv = Vector3::from(v.reals(&l.truth_v));
-        let tq = params::unit_quaternion(v.reals(&l.truth_dq), "truth.dq").ok();
+        let tq = rig::unit_quaternion(v.reals(&l.truth_dq), "truth.dq").ok();
         let tw = Vector3::from(v.reals(&l.truth_dw));
         let finite = tx.iter().chain(tv.iter()).chain(tw.iter()).all(|c| c.is_finite());
         let (rho, theta, nees) = match tq {
@@ -404,7 +390,7 @@ impl FmuModel for NavigationModel {
                 Err(error(format!("{name} = {x:?}: must be finite")))
             }
         };
-        let dq = params::unit_quaternion(v.reals(&l.init_dq), "init.dq").map_err(error)?;
+        let dq = rig::unit_quaternion(v.reals(&l.init_dq), "init.dq").map_err(error)?;
         self.est = Some(Estimate {
             x: vec3(&l.init_x, "init.x")?,
             v: vec3(&l.init_v, "init.xdot")?,

@@ -8,12 +8,14 @@
 //! corner: `u = c_u + f_px x/z`, `v = c_v + f_px y/z` with `f_px = f / pitch` (eqs. 26–29 scaled to pixels).
 //! Feature vector (DEVELOPERS.md conventions): `ρ_C = R_TC P − ᶜAᴵ x`, x = r_C − r_T in inertial axes.
 
-pub mod params;
-
 use nalgebra::{Matrix3, SMatrix, UnitQuaternion, Vector3};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
+
+/// The four pixel coordinates of one marker measurement, in [`Pixels`] order: the variable names `meas[i].uL`, …
+/// of the camera's outputs and the navigation's inputs.
+pub const PIXEL_NAMES: [&str; 4] = ["uL", "vL", "uR", "vR"];
 
 /// Largest number of marker slots of the two FMUs.
 pub const MAX_MARKERS: usize = 64;

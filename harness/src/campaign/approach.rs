@@ -23,6 +23,7 @@
 
 use super::{figures, reals, start_run, target_attitude, Point, Recorder};
 use crate::master::{Plan, SystemSpec};
+use cislunar::docking::{Docking, FAS_RADIUS};
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
 use nalgebra::Vector3;
 use rayon::prelude::*;
@@ -31,11 +32,6 @@ use std::path::{Path, PathBuf};
 
 type Res<T> = Result<T, Box<dyn std::error::Error + Send + Sync>>;
 
-/// Docking ports (guidance defaults `dock.port_target`, `dock.port_chaser`), body axes, m.
-const PORT_TARGET: [f64; 3] = [0.0, 0.0, -10.0];
-const PORT_CHASER: [f64; 3] = [0.0, 0.0, 3.0];
-/// FAS radius (m): the speed limit holds while the range is below it.
-const FAS_M: f64 = 200.0;
 /// A success criterion of §5.1.3 / issue 5: key, label, value of a run, upper limit (a value equal to the limit
 /// passes; NaN fails).
 type Criterion = (&'static str, &'static str, fn(&RunResult) -> f64, f64);
@@ -123,11 +119,10 @@ fn docking_errors(
     w_t: [f64; 3],
 ) -> (f64, f64, f64) {
     let (ac, at) = (cislunar::attitude::from_xyzw(&q_c.into()), cislunar::attitude::from_xyzw(&q_t.into()));
-    let (pc, pt) = (Vector3::from(PORT_CHASER), Vector3::from(PORT_TARGET));
-    let pos = Vector3::from(x) + ac * pc - at * pt;
-    let vel = Vector3::from(xdot) + ac * Vector3::from(w_c).cross(&pc) - at * Vector3::from(w_t).cross(&pt);
+    // The ports are the guidance defaults `dock.port_target`, `dock.port_chaser`.
+    let (pos, vel) = Docking::default().error(&x.into(), &xdot.into(), &at, &w_t.into(), &ac, &w_c.into());
     let dq = cislunar::attitude::from_xyzw(&dq.into());
-    (pos.norm(), vel.norm(), dq.angle().to_degrees())
+    (pos, vel, dq.angle().to_degrees())
 }
 
 /// One closed-loop run.
@@ -172,7 +167,7 @@ fn run_one(
         let gi = sys.members[gui_i].inst.get_integer(&gui_int)?;
         let used = sys.members[gui_i].inst.get_boolean(&used_vr)?[0];
         let v = [d[4], d[5], d[6]];
-        if d[0] < FAS_M {
+        if d[0] < FAS_RADIUS {
             max_speed_fas = max_speed_fas.max(Vector3::from(v).norm());
         }
         if k == 0 {

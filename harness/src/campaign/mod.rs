@@ -127,7 +127,7 @@ pub(crate) fn target_attitude(plan: &Plan) -> Result<[f64; 4], Box<dyn std::erro
     let r = Vector3::from(reals::<3>(&mut m, "target.r")?);
     let v = Vector3::from(reals::<3>(&mut m, "target.v")?);
     m.inst.terminate()?;
-    let q = cislunar_guidance::scenario::lvlh_flipped(&cislunar::frames::Lvlh::new(&r, &v, &Vector3::zeros()));
+    let q = cislunar::frames::lvlh_flipped(&cislunar::frames::Lvlh::new(&r, &v, &Vector3::zeros()));
     Ok(q.as_ref().coords.into())
 }
 

@@ -1,6 +1,6 @@
 //! Control parametrisation (eqs. 17, 22, 23) and objective (eq. 21) against finite differences and brute force.
 
-use cislunar_guidance::control::Parametrisation;
+use cislunar_rendezvous::control::Parametrisation;
 use nalgebra::{DMatrix, DVector};
 
 /// A parameter vector with every block non-zero (τ, t_f realistic).

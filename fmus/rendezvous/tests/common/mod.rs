@@ -1,7 +1,7 @@
 //! Scenario pieces shared by the guidance tests (the library's default scenario).
 
-pub use cislunar_guidance::scenario::state;
+pub use cislunar_rendezvous::scenario::state;
 
 pub fn plant() -> cislunar::plant::Plant {
-    cislunar_guidance::scenario::default_plant()
+    cislunar_rendezvous::scenario::default_plant()
 }

@@ -5,10 +5,10 @@
 mod common;
 
 use cislunar::plant::idx;
-use cislunar_guidance::guidance::{Config, Phase};
-use cislunar_guidance::nlp::{self, Nlp, SolveOptions};
-use cislunar_guidance::shooting;
-use cislunar_guidance::sqp::Problem;
+use cislunar_rendezvous::guidance::{Config, Phase};
+use cislunar_rendezvous::nlp::{self, Nlp, SolveOptions};
+use cislunar_rendezvous::shooting;
+use cislunar_rendezvous::sqp::Problem;
 use nalgebra::{DVector, UnitQuaternion, Vector3};
 
 fn hp2() -> Vector3<f64> {
@@ -101,12 +101,7 @@ fn final_translation_docks_inside_the_corridor_below_the_speed_limit() {
     let p = common::plant();
     let cfg = Config::default();
     let hp3 = cfg.docking.on_axis(cfg.fas);
-    let s0 = common::state(
-        &p,
-        cislunar_guidance::scenario::body_to_lvlh(&hp3),
-        Vector3::zeros(),
-        UnitQuaternion::identity(),
-    );
+    let s0 = common::state(&p, cislunar::frames::body_to_lvlh(&hp3), Vector3::zeros(), UnitQuaternion::identity());
     let (sol, prob) = solve(Phase::Final, &s0, 3600.0);
     assert!(sol.converged, "{sol:?}");
     let fr: Vec<f64> = (1..200).map(|k| k as f64 / 200.0).collect();

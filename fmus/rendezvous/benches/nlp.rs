@@ -3,9 +3,9 @@
 //! printed once before the timing.
 
 use cislunar::plant::{idx, State};
-use cislunar_guidance::guidance::{shift, Config, Phase};
-use cislunar_guidance::nlp::{self, Solution, SolveOptions};
-use cislunar_guidance::{scenario, shooting};
+use cislunar_rendezvous::guidance::{shift, Config, Phase};
+use cislunar_rendezvous::nlp::{self, Solution, SolveOptions};
+use cislunar_rendezvous::{scenario, shooting};
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::{UnitQuaternion, Vector3};
 

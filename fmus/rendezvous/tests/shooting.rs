@@ -7,8 +7,8 @@ use cislunar::cr3bp::NRHO_9_2;
 use cislunar::ephemeris::{bundled_path, Ephemeris};
 use cislunar::integrate::{Dop853, Tolerances};
 use cislunar::plant::{idx, tolerances, Control, Model, Plant, Spacecraft, State, Switches, N};
-use cislunar_guidance::control::Parametrisation;
-use cislunar_guidance::shooting::{propagate, Shot};
+use cislunar_rendezvous::control::Parametrisation;
+use cislunar_rendezvous::shooting::{propagate, Shot};
 use nalgebra::{DMatrix, Matrix3, UnitQuaternion, Vector3};
 use std::sync::Arc;
 

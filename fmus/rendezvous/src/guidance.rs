@@ -28,6 +28,7 @@ use crate::nlp::{
     self, AttitudeForm, Corridor, Frame, PathConstraints, PhaseProblem, Solution, SolveOptions, Terminal,
 };
 use cislunar::attitude::from_xyzw;
+use cislunar::docking::{Docking, FAS_RADIUS};
 use cislunar::plant::{idx, Plant, State};
 use cislunar::targeting::{self, two_impulse};
 use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3, Vector4, Vector6};
@@ -70,24 +71,6 @@ pub enum Status {
     Done = 3,
 }
 
-/// Target-fixed docking geometry.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Docking {
-    /// Docking port on the target, target body axes, m.
-    pub port_t: Vector3<f64>,
-    /// Docking port on the chaser, chaser body axes, m.
-    pub port_c: Vector3<f64>,
-    /// Docking axis, target body axes: from the target port towards the approaching chaser (unit).
-    pub axis_t: Vector3<f64>,
-}
-
-impl Docking {
-    /// Relative position (target body axes) that puts the aligned chaser's port `d` metres out along the axis.
-    pub fn on_axis(&self, d: f64) -> Vector3<f64> {
-        self.port_t + self.axis_t.normalize() * d - self.port_c
-    }
-}
-
 /// Guidance settings (the FMU's parameters).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Config {
@@ -123,12 +106,8 @@ impl Default for Config {
             tof: [36_000.0, 3_600.0, 3_600.0, 72_000.0],
             hp2_x: Vector3::new(-1000.0, 0.0, 0.0),
             hp2_v: Vector3::zeros(),
-            docking: Docking {
-                port_t: Vector3::new(0.0, 0.0, -10.0),
-                port_c: Vector3::new(0.0, 0.0, 3.0),
-                axis_t: Vector3::new(0.0, 0.0, -1.0),
-            },
-            fas: 200.0,
+            docking: Docking::default(),
+            fas: FAS_RADIUS,
             v_max: 0.1,
             corridor: 1.0,
             replan: 120.0,
@@ -223,16 +202,14 @@ impl Config {
         PhaseProblem { par: self.par, t0, s0: *s0, tof, tof_free: false, terminal, path, bound_nodes: self.bound_nodes }
     }
 
-    /// Port-to-port docking errors of the 26-state `s`: (distance m, relative speed m/s, attitude angle rad of
-    /// δq from the aligned docking attitude).
+    /// Port-to-port docking errors of the 26-state `s` ([`Docking::error`]): (distance m, relative speed m/s,
+    /// attitude angle rad of δq from the aligned docking attitude).
     pub fn docking_error(&self, s: &State) -> (f64, f64, f64) {
         let q_t = from_xyzw(&s.fixed_rows::<4>(idx::Q_T).into_owned());
         let q_c = from_xyzw(&s.fixed_rows::<4>(idx::Q_C).into_owned());
-        let (pt, pc) = (q_t * self.docking.port_t, q_c * self.docking.port_c);
-        let (wt, wc) = (q_t * s.fixed_rows::<3>(idx::W_T).into_owned(), q_c * s.fixed_rows::<3>(idx::W_C).into_owned());
-        let d = s.fixed_rows::<3>(idx::X) + pc - pt;
-        let v = s.fixed_rows::<3>(idx::XDOT) + wc.cross(&pc) - wt.cross(&pt);
-        (d.norm(), v.norm(), cislunar::attitude::angle(&(q_t.inverse() * q_c)))
+        let rows = |i: usize| s.fixed_rows::<3>(i).into_owned();
+        let (d, v) = self.docking.error(&rows(idx::X), &rows(idx::XDOT), &q_t, &rows(idx::W_T), &q_c, &rows(idx::W_C));
+        (d, v, cislunar::attitude::angle(&(q_t.inverse() * q_c)))
     }
 
     fn solve_options(&self) -> SolveOptions {

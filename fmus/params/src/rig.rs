@@ -1,7 +1,8 @@
-//! The rig and marker parameters both FMUs declare (same names, defaults and checks), so the camera and the
-//! filter are configured from one description.
+//! The stereo-rig and marker parameters that StereoCamera and VisionNavigation both declare (same names, defaults
+//! and checks), so the camera and the filter are configured from one description of the geometry of
+//! [`cislunar_vision`] (paper eqs. 26–30, §5.2.3–5.2.4).
 
-use crate::{parse_markers, random_markers, StereoRig, MAX_MARKERS, PAPER_BOX};
+use cislunar_vision::{parse_markers, random_markers, StereoRig, MAX_MARKERS, PAPER_BOX};
 use fmi2::{FmuError, TableBuilder, Values};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
@@ -29,7 +30,7 @@ fn err(msg: String) -> FmuError {
     FmuError::Error(msg)
 }
 
-/// Declares the parameters (paper §5.2.3: f = 30 mm, 2048 × 2048; pitch 5.5 µm, b = 1 m: astro.md §5.3).
+/// Declares the parameters (paper §5.2.3: f = 30 mm, 2048 × 2048; pitch 5.5 µm, b = 1 m: docs/constants.md).
 pub fn declare(t: &mut TableBuilder) -> RigVars {
     let focal_length = t.param_real("focal_length", 0.03, Some("m"), "focal length f of both cameras (paper 5.2.3)");
     let pixel_pitch = t.param_real("pixel_pitch", 5.5e-6, Some("m"), "pixel pitch; f_px = focal_length / pixel_pitch");

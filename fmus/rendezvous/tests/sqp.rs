@@ -4,7 +4,7 @@
 //! documentation's hs071 example; HS035 (x*, λ* = 2/9) as in KNITRO.jl's hs035 test; HS006/HS039
 //! statements as in JuliaSmoothOptimizers/OptimizationProblems.jl (src/hs6.jl, src/hs39.jl).
 
-use cislunar_guidance::sqp::{solve, Eval, Options, Problem, Solution, Status};
+use cislunar_rendezvous::sqp::{solve, Eval, Options, Problem, Solution, Status};
 use nalgebra::{DMatrix, DVector};
 
 const INF: f64 = f64::INFINITY;
