@@ -1,5 +1,5 @@
 //! The default target and chaser of the project (mass properties and SRP data; the paper gives none: values
-//! in docs/constants.md). The plant FMU takes them as parameter defaults and the guidance's internal model
+//! in docs/constants.md §Spacecraft). The plant FMU takes them as parameter defaults and the guidance's internal model
 //! as its spacecraft; [`crate::plant::Spacecraft`] is the data type the dynamics (paper §2) use.
 
 use crate::plant::Spacecraft;
@@ -10,7 +10,7 @@ pub fn box_inertia(m: f64, a: f64, b: f64, c: f64) -> [f64; 6] {
     [m * (b * b + c * c) / 12.0, m * (a * a + c * c) / 12.0, m * (a * a + b * b) / 12.0, 0.0, 0.0, 0.0]
 }
 
-/// Default spacecraft (docs/constants.md): (name, mass kg, box a × b × c m, SRP area m², centre of pressure z m).
+/// Default spacecraft (docs/constants.md §Spacecraft): (name, mass kg, box a × b × c m, SRP area m², centre of pressure z m).
 pub const DEFAULT_CRAFT: [(&str, f64, [f64; 3], f64, f64); 2] =
     [("target", 40_000.0, [4.0, 4.0, 20.0], 400.0, 0.1), ("chaser", 10_000.0, [3.0, 3.0, 6.0], 50.0, 0.05)];
 

@@ -30,7 +30,7 @@ fn err(msg: String) -> FmuError {
     FmuError::Error(msg)
 }
 
-/// Declares the parameters (paper §5.2.3: f = 30 mm, 2048 × 2048; pitch 5.5 µm, b = 1 m: docs/constants.md).
+/// Declares the parameters (paper §5.2.3: f = 30 mm, 2048 × 2048; pitch 5.5 µm, b = 1 m: docs/constants.md §Camera).
 pub fn declare(t: &mut TableBuilder) -> RigVars {
     let focal_length = t.param_real("focal_length", 0.03, Some("m"), "focal length f of both cameras (paper 5.2.3)");
     let pixel_pitch = t.param_real("pixel_pitch", 5.5e-6, Some("m"), "pixel pitch; f_px = focal_length / pixel_pitch");
