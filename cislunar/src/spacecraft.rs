@@ -10,7 +10,8 @@ pub fn box_inertia(m: f64, a: f64, b: f64, c: f64) -> [f64; 6] {
     [m * (b * b + c * c) / 12.0, m * (a * a + c * c) / 12.0, m * (a * a + b * b) / 12.0, 0.0, 0.0, 0.0]
 }
 
-/// Default spacecraft (docs/constants.md §Spacecraft): (name, mass kg, box a × b × c m, SRP area m², centre of pressure z m).
+/// Default spacecraft (docs/constants.md §Spacecraft): (name, mass kg, box a × b × c m, SRP area m², centre of
+/// pressure z m).
 pub const DEFAULT_CRAFT: [(&str, f64, [f64; 3], f64, f64); 2] =
     [("target", 40_000.0, [4.0, 4.0, 20.0], 400.0, 0.1), ("chaser", 10_000.0, [3.0, 3.0, 6.0], 50.0, 0.05)];
 
