@@ -1,7 +1,8 @@
-//! The rig and marker parameters both FMUs declare (same names, defaults and checks), so the camera and the
-//! filter are configured from one description.
+//! The stereo-rig and marker parameters that StereoCamera and VisionNavigation both declare (same names, defaults
+//! and checks), so the camera and the filter are configured from one description of the geometry of
+//! [`cislunar_vision`] (paper eqs. 26–30, §5.2.3–5.2.4).
 
-use crate::{parse_markers, random_markers, StereoRig, MAX_MARKERS, PAPER_BOX};
+use cislunar_vision::{parse_markers, random_markers, StereoRig, MAX_MARKERS, PAPER_BOX};
 use fmi2::{FmuError, TableBuilder, Values};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
