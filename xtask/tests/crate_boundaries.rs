@@ -3,6 +3,7 @@
 //! `cargo metadata` (normal dependencies, followed transitively through the workspace).
 
 use serde_json::Value;
+use std::collections::btree_map::Entry;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 use std::process::Command;
@@ -49,9 +50,9 @@ fn reaches(g: &BTreeMap<String, BTreeSet<String>>, from: &str) -> BTreeMap<Strin
     let mut seen = BTreeMap::new();
     let mut stack: Vec<(String, String)> = g[from].iter().map(|d| (d.clone(), d.clone())).collect();
     while let Some((c, via)) = stack.pop() {
-        if !seen.contains_key(&c) {
-            stack.extend(g[&c].iter().map(|d| (d.clone(), via.clone())));
-            seen.insert(c, via);
+        if let Entry::Vacant(e) = seen.entry(c) {
+            stack.extend(g[e.key()].iter().map(|d| (d.clone(), via.clone())));
+            e.insert(via);
         }
     }
     seen
