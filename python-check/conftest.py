@@ -4,6 +4,7 @@ A missing FMU is a test FAILURE (not a skip): run `cargo xtask fmus` first.
 """
 from __future__ import annotations
 
+import os
 import pathlib
 import shutil
 import sys
@@ -11,6 +12,11 @@ import tempfile
 import warnings
 
 import pytest
+
+# Single-threaded BLAS (set before numpy is first imported): the references make tens of thousands of small
+# linear-algebra calls, for which OpenBLAS threads on the 2 shared cores made test_ekf_reference.py ~6x slower.
+for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_v, "1")
 
 HERE = pathlib.Path(__file__).resolve().parent
 REPO_ROOT = HERE.parent
