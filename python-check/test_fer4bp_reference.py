@@ -79,15 +79,19 @@ def test_srp_flag_is_effective(dynamics_dir):
 
 def test_default_target_is_9_2_nrho_apolune(dynamics_dir):
     """Sanity of the default initial target state (target.orbit = 1, 9:2 NRHO apolune):
-    |r| ~ 71 222 km, r.v ~ 0.  Prints the distance to the CR3BP apolune mapped with
-    the readme's synodic map (the readme does not say which mapping orbit 1 uses)."""
+    equals the CR3BP 9:2 apolune mapped with the readme's synodic map (|dr| < 1 mm,
+    |dv| < 1 um/s; prints both), and is plausible: |r| ~ 71 222 km, r.v ~ 0."""
     res = simulate(dynamics_dir, 60.0, 60.0, output=OUT)
     r0 = vec(res, "target.r", 3)[0]
     v0 = vec(res, "target.v", 3)[0]
     rm, vm = cr3bp.synodic_to_mci(cr3bp.NRHO_9_2, 0.0, D.DEFAULT_EPOCH)
     print(f"target r0 = {r0}, v0 = {v0}; |r0| = {np.linalg.norm(r0):.1f} m; "
-          f"vs CR3BP-mapped apolune: |dr| = {np.linalg.norm(r0 - rm):.3f} m, "
-          f"|dv| = {np.linalg.norm(v0 - vm):.6f} m/s")
+          f"vs CR3BP-mapped apolune: |dr| = {np.linalg.norm(r0 - rm):.3e} m, "
+          f"|dv| = {np.linalg.norm(v0 - vm):.3e} m/s")
+    # The claim: the default state IS the mapped 9:2 apolune (measured |dr| = 0.000 m). 1e-3 m is the
+    # stated bound (round-off of the synodic map at 7e7 m is ~1e-8 m); the range check is plausibility only.
+    assert np.linalg.norm(r0 - rm) < 1e-3, np.linalg.norm(r0 - rm)
+    assert np.linalg.norm(v0 - vm) < 1e-6, np.linalg.norm(v0 - vm)
     assert 6.6e7 < np.linalg.norm(r0) < 7.6e7
     assert abs(r0 @ v0) / (np.linalg.norm(r0) * np.linalg.norm(v0)) < 0.05
 
