@@ -20,7 +20,16 @@ CubicSpline-interpolated). Checks:
     fmus/guidance/src/nlp.rs), and its cost (closed-form / Gauss-Legendre quadrature
     here) equals result.cost to 1e-6;
   * our own SLSQP solve from zero coefficients: converged, its own terminal residuals are
-    tiny, and its cost agrees with result.cost to < 1 %.
+    tiny, and its cost agrees with result.cost to < 1e-6 (measured 2.4e-8); the rotational
+    cost (~1e-9 of the total) and the rotational and translational control profiles are
+    compared separately;
+  * the terminal state x_d/xdot_d (HP3, at rest in the target frame) is computed here from the
+    scenario definition, the guidance FMU's docking parameters and the target propagated by
+    reference.dynamics (and by the CislunarDynamics FMU), and used by every check above in place of
+    problem.json's (which is compared with it).
+
+Kind: replay -- runs the harness binary (``harness guidance nlp``) and checks the problem and
+solution it writes against independent numpy/scipy references.
 """
 from __future__ import annotations
 
@@ -48,7 +57,19 @@ TOL_COST_EVAL = 1e-6
 # path rows c >= 0 scaled to O(1): speed 1 - |v_B|^2/v_max^2, keep-out |x|/R - 1,
 # corridor 1 - |e|^2/r^2 (relative 1e-5 = 2 mm on the 200 m keep-out sphere)
 TOL_PATH = 1e-5
-TOL_COST_SOLVE = 1e-2
+# own SLSQP optimum vs the Rust optimum. Total (dominated by the translation: F_rot ~ 1e-9 F): measured
+# 2.4e-8 relative, bound 1e-6 (40x). The rotational cost and plan are compared on their own below, since the
+# total cannot see them.
+TOL_COST_SOLVE = 1e-6
+# Rotational cost: measured 8.4e-4 relative (own 1.1820e-13 vs Rust 1.1810e-13): the own solve holds the Fourier
+# frequencies at tau0 = 2 rad (reference.guidance docstring), the Rust plan has its own tau; bound 5e-3 (6x).
+TOL_COST_ROT = 5e-3
+# Rotational plan u_rot(s), 401 samples: max |u_own - u_rust| / max |u_rust|: measured 1.2e-2 (different
+# Fourier frequencies: own tau = 2, Rust tau ~ 0.25 rad); bound 5e-2 (4x).
+TOL_PLAN_ROT = 5e-2
+# Translational plan u_trans(s), same basis on both sides: measured 2.4e-4 (the cost is stationary at the
+# optimum, so a plan difference e moves it by ~e^2: consistent with the 2.4e-8 cost agreement); bound 1e-3.
+TOL_PLAN_TRANS = 1e-3
 
 
 @pytest.fixture(scope="module")
@@ -70,10 +91,124 @@ def problem_json(tmp_path_factory):
     return json.loads(f.read_text())
 
 
+GUIDANCE_FMU = REPO / "target" / "fmu" / "RendezvousGuidance.fmu"
+DYNAMICS_FMU = REPO / "target" / "fmu" / "CislunarDynamics.fmu"
+# own terminal state vs problem.json: the target attitude at t_f is propagated here (DOP853 rtol 1e-13) and
+# by the harness (its own integrator). Measured 4.7e-14 m and 1.3e-18 m/s (the non-rotating target turns by
+# only ~1e-4 rad in the hour); bounds 1e-9 m (5e-12 rad on the 213 m HP3 vector) and 1e-13 m/s.
+TOL_HP3_X = 1e-9    # m
+TOL_HP3_V = 1e-13   # m/s
+
+
+def _guidance_defaults() -> dict:
+    from fmpy import read_model_description
+
+    if not GUIDANCE_FMU.is_file():
+        pytest.fail(f"{GUIDANCE_FMU} not found: run `cargo xtask fmus` first", pytrace=False)
+    md = read_model_description(str(GUIDANCE_FMU))
+    return {v.name: v.start for v in md.modelVariables if v.causality == "parameter"}
+
+
+def own_closing_scenario(js: dict) -> dict:
+    """The closing-phase scenario rebuilt here from its definition (fmus/guidance/readme.md §Phases,
+    harness/src/guidance_nlp.rs module doc), not from the harness's nlp::desired:
+      * target at the 9:2 NRHO apolune mapped with the readme synodic map (reference.cr3bp), not rotating,
+        attitude = LVLH turned 180 deg about V-bar (x_B = V-bar, z_B = -R-bar, the readme's R-bar approach);
+      * HP3 in target body axes = dock.port_target + fas * dock.axis/|dock.axis| - dock.port_chaser (the
+        guidance FMU's parameter defaults), at rest in the target frame, attitude aligned (dq = 1, dw = 0);
+      * the target propagated to t_f by reference.dynamics (6-DOF, legacy DE421 arrays, the problem's
+        switches and target spacecraft) and, independently, by the CislunarDynamics FMU;
+      * x_d = R(q_T(t_f)) x_B, xdot_d = (R(q_T) w_T) x x_d (eq. 24's desired state, as the readme maps it)."""
+    from reference import attitude as att
+    from reference import cr3bp
+    from reference import dynamics as D
+
+    epoch, t0, tf = float(js["epoch_tdb_s"]), float(js.get("t0", 0.0)), float(js["tf"])
+    r0, v0 = cr3bp.synodic_to_mci(cr3bp.NRHO_9_2, t0, epoch)
+    C = D.lvlh_matrix(r0, v0)
+    xb, zb = C[0], -C[2]
+    R0 = np.column_stack([xb, np.cross(zb, xb), zb])
+    # Quaternion of R0 (trace > 0 branch is not guaranteed: pick the largest diagonal term)
+    q0 = _matrix_to_quat(R0)
+    w0 = np.zeros(3)
+    g = _guidance_defaults()
+    vec = lambda n: np.array([float(g[f"{n}[{k}]"]) for k in (1, 2, 3)])
+    axis = vec("dock.axis")
+    x_body = vec("dock.port_target") + float(g["fas"]) * axis / np.linalg.norm(axis) - vec("dock.port_chaser")
+    sw = js["switches"]
+    cfg = D.Config(epoch=epoch, sun_gravity=bool(sw["sun_gravity"]), srp=bool(sw["srp"]),
+                   eclipse=bool(sw["eclipse"]), gravity_gradient=bool(sw["gravity_gradient"]),
+                   srp_torque=bool(sw["srp_torque"]))
+    sc = G._spacecraft(js["target"])
+    prop = D.propagate_6dof(r0, v0, q0, w0, np.array([t0, t0 + tf]), sc, cfg)
+    qf, wf = prop["q"][-1], prop["w"][-1]
+    M = att.dcm(qf)
+    x_d = M @ x_body
+    xdot_d = np.cross(M @ wf, x_d)
+    # The same target through the plant FMU (its outputs at t_f).
+    from fmucheck import simulate, vec as fvec
+
+    if not DYNAMICS_FMU.is_file():
+        pytest.fail(f"{DYNAMICS_FMU} not found: run `cargo xtask fmus` first", pytrace=False)
+    sv = {"epoch": epoch, "enable.sun_gravity": cfg.sun_gravity, "enable.srp": cfg.srp,
+          "enable.eclipse": cfg.eclipse, "enable.gravity_gradient": cfg.gravity_gradient,
+          "enable.srp_torque": cfg.srp_torque, "target.mass": sc.mass, "target.srp.area": sc.area,
+          "target.srp.cr": sc.cr}
+    for k in range(4):
+        sv[f"target.q0[{k + 1}]"] = float(q0[k])
+    for k in range(3):
+        sv[f"target.w0[{k + 1}]"] = 0.0
+        sv[f"target.srp.cp[{k + 1}]"] = float(sc.cp[k])
+    for n, (i, j) in zip(("xx", "yy", "zz", "xy", "xz", "yz"), ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))):
+        sv[f"target.inertia.{n}"] = float(sc.J[i, j])
+    res = simulate(DYNAMICS_FMU, t0 + tf, tf, start_values=sv,
+                   output=[f"target.{n}[{k}]" for n, m in (("r", 3), ("v", 3), ("q", 4), ("w", 3))
+                           for k in range(1, m + 1)])
+    q_fmu, w_fmu = fvec(res, "target.q", 4)[-1], fvec(res, "target.w", 3)[-1]
+    r_fmu0 = fvec(res, "target.r", 3)[0]
+    v_fmu0 = fvec(res, "target.v", 3)[0]
+    M_f = att.dcm(q_fmu)
+    x_d_fmu = M_f @ x_body
+    xdot_d_fmu = np.cross(M_f @ w_fmu, x_d_fmu)
+    return {"r0": r0, "v0": v0, "q0": q0, "x_body": x_body, "x_d": x_d, "xdot_d": xdot_d,
+            "x_d_fmu": x_d_fmu, "xdot_d_fmu": xdot_d_fmu, "r_fmu0": r_fmu0, "v_fmu0": v_fmu0,
+            "qf": qf, "qf_fmu": q_fmu}
+
+
+def _matrix_to_quat(R):
+    """Scalar-last Hamilton quaternion of a rotation matrix (branch on the largest of trace and diagonal)."""
+    t = np.trace(R)
+    i = int(np.argmax([t, R[0, 0], R[1, 1], R[2, 2]]))
+    if i == 0:
+        w = 0.5 * np.sqrt(1 + t)
+        q = np.array([(R[2, 1] - R[1, 2]) / (4 * w), (R[0, 2] - R[2, 0]) / (4 * w), (R[1, 0] - R[0, 1]) / (4 * w), w])
+    else:
+        a, b, c = [(0, 1, 2), (1, 2, 0), (2, 0, 1)][i - 1]
+        s = 0.5 * np.sqrt(1 + R[a, a] - R[b, b] - R[c, c])
+        q = np.zeros(4)
+        q[a] = s
+        q[b] = (R[b, a] + R[a, b]) / (4 * s)
+        q[c] = (R[c, a] + R[a, c]) / (4 * s)
+        q[3] = (R[c, b] - R[b, c]) / (4 * s)
+    return q / np.linalg.norm(q)
+
+
 @pytest.fixture(scope="module")
-def prob(problem_json):
+def own_terminal(problem_json):
+    if DEV_JSON:  # development fixture: not the closing scenario; its terminal is used as given
+        return None
+    return own_closing_scenario(problem_json)
+
+
+@pytest.fixture(scope="module")
+def prob(problem_json, own_terminal):
     t = time.perf_counter()
     pr = G.Problem(problem_json)
+    # The terminal state comes from this suite's own construction, not from problem.json (checked against it
+    # in test_terminal_state_is_hp3_computed_here).
+    if own_terminal is not None:
+        pr.x_d = own_terminal["x_d"].copy()
+        pr.xdot_d = own_terminal["xdot_d"].copy()
     pr.target()
     print(f"problem setup + target propagation: {time.perf_counter() - t:.2f} s; "
           f"sunlit arc: {pr.sunlit}; notes: {problem_json.get('notes')!r}")
@@ -116,6 +251,38 @@ def _residual_msg(ev):
 def _path_msg(ev):
     keys = ("path_min", "speed_max_nodes", "min_range_nodes", "corridor_max_nodes")
     return ", ".join(f"{k} {ev[k]:.6g}" for k in keys if k in ev) or "none"
+
+
+def test_terminal_state_is_hp3_computed_here(problem_json, own_terminal):
+    """problem.json's initial target state and its terminal x_d/xdot_d equal HP3 computed here from the
+    scenario definition, the docking parameters and the propagated target (numpy and CislunarDynamics)."""
+    js, o = problem_json, own_terminal
+    if o is None:
+        pytest.fail("needs the harness's closing problem, not $GUIDANCE_NLP_JSON", pytrace=False)
+    st = np.asarray(js["state0"], float)
+    from reference import attitude as att
+
+    d_r0 = np.linalg.norm(st[0:3] - o["r0"])
+    d_v0 = np.linalg.norm(st[3:6] - o["v0"])
+    d_att0 = np.max(np.abs(att.dcm(st[6:10]) - att.dcm(o["q0"])))
+    d_fmu0 = np.linalg.norm(o["r_fmu0"] - o["r0"])
+    tm = js["terminal"]
+    dx = np.linalg.norm(np.asarray(tm["x_d"]) - o["x_d"])
+    dv = np.linalg.norm(np.asarray(tm["xdot_d"]) - o["xdot_d"])
+    dx_f = np.linalg.norm(o["x_d_fmu"] - o["x_d"])
+    dv_f = np.linalg.norm(o["xdot_d_fmu"] - o["xdot_d"])
+    print(f"\nHP3 (target body) {o['x_body']} m, |HP3| = {np.linalg.norm(o['x_body']):.3f} m\n"
+          f"initial target: |dr| {d_r0:.3e} m, |dv| {d_v0:.3e} m/s, attitude matrix {d_att0:.3e} "
+          f"(FMU default r0 vs mapped apolune {d_fmu0:.3e} m)\n"
+          f"x_d here {o['x_d']}, xdot_d here {o['xdot_d']}\n"
+          f"problem.json - here: |dx_d| {dx:.3e} m, |dxdot_d| {dv:.3e} m/s; "
+          f"CislunarDynamics-propagated target - numpy: |dx_d| {dx_f:.3e} m, |dxdot_d| {dv_f:.3e} m/s")
+    assert abs(np.linalg.norm(o["x_body"]) - 213.0) < 1e-12  # readme: 200 m FAS + 10 m + 3 m ports
+    assert d_r0 < 1e-3 and d_v0 < 1e-6 and d_att0 < 1e-12, (d_r0, d_v0, d_att0)
+    assert np.all(st[10:13] == 0.0), "the target is not rotating at t0"
+    assert dx < TOL_HP3_X and dv < TOL_HP3_V, (dx, dv)
+    assert dx_f < TOL_HP3_X and dv_f < TOL_HP3_V, (dx_f, dv_f)
+    assert tm["dq_d"] == [0.0, 0.0, 0.0, 1.0] and tm["dw_d"] == [0.0, 0.0, 0.0]
 
 
 def test_problem_json(problem_json, prob):
@@ -208,3 +375,29 @@ def test_independent_slsqp_agrees_on_cost(problem_json, prob, own, rust_eval):
     if prob.path_k:
         assert ev["path_min"] >= -1e-8, _path_msg(ev)
     assert rel < TOL_COST_SOLVE, f"own cost {ev['cost']!r} vs Rust {res['cost']!r} (rel {rel:.2e})"
+
+
+def test_rotational_cost_and_plan_agree_separately(problem_json, prob, own, rust_p, rust_eval):
+    """The rotational part of the optimum is ~1e-9 of the total cost, so the total cannot see a poor rotational
+    plan: compare F_rot of the two optima, and the rotational and translational control profiles."""
+    p, info, ev = own
+    rel_rot = abs(ev["cost_rot"] - rust_eval["cost_rot"]) / rust_eval["cost_rot"]
+    rel_trans = abs(ev["cost_trans"] - rust_eval["cost_trans"]) / rust_eval["cost_trans"]
+    a_o, b_o, _ = prob.par.split(p)
+    a_r, b_r, _ = prob.par.split(rust_p)
+    s = np.linspace(0.0, 1.0, 401)
+    ur_o, ur_r = prob.par.u_rot(b_o, s), prob.par.u_rot(b_r, s)
+    ut_o, ut_r = prob.par.u_trans(a_o, s), prob.par.u_trans(a_r, s)
+    d_rot = float(np.max(np.abs(ur_o - ur_r)) / np.max(np.abs(ur_r)))
+    d_trans = float(np.max(np.abs(ut_o - ut_r)) / np.max(np.abs(ut_r)))
+    print(f"\nF_rot own {ev['cost_rot']:.6e} vs Rust {rust_eval['cost_rot']:.6e}: rel {rel_rot:.2e}; "
+          f"F_trans rel {rel_trans:.2e}\nplans: rotational max|du|/max|u| {d_rot:.2e} (max|u_rot| Rust "
+          f"{np.max(np.abs(ur_r)):.3e}), translational {d_trans:.2e}; tau own {b_o[-3:]}, Rust {b_r[-3:]}")
+    if prob.att_free:
+        pytest.fail("attitude-free problem: no rotational plan to compare", pytrace=False)
+    assert rust_eval["cost_rot"] > 0 and np.max(np.abs(ur_r)) > 0
+    assert rel_rot < TOL_COST_ROT, rel_rot
+    # The Rust plan is not worse than the one found here (a poor rotational plan would be).
+    assert rust_eval["cost_rot"] <= ev["cost_rot"] * (1 + TOL_COST_ROT)
+    assert d_rot < TOL_PLAN_ROT, d_rot
+    assert d_trans < TOL_PLAN_TRANS, d_trans
