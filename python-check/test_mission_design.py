@@ -11,11 +11,14 @@ MCI states, printed at round-trip precision).  The binary is
    scipy (STM from the variational equations, crossing-time variation), started from
    the docs/constants.md §NRHO state rounded to 2 decimals, with z0 fixed at the harness's final
    z0.  Period agreement < 1e-9 relative; x0, vy0 and Jacobi constant too.
-2. FER4BP: the first transition arc (patch point 0 -> 1, ~1.1 d across apolune) is
-   propagated with DOP853 in the Moon-centred J2000 point-mass model (Earth + Sun with
-   indirect terms, DE421 legacy arrays); its end state must match patch point 1 to
-   < 1 m (and < 1 mm/s).  Discrimination: without the Sun the same arc ends far
-   (>> 1 m) from the patch point, so the bound can see the model.
+2. FER4BP: every transition arc (patch point i -> i + 1) is propagated with DOP853 in
+   the Moon-centred J2000 point-mass model (Earth + Sun with indirect terms, DE421 legacy
+   arrays); each end state must match the next patch point to < 1 m (and < 1 mm/s).
+   Discrimination: without the Sun every arc ends far (> 100 m) from its patch point, so
+   the bound can see the model.
+
+Kind: replay -- runs the harness binary and checks the files it writes against
+independent scipy references.
 """
 from __future__ import annotations
 
@@ -76,19 +79,26 @@ def test_nrho_9_2_correction(nrho_run):
     assert abs(rs["period_days"] - 2.0 / 9.0 * 29.530588853) < 1e-5, msg
 
 
-def test_fer4bp_transition_arc(nrho_run):
+def test_fer4bp_transition_every_arc(nrho_run):
+    """Every arc of the transition (patch point i -> i + 1, i = 0 .. n-2), not only the first."""
     summary, nodes = nrho_run
     assert len(nodes) == summary["patch_points"] >= 37
-    (et0, x0), (et1, x1) = nodes[0], nodes[1]
-    end = R.propagate_fer4bp(x0, et0, et1)
-    dr = np.linalg.norm(end[:3] - x1[:3])
-    dv = np.linalg.norm(end[3:] - x1[3:])
-    no_sun = R.propagate_fer4bp(x0, et0, et1, sun=False)
-    dr_ns = np.linalg.norm(no_sun[:3] - x1[:3])
-    msg = (f"arc 0->1 ({(et1 - et0) / 86400:.3f} d): |dr| = {dr:.3e} m, |dv| = {dv:.3e} m/s; "
-           f"without the Sun |dr| = {dr_ns:.3e} m")
-    print(msg)
-    assert dr < 1.0 and dv < 1e-3, msg
-    assert dr_ns > 100.0, msg
-    # the arc is a genuine NRHO arc (apolune side, ~70 000 km from the Moon)
-    assert 5e7 < np.linalg.norm(x0[:3]) < 8e7, msg
+    lines, worst_dr, worst_dv, min_ns = [], 0.0, 0.0, np.inf
+    for i in range(len(nodes) - 1):
+        (et0, x0), (et1, x1) = nodes[i], nodes[i + 1]
+        assert et1 > et0
+        end = R.propagate_fer4bp(x0, et0, et1)
+        dr = np.linalg.norm(end[:3] - x1[:3])
+        dv = np.linalg.norm(end[3:] - x1[3:])
+        no_sun = R.propagate_fer4bp(x0, et0, et1, sun=False)
+        dr_ns = np.linalg.norm(no_sun[:3] - x1[:3])
+        worst_dr, worst_dv, min_ns = max(worst_dr, dr), max(worst_dv, dv), min(min_ns, dr_ns)
+        lines.append(f"arc {i:2d}->{i + 1:2d} ({(et1 - et0) / 86400:.3f} d, |r0| {np.linalg.norm(x0[:3]) / 1e3:9.1f} km):"
+                     f" |dr| = {dr:.3e} m, |dv| = {dv:.3e} m/s; without the Sun |dr| = {dr_ns:.3e} m")
+    msg = "\n".join(lines) + f"\nworst |dr| {worst_dr:.3e} m, |dv| {worst_dv:.3e} m/s; min no-Sun miss {min_ns:.3e} m"
+    print("\n" + msg)
+    assert worst_dr < 1.0 and worst_dv < 1e-3, msg
+    # discrimination on every arc: the model without the Sun misses each patch point by >> the bound
+    assert min_ns > 100.0, msg
+    # the first node is a genuine NRHO apolune-side state (~70 000 km from the Moon)
+    assert 5e7 < np.linalg.norm(nodes[0][1][:3]) < 8e7, msg
