@@ -5,6 +5,8 @@ with the full inertia tensor, q_dot = 1/2 q ⊗ (w, 0) (scalar-last Hamilton q_I
 gravity-gradient torques 3 mu/|rho|^5 (rho_B × J rho_B) from Earth, Moon and Sun,
 SRP torque r_cp × F_SRP,B; translational state propagated alongside (FER4BP).
 Initial states are read from the FMU at t = 0.
+
+Kind: independent (only the .fmu through fmpy; references written here).
 """
 from __future__ import annotations
 

@@ -1,9 +1,12 @@
 """VisionNavigation against an independent numpy EKF (issue 15, item 1). Kind: independent.
 
-The three FMUs are run closed-loop through fmpy as harness/systems/nav.json wires them (Gauss-Seidel
-CislunarDynamics -> StereoCamera -> VisionNavigation, 1 s steps), with a known piecewise-constant commanded
-acceleration fed both to the plant (`chaser.u.a`) and to the filter (`u.a`), so the forced response of the
-prediction is exercised. The navigation FMU's inputs are recorded as set before each doStep, and its outputs
+The three FMUs are run closed-loop through fmpy as harness/systems/nav.json wires them (its parameters and
+connections are read from the file; Gauss-Seidel CislunarDynamics -> StereoCamera -> VisionNavigation, 1 s
+steps, 300 s), with a known piecewise-constant commanded acceleration fed both to the plant (`chaser.u.a`) and
+to the filter (`u.a`), so the forced response of the prediction is exercised. As in `harness campaign nav`,
+the target attitude is set so that the chaser's +z boresight sees the markers, and the initial estimate is
+the t = 0 truth plus a fixed draw of the P0 sigmas. Cases: nav.json (chaser aligned and synchronised with
+the target), tumbling (body rates and a relative rate), tight-gate (gate.chi2 = 6: gating exercised). The navigation FMU's inputs are recorded as set before each doStep, and its outputs
 after it. `reference/ekf.py` (numpy, written from the paper and the readmes; see its docstring) is run on the
 recorded inputs. The full covariance is not an FMU output: compared are the estimate (est.x, est.xdot,
 est.dq, est.dw), the 12 one-sigma outputs (sigma.x/xdot/theta/dw = sqrt of the covariance diagonal), nis,
@@ -19,7 +22,7 @@ import numpy as np
 import pytest
 from fmpy import read_model_description
 
-from conftest import FMU_DIR
+from conftest import FMU_DIR, REPO_ROOT
 from reference import ekf as ref
 from test_vision import PIX, Slave, _fmu
 
@@ -28,13 +31,41 @@ CAMERA = FMU_DIR / "StereoCamera.fmu"
 NAV = FMU_DIR / "VisionNavigation.fmu"
 
 DURATION = 300
-N_MARKERS = 25
-# harness/systems/nav.json
-DYN_PARAMS = {"chaser.init_frame": 0, "chaser.x0_lvlh[1]": 0.0, "chaser.x0_lvlh[2]": 0.0,
-              "chaser.x0_lvlh[3]": 200.0, "chaser.v0_lvlh[1]": 0.0, "chaser.v0_lvlh[2]": 0.0,
-              "chaser.v0_lvlh[3]": -0.05, "chaser.att_init": 0}
-CAM_PARAMS = {"markers.count": N_MARKERS, "sigma_pix": 1.0, "rate": 1.0}
-NAV_PARAMS = {"markers.count": N_MARKERS, "sigma_pix": 1.0, "rate": 1.0}
+
+
+def _nav_json() -> dict:
+    """harness/systems/nav.json (read as a configuration file: step and FMU parameters)."""
+    import json
+
+    return json.loads((REPO_ROOT / "harness" / "systems" / "nav.json").read_text())
+
+
+def _flat(params: dict) -> dict:
+    out = {}
+    for k, v in params.items():
+        if isinstance(v, list):
+            out.update({f"{k}[{i + 1}]": x for i, x in enumerate(v)})
+        else:
+            out[k] = v
+    return out
+
+
+_SYS = _nav_json()
+assert _SYS["step"] == 1.0 and _SYS["order"] == ["dynamics", "camera", "navigation"]
+DYN_PARAMS = _flat(_SYS["fmus"]["dynamics"]["parameters"])
+CAM_PARAMS = _flat(_SYS["fmus"]["camera"]["parameters"])
+NAV_PARAMS = _flat(_SYS["fmus"]["navigation"]["parameters"])
+N_MARKERS = int(NAV_PARAMS["markers.count"])
+assert int(CAM_PARAMS["markers.count"]) == N_MARKERS
+# The wiring closed_loop() implements (plus u.a, which nav.json leaves unconnected: here the known command).
+WIRED = {("dynamics.rel.x", "camera.rel.x"), ("dynamics.chaser.q", "camera.chaser.q"),
+         ("dynamics.target.q", "camera.target.q"), ("camera.meas.t", "navigation.meas.t"),
+         ("camera.meas[*", "navigation.meas[*"), ("dynamics.chaser.q", "navigation.chaser.q"),
+         ("dynamics.chaser.w", "navigation.chaser.w"), ("dynamics.target.r", "navigation.target.r"),
+         ("dynamics.earth.r", "navigation.earth.r"), ("dynamics.rel.x", "navigation.truth.x"),
+         ("dynamics.rel.xdot", "navigation.truth.xdot"), ("dynamics.rel.dq", "navigation.truth.dq"),
+         ("dynamics.rel.dw", "navigation.truth.dw")}
+assert {(c["from"], c["to"]) for c in _SYS["connections"]} == WIRED, "harness/systems/nav.json changed"
 # A tumbling variant: target and chaser with body rates and a relative rate, so the rotational prediction
 # (eq. 12, its transition matrix) is exercised, not only the translation.
 TUMBLE = {"chaser.att_init": 1, "target.w0[1]": 2e-4, "target.w0[2]": -1e-4, "target.w0[3]": 3e-4,
@@ -281,6 +312,8 @@ def test_run_is_a_real_navigation_run(run):
     """The recorded run exercises what the comparison claims: updates with many markers, a known control, a
     converging filter, (tumbling) relative rotation, (tight-gate) gated markers."""
     used = run.ints[1:, 1]
+    print(f"\n{run.case}: markers used {used.sum()} (min {used.min()} per update), gated {run.ints[1:, 2].sum()}, "
+          f"invalid {run.ints[1:, 3].sum()}; sigma.x[1] {run.sig[0, 0]:.3g} -> {run.sig[-1, 0]:.3g} m")
     assert np.all(used >= 10), used.min()
     assert np.all(run.update_t[1:] == np.arange(1, DURATION + 1))
     ua = np.array([[d[f"u.a[{i}]"] for i in (1, 2, 3)] for d in run.inputs])

@@ -5,6 +5,8 @@ Julian date (Earth = -moon; Sun = sun - earthmoon - moon*EMRAT/(1+EMRAT)).  On t
 6-hour output grid the Julian date is exactly representable, so jplephem's day-based
 time arithmetic is exact there; the second-based evaluator used by the dynamics
 reference (reference.ephem.LegacyDE421) is checked against it at the same points.
+
+Kind: independent (only the .fmu through fmpy; references written here).
 """
 from __future__ import annotations
 

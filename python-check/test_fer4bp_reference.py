@@ -5,6 +5,8 @@ indirect terms; cannonball SRP with the conical Earth/Moon shadow of Montenbruck
 §3.4.2; DE421 GMs; de421 legacy-array ephemeris), solve_ivp DOP853 rtol 1e-13.
 The initial MCI states are read from the FMU at t = 0 (target.orbit = 1, chaser
 -1000 m V-bar), then both are propagated independently of the FMU.
+
+Kind: independent (only the .fmu through fmpy; references written here).
 """
 from __future__ import annotations
 

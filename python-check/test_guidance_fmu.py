@@ -7,6 +7,9 @@ FMU state get/set/serialize, and bad inputs.
 Reference: the harness's own record of run 0 of `harness campaign approach` (guidance_io.csv: every guidance
 input and the commands, one row after initialisation and one after each step; guidance_parameters.json). The
 guidance is deterministic, so the FMU replayed alone through fmpy must reproduce every recorded output bit for bit.
+
+Kind: replay -- runs the harness binary (`harness campaign approach`) and replays its record through
+fmpy.
 """
 from __future__ import annotations
 

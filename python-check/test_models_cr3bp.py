@@ -4,6 +4,8 @@ References: reference.cr3bp -- the non-dimensional synodic CR3BP (mu = 0.0121505
 propagated with DOP853 rtol 1e-13 and mapped with the readme's synodic -> MCI map
 (LU = 384 400 km, TU = 375 190.2620 s, C0 from the de421 ephemeris at the epoch); the
 Earth's circle / Kepler ellipse (e = 0.0549, perigee at t = 0) about the Moon.
+
+Kind: independent (only the .fmu through fmpy; references written here).
 """
 from __future__ import annotations
 

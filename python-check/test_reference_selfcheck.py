@@ -1,5 +1,8 @@
 """Self-checks of the references themselves (no FMU needed): each formula against an
-independent numerical construction."""
+independent numerical construction.
+
+Kind: independent (no FMU, no project code: the references against other constructions).
+"""
 from __future__ import annotations
 
 import math

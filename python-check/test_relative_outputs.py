@@ -5,6 +5,8 @@ References: the readme formulas (Frames; Outputs) evaluated with numpy on the FM
 absolute outputs; reference.dynamics for the target acceleration in omega_LVLH and
 for propagations with constant controls; reference.ephem (second-based evaluation)
 for earth.r/sun.r at non-grid times.
+
+Kind: independent (only the .fmu through fmpy; references written here).
 """
 from __future__ import annotations
 

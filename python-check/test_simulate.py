@@ -3,6 +3,8 @@ and agreement of runs with different output intervals with the FER4BP reference.
 
 Reference: reference.dynamics.propagate_translation (see test_fer4bp_reference.py),
 started from the FMU's t = 0 state.
+
+Kind: independent (only the .fmu through fmpy; references written here).
 """
 from __future__ import annotations
 

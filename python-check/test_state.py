@@ -3,6 +3,8 @@ driven through the low-level fmpy.fmi2.FMU2Slave API.
 
 Reference: the FMU itself (a replay must reproduce its own outputs bit for bit), and
 the FMI 2.0 status semantics (fmi2Error -> fmpy FMICallException).
+
+Kind: independent (only the .fmu through fmpy; the FMU itself and reference.dynamics are the references).
 """
 from __future__ import annotations
 

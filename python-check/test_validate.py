@@ -3,6 +3,8 @@
 References: the FMI 2.0 XSD/rules as implemented by fmpy.validate_fmu; the
 interface table of fmus/dynamics/readme.md; the de421 legacy arrays for the bundled
 SPK excerpt.
+
+Kind: independent (only the .fmu archives, fmpy and lxml).
 """
 from __future__ import annotations
 

@@ -3,6 +3,9 @@
 References: an independent numpy pinhole projection (eqs. 26-30 with rho = q_C^-1 (q_T P - x), quaternions
 converted to matrices here, not by project code); the harness campaign's own record of the navigation FMU's
 inputs and estimates (the FMU replayed through fmpy must reproduce it bit for bit).
+
+Kind: mixed -- the camera projection and FMU-state tests are independent; the navigation replay test runs
+the harness binary (`harness campaign nav`) and replays its record.
 """
 from __future__ import annotations
 
