@@ -222,7 +222,7 @@ def closed_loop(tmp, dyn_extra=None, nav_extra=None) -> Run:
                update_t=np.array([o[4] for o in out]))
 
 
-def run_reference(run: Run, **override):
+def run_reference(run: Run, ignore_control=False, **override):
     p = ref.params_from_fmu_values(run.params, run.markers)
     p = dataclasses.replace(p, **override)
     f = ref.EKF(p)
@@ -240,7 +240,8 @@ def run_reference(run: Run, **override):
     for k, d in enumerate(run.inputs, start=1):
         vec = lambda name, n: np.array([d[f"{name}[{i}]"] for i in range(1, n + 1)], float)
         ob = {"chaser.q": vec("chaser.q", 4), "chaser.w": vec("chaser.w", 3), "target.r": vec("target.r", 3),
-              "earth.r": vec("earth.r", 3), "u.a": vec("u.a", 3), "meas.t": float(d["meas.t"]),
+              "earth.r": vec("earth.r", 3), "u.a": 0.0 * vec("u.a", 3) if ignore_control else vec("u.a", 3),
+              "meas.t": float(d["meas.t"]),
               "z": np.array([[d[f"meas[{i}].{c}"] for c in PIX] for i in range(1, N_MARKERS + 1)], float),
               "valid": np.array([d[f"meas[{i}].valid"] for i in range(1, N_MARKERS + 1)], bool)}
         f.do_step(float(k - 1), 1.0, ob)
@@ -358,3 +359,18 @@ def test_comparison_is_sensitive_to_a_perturbed_filter_parameter(tumbling_run, o
     c = compare(run, run_reference(run, **override))
     _report(f"reference with {override} ({run.case})", c)
     assert not _passes(c), f"the comparison does not see {override}: {c}"
+
+
+def test_comparison_sees_the_known_control(tumbling_run):
+    """The reference without the commanded acceleration u.a (its forced response) must disagree."""
+    c = compare(tumbling_run, run_reference(tumbling_run, ignore_control=True))
+    _report("reference ignoring u.a (tumbling)", c)
+    assert not _passes(c), c
+
+
+def test_comparison_sees_the_gate(tmp_path_factory):
+    """On the tight-gate run, the reference with the default gate (18.47) must disagree (gating decisions)."""
+    run = _get_run("tight-gate", tmp_path_factory)
+    c = compare(run, run_reference(run, gate=18.47))
+    _report("reference with gate.chi2 = 18.47 on the tight-gate run", c)
+    assert not _passes(c), c
