@@ -6,7 +6,8 @@ steps, 300 s), with a known piecewise-constant commanded acceleration fed both t
 to the filter (`u.a`), so the forced response of the prediction is exercised. As in `harness campaign nav`,
 the target attitude is set so that the chaser's +z boresight sees the markers, and the initial estimate is
 the t = 0 truth plus a fixed draw of the P0 sigmas. Cases: nav.json (chaser aligned and synchronised with
-the target), tumbling (body rates and a relative rate), tight-gate (gate.chi2 = 6: gating exercised). The navigation FMU's inputs are recorded as set before each doStep, and its outputs
+the target), tumbling (body rates and a relative rate), tight-gate (gate.chi2 = 6: gating exercised), fov-edge (camera mount turned 10.4 deg and offset: 5-8
+markers out of view at every sample, i.e. invalid, and the mount in the measurement model). The navigation FMU's inputs are recorded as set before each doStep, and its outputs
 after it. `reference/ekf.py` (numpy, written from the paper and the readmes; see its docstring) is run on the
 recorded inputs. The full covariance is not an FMU output: compared are the estimate (est.x, est.xdot,
 est.dq, est.dw), the 12 one-sigma outputs (sigma.x/xdot/theta/dw = sqrt of the covariance diagonal), nis,
@@ -139,7 +140,7 @@ def facing_attitude(tmp, dyn_params):
     return matrix_to_quat(np.column_stack([xb, np.cross(z, xb), z]))
 
 
-def closed_loop(tmp, dyn_extra=None, nav_extra=None) -> Run:
+def closed_loop(tmp, dyn_extra=None, nav_extra=None, cam_extra=None) -> Run:
     dyn_params = {**DYN_PARAMS, **(dyn_extra or {})}
     q_t = facing_attitude(tmp, dyn_params)
     dyn_params.update({f"target.q0[{i + 1}]": q_t[i] for i in range(4)})
@@ -149,7 +150,7 @@ def closed_loop(tmp, dyn_extra=None, nav_extra=None) -> Run:
     cam = Slave(_fmu(CAMERA), tmp, "cam")
     nav = Slave(_fmu(NAV), tmp, "nav")
     dyn.set(dyn_params)
-    cam.set(CAM_PARAMS)
+    cam.set({**CAM_PARAMS, **(cam_extra or {})})
     dyn.fmu.exitInitializationMode()
     # Initial estimate = t = 0 truth + a fixed draw of the P0 sigmas (as the harness campaign does).
     rng = np.random.default_rng(15)
@@ -281,12 +282,18 @@ def _passes(c) -> bool:
     return all((v < TOL if isinstance(v, float) else v == 0) for v in c.values())
 
 
-# case -> (dynamics parameters added to nav.json's, navigation parameters added to nav.json's)
+# The camera (and, identically, the filter's rig) turned 10.4 deg about body x and offset from the body origin:
+# the target sits at the image edge, 5-8 markers per sample fall outside the field of view (invalid).
+_TH = np.radians(10.4)
+FOV_EDGE = {"mount.q[1]": np.sin(_TH / 2), "mount.q[2]": 0.0, "mount.q[3]": 0.0, "mount.q[4]": np.cos(_TH / 2),
+            "mount.r[1]": 0.1, "mount.r[2]": 0.0, "mount.r[3]": 0.2}
+# case -> (dynamics, navigation, camera parameters added to nav.json's)
 CASES = {
-    "nav.json": (None, None),
-    "tumbling": (TUMBLE, None),
+    "nav.json": (None, None, None),
+    "tumbling": (TUMBLE, None, None),
     # a tight per-marker gate (chi2_4 at ~80 %) so that gating decisions are exercised and compared
-    "tight-gate": (None, {"gate.chi2": 6.0}),
+    "tight-gate": (None, {"gate.chi2": 6.0}, None),
+    "fov-edge": (None, FOV_EDGE, FOV_EDGE),
 }
 _RUNS: dict = {}
 
@@ -324,6 +331,8 @@ def test_run_is_a_real_navigation_run(run):
         assert np.max(np.abs(run.est[:, 10:13])) > 1e-4
     if run.case == "tight-gate":
         assert run.ints[1:, 2].sum() > 100, run.ints[1:, 2].sum()
+    if run.case == "fov-edge":
+        assert run.ints[1:, 3].min() > 0, run.ints[1:, 3].min()
 
 
 def test_fmu_estimate_and_sigma_match_the_numpy_ekf(run):
