@@ -73,7 +73,8 @@ TUMBLE = {"chaser.att_init": 1, "target.w0[1]": 2e-4, "target.w0[2]": -1e-4, "ta
           "chaser.q0[1]": 0.0, "chaser.q0[2]": 0.0, "chaser.q0[3]": 0.0, "chaser.q0[4]": 1.0,
           "chaser.w0[1]": 2e-4 + 1.5e-4, "chaser.w0[2]": -1e-4 - 1e-4, "chaser.w0[3]": 3e-4 + 0.5e-4}
 
-# Stated tolerance: 1e-9 relative (per output block, relative to the block norm). Measured values are printed.
+# Stated tolerance: 1e-9 relative (per output block, relative to the block norm; sigma elementwise). Measured
+# (max over the 4 cases): est.x 5e-14, est.dq 1e-14, est.xdot 1.5e-10, est.dw 2.1e-10, sigma 3.1e-11, nis 4.7e-11.
 TOL = 1e-9
 
 
