@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-use harness::fmi::{Fmu, Instance, Status, VarType};
+use harness::fmi::{Causality, Fmu, Instance, Status, VarType};
 
 const STEP: f64 = 60.0;
 const N_STEPS: usize = 10;
@@ -42,7 +42,7 @@ fn real_outputs(fmu: &Fmu) -> Vec<u32> {
     let vrs: Vec<u32> = md
         .variables
         .iter()
-        .filter(|v| v.causality == "output" && v.ty == VarType::Real)
+        .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
         .map(|v| v.value_reference)
         .collect();
     assert!(!vrs.is_empty(), "the FMU has no Real outputs");
@@ -81,8 +81,8 @@ fn load_describes_the_fmu() {
     }
     assert_eq!(fmu.variable("model").unwrap().ty, VarType::Integer);
     assert_eq!(fmu.variable("ephemeris_file").unwrap().ty, VarType::String);
-    assert_eq!(fmu.variable("rel.range").unwrap().causality, "output");
-    assert_eq!(fmu.variable("chaser.u.a[1]").unwrap().causality, "input");
+    assert_eq!(fmu.variable("rel.range").unwrap().causality, Causality::Output);
+    assert_eq!(fmu.variable("chaser.u.a[1]").unwrap().causality, Causality::Input);
     let e = fmu.vr("no.such.variable").unwrap_err();
     assert!(e.to_string().contains("no.such.variable"), "{e}");
 }

@@ -32,7 +32,9 @@ fn campaign_is_bit_identical_on_one_and_two_threads() {
 fn bad_connections_are_reported_with_file_key_and_reason() {
     let text = std::fs::read_to_string(campaign::default_system_file()).unwrap();
     let plan = |t: &str| {
-        Plan::new(SystemSpec::parse(t, "nav.json").unwrap(), "nav.json", &fmu_dir(), &fmu_dir()).err().map(|e| e.0)
+        Plan::new(SystemSpec::parse(t, "nav.json").unwrap(), "nav.json", &fmu_dir(), &fmu_dir())
+            .err()
+            .map(|e| e.to_string())
     };
     let e = plan(&text.replace("\"camera.rel.x\"", "\"camera.rel.y\"")).expect("an error");
     assert!(e.contains("nav.json") && e.contains("connections[0]") && e.contains("rel.y"), "{e}");

@@ -19,6 +19,7 @@ pub mod cli;
 pub mod figures;
 pub mod stats;
 
+use crate::fmi::FmiError;
 use crate::master::{Member, Plan, System, SystemSpec, Value};
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
 use nalgebra::{UnitQuaternion, Vector3};
@@ -100,10 +101,8 @@ pub struct PointSummary {
     pub series: Vec<RunSeries>,
 }
 
-pub(crate) fn reals<const N: usize>(
-    m: &mut Member,
-    name: &str,
-) -> Result<[f64; N], Box<dyn std::error::Error + Send + Sync>> {
+/// The Real array output `name[1..=N]` of a member.
+pub(crate) fn reals<const N: usize>(m: &mut Member, name: &str) -> Result<[f64; N], FmiError> {
     let names: Vec<String> = (1..=N).map(|k| format!("{name}[{k}]")).collect();
     let refs: Vec<&str> = names.iter().map(String::as_str).collect();
     let vrs = m.fmu.vrs(&refs)?;
@@ -159,9 +158,9 @@ impl Recorder {
         let mut names = vec!["time".to_string()];
         let (mut real, mut integer, mut boolean) = (Vec::new(), Vec::new(), Vec::new());
         for v in &md.variables {
-            let out =
-                v.causality == "output" && outputs.iter().any(|p| v.name == *p || v.name.starts_with(&format!("{p}[")));
-            if v.causality == "input" || out {
+            let out = v.causality == crate::fmi::Causality::Output
+                && outputs.iter().any(|p| v.name == *p || v.name.starts_with(&format!("{p}[")));
+            if v.causality == crate::fmi::Causality::Input || out {
                 let col = (names.len(), v.value_reference);
                 names.push(v.name.clone());
                 match v.ty {
@@ -251,11 +250,10 @@ pub(crate) fn start_run<'p>(
         }
         if d == nav_i {
             let truth = &mut done[dyn_i];
-            let e = |x: Box<dyn std::error::Error + Send + Sync>| crate::master::MasterError(x.to_string());
-            let x = Vector3::from(reals::<3>(truth, "rel.x").map_err(e)?);
-            let v = Vector3::from(reals::<3>(truth, "rel.xdot").map_err(e)?);
-            let q = reals::<4>(truth, "rel.dq").map_err(e)?;
-            let w = Vector3::from(reals::<3>(truth, "rel.dw").map_err(e)?);
+            let x = Vector3::from(reals::<3>(truth, "rel.x")?);
+            let v = Vector3::from(reals::<3>(truth, "rel.xdot")?);
+            let q = reals::<4>(truth, "rel.dq")?;
+            let w = Vector3::from(reals::<3>(truth, "rel.dw")?);
             let mut rng = ChaCha8Rng::seed_from_u64(seed ^ INIT_SALT);
             rng.set_stream(run as u64);
             let s = p0_sigmas();

@@ -28,7 +28,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 pub use instance::{FmuState, Instance};
-pub use model_description::{ModelDescription, ScalarVariable, VarType};
+pub use model_description::{Causality, ModelDescription, ScalarVariable, VarType};
 
 /// `fmi2Status`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

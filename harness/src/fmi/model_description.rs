@@ -15,13 +15,59 @@ pub enum VarType {
     Enumeration,
 }
 
+/// `causality` of a scalar variable (FMI 2.0 §2.2.7).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+impl Causality {
+    /// The attribute value, e.g. `calculatedParameter`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        }
+    }
+
+    /// Parses the attribute value; `None` for anything FMI 2.0 does not define.
+    fn parse(s: &str) -> Option<Causality> {
+        [
+            Causality::Parameter,
+            Causality::CalculatedParameter,
+            Causality::Input,
+            Causality::Output,
+            Causality::Local,
+            Causality::Independent,
+        ]
+        .into_iter()
+        .find(|c| c.as_str() == s)
+    }
+}
+
+impl std::fmt::Display for Causality {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// One `ScalarVariable` element.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ScalarVariable {
     pub name: String,
     pub value_reference: u32,
     pub ty: VarType,
-    /// `causality` attribute (default "local").
-    pub causality: String,
+    /// `causality` attribute (default local).
+    pub causality: Causality,
     /// `variability` attribute (default "continuous").
     pub variability: String,
     /// `initial` attribute if given (no default applied).
@@ -160,13 +206,19 @@ impl ModelDescription {
                 let unit = tyel.attribute("unit").map(str::to_owned).or_else(|| {
                     tyel.attribute("declaredType").and_then(|d| type_units.get(d)).map(|u| (*u).to_owned())
                 });
+                let causality = match sv.attribute("causality") {
+                    None => Causality::Local,
+                    Some(c) => Causality::parse(c).ok_or_else(|| {
+                        err(format!("variable `{name}`: causality \"{c}\" is not an FMI 2.0 causality"))
+                    })?,
+                };
                 if by_name.insert(name.clone(), variables.len()).is_some() {
                     return Err(err(format!("variable name `{name}` is not unique")));
                 }
                 variables.push(ScalarVariable {
                     value_reference,
                     ty,
-                    causality: sv.attribute("causality").unwrap_or("local").to_owned(),
+                    causality,
                     variability: sv.attribute("variability").unwrap_or("continuous").to_owned(),
                     initial: sv.attribute("initial").map(str::to_owned),
                     start: tyel.attribute("start").map(str::to_owned),
@@ -270,7 +322,7 @@ mod tests {
         assert_eq!(md.variable("y").unwrap().unit.as_deref(), Some("m"));
         assert_eq!(md.variable("y").unwrap().variability, "continuous");
         let n = md.variable("n").unwrap();
-        assert_eq!((n.ty, n.description.as_str(), n.causality.as_str()), (VarType::Integer, "count", "parameter"));
+        assert_eq!((n.ty, n.description.as_str(), n.causality), (VarType::Integer, "count", Causality::Parameter));
         assert_eq!(md.variable("b").unwrap().ty, VarType::Boolean);
         assert_eq!(md.variable("s").unwrap().start.as_deref(), Some(""));
         assert_eq!(md.outputs, vec![0]);
@@ -288,6 +340,8 @@ mod tests {
         assert!(ModelDescription::parse(&bad_id).is_err());
         let dup = XML.replace("name=\"y\"", "name=\"x\"");
         assert!(ModelDescription::parse(&dup).unwrap_err().message.contains("`x`"));
+        let bad_causality = XML.replace("causality=\"input\"", "causality=\"inputs\"");
+        assert!(ModelDescription::parse(&bad_causality).unwrap_err().message.contains("\"inputs\""));
         assert!(ModelDescription::parse("<a").is_err());
     }
 }

@@ -21,26 +21,50 @@
 //! values until the first step. An FMU with `"start": t_s` is initialised at the step that reaches t_s instead
 //! (e.g. a filter started when its sensor sees the target), the same way, on its own time axis from 0.
 
-use crate::fmi::{FmiError, Fmu, Instance, VarType};
+use crate::fmi::{Causality, FmiError, Fmu, Instance, VarType};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-/// A problem with the system file or the co-simulation, with the file, key and reason.
+/// A problem with the system file or the co-simulation: which file, which key or FMU, and why.
 #[derive(Debug, Clone)]
-pub struct MasterError(pub String);
+pub enum MasterError {
+    /// The system file cannot be read.
+    Read { file: String, reason: String },
+    /// The system file is not a JSON system (serde's reason names the key and position).
+    Json { file: String, reason: String },
+    /// A key of the system file has a bad value (`key` is its JSON path, e.g. `order[1]`).
+    Key { file: String, key: String, reason: String },
+    /// Connection `index` of the system file cannot be made.
+    Connection { file: String, index: usize, from: String, to: String, reason: String },
+    /// The system file has no FMU called `name`.
+    NoFmu { file: String, name: String },
+    /// An FMI call of FMU `fmu` failed (at system time `t`, once the system runs).
+    Fmu { fmu: String, t: Option<f64>, source: FmiError },
+}
 
 impl std::fmt::Display for MasterError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
+        match self {
+            MasterError::Read { file, reason } => write!(f, "system file {file}: cannot be read: {reason}"),
+            MasterError::Json { file, reason } => write!(f, "system file {file}: {reason}"),
+            MasterError::Key { file, key, reason } => write!(f, "system file {file}: {key}: {reason}"),
+            MasterError::Connection { file, index, from, to, reason } => {
+                write!(f, "system file {file}: connections[{index}] ({from} -> {to}): {reason}")
+            }
+            MasterError::NoFmu { file, name } => write!(f, "system file {file}: no FMU '{name}'"),
+            MasterError::Fmu { fmu, t: Some(t), source } => write!(f, "FMU '{fmu}' at t = {t} s: {source}"),
+            MasterError::Fmu { fmu, t: None, source } => write!(f, "FMU '{fmu}': {source}"),
+        }
     }
 }
 
-impl std::error::Error for MasterError {}
-
-impl From<FmiError> for MasterError {
-    fn from(e: FmiError) -> Self {
-        MasterError(e.to_string())
+impl std::error::Error for MasterError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            MasterError::Fmu { source, .. } => Some(source),
+            _ => None,
+        }
     }
 }
 
@@ -89,15 +113,15 @@ impl SystemSpec {
     /// Reads and checks a system file (every FMU named in `order` exactly once, positive step and stop).
     pub fn load(path: &Path) -> Result<SystemSpec, MasterError> {
         let text = std::fs::read_to_string(path)
-            .map_err(|e| MasterError(format!("system file {}: cannot be read: {e}", path.display())))?;
+            .map_err(|e| MasterError::Read { file: path.display().to_string(), reason: e.to_string() })?;
         Self::parse(&text, &path.display().to_string())
     }
 
     /// Parses a system file's text; `origin` names it in errors.
     pub fn parse(text: &str, origin: &str) -> Result<SystemSpec, MasterError> {
-        let spec: SystemSpec =
-            serde_json::from_str(text).map_err(|e| MasterError(format!("system file {origin}: {e}")))?;
-        let bad = |key: &str, why: String| MasterError(format!("system file {origin}: {key}: {why}"));
+        let spec: SystemSpec = serde_json::from_str(text)
+            .map_err(|e| MasterError::Json { file: origin.to_string(), reason: e.to_string() })?;
+        let bad = |key: &str, why: String| MasterError::Key { file: origin.to_string(), key: key.into(), reason: why };
         if !(spec.step > 0.0 && spec.step.is_finite()) {
             return Err(bad("step", format!("{} must be finite and > 0", spec.step)));
         }
@@ -180,6 +204,7 @@ struct Link {
 }
 
 /// The loaded FMUs of a system (shareable between threads and runs) and its resolved connections.
+#[derive(Clone)]
 pub struct Plan {
     pub spec: SystemSpec,
     pub origin: String,
@@ -212,15 +237,22 @@ impl Plan {
             } else {
                 fmu_dir.join(&p)
             };
-            fmus.push(Fmu::load(&path).map_err(|e| MasterError(format!("system file {origin}: fmus.{n}.path: {e}")))?);
+            fmus.push(Fmu::load(&path).map_err(|e| MasterError::Key {
+                file: origin.to_string(),
+                key: format!("fmus.{n}.path"),
+                reason: e.to_string(),
+            })?);
         }
         let idx = |n: &str| names.iter().position(|m| m == n).expect("checked by parse");
         let mut params = Vec::new();
         for (n, fmu) in names.iter().zip(&fmus) {
             let mut list = Vec::new();
             for (key, v) in &spec.fmus[n].parameters {
-                let key_err =
-                    |why: String| MasterError(format!("system file {origin}: fmus.{n}.parameters.{key}: {why}"));
+                let key_err = |why: String| MasterError::Key {
+                    file: origin.to_string(),
+                    key: format!("fmus.{n}.parameters.{key}"),
+                    reason: why,
+                };
                 for (name, x) in SystemSpec::expand(key, v).map_err(key_err)? {
                     let var = fmu.variable(&name).map_err(|_| {
                         key_err(format!("no variable '{name}' in {}", fmu.model_description().model_name))
@@ -237,8 +269,12 @@ impl Plan {
             let (sf, sv) = c.from.split_once('.').expect("checked by parse");
             let (df, dv) = c.to.split_once('.').expect("checked by parse");
             let (s, d) = (idx(sf), idx(df));
-            let err = |why: String| {
-                MasterError(format!("system file {origin}: connections[{i}] ({} -> {}): {why}", c.from, c.to))
+            let err = |why: String| MasterError::Connection {
+                file: origin.to_string(),
+                index: i,
+                from: c.from.clone(),
+                to: c.to.clone(),
+                reason: why,
             };
             let src_md = fmus[s].model_description();
             // Exact name; else a pattern with one `*` (any non-empty text, substituted into the `to` name);
@@ -254,7 +290,7 @@ impl Plan {
                 src_md
                     .variables
                     .iter()
-                    .filter(|v| v.causality == "output" && v.name.len() > pre.len() + post.len())
+                    .filter(|v| v.causality == Causality::Output && v.name.len() > pre.len() + post.len())
                     .filter_map(|v| {
                         v.name
                             .strip_prefix(pre.as_str())
@@ -276,7 +312,7 @@ impl Plan {
             for (a, b) in pairs {
                 let va = fmus[s].variable(&a).map_err(|e| err(e.to_string()))?;
                 let vb = fmus[d].variable(&b).map_err(|_| err(format!("no variable '{b}' in FMU '{df}'")))?;
-                if va.causality != "output" || vb.causality != "input" {
+                if va.causality != Causality::Output || vb.causality != Causality::Input {
                     return Err(err(format!(
                         "'{a}' must be an output ({}) and '{b}' an input ({})",
                         va.causality, vb.causality
@@ -309,13 +345,82 @@ impl Plan {
         self.names
             .iter()
             .position(|n| n == name)
-            .ok_or_else(|| MasterError(format!("system file {}: no FMU '{name}'", self.origin)))
+            .ok_or_else(|| MasterError::NoFmu { file: self.origin.clone(), name: name.to_string() })
+    }
+
+    /// The error about parameter `name` of FMU `i`.
+    fn parameter_error(&self, i: usize, name: &str, reason: String) -> MasterError {
+        MasterError::Key { file: self.origin.clone(), key: format!("fmus.{}.parameters.{name}", self.names[i]), reason }
+    }
+
+    /// The value scalar parameter `name` of FMU `i` starts with: the system file's setting, else the `start`
+    /// attribute of its modelDescription.xml.
+    pub fn value(&self, i: usize, name: &str) -> Result<Value, MasterError> {
+        if let Some((_, _, v)) = self.params[i].iter().find(|p| p.0 == name) {
+            return Ok(v.clone());
+        }
+        let var = self.fmus[i].variable(name).map_err(|e| self.parameter_error(i, name, e.to_string()))?;
+        let start = var.start.as_deref().ok_or_else(|| {
+            self.parameter_error(i, name, "not in the system file, and modelDescription.xml gives no start".into())
+        })?;
+        let parsed = match var.ty {
+            VarType::Real => start.trim().parse().ok().map(Value::Real),
+            VarType::Integer | VarType::Enumeration => start.trim().parse().ok().map(Value::Integer),
+            VarType::Boolean => match start.trim() {
+                "true" | "1" => Some(Value::Boolean(true)),
+                "false" | "0" => Some(Value::Boolean(false)),
+                _ => None,
+            },
+            VarType::String => Some(Value::String(start.to_string())),
+        };
+        parsed.ok_or_else(|| {
+            self.parameter_error(i, name, format!("modelDescription.xml start \"{start}\" is not a {:?}", var.ty))
+        })
+    }
+
+    /// [`Plan::value`] of a Real parameter.
+    pub fn real(&self, i: usize, name: &str) -> Result<f64, MasterError> {
+        match self.value(i, name)? {
+            Value::Real(x) => Ok(x),
+            other => Err(self.parameter_error(i, name, format!("{other:?} is not a Real"))),
+        }
+    }
+
+    /// [`Plan::value`] of an Integer parameter.
+    pub fn integer(&self, i: usize, name: &str) -> Result<i32, MasterError> {
+        match self.value(i, name)? {
+            Value::Integer(x) => Ok(x),
+            other => Err(self.parameter_error(i, name, format!("{other:?} is not an Integer"))),
+        }
+    }
+
+    /// Overrides scalar parameter `name` of FMU `i` (the system file's setting, if any, is replaced in place);
+    /// the caller records the override.
+    pub fn set_parameter(&mut self, i: usize, name: &str, v: Value) -> Result<(), MasterError> {
+        let var = self.fmus[i].variable(name).map_err(|e| self.parameter_error(i, name, e.to_string()))?;
+        let fits = matches!(
+            (var.ty, &v),
+            (VarType::Real, Value::Real(_))
+                | (VarType::Integer | VarType::Enumeration, Value::Integer(_))
+                | (VarType::Boolean, Value::Boolean(_))
+                | (VarType::String, Value::String(_))
+        );
+        if !fits {
+            return Err(self.parameter_error(i, name, format!("{v:?} does not fit the {:?} variable", var.ty)));
+        }
+        let vr = var.value_reference;
+        match self.params[i].iter_mut().find(|p| p.0 == name) {
+            Some(p) => p.2 = v,
+            None => self.params[i].push((name.to_string(), vr, v)),
+        }
+        Ok(())
     }
 }
 
 /// Extra parameter settings of FMU `d` at its initialisation, given the members before it in the order (e.g. an
-/// initial estimate drawn from already initialised truth).
-pub type Hook<'p> = dyn FnMut(usize, &mut [Member]) -> Result<Vec<(String, Value)>, MasterError> + 'p;
+/// initial estimate drawn from already initialised truth, read through FMI calls, hence the error type). A hook
+/// sets only parameters the system file leaves alone: one the file sets too is an error, not an override.
+pub type Hook<'p> = dyn FnMut(usize, &mut [Member]) -> Result<Vec<(String, Value)>, FmiError> + 'p;
 
 /// A running system: one instance per FMU.
 pub struct System<'p> {
@@ -337,9 +442,14 @@ impl<'p> System<'p> {
             .iter()
             .zip(&plan.fmus)
             .map(|(n, f)| {
-                Ok(Member { name: n.clone(), fmu: f.clone(), inst: f.instantiate(&format!("{n}_{tag}"), false)? })
+                let inst = f.instantiate(&format!("{n}_{tag}"), false).map_err(|source| MasterError::Fmu {
+                    fmu: n.clone(),
+                    t: None,
+                    source,
+                })?;
+                Ok(Member { name: n.clone(), fmu: f.clone(), inst })
             })
-            .collect::<Result<Vec<_>, FmiError>>()?;
+            .collect::<Result<Vec<_>, MasterError>>()?;
         Ok(System {
             plan,
             members,
@@ -376,7 +486,7 @@ impl<'p> System<'p> {
     /// Initialises FMU `d` (local time 0): system-file parameters, the hook's, inputs from the started FMUs.
     fn start(&mut self, d: usize) -> Result<(), MasterError> {
         let (plan, t, stop) = (self.plan, self.t, self.plan.spec.stop - self.start_of(d));
-        let ctx = |e: FmiError| MasterError(format!("FMU '{}' at t = {t} s: {e}", plan.names[d]));
+        let ctx = |source: FmiError| MasterError::Fmu { fmu: plan.names[d].clone(), t: Some(t), source };
         let mut set = plan.parameters(d);
         {
             let inst = &mut self.members[d].inst;
@@ -386,8 +496,13 @@ impl<'p> System<'p> {
                 set_value(inst, *vr, v).map_err(ctx)?;
             }
         }
-        let extra = (self.hook)(d, &mut self.members[..d])?;
+        let extra = (self.hook)(d, &mut self.members[..d]).map_err(ctx)?;
         for (name, v) in &extra {
+            if self.plan.params[d].iter().any(|p| &p.0 == name) {
+                let why = "set by the campaign at initialisation (the run's seeds, initial state or estimate): \
+                           remove it from the system file";
+                return Err(plan.parameter_error(d, name, why.into()));
+            }
             let vr = self.members[d].fmu.vr(name).map_err(ctx)?;
             set_value(&mut self.members[d].inst, vr, v).map_err(ctx)?;
         }
@@ -402,7 +517,7 @@ impl<'p> System<'p> {
     /// Initialises the FMUs that start at 0, in order; `hook` also serves the FMUs started later.
     pub fn initialize(
         &mut self,
-        hook: impl FnMut(usize, &mut [Member]) -> Result<Vec<(String, Value)>, MasterError> + 'p,
+        hook: impl FnMut(usize, &mut [Member]) -> Result<Vec<(String, Value)>, FmiError> + 'p,
     ) -> Result<(), MasterError> {
         self.hook = Box::new(hook);
         self.t = 0.0;
@@ -424,13 +539,11 @@ impl<'p> System<'p> {
                 }
                 self.start(d)?;
             }
-            let name = &self.plan.names[d];
-            self.pull(d).map_err(|e| MasterError(format!("FMU '{name}' at t = {t} s: {e}")))?;
+            let plan = self.plan;
+            let ctx = |source: FmiError| MasterError::Fmu { fmu: plan.names[d].clone(), t: Some(t), source };
+            self.pull(d).map_err(ctx)?;
             let local = t - self.start_of(d);
-            self.members[d]
-                .inst
-                .do_step(local, h, true)
-                .map_err(|e| MasterError(format!("FMU '{name}' step at t = {t} s: {e}")))?;
+            self.members[d].inst.do_step(local, h, true).map_err(ctx)?;
         }
         self.t += h;
         Ok(())
@@ -441,9 +554,11 @@ impl<'p> System<'p> {
         (self.plan.spec.stop / self.plan.spec.step).round() as usize
     }
 
+    /// Terminates the started FMUs.
     pub fn terminate(&mut self) -> Result<(), MasterError> {
+        let t = self.t;
         for m in self.members.iter_mut().zip(&self.live).filter(|m| *m.1).map(|m| m.0) {
-            m.inst.terminate()?;
+            m.inst.terminate().map_err(|source| MasterError::Fmu { fmu: m.name.clone(), t: Some(t), source })?;
         }
         Ok(())
     }
@@ -465,16 +580,21 @@ mod tests {
 
     #[test]
     fn errors_name_the_file_the_key_and_the_reason() {
-        let e =
-            SystemSpec::parse(&OK.replace(r#""order": ["a", "b"]"#, r#""order": ["a", "c"]"#), "t.json").unwrap_err().0;
+        let e = SystemSpec::parse(&OK.replace(r#""order": ["a", "b"]"#, r#""order": ["a", "c"]"#), "t.json")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("t.json") && e.contains("order[1]") && e.contains("'c'"), "{e}");
-        let e = SystemSpec::parse(&OK.replace(r#""order": ["a", "b"]"#, r#""order": ["a"]"#), "t.json").unwrap_err().0;
+        let e = SystemSpec::parse(&OK.replace(r#""order": ["a", "b"]"#, r#""order": ["a"]"#), "t.json")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("order") && e.contains("'b' is missing"), "{e}");
-        let e = SystemSpec::parse(&OK.replace("b.u", "x.u"), "t.json").unwrap_err().0;
+        let e = SystemSpec::parse(&OK.replace("b.u", "x.u"), "t.json").unwrap_err().to_string();
         assert!(e.contains("connections[0].to") && e.contains("'x.u'"), "{e}");
-        let e = SystemSpec::parse(&OK.replace(r#""step": 1"#, r#""step": 0"#), "t.json").unwrap_err().0;
+        let e = SystemSpec::parse(&OK.replace(r#""step": 1"#, r#""step": 0"#), "t.json").unwrap_err().to_string();
         assert!(e.contains("step"), "{e}");
-        let e = SystemSpec::parse(&OK.replace(r#""stop": 10"#, r#""stop": 10, "extra": 1"#), "t.json").unwrap_err().0;
+        let e = SystemSpec::parse(&OK.replace(r#""stop": 10"#, r#""stop": 10, "extra": 1"#), "t.json")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("t.json") && e.contains("extra"), "{e}");
     }
 }
