@@ -1,7 +1,11 @@
-//! harness: the Rust FMI 2.0 master of cislunar-gnc.
+//! harness: the Rust FMI 2.0 master of cislunar-gnc and its command line.
 //!
 //! - [`fmi`]: a thin FMI 2.0 Co-Simulation importer (load an `.fmu`, instantiate, step,
 //!   get/set values and FMU states, collect the FMU's log).
+//! - [`master`]: the fixed-step Gauss-Seidel co-simulation master, configured by a JSON system file.
+//! - [`campaign`]: Monte Carlo campaigns through the master (navigation §5.2.6–5.2.8, closed-loop approach §5.1.3).
+//! - [`design`]: the mission-design chain (§2.3–2.4, §5.1.1–5.1.2) on the `cislunar` library.
+//! - [`guidance_nlp`]: one guidance NLP (§3.1) solved on its own.
 //! - [`orbit_run`]: the main job (default target and chaser over one NRHO period).
 //! - [`plot`], [`results`]: PNG figures and CSV result files.
 

@@ -14,7 +14,7 @@ fn fmu_dir() -> PathBuf {
 #[test]
 fn campaign_is_bit_identical_on_one_and_two_threads() {
     let cfg = NavCampaign { runs: 3, seed: 7, duration: Some(40.0), record: None };
-    let points = [Point { sigma_pix: 1.0, markers: 25 }];
+    let points = [Point::default()];
     let go = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
         pool.install(|| campaign::run(&campaign::default_system_file(), &fmu_dir(), &cfg, &points).unwrap())

@@ -5,7 +5,8 @@
 //! synchronised with the target, whose body axes are LVLH turned 180° about V-bar (z_B = −R-bar, as in the
 //! navigation campaign). RendezvousGuidance flies the closing (HP2 → HP3 on the 200 m FAS, 1 h) and the final
 //! translation (HP3 → docking along R-bar, 1 h). Its commands reach the dynamics one step later (feedback
-//! connection). Seeds per run as the navigation campaign (module `campaign`); σ_pix = 1 px, 25 markers.
+//! connection). Seeds per run as the navigation campaign (module `campaign`); σ_pix, the marker count and every
+//! other parameter are the system file's (σ_pix = 1 px, 25 markers in approach.json), or the FMUs' defaults.
 //!
 //! Vision navigation from 200 m: during the closing the chaser's camera (+z_B, aligned with the target's
 //! z_B = −R-bar) looks 90° away from the target (the line of sight is V-bar at HP2; it comes within ~20° only
@@ -13,16 +14,16 @@
 //! HP3). The camera and the filter therefore start at HP3 (`"start": 3600` in the system file; initial estimate
 //! = truth + a P0 draw then, as in the navigation campaign, whose scenario starts there), and the guidance plans
 //! on the estimate once the range is below `nav.range` = 200 m (the closing stays outside the 200 m FAS, so on
-//! the truth standing for the far-range navigation). VisionNavigation has no control-acceleration input: the
-//! guidance's thrust (≈ 1e-4 m/s²) is covered by its process noise, `Q.acc` = 1e-7 m²/s³ (above (1e-4 m/s²)² × 1 s)
-//! instead of the coasting default 7e-14, with which the estimate diverged (0.1 m → 130 m during the final
-//! translation).
+//! the truth standing for the far-range navigation). The guidance's command `u.a` is connected to the navigation's
+//! `u.a` input too, the known control of its prediction (eq. 15), so the filter keeps its coasting process noise
+//! (`Q.acc` default 7e-14 m²/s³) while the chaser thrusts.
 //!
 //! The docking errors are computed from the truth at the stop time: port-to-port position |x + A_C p_C − A_T p_T|
 //! and velocity |ẋ + ω_C × A_C p_C − ω_T × A_T p_T| (MCI, A = rotation of q_IB), attitude = rotation angle of δq.
 
-use super::{figures, reals, start_run, target_attitude, Point, Recorder};
-use crate::master::{Plan, SystemSpec};
+use super::data::ApproachSeries;
+use super::{figures, load, reals, start_run, target_attitude, vision_parameters, Recorder};
+use crate::master::Plan;
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
 use nalgebra::Vector3;
 use rayon::prelude::*;
@@ -46,6 +47,11 @@ const CRITERIA: [Criterion; 5] = [
     ("max_speed_in_fas_mps", "max |v| inside the FAS, m/s", |r| r.max_speed_in_fas_mps, 0.1),
     ("h_exchanged_nms", "exchanged ang. momentum, N m s", |r| r.h_exchanged_nms, 100.0),
 ];
+/// Whether run `r` breaks criterion `c` (NaN breaks it).
+fn fails(c: &Criterion, r: &RunResult) -> bool {
+    let v = c.2(r);
+    v.is_nan() || v > c.3
+}
 /// The closing ends and the final translation starts here (s).
 const SWITCH_S: f64 = 3600.0;
 /// Table 2: closing and final-translation ΔV (m/s) and TOF (s).
@@ -65,19 +71,6 @@ pub struct ApproachCampaign {
     pub seed: u64,
     /// Record run 0's guidance inputs, outputs and parameters into this folder.
     pub record: Option<PathBuf>,
-}
-
-/// Per-step series of one run (one sample after initialisation and one after each step).
-#[derive(Debug, Clone, Default)]
-pub struct ApproachSeries {
-    pub range: Vec<f64>,
-    pub x_lvlh: Vec<[f64; 3]>,
-    pub v_lvlh: Vec<[f64; 3]>,
-    pub phase: Vec<i32>,
-    pub status: Vec<i32>,
-    pub e_rho: Vec<f64>,
-    pub e_theta: Vec<f64>,
-    pub u_a: Vec<f64>,
 }
 
 /// End-of-run results of one run (a row of `runs.csv`).
@@ -139,8 +132,7 @@ fn run_one(
     record: Option<&Path>,
 ) -> Res<(ApproachSeries, RunResult)> {
     let (dyn_i, nav_i, gui_i) = (plan.index("dynamics")?, plan.index("navigation")?, plan.index("guidance")?);
-    let point = Point { sigma_pix: 1.0, markers: 25 };
-    let mut sys = start_run(plan, q_t0, &point, seed, run)?;
+    let mut sys = start_run(plan, q_t0, seed, run)?;
     let (steps, h) = (sys.steps(), plan.spec.step);
     let mut rec = record.map(|_| Recorder::new(&plan.fmus[gui_i], "guidance", &GUIDANCE_RECORDED_OUTPUTS));
     let mut s = ApproachSeries::default();
@@ -245,7 +237,7 @@ fn run_one(
     };
     let mut failures: Vec<String> = CRITERIA
         .iter()
-        .filter(|c| !(c.2(&result) <= c.3))
+        .filter(|c| fails(c, &result))
         .map(|c| format!("{} {:.4} > {}", c.1, c.2(&result), c.3))
         .collect();
     if let Some(t_cam) = time_of(&|i| s.status[i] == 2) {
@@ -269,11 +261,14 @@ fn reals_named<const N: usize>(m: &mut crate::master::Member, names: [&str; N]) 
     Ok(std::array::from_fn(|k| v[k]))
 }
 
-/// Runs every run (in parallel, collected in order: bit-identical on any number of threads).
-pub fn run(system_file: &Path, fmu_dir: &Path, cfg: &ApproachCampaign) -> Res<(f64, Vec<(ApproachSeries, RunResult)>)> {
-    let spec = SystemSpec::load(system_file)?;
-    let base = system_file.parent().unwrap_or(Path::new("."));
-    let plan = Plan::new(spec, &system_file.display().to_string(), base, fmu_dir)?;
+/// The system as the runs use it (the system file, no override) and every run's series and results (in parallel,
+/// collected in order: bit-identical on any number of threads).
+pub fn run(
+    system_file: &Path,
+    fmu_dir: &Path,
+    cfg: &ApproachCampaign,
+) -> Res<(Plan, Vec<(ApproachSeries, RunResult)>)> {
+    let (plan, _) = load(system_file, fmu_dir, None)?; // no stop-time option, hence no override
     let q_t0 = target_attitude(&plan)?;
     let pb = ProgressBar::new(cfg.runs as u64).with_style(
         ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left)")
@@ -289,7 +284,7 @@ pub fn run(system_file: &Path, fmu_dir: &Path, cfg: &ApproachCampaign) -> Res<(f
         })
         .collect::<Result<_, String>>()?;
     pb.finish_and_clear();
-    Ok((plan.spec.step, runs))
+    Ok((plan, runs))
 }
 
 /// Mean and maximum.
@@ -372,9 +367,10 @@ fn explain(phase: &str, dv: f64, planned: f64, paper: f64, excess: f64) -> Strin
 pub fn approach_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &ApproachCampaign) -> Res<String> {
     let start = std::time::Instant::now();
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let (step, runs) = run(system_file, fmu_dir, cfg)?;
+    let (plan, runs) = run(system_file, fmu_dir, cfg)?;
+    let vision = vision_parameters(&plan)?;
     let (series, results): (Vec<ApproachSeries>, Vec<RunResult>) = runs.into_iter().unzip();
-    figures::approach(out, step, &series)?;
+    figures::approach(out, plan.spec.step, &series)?;
     let mut w = csv::Writer::from_path(out.join("runs.csv"))?;
     for r in &results {
         w.serialize(r)?;
@@ -385,7 +381,7 @@ pub fn approach_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ap
         results.iter().filter(|r| !r.docked).map(|r| serde_json::json!({ "run": r.run, "why": r.failures })).collect();
     let criteria: serde_json::Map<String, serde_json::Value> = CRITERIA
         .iter()
-        .map(|c| (c.0.to_string(), serde_json::json!({ "limit": c.3, "stat": stat(results.iter().map(c.2)), "runs_over": results.iter().filter(|r| !(c.2(r) <= c.3)).count() })))
+        .map(|c| (c.0.to_string(), serde_json::json!({ "limit": c.3, "stat": stat(results.iter().map(c.2)), "runs_over": results.iter().filter(|r| fails(c, r)).count() })))
         .collect();
     let phases = phase_rows(&results);
     let nav = [
@@ -404,6 +400,7 @@ pub fn approach_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ap
         "system_file": system_file.display().to_string(),
         "seed": cfg.seed,
         "runs": results.len(),
+        "vision_parameters": vision,
         "threads": rayon::current_num_threads(),
         "wall_time_s": wall,
         "docked": results.len() - failed.len(),
@@ -425,6 +422,7 @@ pub fn approach_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ap
         results.len() - failed.len(),
         failed.len()
     );
+    text += &format!("  camera and navigation parameters (system file or FMU default): {vision}\n");
     text += &format!("  {:<32} {:>10} {:>10} {:>8}\n", "criterion", "mean", "max", "limit");
     for (_, label, f, limit) in CRITERIA {
         let st = stat(results.iter().map(f));

@@ -86,7 +86,7 @@ fn report(name: &str, r: Result<String, Box<dyn std::error::Error + Send + Sync>
 pub fn main(what: Campaign, fmu_dir: &Path, runs_dir: &Path) -> ExitCode {
     match what {
         Campaign::Nav { name, runs, seed, sweep, threads: n, duration, system, record } => {
-            if runs == 0 || duration.is_some_and(|d| !(d > 0.0)) {
+            if runs == 0 || duration.is_some_and(|d| d.is_nan() || d <= 0.0) {
                 eprintln!("error: --runs must be >= 1 and --duration > 0");
                 return ExitCode::FAILURE;
             }

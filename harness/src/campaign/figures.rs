@@ -1,7 +1,7 @@
 //! Fig. 14 (each run thin, the run mean thick), the Fig. 15/16 sweep figures (one mean curve per point), and the
 //! approach campaign's Figs. 11–12.
 
-use super::PointSummary;
+use super::data::{ApproachSeries, PointSummary};
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -95,9 +95,9 @@ fn linear(path: &Path, caption: &str, labels: (&str, &str), thin: &[Curve], thic
 
 /// Fig. 11 (relative trajectory in LVLH, V-bar × R-bar, with the FAS) and Fig. 12 (range and speed against time,
 /// with the 10 cm/s limit): every run thin, run 0 thick.
-pub fn approach(dir: &Path, step: f64, runs: &[super::approach::ApproachSeries]) -> Res {
+pub fn approach(dir: &Path, step: f64, runs: &[ApproachSeries]) -> Res {
     let n = runs.len();
-    let traj = |r: &super::approach::ApproachSeries| r.x_lvlh.iter().map(|x| (x[0], x[2])).collect::<Curve>();
+    let traj = |r: &ApproachSeries| r.x_lvlh.iter().map(|x| (x[0], x[2])).collect::<Curve>();
     let fas: Curve = (0..=180)
         .map(|k| (k as f64 * std::f64::consts::TAU / 180.0).sin_cos())
         .map(|(s, c)| (200.0 * c, 200.0 * s))
@@ -110,7 +110,7 @@ pub fn approach(dir: &Path, step: f64, runs: &[super::approach::ApproachSeries])
         &all,
         &[("run 0".into(), traj(&runs[0])), ("FAS, 200 m".into(), fas)],
     )?;
-    let series = |f: &dyn Fn(&super::approach::ApproachSeries, usize) -> f64| {
+    let series = |f: &dyn Fn(&ApproachSeries, usize) -> f64| {
         runs.iter()
             .map(|r| (0..r.range.len()).map(|i| (i as f64 * step, f(r, i))).collect::<Curve>())
             .collect::<Vec<_>>()

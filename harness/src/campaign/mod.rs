@@ -1,33 +1,40 @@
 //! Navigation Monte Carlo campaigns (paper §5.2.6–5.2.8) through the Gauss-Seidel master: dynamics → camera →
 //! navigation, system file `harness/systems/nav.json`.
 //!
-//! Scenario (§5.2.2, §5.1.3): the final translation from 200 m to 10 m along R-bar in FER4BP 6-DOF truth. Until a
-//! guidance FMU exists the approach is prescribed: the chaser starts 200 m on R-bar (towards the Moon) with a
-//! 5 cm/s closing velocity in LVLH and coasts (zero control input), attitude aligned and synchronised with the
-//! target (`chaser.att_init = 0`); the target's body axes are set at t = 0 to LVLH turned 180° about V-bar, so
-//! the chaser's +z boresight (left camera) looks at the target. Differential gravity and SRP bend the line by a
-//! measured amount (`max_lateral_m` in the summary).
+//! Scenario (§5.2.2, §5.1.3): the final translation from 200 m to 10 m along R-bar in FER4BP 6-DOF truth, flown
+//! open loop to test the navigation alone (the guided approach is [`approach`]): the chaser starts 200 m on R-bar
+//! (towards the Moon) with a 5 cm/s closing velocity in LVLH and coasts (zero control input), attitude aligned and
+//! synchronised with the target (`chaser.att_init = 0`); the target's body axes are set at t = 0 to LVLH turned
+//! 180° about V-bar, so the chaser's +z boresight (left camera) looks at the target. Differential gravity and SRP
+//! bend the line by a measured amount (`max_lateral_m` in the summary).
 //!
 //! Per run r (0-based) with master seed s: markers drawn with `markers.seed = 100000 s + r`, pixel noise ChaCha8
 //! `seed_from_u64(s)` stream r, initial estimate = truth + N(0, P0 of eq. 33) from ChaCha8
-//! `seed_from_u64(s ^ INIT_SALT)` stream r. Runs are independent and collected in order, so results are
-//! bit-identical on any number of threads; sweep points reuse the same seeds. The closed-loop approach with the
-//! guidance FMU is in [`approach`].
+//! `seed_from_u64(s ^ INIT_SALT)` stream r, with the navigation's P0 (system file, else its modelDescription
+//! start values). Runs are independent and collected in order, so results are bit-identical on any number of
+//! threads; sweep points reuse the same seeds.
+//!
+//! The system file rules: the campaign sets only what it draws per run (the seeds above, the target attitude
+//! `target.q0`, the navigation's `init.*`), and a file that sets one of those is an error. σ_pix, the marker count
+//! and every other parameter are the file's; the `--sweep` points and `--duration` replace the file's value
+//! explicitly, print each replacement and record it in `summary.json` (`overrides` of each point).
 
 pub mod approach;
 pub mod cli;
+pub mod data;
 pub mod figures;
 pub mod stats;
 
+pub use data::{Override, Point, PointSummary, RunSeries, Setting};
+
 use crate::fmi::FmiError;
-use crate::master::{Member, Plan, System, SystemSpec, Value};
+use crate::master::{MasterError, Member, Plan, System, SystemSpec, Value};
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
 use nalgebra::{UnitQuaternion, Vector3};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use rayon::prelude::*;
-use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Salt separating the initial-estimate stream from the pixel-noise stream of the same seed.
@@ -36,13 +43,6 @@ pub const INIT_SALT: u64 = 0x9E37_79B9_7F4A_7C15;
 /// The system file of the navigation chain.
 pub fn default_system_file() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("systems/nav.json")
-}
-
-/// Settings of one Monte Carlo point.
-#[derive(Debug, Clone, Serialize)]
-pub struct Point {
-    pub sigma_pix: f64,
-    pub markers: i32,
 }
 
 /// Campaign settings.
@@ -54,51 +54,6 @@ pub struct NavCampaign {
     pub duration: Option<f64>,
     /// Record run 0 of the first point: the navigation FMU's inputs, outputs and parameters.
     pub record: Option<PathBuf>,
-}
-
-/// Per-step series of one run.
-#[derive(Debug, Clone, Default)]
-pub struct RunSeries {
-    pub e_rho: Vec<f64>,
-    pub e_theta: Vec<f64>,
-    pub nees: Vec<f64>,
-    pub used: Vec<i32>,
-    pub gated: Vec<i32>,
-    pub range: Vec<f64>,
-    pub lateral: Vec<f64>,
-}
-
-/// Summary of one Monte Carlo point.
-#[derive(Debug, Clone, Serialize)]
-pub struct PointSummary {
-    pub point: Point,
-    pub runs: usize,
-    pub steps: usize,
-    pub initial_range_m: f64,
-    pub final_range_m: f64,
-    pub max_lateral_m: f64,
-    /// Mean over runs, then over time for t ≥ 300 s, and its maximum over t ≥ 300 s.
-    pub mean_e_rho_after_300s_m: f64,
-    pub max_mean_e_rho_after_300s_m: f64,
-    pub mean_e_theta_after_300s_deg: f64,
-    pub max_mean_e_theta_after_300s_deg: f64,
-    /// First time after which the run-mean e_ρ stays below 0.1 m (and e_θ below 0.2°), if it does.
-    pub e_rho_below_0_1m_from_s: Option<f64>,
-    pub e_theta_below_0_2deg_from_s: Option<f64>,
-    pub final_mean_e_rho_m: f64,
-    pub final_mean_e_theta_deg: f64,
-    /// Fraction of steps whose run-averaged NEES lies in the two-sided 95 % χ² bounds (12 × runs dof / runs).
-    pub nees_bounds: (f64, f64),
-    pub nees_fraction_inside: f64,
-    pub nees_fraction_inside_after_300s: f64,
-    pub mean_markers_used: f64,
-    pub min_markers_used: i32,
-    pub total_gated: i64,
-    /// Time, mean e_ρ (m), mean e_θ (deg), mean NEES: the Fig. 14 curves.
-    #[serde(skip)]
-    pub curves: Vec<[f64; 4]>,
-    #[serde(skip)]
-    pub series: Vec<RunSeries>,
 }
 
 /// The Real array output `name[1..=N]` of a member.
@@ -130,10 +85,105 @@ pub(crate) fn target_attitude(plan: &Plan) -> Result<[f64; 4], Box<dyn std::erro
     Ok(q.as_ref().coords.into())
 }
 
-/// P0 of eq. (33) as standard deviations of the error state [x, ẋ, θ, δω] (θ: 2 × σ_q).
-fn p0_sigmas() -> [f64; 4] {
-    let p = cislunar_navigation::P0_PAPER;
-    [p[0].sqrt(), p[1].sqrt(), 2.0 * p[2].sqrt(), p[3].sqrt()]
+/// The navigation's P0 (eq. 33) as standard deviations of the error state [x, ẋ, θ, δω] per axis (θ: 2 × σ_q),
+/// as the FMU `nav` of the plan gets it: `P0.var_*[k]` of the system file, else its modelDescription start values.
+fn p0_sigmas(plan: &Plan, nav: usize) -> Result<[[f64; 3]; 4], MasterError> {
+    let sd = |name: &str, scale: f64| -> Result<[f64; 3], MasterError> {
+        let mut out = [0.0; 3];
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = scale * plan.real(nav, &format!("{name}[{}]", k + 1))?.sqrt();
+        }
+        Ok(out)
+    };
+    Ok([sd("P0.var_x", 1.0)?, sd("P0.var_xdot", 1.0)?, sd("P0.var_q", 2.0)?, sd("P0.var_w", 1.0)?])
+}
+
+/// The camera's and the navigation's parameters a campaign point varies.
+const POINT_PARAMETERS: [&str; 2] = ["sigma_pix", "markers.count"];
+
+impl Point {
+    /// `plan` with this point's overrides of the camera's and the navigation's parameters, and the overrides.
+    pub(crate) fn apply(&self, plan: &Plan) -> Result<(Plan, Vec<Override>), MasterError> {
+        let mut out = plan.clone();
+        let mut made = Vec::new();
+        let values = [self.sigma_pix.map(Value::Real), self.markers.map(Value::Integer)];
+        for fmu in ["camera", "navigation"] {
+            let i = out.index(fmu)?;
+            for (name, v) in POINT_PARAMETERS.iter().zip(&values) {
+                if let Some(v) = v {
+                    let key = format!("fmus.{fmu}.parameters.{name}");
+                    let (system_file, value) = (json_of(&out.value(i, name)?), json_of(v));
+                    made.push(Override { key, system_file, value });
+                    out.set_parameter(i, name, v.clone())?;
+                }
+            }
+        }
+        Ok((out, made))
+    }
+}
+
+impl Setting {
+    /// σ_pix and marker count of the plan's camera and navigation, which must agree (one point of the campaign).
+    pub(crate) fn of(plan: &Plan) -> Result<Setting, MasterError> {
+        let (c, n) = (plan.index("camera")?, plan.index("navigation")?);
+        for name in POINT_PARAMETERS {
+            let (a, b) = (plan.value(c, name)?, plan.value(n, name)?);
+            if a != b {
+                return Err(MasterError::Key {
+                    file: plan.origin.clone(),
+                    key: format!("fmus.navigation.parameters.{name}"),
+                    reason: format!(
+                        "{} differs from the camera's {}: a campaign point has one",
+                        json_of(&b),
+                        json_of(&a)
+                    ),
+                });
+            }
+        }
+        Ok(Setting { sigma_pix: plan.real(c, "sigma_pix")?, markers: plan.integer(c, "markers.count")? })
+    }
+}
+
+/// `sigma_pix` and `markers.count` of the plan's camera and navigation (`<fmu>.<name>`), for a summary.
+pub(crate) fn vision_parameters(plan: &Plan) -> Result<serde_json::Value, MasterError> {
+    let mut m = serde_json::Map::new();
+    for fmu in ["camera", "navigation"] {
+        let i = plan.index(fmu)?;
+        for name in POINT_PARAMETERS {
+            m.insert(format!("{fmu}.{name}"), json_of(&plan.value(i, name)?));
+        }
+    }
+    Ok(m.into())
+}
+
+/// A parameter value as JSON.
+fn json_of(v: &Value) -> serde_json::Value {
+    match v {
+        Value::Real(x) => serde_json::json!(x),
+        Value::Integer(x) => serde_json::json!(x),
+        Value::Boolean(x) => serde_json::json!(x),
+        Value::String(x) => serde_json::json!(x),
+    }
+}
+
+/// Loads a system file into a plan; `stop` (`--duration`) replaces the file's stop time, returned as an override.
+pub(crate) fn load(
+    system_file: &Path,
+    fmu_dir: &Path,
+    stop: Option<f64>,
+) -> Result<(Plan, Vec<Override>), MasterError> {
+    let mut spec = SystemSpec::load(system_file)?;
+    let mut overrides = Vec::new();
+    if let Some(d) = stop {
+        overrides.push(Override {
+            key: "stop".into(),
+            system_file: serde_json::json!(spec.stop),
+            value: serde_json::json!(d),
+        });
+        spec.stop = d;
+    }
+    let base = system_file.parent().unwrap_or(Path::new("."));
+    Ok((Plan::new(spec, &system_file.display().to_string(), base, fmu_dir)?, overrides))
 }
 
 /// Navigation outputs recorded for the python-check replay (with every navigation input).
@@ -203,46 +253,33 @@ impl Recorder {
             w.write_record(r)?;
         }
         w.flush()?;
-        let map: serde_json::Map<String, serde_json::Value> = params
-            .iter()
-            .map(|(n, v)| {
-                let j = match v {
-                    Value::Real(x) => serde_json::json!(x),
-                    Value::Integer(x) => serde_json::json!(x),
-                    Value::Boolean(x) => serde_json::json!(x),
-                    Value::String(x) => serde_json::json!(x),
-                };
-                (n.clone(), j)
-            })
-            .collect();
+        let map: serde_json::Map<String, serde_json::Value> =
+            params.iter().map(|(n, v)| (n.clone(), json_of(v))).collect();
         std::fs::write(dir.join(format!("{}_parameters.json", self.stem)), serde_json::to_string_pretty(&map)?)?;
         Ok(())
     }
 }
 
 /// Instantiates and initialises run `run` of a system holding `dynamics`, `camera` and `navigation`: the target
-/// attitude `q_t0`, the point's markers and σ_pix, the seeds of the module doc, and the navigation's initial
-/// estimate = truth + a P0 draw when it starts.
+/// attitude `q_t0`, the seeds of the module doc, and the navigation's initial estimate = truth + a draw from its
+/// P0 when it starts. Everything else (σ_pix, markers, P0, …) is the plan's: system file, overrides, FMU defaults.
 pub(crate) fn start_run<'p>(
     plan: &'p Plan,
     q_t0: [f64; 4],
-    point: &Point,
     seed: u64,
     run: usize,
 ) -> Result<System<'p>, Box<dyn std::error::Error + Send + Sync>> {
     let mut sys = System::instantiate(plan, &format!("r{run}"))?;
     let (dyn_i, cam_i, nav_i) = (plan.index("dynamics")?, plan.index("camera")?, plan.index("navigation")?);
     let markers_seed = Value::Integer((seed as i32).wrapping_mul(100_000).wrapping_add(run as i32));
-    let point = point.clone();
+    let s = p0_sigmas(plan, nav_i)?;
     sys.initialize(move |d, done| {
         let mut p: Vec<(String, Value)> = Vec::new();
         if d == dyn_i {
             p.extend(vec_params("target.q0", &q_t0));
         }
         if d == cam_i || d == nav_i {
-            p.push(("markers.count".into(), Value::Integer(point.markers)));
             p.push(("markers.seed".into(), markers_seed.clone()));
-            p.push(("sigma_pix".into(), Value::Real(point.sigma_pix)));
         }
         if d == cam_i {
             p.push(("noise.seed".into(), Value::Integer(seed as i32)));
@@ -256,9 +293,10 @@ pub(crate) fn start_run<'p>(
             let w = Vector3::from(reals::<3>(truth, "rel.dw")?);
             let mut rng = ChaCha8Rng::seed_from_u64(seed ^ INIT_SALT);
             rng.set_stream(run as u64);
-            let s = p0_sigmas();
-            let mut draw = |sd: f64| {
-                Vector3::from_fn(|_, _| sd * <StandardNormal as Distribution<f64>>::sample(&StandardNormal, &mut rng))
+            let mut draw = |sd: [f64; 3]| {
+                Vector3::from_fn(|i, _| {
+                    sd[i] * <StandardNormal as Distribution<f64>>::sample(&StandardNormal, &mut rng)
+                })
             };
             let (dx, dv, dth, dw) = (draw(s[0]), draw(s[1]), draw(s[2]), draw(s[3]));
             let dq = cislunar::attitude::from_xyzw(&q.into()) * UnitQuaternion::from_scaled_axis(dth);
@@ -276,13 +314,12 @@ pub(crate) fn start_run<'p>(
 fn run_one(
     plan: &Plan,
     q_t0: [f64; 4],
-    point: &Point,
     seed: u64,
     run: usize,
     record: Option<&Path>,
 ) -> Result<RunSeries, Box<dyn std::error::Error + Send + Sync>> {
     let (dyn_i, nav_i) = (plan.index("dynamics")?, plan.index("navigation")?);
-    let mut sys = start_run(plan, q_t0, point, seed, run)?;
+    let mut sys = start_run(plan, q_t0, seed, run)?;
     let steps = sys.steps();
     let h = plan.spec.step;
     let mut rec = record.map(|_| Recorder::new(&plan.fmus[nav_i], "navigation", &NAV_RECORDED_OUTPUTS));
@@ -322,20 +359,16 @@ fn run_one(
     Ok(out)
 }
 
-/// Loads the system (with an optional stop-time override) and runs every point; `progress` shows one bar.
+/// Loads the system (with the optional stop-time override) and runs every point (the system file with the point's
+/// overrides); one progress bar for all.
 pub fn run(
     system_file: &Path,
     fmu_dir: &Path,
     cfg: &NavCampaign,
     points: &[Point],
 ) -> Result<Vec<PointSummary>, Box<dyn std::error::Error + Send + Sync>> {
-    let mut spec = SystemSpec::load(system_file)?;
-    if let Some(d) = cfg.duration {
-        spec.stop = d;
-    }
-    let base = system_file.parent().unwrap_or(Path::new("."));
-    let plan = Plan::new(spec, &system_file.display().to_string(), base, fmu_dir)?;
-    let q_t0 = target_attitude(&plan)?;
+    let (file_plan, stop) = load(system_file, fmu_dir, cfg.duration)?;
+    let q_t0 = target_attitude(&file_plan)?;
     let total = (cfg.runs * points.len()) as u64;
     let pb = ProgressBar::new(total).with_style(
         ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left)")
@@ -344,26 +377,30 @@ pub fn run(
     );
     let mut out = Vec::new();
     for (pi, point) in points.iter().enumerate() {
+        let (plan, overrides) = point.apply(&file_plan)?;
+        let setting = Setting::of(&plan)?;
         let series: Vec<RunSeries> = (0..cfg.runs)
             .into_par_iter()
             .progress_with(pb.clone())
             .map(|r| {
                 let rec = if pi == 0 && r == 0 { cfg.record.as_deref() } else { None };
-                run_one(&plan, q_t0, point, cfg.seed, r, rec).map_err(|e| format!("point {point:?} run {r}: {e}"))
+                run_one(&plan, q_t0, cfg.seed, r, rec).map_err(|e| format!("point {setting:?} run {r}: {e}"))
             })
             .collect::<Result<_, String>>()?;
-        out.push(stats::summarise(point.clone(), plan.spec.step, series));
+        let overrides = stop.iter().cloned().chain(overrides).collect();
+        out.push(stats::summarise(setting, overrides, plan.spec.step, series));
     }
     pb.finish_and_clear();
     Ok(out)
 }
 
-/// Which sweep of §5.2.7 / §5.2.8.
+/// Which sweep of §5.2.7 / §5.2.8. Its points override the system file's value of the swept parameter of the camera
+/// and the navigation (printed and recorded in `summary.json`); the other parameters are the file's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Sweep {
-    /// σ_pix = 0.5, 1.0, 1.5, 2.0, 2.5 px, 25 markers (Fig. 15).
+    /// σ_pix = 0.5, 1.0, 1.5, 2.0, 2.5 px (Fig. 15; 25 markers in nav.json).
     Sigma,
-    /// 10, 15, 20, 25, 30 markers, σ_pix = 1 px (Fig. 16).
+    /// 10, 15, 20, 25, 30 markers (Fig. 16; σ_pix = 1 px in nav.json).
     Markers,
 }
 
@@ -377,9 +414,13 @@ pub fn nav_command(
 ) -> Result<String, Box<dyn std::error::Error + Send + Sync>> {
     let start = std::time::Instant::now();
     let points: Vec<Point> = match sweep {
-        None => vec![Point { sigma_pix: 1.0, markers: 25 }],
-        Some(Sweep::Sigma) => [0.5, 1.0, 1.5, 2.0, 2.5].iter().map(|&s| Point { sigma_pix: s, markers: 25 }).collect(),
-        Some(Sweep::Markers) => [10, 15, 20, 25, 30].iter().map(|&m| Point { sigma_pix: 1.0, markers: m }).collect(),
+        None => vec![Point::default()],
+        Some(Sweep::Sigma) => {
+            [0.5, 1.0, 1.5, 2.0, 2.5].iter().map(|&s| Point { sigma_pix: Some(s), markers: None }).collect()
+        }
+        Some(Sweep::Markers) => {
+            [10, 15, 20, 25, 30].iter().map(|&m| Point { sigma_pix: None, markers: Some(m) }).collect()
+        }
     };
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let summaries = run(system_file, fmu_dir, cfg, &points)?;
@@ -444,6 +485,9 @@ pub fn nav_command(
             p.point.sigma_pix, p.point.markers, p.mean_e_rho_after_300s_m, p.max_mean_e_rho_after_300s_m, p.mean_e_theta_after_300s_deg, p.max_mean_e_theta_after_300s_deg,
             p.final_mean_e_rho_m, p.final_mean_e_theta_deg, 100.0 * p.nees_fraction_inside, 100.0 * p.nees_fraction_inside_after_300s, p.initial_range_m, p.final_range_m
         );
+    }
+    for o in summaries.iter().flat_map(|p| &p.overrides) {
+        text += &format!("  override: {o}\n");
     }
     text += &format!("  wrote {}/{{summary.json, mean_errors.csv, *.png}}", out.display());
     Ok(text)

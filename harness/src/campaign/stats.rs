@@ -1,6 +1,6 @@
 //! Campaign statistics: run means, convergence times, and NEES consistency against χ² bounds.
 
-use super::{Point, PointSummary, RunSeries};
+use super::data::{Override, PointSummary, RunSeries, Setting};
 
 /// Standard normal quantile for the two 95 % two-sided bounds.
 const Z_975: f64 = 1.959_963_984_540_054;
@@ -24,7 +24,7 @@ fn mean_over_runs(series: &[RunSeries], f: impl Fn(&RunSeries) -> &Vec<f64>) -> 
 
 /// First time from which `v` stays below `limit` to the end.
 fn below_from(t: &[f64], v: &[f64], limit: f64) -> Option<f64> {
-    let last_above = v.iter().rposition(|x| !(*x < limit));
+    let last_above = v.iter().rposition(|x| x.is_nan() || *x >= limit);
     match last_above {
         None => Some(t[0]),
         Some(i) if i + 1 < v.len() => Some(t[i + 1]),
@@ -32,7 +32,8 @@ fn below_from(t: &[f64], v: &[f64], limit: f64) -> Option<f64> {
     }
 }
 
-pub fn summarise(point: Point, step: f64, series: Vec<RunSeries>) -> PointSummary {
+/// The summary of a point's runs (`step`: the communication step, s).
+pub fn summarise(point: Setting, overrides: Vec<Override>, step: f64, series: Vec<RunSeries>) -> PointSummary {
     let runs = series.len();
     let n = series[0].e_rho.len();
     let t: Vec<f64> = (0..n).map(|i| i as f64 * step).collect();
@@ -48,6 +49,7 @@ pub fn summarise(point: Point, step: f64, series: Vec<RunSeries>) -> PointSummar
     let used: Vec<i32> = series.iter().flat_map(|s| s.used[1..].iter().copied()).collect();
     PointSummary {
         point,
+        overrides,
         runs,
         steps: n - 1,
         initial_range_m: series[0].range[0],

@@ -73,8 +73,7 @@ pub fn run(transition: &Config, runs: &Path, name: &str) -> Result<Vec<Case>, Er
         )?;
         let (mut rel, mut abs) = ([0.0_f64; 2], [0.0_f64; 2]);
         let (mut rel_lines, mut abs_lines) = (vec![Vec::new(), Vec::new()], vec![Vec::new(), Vec::new()]);
-        for k in 0..=steps {
-            let f = &runs_[2][k];
+        for (k, f) in runs_[2].iter().enumerate().take(steps + 1) {
             let mut row = vec![k as f64 * dt];
             let mut ab = Vec::new();
             for m in 0..2 {

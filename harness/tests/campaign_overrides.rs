@@ -1,0 +1,72 @@
+//! Campaigns obey their system file (issue 14, item 10): an edited `sigma_pix` changes the navigation campaign's
+//! result, `--sweep` points and `--duration` are overrides recorded in `summary.json`, and a parameter the campaign
+//! sets per run may not be set in the file. Short: 2 runs of 30 s on the built FMUs (target/fmu, `cargo xtask fmus`).
+
+use harness::campaign::{self, NavCampaign, Point, Sweep};
+use std::path::{Path, PathBuf};
+
+fn fmu_dir() -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
+    assert!(d.join("VisionNavigation.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
+    d
+}
+
+const CFG: NavCampaign = NavCampaign { runs: 2, seed: 3, duration: Some(30.0), record: None };
+
+/// nav.json with `edit` applied, written into `dir`.
+fn edited(dir: &Path, edit: impl Fn(&str) -> String) -> PathBuf {
+    let text = std::fs::read_to_string(campaign::default_system_file()).unwrap();
+    let path = dir.join("edited.json");
+    std::fs::write(&path, edit(&text)).unwrap();
+    path
+}
+
+#[test]
+fn sigma_pix_of_the_system_file_changes_the_result() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = edited(tmp.path(), |t| t.replace("\"sigma_pix\": 1.0", "\"sigma_pix\": 2.5"));
+    let go = |f: &Path| campaign::run(f, &fmu_dir(), &CFG, &[Point::default()]).unwrap().remove(0);
+    let (default, edited) = (go(&campaign::default_system_file()), go(&file));
+    assert_eq!((default.point.sigma_pix, edited.point.sigma_pix), (1.0, 2.5));
+    assert_ne!(default.curves, edited.curves, "sigma_pix 2.5 in the system file gave the default result");
+    // The nominal point overrides nothing but the stop time of --duration.
+    let keys: Vec<&str> = edited.overrides.iter().map(|o| o.key.as_str()).collect();
+    assert_eq!(keys, ["stop"]);
+}
+
+#[test]
+fn sweep_points_are_overrides_recorded_in_the_summary() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cfg = NavCampaign { runs: 1, duration: Some(5.0), ..CFG };
+    let out = tmp.path().join("sigma");
+    campaign::nav_command(&campaign::default_system_file(), &fmu_dir(), &out, &cfg, Some(Sweep::Sigma)).unwrap();
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let points = s["points"].as_array().unwrap();
+    assert_eq!(points.len(), 5);
+    for p in points {
+        let sigma = p["point"]["sigma_pix"].clone();
+        let o = p["overrides"].as_array().unwrap();
+        let find = |key: &str| o.iter().find(|x| x["key"] == key).unwrap_or_else(|| panic!("no {key} in {o:?}"));
+        for fmu in ["camera", "navigation"] {
+            let x = find(&format!("fmus.{fmu}.parameters.sigma_pix"));
+            assert_eq!((&x["value"], &x["system_file"]), (&sigma, &serde_json::json!(1.0)), "{x}");
+        }
+        assert_eq!(find("stop")["value"], 5.0);
+        assert!(o.iter().all(|x| !x["key"].as_str().unwrap().ends_with("markers.count")), "{o:?}");
+    }
+}
+
+#[test]
+fn conflicts_with_the_system_file_are_errors() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = |f: &Path| campaign::run(f, &fmu_dir(), &CFG, &[Point::default()]).unwrap_err().to_string();
+    // A seed the campaign draws per run.
+    let seeded = edited(tmp.path(), |t| t.replacen("\"rate\": 1.0", "\"rate\": 1.0, \"markers.seed\": 5", 1));
+    let e = run(&seeded);
+    assert!(e.contains("fmus.camera.parameters.markers.seed") && e.contains("remove it"), "{e}");
+    // Camera and navigation disagreeing on the point's σ_pix.
+    let split = edited(tmp.path(), |t| t.replacen("\"sigma_pix\": 1.0", "\"sigma_pix\": 2.0", 1));
+    let e = run(&split);
+    assert!(e.contains("fmus.navigation.parameters.sigma_pix") && e.contains("camera"), "{e}");
+}
