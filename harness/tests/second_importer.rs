@@ -7,7 +7,7 @@
 //! calls are ambiguous), and the `Fmi2Import` (owner of the unzipped directory) lives longer
 //! than its instance.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation as _, Common as _};
@@ -56,7 +56,7 @@ fn run_with_fmi_crate(path: &PathBuf) -> Vec<f64> {
 }
 
 /// The same run with the harness importer.
-fn run_with_harness(path: &PathBuf) -> Vec<f64> {
+fn run_with_harness(path: &Path) -> Vec<f64> {
     let fmu = harness::fmi::Fmu::load(path).unwrap();
     let outs = fmu.vrs(OUTPUTS).unwrap();
     let input = fmu.vr(INPUT).unwrap();

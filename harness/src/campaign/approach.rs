@@ -22,9 +22,10 @@
 //! and velocity |ẋ + ω_C × A_C p_C − ω_T × A_T p_T| (MCI, A = rotation of q_IB), attitude = rotation angle of δq.
 
 use super::data::ApproachSeries;
-use super::{figures, load, reals, start_run, target_attitude, vision_parameters, Recorder};
+use super::Recorder;
+use super::{bundled_system_file, figures, load, progress_bar, reals, start_run, target_attitude, vision_parameters};
 use crate::master::Plan;
-use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
+use indicatif::ParallelProgressIterator;
 use nalgebra::Vector3;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -61,7 +62,7 @@ const GUIDANCE_RECORDED_OUTPUTS: [&str; 7] = ["u.a", "u.alpha", "u.dv", "u.dv_co
 
 /// The system file of the closed-loop approach.
 pub fn default_system_file() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("systems/approach.json")
+    bundled_system_file("approach.json")
 }
 
 /// Campaign settings.
@@ -270,11 +271,7 @@ pub fn run(
 ) -> Res<(Plan, Vec<(ApproachSeries, RunResult)>)> {
     let (plan, _) = load(system_file, fmu_dir, None)?; // no stop-time option, hence no override
     let q_t0 = target_attitude(&plan)?;
-    let pb = ProgressBar::new(cfg.runs as u64).with_style(
-        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left)")
-            .expect("template")
-            .progress_chars("=> "),
-    );
+    let pb = progress_bar(cfg.runs as u64);
     let runs = (0..cfg.runs)
         .into_par_iter()
         .progress_with(pb.clone())

@@ -2,69 +2,33 @@
 //! approach campaign's Figs. 11–12.
 
 use super::data::{ApproachSeries, PointSummary};
+use crate::plot::{self, Line, Res};
 use plotters::prelude::*;
 use std::path::Path;
-
-type Res = Result<(), Box<dyn std::error::Error + Send + Sync>>;
-
-const COLORS: [RGBColor; 6] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
-    RGBColor(23, 190, 207),
-];
 
 /// Curves of (x, y) points.
 type Curve = Vec<(f64, f64)>;
 
-fn bounds<'a>(v: impl Iterator<Item = &'a f64>) -> (f64, f64) {
-    v.filter(|x| x.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(*x), b.max(*x)))
-}
-
-/// One chart on axes `x` × `y`: thin grey `thin` curves and labelled `thick` curves.
-fn plot<Y>(
-    path: &Path,
-    caption: &str,
-    labels: (&str, &str),
-    x: std::ops::Range<f64>,
-    y: Y,
-    thin: &[Curve],
-    thick: &[(String, Curve)],
-) -> Res
+/// One 1000 × 600 chart of `lines` on axes `x` × `y`.
+fn plot<Y>(path: &Path, caption: &str, labels: (&str, &str), x: std::ops::Range<f64>, y: Y, lines: &[Line]) -> Res
 where
     Y: plotters::coord::ranged1d::AsRangedCoord<Value = f64>,
     Y::CoordDescType: plotters::coord::ranged1d::ValueFormatter<f64>,
 {
     let root = BitMapBackend::new(path, (1000, 600)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let mut c = ChartBuilder::on(&root)
-        .caption(caption, ("sans-serif", 22))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x, y)
-        .map_err(|e| e.to_string())?;
+    let mut c = plot::chart(&root, caption, 22, 70, x, y)?;
     c.configure_mesh().x_desc(labels.0).y_desc(labels.1).draw().map_err(|e| e.to_string())?;
-    for s in thin {
-        c.draw_series(LineSeries::new(s.iter().copied(), RGBColor(190, 190, 190).stroke_width(1)))
-            .map_err(|e| e.to_string())?;
-    }
-    for (k, (label, s)) in thick.iter().enumerate() {
-        let col = COLORS[k % COLORS.len()];
-        c.draw_series(LineSeries::new(s.iter().copied(), col.stroke_width(2)))
-            .map_err(|e| e.to_string())?
-            .label(label.as_str())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2)));
-    }
-    c.configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|e| e.to_string())?;
-    root.present().map_err(|e| e.to_string())?;
+    plot::draw(&mut c, lines)?;
+    plot::legend(&mut c)?;
+    root.present().map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     Ok(())
+}
+
+/// The grey `thin` curves and the labelled `thick` ones as lines.
+fn lines(thin: &[Curve], thick: &[(String, Curve)]) -> Vec<Line> {
+    let thin = thin.iter().map(|c| Line::background(c.clone()));
+    thin.chain(thick.iter().map(|(l, c)| Line::new(l.as_str(), c.clone()))).collect()
 }
 
 /// One log-scale time-series chart of the positive values of `thin` and `thick`.
@@ -72,25 +36,18 @@ fn chart(path: &Path, caption: &str, ylabel: &str, t: &[f64], thin: &[Vec<f64>],
     let positive = |s: &[f64]| t.iter().zip(s).filter(|(_, v)| **v > 0.0).map(|(a, b)| (*a, *b)).collect::<Curve>();
     let thin: Vec<Curve> = thin.iter().map(|s| positive(s)).collect();
     let thick: Vec<(String, Curve)> = thick.iter().map(|(l, s)| (l.clone(), positive(s))).collect();
-    let (lo, hi) = bounds(thin.iter().chain(thick.iter().map(|c| &c.1)).flatten().map(|p| &p.1));
+    let lines = lines(&thin, &thick);
+    let (_, (lo, hi)) = plot::axes(&lines);
     let (lo, hi) = (lo.max(hi * 1e-6) * 0.8, hi * 1.2);
-    plot(
-        path,
-        caption,
-        ("time from 200 m, s", ylabel),
-        t[0]..*t.last().expect("samples"),
-        (lo..hi).log_scale(),
-        &thin,
-        &thick,
-    )
+    let x = t[0]..*t.last().expect("samples");
+    plot(path, caption, ("time from 200 m, s", ylabel), x, (lo..hi).log_scale(), &lines)
 }
 
 /// A linear chart of `thin` and `thick`, axes padded by 5 %.
 fn linear(path: &Path, caption: &str, labels: (&str, &str), thin: &[Curve], thick: &[(String, Curve)]) -> Res {
-    let all = || thin.iter().chain(thick.iter().map(|c| &c.1)).flatten();
-    let pad = |(a, b): (f64, f64)| (a - 0.05 * (b - a).max(1e-9), b + 0.05 * (b - a).max(1e-9));
-    let ((x0, x1), (y0, y1)) = (pad(bounds(all().map(|p| &p.0))), pad(bounds(all().map(|p| &p.1))));
-    plot(path, caption, labels, x0..x1, y0..y1, thin, thick)
+    let lines = lines(thin, thick);
+    let ((x0, x1), (y0, y1)) = plot::axes(&lines);
+    plot(path, caption, labels, x0..x1, y0..y1, &lines)
 }
 
 /// Fig. 11 (relative trajectory in LVLH, V-bar × R-bar, with the FAS) and Fig. 12 (range and speed against time,

@@ -42,7 +42,21 @@ pub const INIT_SALT: u64 = 0x9E37_79B9_7F4A_7C15;
 
 /// The system file of the navigation chain.
 pub fn default_system_file() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("systems/nav.json")
+    bundled_system_file("nav.json")
+}
+
+/// A system file of `harness/systems/`.
+fn bundled_system_file(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("systems").join(name)
+}
+
+/// The progress bar of a campaign's `total` runs.
+fn progress_bar(total: u64) -> ProgressBar {
+    ProgressBar::new(total).with_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left)")
+            .expect("template")
+            .progress_chars("=> "),
+    )
 }
 
 /// Campaign settings.
@@ -370,11 +384,7 @@ pub fn run(
     let (file_plan, stop) = load(system_file, fmu_dir, cfg.duration)?;
     let q_t0 = target_attitude(&file_plan)?;
     let total = (cfg.runs * points.len()) as u64;
-    let pb = ProgressBar::new(total).with_style(
-        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left)")
-            .expect("template")
-            .progress_chars("=> "),
-    );
+    let pb = progress_bar(total);
     let mut out = Vec::new();
     for (pi, point) in points.iter().enumerate() {
         let (plan, overrides) = point.apply(&file_plan)?;

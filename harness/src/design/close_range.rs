@@ -2,8 +2,8 @@
 //! (100 km, centre direction, −V-bar side) to HP2 (1 km, unstable direction, side that drifts away) with a
 //! 20 h TOF, HP2 reached at aposelene; HP1 is the state of the centre plane closest to −V-bar. Reports the ΔV next to the paper's 2.78 m/s and the R-bar overshoot.
 
-use super::figs::{self, Line};
 use super::{out_dir, write_summary, Error, Target};
+use crate::plot::{self, Line};
 use crate::results::CsvWriter;
 use cislunar::holding::{drift, place, Direction, HoldingPoint, KOS};
 use cislunar::targeting::{self, two_impulse, Transfer};
@@ -126,7 +126,7 @@ pub fn run(transition: &Config, tof_h: f64, runs: &Path, name: &str) -> Result<C
     let zmax = path.iter().map(|p| p.1[2]).fold(f64::NEG_INFINITY, f64::max);
     let (first, last) = (path[0].1, path[path.len() - 1].1);
     let km = |i: usize, j: usize| path.iter().map(|p| (p.1[i] / 1e3, p.1[j] / 1e3)).collect::<Vec<_>>();
-    figs::panels(
+    plot::panels(
         &dir.join("close_range.png"),
         &format!(
             "Close range HP1 (100 km) -> HP2 (1 km), TOF {tof_h} h, ΔV {:.3} m/s (paper: 2.78)",

@@ -8,8 +8,8 @@
 //! convention). Reported: (a) the difference of the relative trajectories x_model − x_FER4BP and (b) the
 //! divergence of the absolute target trajectories r_T,model − r_T,FER4BP, both max over the hour.
 
-use super::figs::{self, Line};
 use super::{out_dir, write_summary, Error, Target};
+use crate::plot::{self, Line};
 use crate::results::CsvWriter;
 use cislunar::frames::synodic_axes;
 use cislunar::plant::{self, idx, Control, Model, Plant, State, Switches};
@@ -119,7 +119,7 @@ pub fn run(transition: &Config, runs: &Path, name: &str) -> Result<Vec<Case>, Er
             false,
         ));
     }
-    figs::panels(
+    plot::panels(
         &dir.join("compare_models.png"),
         "Model comparison, chaser 1 km along synodic x, 1 h (paper Fig. 3)",
         &p,

@@ -3,8 +3,8 @@
 //! eigenvalues; the same for the one-revolution STM of the FER4BP orbit at an apolune (quasi-periodic
 //! construction of `cislunar::holding::local_spectrum`).
 
-use super::figs::{self, Line};
 use super::{out_dir, write_summary, Error, Target};
+use crate::plot::{self, Line};
 use crate::results::CsvWriter;
 use cislunar::constants::{DAY, DEFAULT_EPOCH};
 use cislunar::cr3bp::{PeriodicOrbit, LU, MU, TU};
@@ -120,7 +120,7 @@ pub fn run(
     let circle: Vec<(f64, f64)> =
         (0..=120).map(|k| (k as f64 * std::f64::consts::TAU / 120.0).sin_cos()).map(|(s, c)| (c, s)).collect();
     let ev = |s: &Spectrum| s.eigenvalues.iter().map(|z| (z.re, z.im)).collect::<Vec<_>>();
-    figs::panels(
+    plot::panels(
         &dir.join("eigen.png"),
         "Unstable eigenvector along the NRHO (paper Fig. 2), synodic x-z, and monodromy eigenvalues",
         &[

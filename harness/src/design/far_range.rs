@@ -11,8 +11,8 @@
 //! Transfers start from the straight-line guess (see [`solve`]); the zero guess reached a far branch on some
 //! arcs across perilune (1385 m/s instead of 162 m/s for HP1 3 d before aposelene, TOF 3.5 d).
 
-use super::figs::{self, Line};
 use super::{out_dir, write_summary, Error, Target};
+use crate::plot::{self, Line};
 use crate::results::CsvWriter;
 use cislunar::constants::DAY;
 use cislunar::holding::{place, place_centre_radial, Direction};
@@ -304,9 +304,9 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
             )
         })
         .collect();
-    let (hist, _) = figs::histogram_line(&along, 30);
+    let hist = plot::histogram_line(&along, 30);
     let scale = 3.0 * sig(0);
-    figs::panels(
+    plot::panels(
         &dir.join("far_range.png"),
         "Far range HP0 (10 000 km) -> HP1 (100 km): ΔV map (Fig. 6) and HP0-burn Monte Carlo (Fig. 7)",
         &[

@@ -7,7 +7,6 @@ pub mod close_range;
 pub mod compare_models;
 pub mod eigen;
 pub mod far_range;
-pub mod figs;
 pub mod nrho;
 pub mod safety;
 

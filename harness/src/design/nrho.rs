@@ -3,8 +3,8 @@
 //! trajectory files (`fer4bp.csv`, `target.bin` — the patch points in the compact binary of
 //! [`cislunar::transition::write_binary`]).
 
-use super::figs::{self, Line};
 use super::{out_dir, write_summary, Error, Target};
+use crate::plot::{self, Line};
 use crate::results::CsvWriter;
 use cislunar::constants::DAY;
 use cislunar::cr3bp::{self, PeriodicOrbit, SynodicMap, TU};
@@ -124,7 +124,7 @@ pub fn run(cfg: &Nrho, runs: &Path, name: &str) -> Result<NrhoSummary, Error> {
     }
     let fer: Vec<[f64; 3]> = samples.iter().map(|(_, x)| [x[0] / 1e3, x[1] / 1e3, x[2] / 1e3]).collect();
     let proj = |v: &[[f64; 3]], i: usize, j: usize| v.iter().map(|p| (p[i], p[j])).collect::<Vec<_>>();
-    figs::panels(
+    plot::panels(
         &dir.join("nrho.png"),
         &format!("Target NRHO: CR3BP {:.4} d and FER4BP transition ({} rev)", sm.period_days, tcfg.revolutions),
         &[

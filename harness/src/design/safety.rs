@@ -4,8 +4,8 @@
 //! "~10 km per 7 d" (an order of magnitude, astro.md §5.2).
 
 use super::close_range::{arc_lvlh, plan, SAFETY_DT};
-use super::figs::{self, Line};
 use super::{out_dir, write_summary, Error, Target};
+use crate::plot::{self, Line};
 use crate::results::CsvWriter;
 use cislunar::holding::KOS;
 use cislunar::transition::Config;
@@ -53,7 +53,7 @@ pub fn run(transition: &Config, tof_h: f64, runs: &Path, name: &str) -> Result<S
     w.finish()?;
     let kos: Vec<(f64, f64)> =
         (0..=90).map(|k| (k as f64 * std::f64::consts::TAU / 90.0).sin_cos()).map(|(s, c)| (c, s)).collect();
-    figs::panels(
+    plot::panels(
         &dir.join("safety.png"),
         "Passive safety over one period (paper Fig. 8), KOS 1 km",
         &[

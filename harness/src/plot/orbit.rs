@@ -1,5 +1,6 @@
-//! PNG figures with plotters.
+//! The main job's figure: Moon-centred J2000 projections and the LVLH relative trajectory.
 
+use super::{bounds, chart, equal_scales, legend, COLORS};
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -10,19 +11,14 @@ pub struct Series<'a> {
 }
 
 impl<'a> Series<'a> {
+    /// A series called `name` with coordinates `xyz`.
     pub fn new(name: &'a str, xyz: &'a [Vec<f64>; 3]) -> Self {
         Self { name, xyz }
     }
 }
 
-const COLORS: [RGBColor; 4] =
-    [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189)];
-
-fn range_of<'a>(values: impl Iterator<Item = &'a f64>) -> (f64, f64) {
-    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
-    let pad = ((hi - lo) * 0.05).max(1e-9);
-    (lo - pad, hi + pad)
-}
+/// Pixels of a panel outside its plot area, per axis (label areas and margins).
+const PANEL_FRAME_PX: f64 = 94.0;
 
 type Panel<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
 
@@ -37,23 +33,15 @@ fn projection(
     caption: &str,
     body: Option<f64>,
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let (mut x0, mut x1) = range_of(series.iter().flat_map(|s| s.xyz[i].iter()));
-    let (mut y0, mut y1) = range_of(series.iter().flat_map(|s| s.xyz[j].iter()));
+    let (mut x, mut y) =
+        (bounds(series.iter().flat_map(|s| s.xyz[i].iter())), bounds(series.iter().flat_map(|s| s.xyz[j].iter())));
     if let Some(r) = body {
-        (x0, x1, y0, y1) = (x0.min(-r), x1.max(r), y0.min(-r), y1.max(r));
+        (x, y) = ((x.0.min(-r), x.1.max(r)), (y.0.min(-r), y.1.max(r)));
     }
-    // Equal scales: the same data units per pixel on both axes of the plotting area.
     let (pw, ph) = area.dim_in_pixel();
-    let (pw, ph) = ((pw as f64 - 94.0).max(1.0), (ph as f64 - 94.0).max(1.0));
-    let scale = ((x1 - x0) / pw).max((y1 - y0) / ph);
-    let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
-    let (hx, hy) = (scale * pw / 2.0, scale * ph / 2.0);
-    let mut chart = ChartBuilder::on(area)
-        .caption(caption, ("sans-serif", 22))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(cx - hx..cx + hx, cy - hy..cy + hy)?;
+    let (pw, ph) = ((pw as f64 - PANEL_FRAME_PX).max(1.0), (ph as f64 - PANEL_FRAME_PX).max(1.0));
+    let ((x0, x1), (y0, y1)) = equal_scales(x, y, pw, ph);
+    let mut chart = chart(area, caption, 22, 70, x0..x1, y0..y1)?;
     chart
         .configure_mesh()
         .x_desc(labels.0)
@@ -85,7 +73,7 @@ fn projection(
             chart.draw_series(std::iter::once(Circle::new((*a, *b), 5, color.filled())))?;
         }
     }
-    chart.configure_series_labels().border_style(BLACK).background_style(WHITE.mix(0.8)).draw()?;
+    legend(&mut chart)?;
     Ok(())
 }
 
