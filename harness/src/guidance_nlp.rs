@@ -102,9 +102,20 @@ fn problem(args: &NlpArgs, cfg: &mut Config) -> Result<(cislunar::plant::Plant, 
     Ok((plant, prob))
 }
 
+/// `notes` of `problem.json`: units, frames and the constraint definitions for an independent solver.
+const PROBLEM_NOTES: &str = concat!(
+    "SI, MCI = Moon-centred J2000; FMU time t = TDB seconds from epoch_tdb_s. terminal.x_d/xdot_d are MCI at ",
+    "t0 + tf (from the target propagated by the guidance model; the target does not depend on p). Path constraints ",
+    "at the interior nodes i/(nodes+1), i = 1..nodes: speed in target body axes |A_T^T (xdot - w_T,I x x)| <= ",
+    "speed_max, corridor |(I - a a^T)(A_T^T x - origin)| <= radius, keep_out |x| >= keep_out. dv = int |a_C| dt. ",
+    "Attitude constraint H = 1 - dq_e4^2 (scalar) or dq_e,v = 0 (vector), see form.",
+);
+
+/// A spacecraft's mass properties and SRP model as JSON.
 fn craft(sc: &cislunar::plant::Spacecraft) -> serde_json::Value {
     let j = sc.inertia;
-    json!({ "mass": sc.mass, "inertia": [[j[(0, 0)], j[(0, 1)], j[(0, 2)]], [j[(1, 0)], j[(1, 1)], j[(1, 2)]], [j[(2, 0)], j[(2, 1)], j[(2, 2)]]],
+    let row = |i: usize| [j[(i, 0)], j[(i, 1)], j[(i, 2)]];
+    json!({ "mass": sc.mass, "inertia": [row(0), row(1), row(2)],
             "srp_area": sc.srp_area, "srp_cr": sc.srp_cr, "cp": sc.cp.as_slice() })
 }
 
@@ -126,13 +137,19 @@ pub fn run(args: &NlpArgs, runs: &Path, name: &str) -> Result<NlpSummary, Error>
     let sw = plant.switches;
     let path = &prob.path;
     let problem = json!({
-        "notes": "SI, MCI = Moon-centred J2000; FMU time t = TDB seconds from epoch_tdb_s. terminal.x_d/xdot_d are MCI at t0 + tf (from the target propagated by the guidance model; the target does not depend on p). Path constraints at the interior nodes i/(nodes+1), i = 1..nodes: speed in target body axes |A_T^T (xdot - w_T,I x x)| <= speed_max, corridor |(I - a a^T)(A_T^T x - origin)| <= radius, keep_out |x| >= keep_out. dv = int |a_C| dt. Attitude constraint H = 1 - dq_e4^2 (scalar) or dq_e,v = 0 (vector), see form.",
+        "notes": PROBLEM_NOTES,
         "epoch_tdb_s": plant.epoch, "t0": prob.t0, "tf": prob.tof, "tf_free": prob.tof_free,
         "state0": prob.s0.as_slice(),
         "target": craft(&plant.target), "chaser": craft(&plant.chaser),
-        "switches": { "sun_gravity": sw.sun_gravity, "srp": sw.srp, "eclipse": sw.eclipse, "gravity_gradient": sw.gravity_gradient, "srp_torque": sw.srp_torque },
+        "switches": {
+            "sun_gravity": sw.sun_gravity, "srp": sw.srp, "eclipse": sw.eclipse,
+            "gravity_gradient": sw.gravity_gradient, "srp_torque": sw.srp_torque,
+        },
         "ephemeris": cislunar::ephemeris::bundled_path(),
-        "parametrisation": { "poly_degree": prob.par.poly_degree, "fourier_order": prob.par.fourier_order, "a_max": prob.par.a_max, "alpha_max": prob.par.alpha_max },
+        "parametrisation": {
+            "poly_degree": prob.par.poly_degree, "fourier_order": prob.par.fourier_order,
+            "a_max": prob.par.a_max, "alpha_max": prob.par.alpha_max,
+        },
         "terminal": {
             "x_d": x_d.as_slice(), "xdot_d": v_d.as_slice(),
             "dq_d": prob.terminal.attitude.map(|(q, _)| q.as_ref().coords.as_slice().to_vec()),
@@ -142,20 +159,42 @@ pub fn run(args: &NlpArgs, runs: &Path, name: &str) -> Result<NlpSummary, Error>
         "bound_nodes": prob.bound_nodes,
         "path": {
             "speed_max": path.speed_max,
-            "corridor": path.corridor.map(|c| json!({ "origin": c.origin.as_slice(), "axis": c.axis.as_slice(), "radius": c.radius })),
+            "corridor": path
+                .corridor
+                .map(|c| json!({ "origin": c.origin.as_slice(), "axis": c.axis.as_slice(), "radius": c.radius })),
             "keep_out": path.keep_out,
             "nodes": path.nodes,
         },
-        "result": { "p": sol.p, "cost": sol.cost, "dv": sol.dv, "iterations": sol.iterations, "status": sol.status, "con_violation": sol.defects.path.max(0.0),
-                    "converged": sol.converged, "feasible": sol.feasible },
+        "result": {
+            "p": sol.p, "cost": sol.cost, "dv": sol.dv, "iterations": sol.iterations, "status": sol.status,
+            "con_violation": sol.defects.path.max(0.0), "converged": sol.converged, "feasible": sol.feasible,
+        },
     });
     let p = dir.join("problem.json");
     std::fs::write(&p, serde_json::to_string_pretty(&problem)?)
         .map_err(|e| format!("cannot write {}: {e}", p.display()))?;
     let (label, paper, note) = match args.phase {
-        NlpPhase::CloseRange => ("close range, continuous (Table 1)", 8.74, "energy-optimal (½∫|u|²dt) rather than ΔV-optimal; HP1/HP2 from this project's mission design"),
-        NlpPhase::Closing => ("closing (Table 2)", 0.81, "energy-optimal rest-to-rest transfer from 1 km to HP3 (213 m centre-of-mass range) with the attitude aligned; the path stays outside the 200 m FAS"),
-        NlpPhase::Final => ("final translation (Table 2)", 0.16, "rest-to-rest along the docking axis; the energy optimum of a straight rest-to-rest translation of d in T is ΔV = 3d/T (0.156 m/s here)"),
+        NlpPhase::CloseRange => (
+            "close range, continuous (Table 1)",
+            8.74,
+            "energy-optimal (½∫|u|²dt) rather than ΔV-optimal; HP1/HP2 from this project's mission design",
+        ),
+        NlpPhase::Closing => (
+            "closing (Table 2)",
+            0.81,
+            concat!(
+                "energy-optimal rest-to-rest transfer from 1 km to HP3 (213 m centre-of-mass range) with the ",
+                "attitude aligned; the path stays outside the 200 m FAS"
+            ),
+        ),
+        NlpPhase::Final => (
+            "final translation (Table 2)",
+            0.16,
+            concat!(
+                "rest-to-rest along the docking axis; the energy optimum of a straight rest-to-rest translation ",
+                "of d in T is ΔV = 3d/T (0.156 m/s here)"
+            ),
+        ),
     };
     let above = 100.0 * (sol.dv / paper - 1.0);
     let s = NlpSummary {
@@ -210,8 +249,21 @@ pub fn main(cmd: GuidanceCmd, runs: &Path) -> std::process::ExitCode {
     });
     match run(&NlpArgs { phase, poly_degree, fourier_order, tilt_deg }, runs, &name) {
         Ok(s) => {
-            println!("{}: ΔV {:.4} m/s (paper {:.2} m/s, {:+.1} %), TOF {:.1} h; converged {} feasible {}, {} iterations, {} propagations, {} starts, {:.2} s",
-                s.phase, s.dv_mps, s.paper_dv_mps, s.dv_above_paper_percent, s.tof_s / 3600.0, s.converged, s.feasible, s.iterations, s.propagations, s.starts, s.wall_time_s);
+            println!(
+                "{}: ΔV {:.4} m/s (paper {:.2} m/s, {:+.1} %), TOF {:.1} h; converged {} feasible {}, {} iterations, \
+                 {} propagations, {} starts, {:.2} s",
+                s.phase,
+                s.dv_mps,
+                s.paper_dv_mps,
+                s.dv_above_paper_percent,
+                s.tof_s / 3600.0,
+                s.converged,
+                s.feasible,
+                s.iterations,
+                s.propagations,
+                s.starts,
+                s.wall_time_s
+            );
             println!(
                 "  defects: |x| {:.2e} m, |xdot| {:.2e} m/s, attitude {:.2e}, rate {:.2e} rad/s; {}",
                 s.defects.pos, s.defects.vel, s.defects.att, s.defects.rate, s.note

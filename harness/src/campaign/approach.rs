@@ -55,6 +55,11 @@ fn fails(c: &Criterion, r: &RunResult) -> bool {
 }
 /// The closing ends and the final translation starts here (s).
 const SWITCH_S: f64 = 3600.0;
+/// What the paper reports, for `summary.json`.
+const PAPER_CRITERIA: &str = concat!(
+    "§5.1.3 / Table 2: closing 0.81 m/s, 1 h; final translation 0.16 m/s, 1 h; docking < 5 cm, < 1 cm/s, ",
+    "< 0.5 deg; |v| <= 10 cm/s in the FAS; exchanged angular momentum < 100 N m s",
+);
 /// Table 2: closing and final-translation ΔV (m/s) and TOF (s).
 const PAPER: [(&str, f64, f64); 2] = [("closing", 0.81, 3600.0), ("final translation", 0.16, 3600.0)];
 /// Guidance outputs recorded for the python replay (with every guidance input).
@@ -347,9 +352,15 @@ fn phase_rows(results: &[RunResult]) -> Vec<PhaseRow> {
 /// Why a phase's ΔV is above Table 2, from the measured executed and planned ΔV.
 fn explain(phase: &str, dv: f64, planned: f64, paper: f64, excess: f64) -> String {
     let split = if (dv - planned).abs() <= 0.1 * planned {
-        format!("the executed ΔV ({dv:.3} m/s) is within 10 % of the first plan's ({planned:.3} m/s), so the excess is in the plan itself, not in closed-loop corrections:")
+        format!(
+            "the executed ΔV ({dv:.3} m/s) is within 10 % of the first plan's ({planned:.3} m/s), so the excess is in \
+             the plan itself, not in closed-loop corrections:"
+        )
     } else {
-        format!("closed-loop corrections (replans on the navigation estimate, the one-step command delay) change the ΔV from the first plan's {planned:.3} m/s to {dv:.3} m/s; the plan itself:")
+        format!(
+            "closed-loop corrections (replans on the navigation estimate, the one-step command delay) change the ΔV \
+             from the first plan's {planned:.3} m/s to {dv:.3} m/s; the plan itself:"
+        )
     };
     let constraint = if phase == "closing" {
         "the closing must also stay outside the 200 m FAS sphere on its way from V-bar to R-bar"
@@ -378,7 +389,13 @@ pub fn approach_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ap
         results.iter().filter(|r| !r.docked).map(|r| serde_json::json!({ "run": r.run, "why": r.failures })).collect();
     let criteria: serde_json::Map<String, serde_json::Value> = CRITERIA
         .iter()
-        .map(|c| (c.0.to_string(), serde_json::json!({ "limit": c.3, "stat": stat(results.iter().map(c.2)), "runs_over": results.iter().filter(|r| fails(c, r)).count() })))
+        .map(|c| {
+            let runs_over = results.iter().filter(|r| fails(c, r)).count();
+            (
+                c.0.to_string(),
+                serde_json::json!({ "limit": c.3, "stat": stat(results.iter().map(c.2)), "runs_over": runs_over }),
+            )
+        })
         .collect();
     let phases = phase_rows(&results);
     let nav = [
@@ -408,8 +425,11 @@ pub fn approach_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ap
         "solver_solves": solves,
         "criteria": criteria,
         "phases": phases,
-        "navigation_at_switch": { "switch_s": nav[0], "e_rho_m": nav[1], "e_theta_deg": nav[2], "final_e_rho_m": nav[3], "final_e_theta_deg": nav[4] },
-        "paper": "§5.1.3 / Table 2: closing 0.81 m/s, 1 h; final translation 0.16 m/s, 1 h; docking < 5 cm, < 1 cm/s, < 0.5 deg; |v| <= 10 cm/s in the FAS; exchanged angular momentum < 100 N m s",
+        "navigation_at_switch": {
+            "switch_s": nav[0], "e_rho_m": nav[1], "e_theta_deg": nav[2],
+            "final_e_rho_m": nav[3], "final_e_theta_deg": nav[4],
+        },
+        "paper": PAPER_CRITERIA,
     });
     std::fs::write(out.join("summary.json"), serde_json::to_string_pretty(&summary)?)?;
     let mut text = format!(
@@ -438,7 +458,11 @@ pub fn approach_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ap
             text += &format!("    {e}\n");
         }
     }
-    text += &format!("  navigation when the guidance switches to it (mean t = {:.0} s): e_rho mean {:.3} m (max {:.3}), e_theta mean {:.3} deg (max {:.3}); final e_rho mean {:.4} m\n", nav[0].mean, nav[1].mean, nav[1].max, nav[2].mean, nav[2].max, nav[3].mean);
+    text += &format!(
+        "  navigation when the guidance switches to it (mean t = {:.0} s): e_rho mean {:.3} m (max {:.3}), \
+         e_theta mean {:.3} deg (max {:.3}); final e_rho mean {:.4} m\n",
+        nav[0].mean, nav[1].mean, nav[1].max, nav[2].mean, nav[2].max, nav[3].mean
+    );
     text += &format!("  CAM in {cam_runs} run(s), {solver_failures} failed solves of {solves}\n");
     for r in results.iter().filter(|r| !r.docked) {
         text += &format!("  run {} failed: {}\n", r.run, r.failures);

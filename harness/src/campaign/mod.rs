@@ -480,7 +480,10 @@ pub fn nav_command(
         "wall_time_s": wall,
         "points": summaries,
         "improvement_vs_10_markers": improvement,
-        "paper": "§5.2.6: after convergence e_rho < 0.1 m, e_theta < 0.2 deg; §5.2.8: up to 40 % better with 25-30 markers than 10",
+        "paper": concat!(
+            "§5.2.6: after convergence e_rho < 0.1 m, e_theta < 0.2 deg; ",
+            "§5.2.8: up to 40 % better with 25-30 markers than 10",
+        ),
     });
     std::fs::write(out.join("summary.json"), serde_json::to_string_pretty(&summary)?)?;
     let mut text = format!(
@@ -491,9 +494,21 @@ pub fn nav_command(
     );
     for p in &summaries {
         text += &format!(
-            "  sigma_pix {:.1} px, {} markers: mean e_rho(t>=300 s) {:.4} m (max {:.4}), mean e_theta {:.4} deg (max {:.4}); final {:.4} m / {:.4} deg; NEES inside 95 % bounds {:.1} % of steps ({:.1} % after 300 s); range {:.1} -> {:.1} m\n",
-            p.point.sigma_pix, p.point.markers, p.mean_e_rho_after_300s_m, p.max_mean_e_rho_after_300s_m, p.mean_e_theta_after_300s_deg, p.max_mean_e_theta_after_300s_deg,
-            p.final_mean_e_rho_m, p.final_mean_e_theta_deg, 100.0 * p.nees_fraction_inside, 100.0 * p.nees_fraction_inside_after_300s, p.initial_range_m, p.final_range_m
+            "  sigma_pix {:.1} px, {} markers: mean e_rho(t>=300 s) {:.4} m (max {:.4}), mean e_theta {:.4} deg \
+             (max {:.4}); final {:.4} m / {:.4} deg; NEES inside 95 % bounds {:.1} % of steps ({:.1} % after 300 s); \
+             range {:.1} -> {:.1} m\n",
+            p.point.sigma_pix,
+            p.point.markers,
+            p.mean_e_rho_after_300s_m,
+            p.max_mean_e_rho_after_300s_m,
+            p.mean_e_theta_after_300s_deg,
+            p.max_mean_e_theta_after_300s_deg,
+            p.final_mean_e_rho_m,
+            p.final_mean_e_theta_deg,
+            100.0 * p.nees_fraction_inside,
+            100.0 * p.nees_fraction_inside_after_300s,
+            p.initial_range_m,
+            p.final_range_m
         );
     }
     for o in summaries.iter().flat_map(|p| &p.overrides) {

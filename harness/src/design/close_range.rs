@@ -1,6 +1,7 @@
 //! `harness design close-range`: paper §5.1.2, Fig. 9, Table 1 — the two-impulse FER4BP transfer from HP1
 //! (100 km, centre direction, −V-bar side) to HP2 (1 km, unstable direction, side that drifts away) with a
-//! 20 h TOF, HP2 reached at aposelene; HP1 is the state of the centre plane closest to −V-bar. Reports the ΔV next to the paper's 2.78 m/s and the R-bar overshoot.
+//! 20 h TOF, HP2 reached at aposelene; HP1 is the state of the centre plane closest to −V-bar. Reports the ΔV
+//! next to the paper's 2.78 m/s and the R-bar overshoot.
 
 use super::{out_dir, write_summary, Error, Target};
 use crate::plot::{self, Line};

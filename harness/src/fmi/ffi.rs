@@ -73,7 +73,9 @@ fmi2_functions! {
         Fmi2String, Fmi2Type, Fmi2String, Fmi2String, *const Fmi2CallbackFunctions, Fmi2Boolean, Fmi2Boolean,
     ) -> C,
     free_instance: "fmi2FreeInstance": unsafe extern "C" fn(C),
-    setup_experiment: "fmi2SetupExperiment": unsafe extern "C" fn(C, Fmi2Boolean, Fmi2Real, Fmi2Real, Fmi2Boolean, Fmi2Real) -> St,
+    setup_experiment: "fmi2SetupExperiment": unsafe extern "C" fn(
+        C, Fmi2Boolean, Fmi2Real, Fmi2Real, Fmi2Boolean, Fmi2Real,
+    ) -> St,
     enter_initialization_mode: "fmi2EnterInitializationMode": unsafe extern "C" fn(C) -> St,
     exit_initialization_mode: "fmi2ExitInitializationMode": unsafe extern "C" fn(C) -> St,
     terminate: "fmi2Terminate": unsafe extern "C" fn(C) -> St,
@@ -91,7 +93,9 @@ fmi2_functions! {
     free_fmu_state: "fmi2FreeFMUstate": unsafe extern "C" fn(C, *mut Fmi2FmuState) -> St,
     serialized_fmu_state_size: "fmi2SerializedFMUstateSize": unsafe extern "C" fn(C, Fmi2FmuState, *mut usize) -> St,
     serialize_fmu_state: "fmi2SerializeFMUstate": unsafe extern "C" fn(C, Fmi2FmuState, *mut Fmi2Byte, usize) -> St,
-    deserialize_fmu_state: "fmi2DeSerializeFMUstate": unsafe extern "C" fn(C, *const Fmi2Byte, usize, *mut Fmi2FmuState) -> St,
+    deserialize_fmu_state: "fmi2DeSerializeFMUstate": unsafe extern "C" fn(
+        C, *const Fmi2Byte, usize, *mut Fmi2FmuState,
+    ) -> St,
     get_directional_derivative: "fmi2GetDirectionalDerivative": unsafe extern "C" fn(
         C, Vr, usize, Vr, usize, *const Fmi2Real, *mut Fmi2Real,
     ) -> St,

@@ -300,8 +300,12 @@ mod tests {
     <ScalarVariable name="n" valueReference="0" causality="parameter" variability="fixed" description="count">
       <Integer start="3"/><Annotations/>
     </ScalarVariable>
-    <ScalarVariable name="b" valueReference="0" causality="parameter" variability="fixed"><Boolean start="true"/></ScalarVariable>
-    <ScalarVariable name="s" valueReference="0" causality="parameter" variability="fixed"><String start=""/></ScalarVariable>
+    <ScalarVariable name="b" valueReference="0" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="s" valueReference="0" causality="parameter" variability="fixed">
+      <String start=""/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure><Outputs><Unknown index="1" dependencies=""/></Outputs></ModelStructure>
 </fmiModelDescription>"#;
