@@ -1,7 +1,9 @@
 //! Campaigns obey their system file (issue 14, item 10): an edited `sigma_pix` changes the navigation campaign's
 //! result, `--sweep` points and `--duration` are overrides recorded in `summary.json`, and a parameter the campaign
-//! sets per run may not be set in the file. Short: 2 runs of 30 s on the built FMUs (target/fmu, `cargo xtask fmus`).
+//! sets per run may not be set in the file. Short: navigation runs of 30 s and one closed-loop approach run per
+//! system file, on the built FMUs (target/fmu, `cargo xtask fmus`).
 
+use harness::campaign::approach::{self, ApproachCampaign};
 use harness::campaign::{self, NavCampaign, Point, Sweep};
 use std::path::{Path, PathBuf};
 
@@ -15,7 +17,12 @@ const CFG: NavCampaign = NavCampaign { runs: 2, seed: 3, duration: Some(30.0), r
 
 /// nav.json with `edit` applied, written into `dir`.
 fn edited(dir: &Path, edit: impl Fn(&str) -> String) -> PathBuf {
-    let text = std::fs::read_to_string(campaign::default_system_file()).unwrap();
+    edited_copy(&campaign::default_system_file(), dir, edit)
+}
+
+/// System file `file` with `edit` applied, written into `dir`.
+fn edited_copy(file: &Path, dir: &Path, edit: impl Fn(&str) -> String) -> PathBuf {
+    let text = std::fs::read_to_string(file).unwrap();
     let path = dir.join("edited.json");
     std::fs::write(&path, edit(&text)).unwrap();
     path
@@ -69,4 +76,27 @@ fn conflicts_with_the_system_file_are_errors() {
     let split = edited(tmp.path(), |t| t.replacen("\"sigma_pix\": 1.0", "\"sigma_pix\": 2.0", 1));
     let e = run(&split);
     assert!(e.contains("fmus.navigation.parameters.sigma_pix") && e.contains("camera"), "{e}");
+}
+
+#[test]
+fn approach_takes_sigma_pix_from_the_system_file() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = edited_copy(&approach::default_system_file(), tmp.path(), |t| {
+        t.replace("\"sigma_pix\": 1.0", "\"sigma_pix\": 2.5")
+    });
+    let cfg = ApproachCampaign { runs: 1, seed: 1, record: None };
+    let go = |f: &Path, name: &str| {
+        let out = tmp.path().join(name);
+        approach::approach_command(f, &fmu_dir(), &out, &cfg).unwrap();
+        let s: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+        (std::fs::read_to_string(out.join("runs.csv")).unwrap(), s)
+    };
+    let ((a, sa), (b, sb)) = (go(&approach::default_system_file(), "default"), go(&file, "edited"));
+    assert_ne!(a, b, "sigma_pix 2.5 in approach.json gave the default runs.csv");
+    for fmu in ["camera", "navigation"] {
+        let key = format!("{fmu}.sigma_pix");
+        assert_eq!((&sa["vision_parameters"][&key], &sb["vision_parameters"][&key]), (&1.0.into(), &2.5.into()));
+    }
+    assert_eq!(sb["system_file"], file.display().to_string());
 }

@@ -147,7 +147,7 @@ impl Setting {
                     file: plan.origin.clone(),
                     key: format!("fmus.navigation.parameters.{name}"),
                     reason: format!(
-                        "{} differs from the camera's {}: a campaign point has one",
+                        "{} differs from the camera's {}: a navigation campaign point has one value for both",
                         json_of(&b),
                         json_of(&a)
                     ),

@@ -72,12 +72,14 @@ impl std::error::Error for MasterError {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FmuSpec {
+    /// The `.fmu` file: absolute, relative to the system file's folder, or a bare name in `--fmu-dir`.
     pub path: String,
     /// System time (s) at which the FMU is initialised (default 0). Its own time then starts at 0 (local time =
     /// t − start); before it, it is not stepped and its outputs are not read (their destinations keep their
     /// values).
     #[serde(default)]
     pub start: f64,
+    /// Parameter settings by variable name (an array sets `name[1]`, `name[2]`, …).
     #[serde(default)]
     pub parameters: BTreeMap<String, serde_json::Value>,
 }
@@ -85,7 +87,9 @@ pub struct FmuSpec {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ConnectionSpec {
+    /// Source `<fmu>.<output>` (or an array name, or a pattern with one `*`).
     pub from: String,
+    /// Destination `<fmu>.<input>`.
     pub to: String,
 }
 
@@ -93,10 +97,15 @@ pub struct ConnectionSpec {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SystemSpec {
+    /// Communication step, s.
     pub step: f64,
+    /// Stop time, s.
     pub stop: f64,
+    /// The FMUs by name.
     pub fmus: BTreeMap<String, FmuSpec>,
+    /// The Gauss-Seidel order: every FMU once.
     pub order: Vec<String>,
+    /// Output → input connections.
     pub connections: Vec<ConnectionSpec>,
 }
 
@@ -206,11 +215,16 @@ struct Link {
 /// The loaded FMUs of a system (shareable between threads and runs) and its resolved connections.
 #[derive(Clone)]
 pub struct Plan {
+    /// The system file as read (with the stop time a campaign may replace).
     pub spec: SystemSpec,
+    /// The system file's name in errors.
     pub origin: String,
+    /// FMU names in Gauss-Seidel order.
     pub names: Vec<String>,
+    /// The loaded FMUs, in the same order.
     pub fmus: Vec<Fmu>,
-    /// Parameters per FMU, resolved to value references.
+    /// Parameters per FMU (the system file's, with the overrides of [`Plan::set_parameter`]), resolved to value
+    /// references.
     params: Vec<Vec<(String, u32, Value)>>,
     /// Per destination FMU: its incoming links.
     links: Vec<Vec<Link>>,
@@ -218,8 +232,11 @@ pub struct Plan {
 
 /// One member of a running system.
 pub struct Member {
+    /// The FMU's name in the system file.
     pub name: String,
+    /// The loaded FMU.
     pub fmu: Fmu,
+    /// Its instance in this system.
     pub inst: Instance,
 }
 
@@ -335,7 +352,7 @@ impl Plan {
         Ok(Plan { spec, origin: origin.to_string(), names, fmus, params, links })
     }
 
-    /// The system file's parameter settings of FMU `i` (arrays expanded).
+    /// The parameter settings of FMU `i`: the system file's (arrays expanded) with any [`Plan::set_parameter`].
     pub fn parameters(&self, i: usize) -> Vec<(String, Value)> {
         self.params[i].iter().map(|(n, _, v)| (n.clone(), v.clone())).collect()
     }
@@ -424,8 +441,11 @@ pub type Hook<'p> = dyn FnMut(usize, &mut [Member]) -> Result<Vec<(String, Value
 
 /// A running system: one instance per FMU.
 pub struct System<'p> {
+    /// The loaded system.
     pub plan: &'p Plan,
+    /// One instance per FMU, in order.
     pub members: Vec<Member>,
+    /// System time, s.
     pub t: f64,
     /// Per FMU: the parameters set at its initialisation (system file and hook), empty until it is started.
     pub parameters: Vec<Vec<(String, Value)>>,
