@@ -27,7 +27,8 @@ pub enum Campaign {
         /// Simulated time, s (default: the system file's stop time, 3800 s = 200 m → 10 m at 5 cm/s).
         #[arg(long)]
         duration: Option<f64>,
-        /// System file (JSON).
+        /// System file (JSON): every FMU parameter is its own (or the FMU's default); --sweep points and
+        /// --duration replace the file's value, printed and recorded in summary.json.
         #[arg(long, default_value_os_t = default_system_file())]
         system: PathBuf,
         /// Also write run 0's navigation inputs/outputs (navigation_io.csv) and parameters into this folder.
@@ -50,7 +51,7 @@ pub enum Campaign {
         /// Worker threads (default: all cores). Results do not depend on it.
         #[arg(long)]
         threads: Option<usize>,
-        /// System file (JSON).
+        /// System file (JSON): every FMU parameter is its own (or the FMU's default).
         #[arg(long, default_value_os_t = approach::default_system_file())]
         system: PathBuf,
         /// Also write run 0's guidance inputs/outputs (guidance_io.csv) and parameters into this folder.
