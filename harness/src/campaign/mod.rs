@@ -511,8 +511,12 @@ pub fn nav_command(
             p.final_range_m
         );
     }
+    let mut printed: Vec<&Override> = Vec::new();
     for o in summaries.iter().flat_map(|p| &p.overrides) {
-        text += &format!("  override: {o}\n");
+        if !printed.contains(&o) {
+            text += &format!("  override: {o}\n");
+            printed.push(o);
+        }
     }
     text += &format!("  wrote {}/{{summary.json, mean_errors.csv, *.png}}", out.display());
     Ok(text)
