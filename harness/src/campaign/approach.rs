@@ -22,8 +22,9 @@
 //! and velocity |ẋ + ω_C × A_C p_C − ω_T × A_T p_T| (MCI, A = rotation of q_IB), attitude = rotation angle of δq.
 
 use super::data::ApproachSeries;
-use super::Recorder;
-use super::{bundled_system_file, figures, load, progress_bar, reals, start_run, target_attitude, vision_parameters};
+use super::{
+    bundled_system_file, figures, load, progress_bar, reals, start_run, target_attitude, vision_parameters, Recorder,
+};
 use crate::master::Plan;
 use indicatif::ParallelProgressIterator;
 use nalgebra::Vector3;
