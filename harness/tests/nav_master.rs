@@ -14,7 +14,7 @@ fn fmu_dir() -> PathBuf {
 #[test]
 fn campaign_is_bit_identical_on_one_and_two_threads() {
     let cfg = NavCampaign { runs: 3, seed: 7, duration: Some(40.0), record: None };
-    let points = [Point { sigma_pix: 1.0, markers: 25 }];
+    let points = [Point::default()];
     let go = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
         pool.install(|| campaign::run(&campaign::default_system_file(), &fmu_dir(), &cfg, &points).unwrap())
@@ -32,7 +32,9 @@ fn campaign_is_bit_identical_on_one_and_two_threads() {
 fn bad_connections_are_reported_with_file_key_and_reason() {
     let text = std::fs::read_to_string(campaign::default_system_file()).unwrap();
     let plan = |t: &str| {
-        Plan::new(SystemSpec::parse(t, "nav.json").unwrap(), "nav.json", &fmu_dir(), &fmu_dir()).err().map(|e| e.0)
+        Plan::new(SystemSpec::parse(t, "nav.json").unwrap(), "nav.json", &fmu_dir(), &fmu_dir())
+            .err()
+            .map(|e| e.to_string())
     };
     let e = plan(&text.replace("\"camera.rel.x\"", "\"camera.rel.y\"")).expect("an error");
     assert!(e.contains("nav.json") && e.contains("connections[0]") && e.contains("rel.y"), "{e}");

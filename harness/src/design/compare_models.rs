@@ -8,8 +8,8 @@
 //! convention). Reported: (a) the difference of the relative trajectories x_model − x_FER4BP and (b) the
 //! divergence of the absolute target trajectories r_T,model − r_T,FER4BP, both max over the hour.
 
-use super::figs::{self, Line};
 use super::{out_dir, write_summary, Error, Target};
+use crate::plot::{self, Line};
 use crate::results::CsvWriter;
 use cislunar::frames::synodic_axes;
 use cislunar::plant::{self, idx, Control, Model, Plant, State, Switches};
@@ -73,8 +73,7 @@ pub fn run(transition: &Config, runs: &Path, name: &str) -> Result<Vec<Case>, Er
         )?;
         let (mut rel, mut abs) = ([0.0_f64; 2], [0.0_f64; 2]);
         let (mut rel_lines, mut abs_lines) = (vec![Vec::new(), Vec::new()], vec![Vec::new(), Vec::new()]);
-        for k in 0..=steps {
-            let f = &runs_[2][k];
+        for (k, f) in runs_[2].iter().enumerate().take(steps + 1) {
             let mut row = vec![k as f64 * dt];
             let mut ab = Vec::new();
             for m in 0..2 {
@@ -120,7 +119,7 @@ pub fn run(transition: &Config, runs: &Path, name: &str) -> Result<Vec<Case>, Er
             false,
         ));
     }
-    figs::panels(
+    plot::panels(
         &dir.join("compare_models.png"),
         "Model comparison, chaser 1 km along synodic x, 1 h (paper Fig. 3)",
         &p,
