@@ -11,13 +11,15 @@
 #![allow(clippy::missing_safety_doc)] // shared contract stated above
 
 use std::any::Any;
-use std::ffi::{c_char, CStr};
+use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::ffi::*;
 use crate::instance::{Instance, INSTANCE_MAGIC};
 use crate::logger::Logger;
 use crate::state::{self, StateBox, STATE_MAGIC};
+use crate::values::Scalar;
+use crate::variables::ValueRef;
 use crate::FmuModel;
 
 const ERROR: Fmi2Status = Status::Error as Fmi2Status;
@@ -232,13 +234,148 @@ pub unsafe fn reset<M: FmuModel>(c: Fmi2Component) -> Fmi2Status {
 
 // ---------------------------------------------------------------- get / set
 
-macro_rules! arrays {
-    ($inst:ident, $f:literal, $vr:ident, $nvr:ident, $val:ident, $slice:ident) => {{
-        match (slice($vr, $nvr), $slice($val, $nvr)) {
-            (Ok(a), Ok(b)) => (a, b),
-            _ => return $inst.fail($f, "vr or value array is NULL with nvr > 0"),
+/// Why a value from the master is refused before any state or table check (only strings can be).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum CValueError {
+    Null,
+    NotUtf8,
+}
+
+impl std::fmt::Display for CValueError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            CValueError::Null => "is NULL",
+            CValueError::NotUtf8 => "is not valid UTF-8",
+        })
+    }
+}
+
+/// The C side of one base type, for the one generic Get/Set path below (the Rust counterpart of the Reference
+/// FMUs' GET_VARIABLES/SET_VARIABLES macros; FMI 2.0 spec §2.1.7): the C element, the function names, and the
+/// conversions.
+trait CValue: Scalar {
+    /// Element of the C value array.
+    type C: Copy;
+    /// `fmi2Get<Type>`.
+    const GET: &'static str;
+    /// `fmi2Set<Type>`.
+    const SET: &'static str;
+    /// Write the values of a successful Get into the master's array. `buf` backs the `fmi2GetString` pointers.
+    fn write_out<'a>(vals: impl Iterator<Item = &'a Self>, buf: &mut Vec<CString>, out: &mut [Self::C]);
+    /// The model-side value of a master's C value.
+    unsafe fn from_c(c: Self::C) -> Result<Self, CValueError>;
+}
+
+macro_rules! same_repr {
+    ($t:ty, $get:literal, $set:literal) => {
+        impl CValue for $t {
+            type C = $t;
+            const GET: &'static str = $get;
+            const SET: &'static str = $set;
+            fn write_out<'a>(vals: impl Iterator<Item = &'a Self>, _: &mut Vec<CString>, out: &mut [$t]) {
+                for (o, x) in out.iter_mut().zip(vals) {
+                    *o = *x;
+                }
+            }
+            unsafe fn from_c(c: $t) -> Result<Self, CValueError> {
+                Ok(c)
+            }
         }
-    }};
+    };
+}
+
+same_repr!(f64, "fmi2GetReal", "fmi2SetReal");
+same_repr!(i32, "fmi2GetInteger", "fmi2SetInteger");
+
+impl CValue for bool {
+    type C = Fmi2Boolean;
+    const GET: &'static str = "fmi2GetBoolean";
+    const SET: &'static str = "fmi2SetBoolean";
+    fn write_out<'a>(vals: impl Iterator<Item = &'a Self>, _: &mut Vec<CString>, out: &mut [Fmi2Boolean]) {
+        for (o, &b) in out.iter_mut().zip(vals) {
+            *o = if b { FMI2_TRUE } else { FMI2_FALSE };
+        }
+    }
+    unsafe fn from_c(c: Fmi2Boolean) -> Result<Self, CValueError> {
+        Ok(c != 0)
+    }
+}
+
+impl CValue for String {
+    type C = Fmi2String;
+    const GET: &'static str = "fmi2GetString";
+    const SET: &'static str = "fmi2SetString";
+    fn write_out<'a>(vals: impl Iterator<Item = &'a Self>, buf: &mut Vec<CString>, out: &mut [Fmi2String]) {
+        buf.clear();
+        for t in vals {
+            buf.push(CString::new(t.replace('\0', " ")).expect("NULs replaced"));
+        }
+        for (o, t) in out.iter_mut().zip(buf.iter()) {
+            *o = t.as_ptr();
+        }
+    }
+    unsafe fn from_c(p: Fmi2String) -> Result<Self, CValueError> {
+        match unsafe { cstr(p) }.map(|s| s.to_str()) {
+            Some(Ok(s)) => Ok(s.to_owned()),
+            Some(Err(_)) => Err(CValueError::NotUtf8),
+            None => Err(CValueError::Null),
+        }
+    }
+}
+
+const NULL_ARRAY: &str = "vr or value array is NULL with nvr > 0";
+
+/// `fmi2Get<Type>` for every type: state and vr checks in [`Instance::get`], then [`CValue::write_out`].
+unsafe fn get<M: FmuModel, T: CValue>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut T::C,
+) -> Fmi2Status {
+    unsafe {
+        with::<M>(c, T::GET, |inst| {
+            if nvr == 0 {
+                return Status::Ok;
+            }
+            let (Ok(vrs), Ok(out)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
+                return inst.fail(T::GET, NULL_ARRAY);
+            };
+            match inst.get::<T>(T::GET, vrs) {
+                Ok((s, values, buf)) => {
+                    T::write_out(vrs.iter().map(|&r| values.scalar::<T>(ValueRef(r))), buf, out);
+                    s
+                }
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+/// `fmi2Set<Type>` for every type: [`CValue::from_c`] of every value first, then [`Instance::set`].
+unsafe fn set<M: FmuModel, T: CValue>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const T::C,
+) -> Fmi2Status {
+    unsafe {
+        with::<M>(c, T::SET, |inst| {
+            if nvr == 0 {
+                return Status::Ok;
+            }
+            let (Ok(vrs), Ok(vals)) = (slice(vr, nvr), slice(value, nvr)) else {
+                return inst.fail(T::SET, NULL_ARRAY);
+            };
+            let mut xs = Vec::with_capacity(nvr);
+            for (&r, &p) in vrs.iter().zip(vals) {
+                match T::from_c(p) {
+                    Ok(x) => xs.push(x),
+                    Err(e) => return inst.fail(T::SET, &format!("value for vr {r} {e}")),
+                }
+            }
+            inst.set(T::SET, vrs, &xs)
+        })
+    }
 }
 
 pub unsafe fn get_real<M: FmuModel>(
@@ -247,15 +384,7 @@ pub unsafe fn get_real<M: FmuModel>(
     nvr: usize,
     value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    unsafe {
-        with::<M>(c, "fmi2GetReal", |inst| {
-            if nvr == 0 {
-                return Status::Ok;
-            }
-            let (vrs, out) = arrays!(inst, "fmi2GetReal", vr, nvr, value, slice_mut);
-            inst.get_real(vrs, out)
-        })
-    }
+    unsafe { get::<M, f64>(c, vr, nvr, value) }
 }
 
 pub unsafe fn get_integer<M: FmuModel>(
@@ -264,15 +393,7 @@ pub unsafe fn get_integer<M: FmuModel>(
     nvr: usize,
     value: *mut Fmi2Integer,
 ) -> Fmi2Status {
-    unsafe {
-        with::<M>(c, "fmi2GetInteger", |inst| {
-            if nvr == 0 {
-                return Status::Ok;
-            }
-            let (vrs, out) = arrays!(inst, "fmi2GetInteger", vr, nvr, value, slice_mut);
-            inst.get_integer(vrs, out)
-        })
-    }
+    unsafe { get::<M, i32>(c, vr, nvr, value) }
 }
 
 pub unsafe fn get_boolean<M: FmuModel>(
@@ -281,22 +402,7 @@ pub unsafe fn get_boolean<M: FmuModel>(
     nvr: usize,
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
-    unsafe {
-        with::<M>(c, "fmi2GetBoolean", |inst| {
-            if nvr == 0 {
-                return Status::Ok;
-            }
-            let (vrs, out) = arrays!(inst, "fmi2GetBoolean", vr, nvr, value, slice_mut);
-            let mut tmp = vec![false; nvr];
-            let s = inst.get_boolean(vrs, &mut tmp);
-            if s <= Status::Warning {
-                for (o, b) in out.iter_mut().zip(tmp) {
-                    *o = if b { FMI2_TRUE } else { FMI2_FALSE };
-                }
-            }
-            s
-        })
-    }
+    unsafe { get::<M, bool>(c, vr, nvr, value) }
 }
 
 /// The returned pointers stay valid until the next `fmi2GetString` on this instance (or its free/reset).
@@ -306,40 +412,17 @@ pub unsafe fn get_string<M: FmuModel>(
     nvr: usize,
     value: *mut Fmi2String,
 ) -> Fmi2Status {
-    unsafe {
-        with::<M>(c, "fmi2GetString", |inst| {
-            if nvr == 0 {
-                return Status::Ok;
-            }
-            let (vrs, out) = arrays!(inst, "fmi2GetString", vr, nvr, value, slice_mut);
-            match inst.get_string(vrs) {
-                Ok((s, strs)) => {
-                    for (o, t) in out.iter_mut().zip(strs) {
-                        *o = t.as_ptr();
-                    }
-                    s
-                }
-                Err(s) => s,
-            }
-        })
-    }
+    unsafe { get::<M, String>(c, vr, nvr, value) }
 }
 
+/// Non-finite values are refused (nothing stored).
 pub unsafe fn set_real<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
     value: *const Fmi2Real,
 ) -> Fmi2Status {
-    unsafe {
-        with::<M>(c, "fmi2SetReal", |inst| {
-            if nvr == 0 {
-                return Status::Ok;
-            }
-            let (vrs, vals) = arrays!(inst, "fmi2SetReal", vr, nvr, value, slice);
-            inst.set_real(vrs, vals)
-        })
-    }
+    unsafe { set::<M, f64>(c, vr, nvr, value) }
 }
 
 pub unsafe fn set_integer<M: FmuModel>(
@@ -348,15 +431,7 @@ pub unsafe fn set_integer<M: FmuModel>(
     nvr: usize,
     value: *const Fmi2Integer,
 ) -> Fmi2Status {
-    unsafe {
-        with::<M>(c, "fmi2SetInteger", |inst| {
-            if nvr == 0 {
-                return Status::Ok;
-            }
-            let (vrs, vals) = arrays!(inst, "fmi2SetInteger", vr, nvr, value, slice);
-            inst.set_integer(vrs, vals)
-        })
-    }
+    unsafe { set::<M, i32>(c, vr, nvr, value) }
 }
 
 pub unsafe fn set_boolean<M: FmuModel>(
@@ -365,16 +440,7 @@ pub unsafe fn set_boolean<M: FmuModel>(
     nvr: usize,
     value: *const Fmi2Boolean,
 ) -> Fmi2Status {
-    unsafe {
-        with::<M>(c, "fmi2SetBoolean", |inst| {
-            if nvr == 0 {
-                return Status::Ok;
-            }
-            let (vrs, vals) = arrays!(inst, "fmi2SetBoolean", vr, nvr, value, slice);
-            let b: Vec<bool> = vals.iter().map(|&x| x != 0).collect();
-            inst.set_boolean(vrs, &b)
-        })
-    }
+    unsafe { set::<M, bool>(c, vr, nvr, value) }
 }
 
 /// Strings are copied in; NULL or non-UTF-8 strings are rejected.
@@ -384,23 +450,7 @@ pub unsafe fn set_string<M: FmuModel>(
     nvr: usize,
     value: *const Fmi2String,
 ) -> Fmi2Status {
-    unsafe {
-        with::<M>(c, "fmi2SetString", |inst| {
-            if nvr == 0 {
-                return Status::Ok;
-            }
-            let (vrs, vals) = arrays!(inst, "fmi2SetString", vr, nvr, value, slice);
-            let mut strs = Vec::with_capacity(nvr);
-            for (&r, &p) in vrs.iter().zip(vals) {
-                match cstr(p).map(|s| s.to_str()) {
-                    Some(Ok(s)) => strs.push(s),
-                    Some(Err(_)) => return inst.fail("fmi2SetString", &format!("value for vr {r} is not valid UTF-8")),
-                    None => return inst.fail("fmi2SetString", &format!("value for vr {r} is NULL")),
-                }
-            }
-            inst.set_string(vrs, &strs)
-        })
-    }
+    unsafe { set::<M, String>(c, vr, nvr, value) }
 }
 
 // ---------------------------------------------------------------- FMU state

@@ -28,8 +28,8 @@ use serde::{Deserialize, Serialize};
 use crate::context::Context;
 use crate::ffi::{self, Fmi2CallbackFunctions, Status};
 use crate::logger::Logger;
-use crate::values::Values;
-use crate::variables::{check_table, Causality, Initial, VarType, Variability, Variable};
+use crate::values::{Scalar, Values};
+use crate::variables::{check_table, Causality, Initial, ValueRef, VarType, Variability, Variable};
 use crate::{guid, FmuError, FmuModel};
 
 /// Relative tolerance for comparing communication points (`tc` vs current time, step end vs stopTime).
@@ -102,7 +102,7 @@ pub struct Instance<M: FmuModel> {
     last_step: Status,
     values: Values,
     model: M,
-    time_vr: Option<usize>,
+    time_vr: Option<ValueRef>,
     /// Backing store of the pointers returned by the last `fmi2GetString`.
     pub(crate) str_buf: Vec<CString>,
 }
@@ -125,7 +125,7 @@ impl<M: FmuModel> Instance<M> {
         let vars = M::variables();
         check_table(&vars).map_err(|e| format!("invalid variable table of {}:\n{e}", M::MODEL_IDENTIFIER))?;
         let guid = guid::guid_of(M::MODEL_IDENTIFIER, M::MODEL_NAME, M::DEFAULT_EXPERIMENT, &vars);
-        let time_vr = vars.iter().position(|v| v.causality == Causality::Independent);
+        let time_vr = vars.iter().position(|v| v.causality == Causality::Independent).map(|i| ValueRef(i as u32));
         let values = Values::from_table(&vars);
         let model = M::new(resources.clone());
         let mut inst = Instance {
@@ -187,7 +187,7 @@ impl<M: FmuModel> Instance<M> {
 
     fn sync_time(&mut self) {
         if let Some(vr) = self.time_vr {
-            self.values.set_real(vr, self.time);
+            *self.values.scalar_mut::<f64>(vr) = self.time;
         }
     }
 
@@ -405,97 +405,32 @@ impl<M: FmuModel> Instance<M> {
         Status::Ok
     }
 
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        match self.prepare_get("fmi2GetReal", vrs, VarType::Real) {
-            Ok(s) => {
-                for (o, &vr) in out.iter_mut().zip(vrs) {
-                    *o = self.values.real(vr as usize);
-                }
-                s
-            }
-            Err(s) => s,
-        }
+    /// A Get* request for variables of type `T` (`func` names the C function in log lines): validates the state
+    /// and every vr, in Initialization Mode recomputes outputs first if values changed, and returns the status
+    /// with the values to read and the string buffer that backs `fmi2GetString` pointers. Err: nothing to read.
+    pub(crate) fn get<T: Scalar>(
+        &mut self,
+        func: &str,
+        vrs: &[u32],
+    ) -> Result<(Status, &Values, &mut Vec<CString>), Status> {
+        let s = self.prepare_get(func, vrs, T::TYPE)?;
+        Ok((s, &self.values, &mut self.str_buf))
     }
 
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        match self.prepare_get("fmi2GetInteger", vrs, VarType::Integer) {
-            Ok(s) => {
-                for (o, &vr) in out.iter_mut().zip(vrs) {
-                    *o = self.values.integer(vr as usize);
-                }
-                s
-            }
-            Err(s) => s,
-        }
-    }
-
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
-        match self.prepare_get("fmi2GetBoolean", vrs, VarType::Boolean) {
-            Ok(s) => {
-                for (o, &vr) in out.iter_mut().zip(vrs) {
-                    *o = self.values.boolean(vr as usize);
-                }
-                s
-            }
-            Err(s) => s,
-        }
-    }
-
-    /// Fills the per-instance string buffer (valid until the next `fmi2GetString`) and returns the strings.
-    pub fn get_string(&mut self, vrs: &[u32]) -> Result<(Status, &[CString]), Status> {
-        let s = self.prepare_get("fmi2GetString", vrs, VarType::String)?;
-        self.str_buf.clear();
-        for &vr in vrs {
-            let t = self.values.string(vr as usize);
-            self.str_buf.push(CString::new(t.replace('\0', " ")).expect("NULs replaced"));
-        }
-        Ok((s, &self.str_buf))
-    }
-
-    pub fn set_real(&mut self, vrs: &[u32], vals: &[f64]) -> Status {
-        const F: &str = "fmi2SetReal";
-        if let Err(s) = self.prepare_set(F, vrs, VarType::Real) {
+    /// A Set* request for variables of type `T`: all-or-nothing, nothing is stored if the state, a vr, or a
+    /// value ([`Scalar::refusal`]: a non-finite Real) is rejected.
+    pub(crate) fn set<T: Scalar>(&mut self, func: &str, vrs: &[u32], vals: &[T]) -> Status {
+        if let Err(s) = self.prepare_set(func, vrs, T::TYPE) {
             return s;
         }
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            if !x.is_finite() {
+        for (&vr, x) in vrs.iter().zip(vals) {
+            if let Some(why) = x.refusal() {
                 let n = &self.vars[vr as usize].name;
-                return self
-                    .fail(F, &format!("value {x} for variable \"{n}\" (vr {vr}) is not finite; nothing stored"));
+                return self.fail(func, &format!("value {x} for variable \"{n}\" (vr {vr}) {why}; nothing stored"));
             }
         }
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            self.values.set_real(vr as usize, x);
-        }
-        self.after_set()
-    }
-
-    pub fn set_integer(&mut self, vrs: &[u32], vals: &[i32]) -> Status {
-        if let Err(s) = self.prepare_set("fmi2SetInteger", vrs, VarType::Integer) {
-            return s;
-        }
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            self.values.set_integer(vr as usize, x);
-        }
-        self.after_set()
-    }
-
-    pub fn set_boolean(&mut self, vrs: &[u32], vals: &[bool]) -> Status {
-        if let Err(s) = self.prepare_set("fmi2SetBoolean", vrs, VarType::Boolean) {
-            return s;
-        }
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            self.values.set_boolean(vr as usize, x);
-        }
-        self.after_set()
-    }
-
-    pub fn set_string(&mut self, vrs: &[u32], vals: &[&str]) -> Status {
-        if let Err(s) = self.prepare_set("fmi2SetString", vrs, VarType::String) {
-            return s;
-        }
-        for (&vr, &x) in vrs.iter().zip(vals) {
-            self.values.set_string(vr as usize, x);
+        for (&vr, x) in vrs.iter().zip(vals) {
+            x.clone_into(self.values.scalar_mut::<T>(ValueRef(vr)));
         }
         self.after_set()
     }

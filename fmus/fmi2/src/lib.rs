@@ -2,8 +2,9 @@
 //! It knows no physics.
 //!
 //! How a model crate uses it:
-//! 1. Declare the variable table with [`TableBuilder`] in `FmuModel::variables()`; keep the returned value
-//!    references (vr = index in the table) in constants or a struct.
+//! 1. Declare the variable table with [`TableBuilder`]; keep the returned typed handles ([`Real`], [`Int`],
+//!    [`Bool`], [`Str`], arrays `[Real; N]`) in a layout struct, built once per model type together with the
+//!    table (e.g. in a `std::sync::OnceLock`), and return the table from `FmuModel::variables()`.
 //! 2. Implement `new` (fresh model), `initialize` (validate parameters, write initial outputs) and `do_step`
 //!    (read inputs from [`Values`], advance `t → t+h`, write outputs); return [`FmuError::Discard`] for a step the
 //!    model refuses (the layer rolls back) and [`FmuError::Error`] for a fatal problem, naming the variable.
@@ -19,6 +20,7 @@ pub mod export;
 pub mod ffi;
 pub mod guid;
 pub mod instance;
+pub mod interface;
 pub mod logger;
 mod macros;
 pub mod state;
@@ -32,8 +34,12 @@ pub mod xml;
 pub use context::{Context, LogKind};
 pub use guid::guid;
 pub use instance::{Instance, Mode, Snapshot};
-pub use values::{Value, Values};
-pub use variables::{check_table, Causality, Initial, Start, TableBuilder, VarType, Variability, Variable};
+pub use interface::interface_table;
+pub use values::{Scalar, Value, Values};
+pub use variables::{
+    check_table, Bool, Causality, Handle, Initial, Int, Real, Start, Str, TableBuilder, ValueRef, VarType, Variability,
+    Variable,
+};
 pub use xml::model_description;
 
 /// A model failure; the message names the variable and the reason.

@@ -4,6 +4,9 @@
 
 use std::path::Path;
 
+use crate::values::Scalar;
+use crate::variables::ValueRef;
+
 /// Compares `rows` (first column: time) with the CSV at `path`, column by column within `tol(column, value)`;
 /// with the environment variable `CISLUNAR_UPDATE_REFERENCE` set, first rewrites the file from `rows`
 /// (round-trip float formatting). Panics with the time, the column and both values on a mismatch.
@@ -42,6 +45,19 @@ pub fn check_model_description<M: crate::FmuModel>(path: &Path) {
     );
 }
 
+/// Fails unless the interface table in the readme at `path` (between the [`crate::interface`] markers) equals
+/// the one generated for `M`.
+pub fn check_interface_table<M: crate::FmuModel>(path: &Path) {
+    let readme = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let fresh = crate::interface::splice(&readme, &crate::interface_table::<M>())
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert!(
+        fresh == readme,
+        "the interface table in {} is stale: run `cargo xtask fmus` and commit it",
+        path.display()
+    );
+}
+
 /// A model driven through its variable table by name, in process (no FFI), for model tests.
 #[derive(Clone)]
 pub struct Sim<M: crate::FmuModel> {
@@ -59,12 +75,20 @@ impl<M: crate::FmuModel> Default for Sim<M> {
 
 impl<M: crate::FmuModel> Sim<M> {
     /// Value reference of `name` (panics if there is none).
-    pub fn vr(&self, name: &str) -> usize {
-        self.vars.iter().position(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
+    pub fn vr(&self, name: &str) -> ValueRef {
+        let i = self.vars.iter().position(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"));
+        ValueRef(i as u32)
     }
+    fn slot<T: Scalar>(&mut self, name: &str) -> &mut T {
+        let vr = self.vr(name);
+        self.v.scalar_mut(vr)
+    }
+    fn value<T: Scalar>(&self, name: &str) -> &T {
+        self.v.scalar(self.vr(name))
+    }
+    /// Sets Real `name`.
     pub fn set(&mut self, name: &str, x: f64) -> &mut Self {
-        let i = self.vr(name);
-        self.v.set_real(i, x);
+        *self.slot(name) = x;
         self
     }
     /// Sets `name[1..]` from `x`.
@@ -74,26 +98,38 @@ impl<M: crate::FmuModel> Sim<M> {
         }
         self
     }
+    /// Sets Integer `name`.
     pub fn set_int(&mut self, name: &str, x: i32) -> &mut Self {
-        let i = self.vr(name);
-        self.v.set_integer(i, x);
+        *self.slot(name) = x;
         self
     }
+    /// Sets Boolean `name`.
+    pub fn set_bool(&mut self, name: &str, x: bool) -> &mut Self {
+        *self.slot(name) = x;
+        self
+    }
+    /// Sets String `name`.
     pub fn set_str(&mut self, name: &str, x: &str) -> &mut Self {
-        let i = self.vr(name);
-        self.v.set_string(i, x);
+        *self.slot(name) = x.to_string();
         self
     }
+    /// Real `name`.
     pub fn get(&self, name: &str) -> f64 {
-        self.v.real(self.vr(name))
+        *self.value(name)
     }
     /// `name[1..=N]`.
     pub fn get_vec<const N: usize>(&self, name: &str) -> [f64; N] {
         std::array::from_fn(|k| self.get(&format!("{name}[{}]", k + 1)))
     }
+    /// Integer `name`.
     pub fn int(&self, name: &str) -> i32 {
-        self.v.integer(self.vr(name))
+        *self.value(name)
     }
+    /// Boolean `name`.
+    pub fn bool(&self, name: &str) -> bool {
+        *self.value(name)
+    }
+    /// `initialize` with a detached context.
     pub fn init(&mut self) -> Result<(), crate::FmuError> {
         self.m.initialize(&mut self.v, &mut crate::Context::new(None))
     }
@@ -104,5 +140,15 @@ impl<M: crate::FmuModel> Sim<M> {
             self.t += h;
         }
         r
+    }
+    /// The `FmuError::Error` message of `initialize` after `f` changed a fresh model's values (panics if
+    /// initialisation does not fail that way).
+    pub fn init_error(f: impl FnOnce(&mut Self)) -> String {
+        let mut s = Self::default();
+        f(&mut s);
+        match s.init() {
+            Err(crate::FmuError::Error(m)) => m,
+            other => panic!("expected an error, got {other:?}"),
+        }
     }
 }

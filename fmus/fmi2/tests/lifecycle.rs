@@ -8,7 +8,7 @@ use std::ffi::CString;
 use common::*;
 use fmi2::export as e;
 use fmi2::ffi::*;
-use fmi2::Mode;
+use fmi2::{Mode, ValueRef};
 
 #[test]
 fn full_run_with_fmpy_jittered_steps_matches_the_analytic_solution() {
@@ -101,9 +101,9 @@ fn settability_follows_the_state() {
 fn set_rejects_bad_vr_wrong_type_and_non_finite_values_and_stores_nothing() {
     let f = Fmu::new("toy");
     let v = vr();
-    assert_eq!(f.set_reals(&[9999], &[1.0]), ERROR);
+    assert_eq!(f.set_reals(&[9999u32], &[1.0]), ERROR);
     assert!(f.logs.text().contains("9999"), "{}", f.logs.text());
-    assert_eq!(f.set_reals(&[v.fail_mode], &[1.0]), ERROR);
+    assert_eq!(f.set_reals(&[v.fail_mode.vr()], &[1.0]), ERROR);
     assert!(f.logs.text().contains("\"failMode\"") && f.logs.text().contains("Integer"), "{}", f.logs.text());
     assert_eq!(f.set_int(v.k, 1), ERROR);
     assert_eq!(f.set_bool(v.u, true), ERROR);
@@ -116,11 +116,11 @@ fn set_rejects_bad_vr_wrong_type_and_non_finite_values_and_stores_nothing() {
     }
     // all-or-nothing: the good first element is not stored either
     assert_eq!(f.set_reals(&[v.k, v.u], &[7.0, f64::NAN]), ERROR);
-    assert_eq!(f.set_reals(&[v.k, 9999], &[7.0, 1.0]), ERROR);
+    assert_eq!(f.set_reals(&[v.k.vr(), ValueRef(9999)], &[7.0, 1.0]), ERROR);
     assert_eq!(f.enter(), OK);
     assert_eq!(f.real(v.k), 1.0);
     assert_eq!(f.real(v.u), 0.0);
-    let (s, _) = f.get_reals(&[v.x, 4242]);
+    let (s, _) = f.get_reals(&[v.x.vr(), ValueRef(4242)]);
     assert_eq!(s, ERROR);
     assert!(f.logs.text().contains("4242"));
     assert_eq!(f.get_int(v.k).0, ERROR);
@@ -132,8 +132,8 @@ fn set_rejects_bad_vr_wrong_type_and_non_finite_values_and_stores_nothing() {
 fn nvr_zero_is_ok_and_null_arrays_are_errors() {
     use std::ptr::{null, null_mut};
     let f = Fmu::new("toy");
-    let label = vr().label as u32;
-    let u = [vr().u as u32];
+    let label = vr().label.raw();
+    let u = [vr().u.raw()];
     unsafe {
         assert_eq!(e::get_real::<Toy>(f.c, null(), 0, null_mut()), OK);
         assert_eq!(e::get_integer::<Toy>(f.c, null(), 0, null_mut()), OK);
@@ -185,7 +185,7 @@ fn strings_are_copied_in_and_returned_from_a_per_instance_buffer() {
     assert_eq!(f.enter(), OK);
     assert_eq!(f.get_string(v.label), (OK, Some("héllo % %s".to_string())));
     // two pointers from one call both stay valid until the next call
-    let vrs = [v.label as u32, v.label as u32];
+    let vrs = [v.label.raw(), v.label.raw()];
     let mut ps: [Fmi2String; 2] = [std::ptr::null(); 2];
     assert_eq!(unsafe { e::get_string::<Toy>(f.c, vrs.as_ptr(), 2, ps.as_mut_ptr()) }, OK);
     let a = unsafe { std::ffi::CStr::from_ptr(ps[0]) }.to_str().unwrap().to_string();
@@ -195,13 +195,13 @@ fn strings_are_copied_in_and_returned_from_a_per_instance_buffer() {
     {
         let tmp = CString::new("temporary").unwrap();
         let p = tmp.as_ptr();
-        assert_eq!(unsafe { e::set_string::<Toy>(f.c, &(v.label as u32), 1, &p) }, OK);
+        assert_eq!(unsafe { e::set_string::<Toy>(f.c, &(v.label.raw()), 1, &p) }, OK);
     }
     assert_eq!(f.get_string(v.label).1.as_deref(), Some("temporary"));
     // non-UTF-8
     let bad = [0xffu8, 0xfe, 0];
     let p = bad.as_ptr() as Fmi2String;
-    assert_eq!(unsafe { e::set_string::<Toy>(f.c, &(v.label as u32), 1, &p) }, ERROR);
+    assert_eq!(unsafe { e::set_string::<Toy>(f.c, &(v.label.raw()), 1, &p) }, ERROR);
     assert_eq!(f.exit(), OK);
     assert_eq!(f.get_int(v.label_len), (OK, "temporary".len() as i32));
 }
@@ -488,7 +488,7 @@ fn logger_is_called_with_percent_s_declared_categories_and_honours_debug_logging
     let f = Fmu::new("all");
     f.init(None);
     let _ = f.step(3.0, 0.1);
-    let _ = f.set_reals(&[12345], &[1.0]);
+    let _ = f.set_reals(&[12345u32], &[1.0]);
     for m in f.logs.take() {
         assert!(cats.contains(&m.category.as_str()) && m.format == "%s", "{m:?}");
     }
@@ -616,7 +616,7 @@ fn status_queries() {
 fn unsupported_functions_return_error_with_a_log_line() {
     let f = Fmu::new("toy");
     f.init(None);
-    let vr = [vr().x as u32];
+    let vr = [vr().x.raw()];
     let mut out = [0.0];
     let order = [1];
     unsafe {

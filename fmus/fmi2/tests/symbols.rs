@@ -131,7 +131,7 @@ fn run_c(name: &str, u: f64, n: usize) -> (f64, Vec<LogMsg>) {
         let c = fmi2Instantiate(name.as_ptr(), FMI2_COSIMULATION, guid.as_ptr(), uri.as_ptr(), &cb, 0, 1);
         assert!(!c.is_null());
         assert_eq!(fmi2SetupExperiment(c, 1, 1e-6, 0.0, 1, n as f64 * 0.01), OK);
-        let vrs = [v.u as u32];
+        let vrs = [v.u.vr().0];
         assert_eq!(fmi2SetReal(c, vrs.as_ptr(), 1, &u), OK);
         assert_eq!(fmi2EnterInitializationMode(c), OK);
         assert_eq!(fmi2ExitInitializationMode(c), OK);
@@ -139,7 +139,7 @@ fn run_c(name: &str, u: f64, n: usize) -> (f64, Vec<LogMsg>) {
             let tc = i as f64 * 0.01;
             assert_eq!(fmi2DoStep(c, tc, (i + 1) as f64 * 0.01 - tc, 1), OK);
         }
-        let xv = [v.x as u32];
+        let xv = [v.x.vr().0];
         assert_eq!(fmi2GetReal(c, xv.as_ptr(), 1, &mut x), OK);
         let mut st: Fmi2FmuState = std::ptr::null_mut();
         assert_eq!(fmi2GetFMUstate(c, &mut st), OK);

@@ -10,34 +10,39 @@ use fmi2::*;
 fn builder_assigns_indices_names_and_defaults() {
     let (vars, vr) = table();
     // vr == index: each returned vr points at the variable of that name
-    for (vr_i, name) in
-        [(vr.k, "k"), (vr.label, "label"), (vr.u, "u"), (vr.x, "x"), (vr.x_init, "xInit"), (vr.time, "time")]
-    {
+    for (vr_i, name) in [
+        (vr.k.index(), "k"),
+        (vr.label.index(), "label"),
+        (vr.u.index(), "u"),
+        (vr.x.index(), "x"),
+        (vr.x_init.index(), "xInit"),
+        (vr.time.index(), "time"),
+    ] {
         assert_eq!(vars[vr_i].name, name);
     }
-    assert_eq!(vr.time, 0);
-    assert_eq!(vr.k, 1);
-    assert_eq!(vr.r, [vr.y + 1, vr.y + 2, vr.y + 3]);
-    assert_eq!(vars[vr.r[0]].name, "r[1]");
-    assert_eq!(vars[vr.r[2]].name, "r[3]");
-    let k = &vars[vr.k];
+    assert_eq!(vr.time.index(), 0);
+    assert_eq!(vr.k.index(), 1);
+    assert_eq!(vr.r.map(Real::index), [1, 2, 3].map(|k| vr.y.index() + k));
+    assert_eq!(vars[vr.r[0].index()].name, "r[1]");
+    assert_eq!(vars[vr.r[2].index()].name, "r[3]");
+    let k = &vars[vr.k.index()];
     assert_eq!(
         (k.causality, k.variability, k.start.clone()),
         (Causality::Parameter, Variability::Fixed, Some(Start::Real(1.0)))
     );
     assert_eq!((k.min, k.max), (Some(0.0), Some(1e3)));
-    assert_eq!(vars[vr.g].variability, Variability::Tunable);
-    assert_eq!(vars[vr.u].variability, Variability::Continuous);
-    assert_eq!(vars[vr.n].variability, Variability::Discrete);
-    assert_eq!(vars[vr.x].variability, Variability::Continuous);
-    assert_eq!(vars[vr.steps].variability, Variability::Discrete);
-    assert_eq!(vars[vr.positive].variability, Variability::Discrete);
-    assert_eq!(vars[vr.x].start, None);
-    assert_eq!(vars[vr.y].feedthrough, vec![vr.u]);
-    assert!(vars[vr.x].feedthrough.is_empty());
-    assert_eq!(vars[vr.x].effective_initial(), Some(Initial::Calculated));
-    assert_eq!(vars[vr.u].effective_initial(), None);
-    assert_eq!(vars[vr.k].effective_initial(), Some(Initial::Exact));
+    assert_eq!(vars[vr.g.index()].variability, Variability::Tunable);
+    assert_eq!(vars[vr.u.index()].variability, Variability::Continuous);
+    assert_eq!(vars[vr.n.index()].variability, Variability::Discrete);
+    assert_eq!(vars[vr.x.index()].variability, Variability::Continuous);
+    assert_eq!(vars[vr.steps.index()].variability, Variability::Discrete);
+    assert_eq!(vars[vr.positive.index()].variability, Variability::Discrete);
+    assert_eq!(vars[vr.x.index()].start, None);
+    assert_eq!(vars[vr.y.index()].feedthrough, vec![vr.u.index()]);
+    assert!(vars[vr.x.index()].feedthrough.is_empty());
+    assert_eq!(vars[vr.x.index()].effective_initial(), Some(Initial::Calculated));
+    assert_eq!(vars[vr.u.index()].effective_initial(), None);
+    assert_eq!(vars[vr.k.index()].effective_initial(), Some(Initial::Exact));
 }
 
 #[test]
@@ -55,54 +60,54 @@ fn broken(f: impl FnOnce(&mut Vec<Variable>)) -> String {
 #[test]
 fn broken_tables_are_rejected_with_the_variable_named() {
     let vr = common::vr();
-    let e = broken(|v| v[vr.x0].name = "k".into());
+    let e = broken(|v| v[vr.x0.index()].name = "k".into());
     assert!(e.contains("\"k\"") && e.contains("duplicate"), "{e}");
-    let e = broken(|v| v[vr.x0].name = "1x".into());
+    let e = broken(|v| v[vr.x0.index()].name = "1x".into());
     assert!(e.contains("\"1x\"") && e.contains("structured"), "{e}");
-    let e = broken(|v| v[vr.k].unit = Some("furlong/fortnight"));
+    let e = broken(|v| v[vr.k.index()].unit = Some("furlong/fortnight"));
     assert!(e.contains("unknown unit \"furlong/fortnight\"") && e.contains("\"k\""), "{e}");
-    let e = broken(|v| v[vr.steps].variability = Variability::Continuous);
+    let e = broken(|v| v[vr.steps.index()].variability = Variability::Continuous);
     assert!(e.contains("\"steps\"") && e.contains("only Real"), "{e}");
-    let e = broken(|v| v[vr.k].variability = Variability::Continuous);
+    let e = broken(|v| v[vr.k.index()].variability = Variability::Continuous);
     assert!(e.contains("\"k\"") && e.contains("not allowed"), "{e}");
-    let e = broken(|v| v[vr.u].variability = Variability::Fixed);
+    let e = broken(|v| v[vr.u.index()].variability = Variability::Fixed);
     assert!(e.contains("\"u\"") && e.contains("not allowed"), "{e}");
-    let e = broken(|v| v[vr.x].variability = Variability::Tunable);
+    let e = broken(|v| v[vr.x.index()].variability = Variability::Tunable);
     assert!(e.contains("\"x\"") && e.contains("not allowed"), "{e}");
-    let e = broken(|v| v[vr.k].variability = Variability::Constant);
+    let e = broken(|v| v[vr.k.index()].variability = Variability::Constant);
     assert!(e.contains("\"k\""), "{e}");
-    let e = broken(|v| v[vr.k].initial = Some(Initial::Calculated));
+    let e = broken(|v| v[vr.k.index()].initial = Some(Initial::Calculated));
     assert!(e.contains("\"k\"") && e.contains("initial=\"calculated\""), "{e}");
-    let e = broken(|v| v[vr.u].initial = Some(Initial::Exact));
+    let e = broken(|v| v[vr.u.index()].initial = Some(Initial::Exact));
     assert!(e.contains("\"u\"") && e.contains("initial"), "{e}");
-    let e = broken(|v| v[vr.u].start = None);
+    let e = broken(|v| v[vr.u.index()].start = None);
     assert!(e.contains("\"u\"") && e.contains("start value is required"), "{e}");
-    let e = broken(|v| v[vr.k].start = None);
+    let e = broken(|v| v[vr.k.index()].start = None);
     assert!(e.contains("\"k\"") && e.contains("required"), "{e}");
-    let e = broken(|v| v[vr.x].start = Some(Start::Real(1.0)));
+    let e = broken(|v| v[vr.x.index()].start = Some(Start::Real(1.0)));
     assert!(e.contains("\"x\"") && e.contains("not allowed"), "{e}");
-    let e = broken(|v| v[vr.time].start = Some(Start::Real(0.0)));
+    let e = broken(|v| v[vr.time.index()].start = Some(Start::Real(0.0)));
     assert!(e.contains("\"time\"") && e.contains("not allowed"), "{e}");
-    let e = broken(|v| v[vr.k].start = Some(Start::Integer(1)));
+    let e = broken(|v| v[vr.k.index()].start = Some(Start::Integer(1)));
     assert!(e.contains("\"k\"") && e.contains("type"), "{e}");
-    let e = broken(|v| v[vr.k].start = Some(Start::Real(f64::NAN)));
+    let e = broken(|v| v[vr.k.index()].start = Some(Start::Real(f64::NAN)));
     assert!(e.contains("\"k\"") && e.contains("not finite"), "{e}");
-    let e = broken(|v| v[vr.k].start = Some(Start::Real(2e3)));
+    let e = broken(|v| v[vr.k.index()].start = Some(Start::Real(2e3)));
     assert!(e.contains("\"k\"") && e.contains("outside"), "{e}");
-    let e = broken(|v| v[vr.k].min = Some(5e3));
+    let e = broken(|v| v[vr.k.index()].min = Some(5e3));
     assert!(e.contains("min"), "{e}");
-    let e = broken(|v| v[vr.positive].min = Some(0.0));
+    let e = broken(|v| v[vr.positive.index()].min = Some(0.0));
     assert!(e.contains("\"positive\"") && e.contains("min/max"), "{e}");
-    let e = broken(|v| v[vr.steps].unit = Some("m"));
+    let e = broken(|v| v[vr.steps.index()].unit = Some("m"));
     assert!(e.contains("\"steps\"") && e.contains("unit only"), "{e}");
-    let e = broken(|v| v[vr.y].feedthrough = vec![vr.k]);
+    let e = broken(|v| v[vr.y.index()].feedthrough = vec![vr.k.index()]);
     assert!(e.contains("\"y\"") && e.contains("not an input"), "{e}");
-    let e = broken(|v| v[vr.y].feedthrough = vec![999]);
+    let e = broken(|v| v[vr.y.index()].feedthrough = vec![999]);
     assert!(e.contains("999") && e.contains("does not exist"), "{e}");
-    let e = broken(|v| v[vr.x0].feedthrough = vec![vr.u]);
+    let e = broken(|v| v[vr.x0.index()].feedthrough = vec![vr.u.index()]);
     assert!(e.contains("\"x0\"") && e.contains("only meaningful for outputs"), "{e}");
     let e = broken(|v| {
-        let t = v[vr.time].clone();
+        let t = v[vr.time.index()].clone();
         v.push(Variable { name: "time2".into(), ..t })
     });
     assert!(e.contains("independent"), "{e}");
@@ -167,11 +172,11 @@ fn guid_is_deterministic_formatted_and_tracks_the_interface() {
         f(&mut v);
         fmi2::guid::guid_of(Toy::MODEL_IDENTIFIER, Toy::MODEL_NAME, Toy::DEFAULT_EXPERIMENT, &v)
     };
-    assert_ne!(changed(&|v| v[vr.k].name = "kk".into()), base);
-    assert_ne!(changed(&|v| v[vr.k].start = Some(Start::Real(2.0))), base);
-    assert_ne!(changed(&|v| v[vr.k].unit = Some("rad/s")), base);
-    assert_ne!(changed(&|v| v[vr.y].feedthrough.clear()), base);
-    assert_ne!(changed(&|v| v.swap(vr.x, vr.y)), base);
+    assert_ne!(changed(&|v| v[vr.k.index()].name = "kk".into()), base);
+    assert_ne!(changed(&|v| v[vr.k.index()].start = Some(Start::Real(2.0))), base);
+    assert_ne!(changed(&|v| v[vr.k.index()].unit = Some("rad/s")), base);
+    assert_ne!(changed(&|v| v[vr.y.index()].feedthrough.clear()), base);
+    assert_ne!(changed(&|v| v.swap(vr.x.index(), vr.y.index())), base);
     assert_ne!(
         changed(&|v| {
             v.pop();
@@ -195,8 +200,13 @@ fn values_start_from_the_table_and_typed_accessors_work() {
     assert_eq!(v.reals(&vr.r), [1.0, 2.0, 3.0]);
     v.set_string(vr.label, "abc");
     assert_eq!(v.string(vr.label), "abc");
-    assert!(std::panic::catch_unwind(|| Values::start::<Toy>().integer(vr.k)).is_err());
-    assert!(std::panic::catch_unwind(|| Values::start::<Toy>().real(9999)).is_err());
+    // Handles of another table: an Integer where Toy has the Real k, and a vr Toy does not have.
+    let mut other = TableBuilder::new();
+    other.time();
+    let not_k = other.param_integer("k", 1, "");
+    let beyond = other.param_reals::<32>("p", [0.0; 32], None, "")[31];
+    assert!(std::panic::catch_unwind(|| Values::start::<Toy>().integer(not_k)).is_err());
+    assert!(std::panic::catch_unwind(|| Values::start::<Toy>().real(beyond)).is_err());
 }
 
 #[test]

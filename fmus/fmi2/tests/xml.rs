@@ -259,10 +259,10 @@ fn toy_model_description_follows_the_rules() {
     let vr = common::vr();
     assert!(xml.contains(&format!(
         "<Unknown index=\"{}\" dependencies=\"{}\" dependenciesKind=\"dependent\"/>",
-        vr.y + 1,
-        vr.u + 1
+        vr.y.index() + 1,
+        vr.u.index() + 1
     )));
-    assert!(xml.contains(&format!("<Unknown index=\"{}\" dependencies=\"\" dependenciesKind=\"\"/>", vr.x + 1)));
+    assert!(xml.contains(&format!("<Unknown index=\"{}\" dependencies=\"\" dependenciesKind=\"\"/>", vr.x.index() + 1)));
     assert!(!xml.contains("Derivatives"));
     assert!(xml.contains("start=\"1.0\""), "shortest round-trip formatting");
 }

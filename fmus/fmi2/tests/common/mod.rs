@@ -7,29 +7,49 @@ use std::path::PathBuf;
 use std::sync::Mutex;
 
 use fmi2::ffi::*;
-use fmi2::{Context, FmuError, FmuModel, TableBuilder, Values, Variable};
+use fmi2::{Bool, Context, FmuError, FmuModel, Handle, Int, Real, Str, TableBuilder, ValueRef, Values, Variable};
 use serde::{Deserialize, Serialize};
 
 /// Value references of the toy table.
 #[derive(Debug, Clone, Copy)]
 pub struct Vr {
-    pub time: usize,
-    pub k: usize,
-    pub x0: usize,
-    pub g: usize,
-    pub h_max: usize,
-    pub fail_mode: usize,
-    pub label: usize,
-    pub enabled: usize,
-    pub u: usize,
-    pub n: usize,
-    pub x: usize,
-    pub y: usize,
-    pub r: [usize; 3],
-    pub steps: usize,
-    pub positive: usize,
-    pub label_len: usize,
-    pub x_init: usize,
+    pub time: Real,
+    pub k: Real,
+    pub x0: Real,
+    pub g: Real,
+    pub h_max: Real,
+    pub fail_mode: Int,
+    pub label: Str,
+    pub enabled: Bool,
+    pub u: Real,
+    pub n: Int,
+    pub x: Real,
+    pub y: Real,
+    pub r: [Real; 3],
+    pub steps: Int,
+    pub positive: Bool,
+    pub label_len: Int,
+    pub x_init: Real,
+}
+
+/// A raw value reference for the C-level driver below, which also sends wrong ones on purpose.
+pub trait Raw: Copy {
+    fn raw(self) -> u32;
+}
+impl<T> Raw for Handle<T> {
+    fn raw(self) -> u32 {
+        self.vr().0
+    }
+}
+impl Raw for ValueRef {
+    fn raw(self) -> u32 {
+        self.0
+    }
+}
+impl Raw for u32 {
+    fn raw(self) -> u32 {
+        self
+    }
 }
 
 /// failMode values.
@@ -60,7 +80,7 @@ pub fn table() -> (Vec<Variable>, Vr) {
     let n = b.input_integer("n", 1, "An integer input (echoed nowhere)");
     let x = b.output_real("x", Some("m"), "State");
     let y = b.output_real("y", Some("m"), "x + g*u (direct feedthrough of u)");
-    b.feedthrough(y, &[u]);
+    b.feedthrough(y, &[u.vr()]);
     let r = b.output_reals::<3>("r", Some("m"), "(x, 2x, 3x)");
     let steps = b.output_integer("steps", "Number of steps taken");
     let positive = b.output_boolean("positive", "x > 0");
@@ -306,47 +326,47 @@ impl Fmu {
     pub fn reset(&self) -> Fmi2Status {
         unsafe { e::reset::<Toy>(self.c) }
     }
-    pub fn get_reals(&self, vrs: &[usize]) -> (Fmi2Status, Vec<f64>) {
-        let v: Vec<u32> = vrs.iter().map(|&x| x as u32).collect();
+    pub fn get_reals(&self, vrs: &[impl Raw]) -> (Fmi2Status, Vec<f64>) {
+        let v: Vec<u32> = vrs.iter().map(|x| x.raw()).collect();
         let mut out = vec![f64::NAN; v.len()];
         let s = unsafe { e::get_real::<Toy>(self.c, v.as_ptr(), v.len(), out.as_mut_ptr()) };
         (s, out)
     }
-    pub fn real(&self, vr: usize) -> f64 {
+    pub fn real(&self, vr: impl Raw) -> f64 {
         let (s, v) = self.get_reals(&[vr]);
-        assert!(s <= WARNING, "get_real({vr}) -> {s}: {}", self.logs.text());
+        assert!(s <= WARNING, "get_real({}) -> {s}: {}", vr.raw(), self.logs.text());
         v[0]
     }
-    pub fn set_reals(&self, vrs: &[usize], vals: &[f64]) -> Fmi2Status {
-        let v: Vec<u32> = vrs.iter().map(|&x| x as u32).collect();
+    pub fn set_reals(&self, vrs: &[impl Raw], vals: &[f64]) -> Fmi2Status {
+        let v: Vec<u32> = vrs.iter().map(|x| x.raw()).collect();
         unsafe { e::set_real::<Toy>(self.c, v.as_ptr(), v.len(), vals.as_ptr()) }
     }
-    pub fn get_int(&self, vr: usize) -> (Fmi2Status, i32) {
+    pub fn get_int(&self, vr: impl Raw) -> (Fmi2Status, i32) {
         let mut out = -12345;
-        let s = unsafe { e::get_integer::<Toy>(self.c, &(vr as u32), 1, &mut out) };
+        let s = unsafe { e::get_integer::<Toy>(self.c, &vr.raw(), 1, &mut out) };
         (s, out)
     }
-    pub fn set_int(&self, vr: usize, x: i32) -> Fmi2Status {
-        unsafe { e::set_integer::<Toy>(self.c, &(vr as u32), 1, &x) }
+    pub fn set_int(&self, vr: impl Raw, x: i32) -> Fmi2Status {
+        unsafe { e::set_integer::<Toy>(self.c, &vr.raw(), 1, &x) }
     }
-    pub fn get_bool(&self, vr: usize) -> (Fmi2Status, Fmi2Boolean) {
+    pub fn get_bool(&self, vr: impl Raw) -> (Fmi2Status, Fmi2Boolean) {
         let mut out = -7;
-        let s = unsafe { e::get_boolean::<Toy>(self.c, &(vr as u32), 1, &mut out) };
+        let s = unsafe { e::get_boolean::<Toy>(self.c, &vr.raw(), 1, &mut out) };
         (s, out)
     }
-    pub fn set_bool(&self, vr: usize, x: bool) -> Fmi2Status {
-        unsafe { e::set_boolean::<Toy>(self.c, &(vr as u32), 1, &(x as i32)) }
+    pub fn set_bool(&self, vr: impl Raw, x: bool) -> Fmi2Status {
+        unsafe { e::set_boolean::<Toy>(self.c, &vr.raw(), 1, &(x as i32)) }
     }
-    pub fn get_string(&self, vr: usize) -> (Fmi2Status, Option<String>) {
+    pub fn get_string(&self, vr: impl Raw) -> (Fmi2Status, Option<String>) {
         let mut p: Fmi2String = std::ptr::null();
-        let s = unsafe { e::get_string::<Toy>(self.c, &(vr as u32), 1, &mut p) };
+        let s = unsafe { e::get_string::<Toy>(self.c, &vr.raw(), 1, &mut p) };
         let t = (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned());
         (s, t)
     }
-    pub fn set_string(&self, vr: usize, x: &str) -> Fmi2Status {
+    pub fn set_string(&self, vr: impl Raw, x: &str) -> Fmi2Status {
         let cs = CString::new(x).unwrap();
         let p = cs.as_ptr();
-        unsafe { e::set_string::<Toy>(self.c, &(vr as u32), 1, &p) }
+        unsafe { e::set_string::<Toy>(self.c, &vr.raw(), 1, &p) }
     }
     pub fn get_state(&self) -> (Fmi2Status, Fmi2FmuState) {
         let mut st: Fmi2FmuState = std::ptr::null_mut();
