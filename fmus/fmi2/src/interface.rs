@@ -120,8 +120,8 @@ pub fn table_markdown(vars: &[Variable]) -> String {
         String::from("| Variable | Causality | Type | Start | Unit | Description |\n|---|---|---|---|---|---|\n");
     let mut line = |name: String, members: &[usize]| {
         let v = &vars[members[0]];
-        let mut starts: Vec<String> = members.iter().map(|&m| fmt_start(&vars[m].start)).collect();
-        starts.dedup();
+        let starts: Vec<String> = members.iter().map(|&m| fmt_start(&vars[m].start)).collect();
+        let start = if starts.iter().all(|x| *x == starts[0]) { starts[0].clone() } else { starts.join(", ") };
         let causality = match v.variability {
             crate::Variability::Tunable => format!("{} (tunable)", v.causality.xml_name()),
             _ => v.causality.xml_name().to_string(),
@@ -131,7 +131,7 @@ pub fn table_markdown(vars: &[Variable]) -> String {
             "| `{}` | {causality} | {} | {} | {} | {} |",
             name,
             v.ty.xml_name(),
-            cell(&starts.join(", ")),
+            cell(&start),
             cell(v.unit.unwrap_or("")),
             cell(&v.description)
         );

@@ -25,6 +25,7 @@ fn arrays_fold_only_when_complete_and_list_distinct_starts() {
     let mut b = TableBuilder::new();
     b.param_reals("a", [1.0, 2.0, 3.0], Some("m"), "vector | with a pipe");
     b.param_reals("same", [0.5; 2], None, "");
+    b.param_reals("q", [0.0, 0.0, 0.0, 1.0], None, "");
     for i in 1..=2 {
         for k in 1..=3 {
             b.output_real(&format!("m[{i}].p[{k}]"), None, "matrix");
@@ -36,6 +37,7 @@ fn arrays_fold_only_when_complete_and_list_distinct_starts() {
     let t = table_markdown(&b.finish());
     assert!(t.contains("| `a[1..3]` | parameter | Real | 1.0, 2.0, 3.0 | m | vector \\| with a pipe |"), "{t}");
     assert!(t.contains("| `same[1..2]` | parameter | Real | 0.5 |  |  |"), "{t}");
+    assert!(t.contains("| `q[1..4]` | parameter | Real | 0.0, 0.0, 0.0, 1.0 |  |  |"), "{t}");
     assert!(t.contains("| `m[1..2].p[1..3]` | output | Real |"), "{t}");
     assert!(t.contains("| `m[1..2].ok` | output | Boolean |"), "{t}");
     assert!(t.contains("| `gap[1]` |") && t.contains("| `gap[3]` |"), "incomplete arrays are not folded: {t}");
