@@ -1,6 +1,7 @@
 //! `cargo xtask <command>` (alias in .cargo/config.toml): build helper for cislunar-gnc.
 //!
 //! - `fmus`   build every FMU library and package `target/fmu/<id>.fmu`; refresh `modelDescription/<id>.xml`
+//!   and the interface table of each FMU's readme.md
 //! - `test`   `fmus`, then `cargo test --release --workspace --exclude xtask`, then pytest on `python-check`
 //! - `run`    `fmus`, then `cargo run --release -p harness -- run --name NAME [ARGS...]`
 //! - `bench`  `cargo bench --workspace --exclude xtask [ARGS...]`
@@ -24,6 +25,8 @@ struct Fmu {
     lib: &'static str,
     /// The modelDescription.xml text.
     model_description: fn() -> String,
+    /// The readme's interface table (`fmi2::interface_table`), generated from the same variable table.
+    interface_table: fn() -> String,
     /// `(source path relative to the workspace root, file name under resources/)`.
     resources: &'static [(&'static str, &'static str)],
 }
@@ -35,6 +38,7 @@ const FMUS: &[Fmu] = &[
         model_identifier: "CislunarDynamics",
         lib: "libcislunar_dynamics.so",
         model_description: || fmi2::model_description::<cislunar_dynamics::DynamicsModel>(),
+        interface_table: || fmi2::interface_table::<cislunar_dynamics::DynamicsModel>(),
         resources: &[("cislunar/data/de421_2026_2036.bsp", "de421_2026_2036.bsp")],
     },
     Fmu {
@@ -43,6 +47,7 @@ const FMUS: &[Fmu] = &[
         model_identifier: "StereoCamera",
         lib: "libcislunar_camera.so",
         model_description: || fmi2::model_description::<cislunar_camera::CameraModel>(),
+        interface_table: || fmi2::interface_table::<cislunar_camera::CameraModel>(),
         resources: &[],
     },
     Fmu {
@@ -51,6 +56,7 @@ const FMUS: &[Fmu] = &[
         model_identifier: "VisionNavigation",
         lib: "libcislunar_navigation.so",
         model_description: || fmi2::model_description::<cislunar_navigation::NavigationModel>(),
+        interface_table: || fmi2::interface_table::<cislunar_navigation::NavigationModel>(),
         resources: &[],
     },
     Fmu {
@@ -59,6 +65,7 @@ const FMUS: &[Fmu] = &[
         model_identifier: "RendezvousGuidance",
         lib: "libcislunar_guidance.so",
         model_description: || fmi2::model_description::<cislunar_guidance::GuidanceModel>(),
+        interface_table: || fmi2::interface_table::<cislunar_guidance::GuidanceModel>(),
         resources: &[("cislunar/data/de421_2026_2036.bsp", "de421_2026_2036.bsp")],
     },
 ];
@@ -106,7 +113,8 @@ const LICENSE_FILES: &[&str] = &["LICENSE-MIT", "LICENSE-APACHE"];
 type Result<T> = std::result::Result<T, String>;
 
 const USAGE: &str = "usage: cargo xtask <command>
-  fmus                 build the FMU libraries, write target/fmu/<id>.fmu and modelDescription/<id>.xml
+  fmus                 build the FMU libraries, write target/fmu/<id>.fmu and modelDescription/<id>.xml,
+                       refresh the interface table of each FMU readme
   test                 fmus + cargo test --release --workspace --exclude xtask + pytest python-check
   run [--name NAME] [ARGS...]
                        fmus + cargo run --release -p harness -- run --name NAME [ARGS...] (NAME: default)
@@ -215,6 +223,9 @@ fn build_fmu(fmu: &Fmu) -> Result<()> {
     let readme = root.join(fmu.dir).join("readme.md");
     let text =
         std::fs::read_to_string(&readme).map_err(|e| format!("fmus: {id}: cannot read {}: {e}", readme.display()))?;
+    let text = fmi2::interface::splice(&text, &(fmu.interface_table)())
+        .map_err(|e| format!("fmus: {id}: {}: {e}", readme.display()))?;
+    write_if_changed(&readme, text.as_bytes()).map_err(|e| format!("fmus: {id}: {e}"))?;
     entries.push(("documentation/index.html".into(), readme_html(id, &text).into_bytes()));
     for lic in LICENSE_FILES {
         let p = root.join(lic);

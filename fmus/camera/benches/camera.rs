@@ -2,16 +2,15 @@
 
 use cislunar_camera::CameraModel;
 use criterion::{criterion_group, criterion_main, Criterion};
-use fmi2::{Context, FmuModel, Values};
+use fmi2::testing::Sim;
+use fmi2::{Context, FmuModel};
 
 fn bench(c: &mut Criterion) {
-    let vars = CameraModel::variables();
-    let vr = |n: &str| vars.iter().position(|v| v.name == n).unwrap();
-    let mut v = Values::start::<CameraModel>();
-    v.set_real(vr("rel.x[3]"), -50.0);
-    let mut m = CameraModel::new(None);
-    m.initialize(&mut v, &mut Context::new(None)).unwrap();
-    assert_eq!(v.integer(vr("meas.count")), 25);
+    let mut s = Sim::<CameraModel>::default();
+    s.set("rel.x[3]", -50.0);
+    s.init().unwrap();
+    assert_eq!(s.int("meas.count"), 25);
+    let Sim { mut v, mut m, .. } = s;
     let mut t = 0.0;
     c.bench_function("camera doStep 1 s, 25 markers", |b| {
         b.iter(|| {

@@ -4,7 +4,7 @@
 
 use cislunar_vision::params::{self, RigVars};
 use cislunar_vision::{StereoRig, MAX_MARKERS};
-use fmi2::{Context, FmuError, FmuModel, TableBuilder, Values, Variable};
+use fmi2::{Bool, Context, FmuError, FmuModel, Int, Real, TableBuilder, ValueRef, Values, Variable};
 use nalgebra::{UnitQuaternion, Vector3};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -18,8 +18,8 @@ mod fmu;
 #[derive(Debug, Clone)]
 pub struct SlotVars {
     /// uL, vL, uR, vR.
-    pub z: [usize; 4],
-    pub valid: usize,
+    pub z: [Real; 4],
+    pub valid: Bool,
 }
 
 /// Pixel outputs of a slot that holds no measurement (marker not valid, or slot unused). It is not a
@@ -33,20 +33,20 @@ pub const PIXEL_NAMES: [&str; 4] = ["uL", "vL", "uR", "vR"];
 #[derive(Debug, Clone)]
 struct Layout {
     rig: RigVars,
-    sigma_pix: usize,
-    noise_seed: usize,
-    noise_stream: usize,
-    rate: usize,
-    rel_x: [usize; 3],
-    chaser_q: [usize; 4],
-    target_q: [usize; 4],
-    meas_t: usize,
-    meas_k: usize,
-    meas_count: usize,
+    sigma_pix: Real,
+    noise_seed: Int,
+    noise_stream: Int,
+    rate: Real,
+    rel_x: [Real; 3],
+    chaser_q: [Real; 4],
+    target_q: [Real; 4],
+    meas_t: Real,
+    meas_k: Int,
+    meas_count: Int,
     slots: Vec<SlotVars>,
 }
 
-fn table() -> (Layout, Vec<Variable>) {
+fn build_table() -> (Layout, Vec<Variable>) {
     let mut t = TableBuilder::new();
     let rig = params::declare(&mut t);
     let sigma_pix =
@@ -77,11 +77,12 @@ fn table() -> (Layout, Vec<Variable>) {
             ),
         })
         .collect();
-    let inputs: Vec<usize> = rel_x.iter().chain(&chaser_q).chain(&target_q).copied().collect();
+    let inputs: Vec<ValueRef> = rel_x.iter().chain(&chaser_q).chain(&target_q).map(|h| h.vr()).collect();
     for s in &slots {
-        for &o in s.z.iter().chain([&s.valid]) {
+        for &o in &s.z {
             t.feedthrough(o, &inputs);
         }
+        t.feedthrough(s.valid, &inputs);
     }
     t.feedthrough(meas_count, &inputs);
     (
@@ -103,8 +104,14 @@ fn table() -> (Layout, Vec<Variable>) {
     )
 }
 
+/// The layout and the table, built once per process.
+fn table() -> &'static (Layout, Vec<Variable>) {
+    static TABLE: std::sync::OnceLock<(Layout, Vec<Variable>)> = std::sync::OnceLock::new();
+    TABLE.get_or_init(build_table)
+}
+
 fn layout() -> Layout {
-    table().0
+    table().0.clone()
 }
 
 /// One stereo measurement of every marker slot.
@@ -130,7 +137,7 @@ pub struct CameraModel {
 }
 
 /// Reads a finite real input vector, or a Discard naming the variable.
-fn finite_input<const N: usize>(v: &Values, vrs: &[usize; N], name: &str) -> Result<[f64; N], FmuError> {
+fn finite_input<const N: usize>(v: &Values, vrs: &[Real; N], name: &str) -> Result<[f64; N], FmuError> {
     let x = v.reals(vrs);
     if let Some(k) = x.iter().position(|c| !c.is_finite()) {
         return Err(FmuError::Discard(format!("input {name}[{}] = {}: must be finite", k + 1, x[k])));
@@ -200,7 +207,7 @@ impl FmuModel for CameraModel {
     const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 100.0, 1.0);
 
     fn variables() -> Vec<Variable> {
-        table().1
+        table().1.clone()
     }
 
     fn new(_resources: Option<std::path::PathBuf>) -> Self {

@@ -2,67 +2,33 @@
 //! attitudes, noise statistics and reproducibility, sampling, state restore, and bad input.
 
 use cislunar_camera::CameraModel;
-use fmi2::{Context, FmuError, FmuModel, Values, Variable};
+use fmi2::FmuError;
 use nalgebra::{UnitQuaternion, Vector3};
 
-fn vr(vars: &[Variable], name: &str) -> usize {
-    vars.iter().position(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
+type Sim = fmi2::testing::Sim<CameraModel>;
+
+/// Camera readings on top of the shared [`fmi2::testing::Sim`].
+trait Camera {
+    fn pose(&mut self, x: Vector3<f64>, q_c: UnitQuaternion<f64>, q_t: UnitQuaternion<f64>) -> &mut Self;
+    fn valid(&self, i: usize) -> bool;
+    fn z(&self, i: usize) -> [f64; 4];
+    fn marker(&self, i: usize) -> Vector3<f64>;
 }
 
-#[derive(Clone)]
-struct Sim {
-    vars: Vec<Variable>,
-    v: Values,
-    m: CameraModel,
-    t: f64,
-}
-
-impl Sim {
-    fn new() -> Self {
-        Self { vars: CameraModel::variables(), v: Values::start::<CameraModel>(), m: CameraModel::new(None), t: 0.0 }
-    }
-    fn set(&mut self, name: &str, x: f64) -> &mut Self {
-        let i = vr(&self.vars, name);
-        self.v.set_real(i, x);
-        self
-    }
-    fn set_int(&mut self, name: &str, x: i32) -> &mut Self {
-        let i = vr(&self.vars, name);
-        self.v.set_integer(i, x);
-        self
-    }
-    fn set_vec(&mut self, name: &str, x: &[f64]) -> &mut Self {
-        for (k, c) in x.iter().enumerate() {
-            self.set(&format!("{name}[{}]", k + 1), *c);
-        }
-        self
-    }
+impl Camera for Sim {
     fn pose(&mut self, x: Vector3<f64>, q_c: UnitQuaternion<f64>, q_t: UnitQuaternion<f64>) -> &mut Self {
         self.set_vec("rel.x", x.as_slice());
         self.set_vec("chaser.q", q_c.as_ref().coords.as_slice());
         self.set_vec("target.q", q_t.as_ref().coords.as_slice())
     }
-    fn get(&self, name: &str) -> f64 {
-        self.v.real(vr(&self.vars, name))
-    }
     fn valid(&self, i: usize) -> bool {
-        self.v.boolean(vr(&self.vars, &format!("meas[{i}].valid")))
+        self.bool(&format!("meas[{i}].valid"))
     }
     fn z(&self, i: usize) -> [f64; 4] {
         ["uL", "vL", "uR", "vR"].map(|c| self.get(&format!("meas[{i}].{c}")))
     }
     fn marker(&self, i: usize) -> Vector3<f64> {
         Vector3::from_fn(|k, _| self.get(&format!("marker[{i}].P[{}]", k + 1)))
-    }
-    fn init(&mut self) -> Result<(), FmuError> {
-        self.m.initialize(&mut self.v, &mut Context::new(None))
-    }
-    fn step(&mut self, h: f64) -> Result<(), FmuError> {
-        let r = self.m.do_step(&mut self.v, self.t, h, &mut Context::new(None));
-        if r.is_ok() {
-            self.t += h;
-        }
-        r
     }
 }
 
@@ -88,11 +54,19 @@ fn checked_in_model_description_is_current() {
     )));
 }
 
+#[test]
+fn readme_interface_table_is_current() {
+    fmi2::testing::check_interface_table::<CameraModel>(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/readme.md"
+    )));
+}
+
 /// Eqs. (26)–(29) with ρ = q_C⁻¹ (q_T P − x) computed from the absolute attitudes (not from δq).
 #[test]
 fn noise_free_projection_matches_absolute_attitude_composition() {
     let (x, q_c, q_t) = looking_pose();
-    let mut s = Sim::new();
+    let mut s = Sim::default();
     s.set("sigma_pix", 0.0).pose(x, q_c, q_t);
     s.init().unwrap();
     let f = 0.03 / 5.5e-6;
@@ -119,7 +93,7 @@ fn noise_free_projection_matches_absolute_attitude_composition() {
         }
     }
     assert_eq!(seen, 25, "at 40 m every marker of the 4 m target is in view");
-    assert_eq!(s.v.integer(vr(&s.vars, "meas.count")), 25);
+    assert_eq!(s.int("meas.count"), 25);
     // Unused slots carry no value.
     assert!(!s.valid(26) && s.z(26) == [cislunar_camera::NO_PIXEL; 4] && s.marker(26)[0].is_nan());
 }
@@ -127,13 +101,13 @@ fn noise_free_projection_matches_absolute_attitude_composition() {
 #[test]
 fn markers_behind_the_camera_or_outside_the_image_are_invalid() {
     let (x, q_c, q_t) = looking_pose();
-    let mut s = Sim::new();
+    let mut s = Sim::default();
     s.pose(-x, q_c, q_t); // target behind the chaser
     s.init().unwrap();
     assert!((1..=25).all(|i| !s.valid(i)));
-    assert_eq!(s.v.integer(vr(&s.vars, "meas.count")), 0);
+    assert_eq!(s.int("meas.count"), 0);
     // At 6 m the 4 m target overflows the 21.3° field of view: some, not all, markers are lost.
-    let mut s = Sim::new();
+    let mut s = Sim::default();
     s.pose(x * (6.0 / 40.0), q_c, q_t);
     s.init().unwrap();
     let n = (1..=25).filter(|&i| s.valid(i)).count();
@@ -144,7 +118,7 @@ fn markers_behind_the_camera_or_outside_the_image_are_invalid() {
 fn pixel_noise_has_the_requested_standard_deviation_and_is_seeded() {
     let (x, q_c, q_t) = looking_pose();
     let run = |sigma: f64, stream: i32| {
-        let mut s = Sim::new();
+        let mut s = Sim::default();
         s.set("sigma_pix", sigma).set_int("noise.stream", stream).pose(x, q_c, q_t);
         s.init().unwrap();
         let mut out = Vec::new();
@@ -172,13 +146,13 @@ fn pixel_noise_has_the_requested_standard_deviation_and_is_seeded() {
 #[test]
 fn samples_at_the_rate_and_tags_the_time() {
     let (x, q_c, q_t) = looking_pose();
-    let mut s = Sim::new();
+    let mut s = Sim::default();
     s.set("rate", 0.5).pose(x, q_c, q_t);
     s.init().unwrap();
     let mut tags = Vec::new();
     for _ in 0..6 {
         s.step(1.0).unwrap();
-        tags.push((s.get("meas.t"), s.v.integer(vr(&s.vars, "meas.k"))));
+        tags.push((s.get("meas.t"), s.int("meas.k")));
     }
     assert_eq!(tags, vec![(0.0, 0), (2.0, 1), (2.0, 1), (4.0, 2), (4.0, 2), (6.0, 3)]);
 }
@@ -186,7 +160,7 @@ fn samples_at_the_rate_and_tags_the_time() {
 #[test]
 fn restored_state_replays_bit_identically() {
     let (x, q_c, q_t) = looking_pose();
-    let mut s = Sim::new();
+    let mut s = Sim::default();
     s.pose(x, q_c, q_t);
     s.init().unwrap();
     s.step(1.0).unwrap();
@@ -202,50 +176,41 @@ fn restored_state_replays_bit_identically() {
     }
 }
 
-fn init_error(f: impl FnOnce(&mut Sim)) -> String {
-    let mut s = Sim::new();
-    f(&mut s);
-    match s.init() {
-        Err(FmuError::Error(m)) => m,
-        other => panic!("expected an error, got {other:?}"),
-    }
-}
-
 #[test]
 fn bad_parameters_are_rejected_with_the_variable_named() {
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set_int("markers.count", 65);
     })
     .contains("markers.count"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set_int("markers.count", 0);
     })
     .contains("markers.count"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("baseline", 0.0);
     })
     .contains("baseline"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("focal_length", 0.0);
     })
     .contains("focal_length"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("pixel_pitch", f64::NAN);
     })
     .contains("pixel_pitch"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("sigma_pix", -1.0);
     })
     .contains("sigma_pix"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("rate", 0.0);
     })
     .contains("rate"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set_vec("mount.q", &[0.0; 4]);
     })
     .contains("mount.q"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set_vec("chaser.q", &[0.0; 4]);
     })
     .contains("chaser.q"));
@@ -253,22 +218,19 @@ fn bad_parameters_are_rejected_with_the_variable_named() {
     std::fs::create_dir_all(&dir).unwrap();
     let bad = dir.join("bad.txt");
     std::fs::write(&bad, "0 0 0\n1.0 oops 2\n").unwrap();
-    let m = init_error(|s| {
-        let i = vr(&s.vars, "markers.file");
-        s.v.set_string(i, bad.to_str().unwrap());
+    let m = Sim::init_error(|s| {
+        s.set_str("markers.file", bad.to_str().unwrap());
         s.set_int("markers.count", 2);
     });
     assert!(m.contains("markers.file") && m.contains("line 2"), "{m}");
     let good = dir.join("good.txt");
     std::fs::write(&good, "0 0 0\n1 1 1\n0.5 -2 1\n").unwrap();
-    let m = init_error(|s| {
-        let i = vr(&s.vars, "markers.file");
-        s.v.set_string(i, good.to_str().unwrap());
+    let m = Sim::init_error(|s| {
+        s.set_str("markers.file", good.to_str().unwrap());
     });
     assert!(m.contains("markers.count") && m.contains("3 markers"), "{m}");
-    assert!(init_error(|s| {
-        let i = vr(&s.vars, "markers.file");
-        s.v.set_string(i, dir.join("missing.txt").to_str().unwrap());
+    assert!(Sim::init_error(|s| {
+        s.set_str("markers.file", dir.join("missing.txt").to_str().unwrap());
     })
     .contains("cannot be read"));
 }
@@ -280,9 +242,8 @@ fn marker_file_is_used() {
     let good = dir.join("good.txt");
     std::fs::write(&good, "0 0 0\n1 1 1\n0.5 -2 1\n").unwrap();
     let (x, q_c, q_t) = looking_pose();
-    let mut s = Sim::new();
-    let i = vr(&s.vars, "markers.file");
-    s.v.set_string(i, good.to_str().unwrap());
+    let mut s = Sim::default();
+    s.set_str("markers.file", good.to_str().unwrap());
     s.set_int("markers.count", 3).pose(x, q_c, q_t);
     s.init().unwrap();
     assert_eq!(s.marker(3), Vector3::new(0.5, -2.0, 1.0));
@@ -292,7 +253,7 @@ fn marker_file_is_used() {
 #[test]
 fn non_finite_input_discards_the_step_naming_it() {
     let (x, q_c, q_t) = looking_pose();
-    let mut s = Sim::new();
+    let mut s = Sim::default();
     s.pose(x, q_c, q_t);
     s.init().unwrap();
     s.set("rel.x[2]", f64::NAN);
@@ -308,7 +269,7 @@ fn non_finite_input_discards_the_step_naming_it() {
 #[test]
 fn reference_result_regression() {
     let (x0, q_c, q_t) = looking_pose();
-    let mut s = Sim::new();
+    let mut s = Sim::default();
     s.pose(x0, q_c, q_t);
     s.init().unwrap();
     let mut rows: Vec<Vec<f64>> = vec![];

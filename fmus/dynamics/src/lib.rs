@@ -9,7 +9,7 @@ use cislunar::ephemeris::{bundled_path, Ephemeris, DEFAULT_FILE_NAME};
 use cislunar::integrate::Dop853;
 use cislunar::plant::{idx, tolerances, Control, Model, Plant, Spacecraft, State, Switches, N};
 use cislunar::transition::{read_binary, NodeTrajectory};
-use fmi2::{Context, FmuError, FmuModel, TableBuilder, Values, Variable};
+use fmi2::{Bool, Context, FmuError, FmuModel, Int, Real, Str, TableBuilder, Values, Variable};
 use nalgebra::{Matrix3, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -22,54 +22,54 @@ mod fmu;
 #[derive(Debug, Clone, Copy)]
 struct CraftVars {
     params: CraftParams,
-    u_a: [usize; 3],
-    u_alpha: [usize; 3],
-    u_dv: [usize; 3],
-    u_dv_count: usize,
-    r: [usize; 3],
-    v: [usize; 3],
-    q: [usize; 4],
-    w: [usize; 3],
-    dv_total: usize,
-    shadow: usize,
+    u_a: [Real; 3],
+    u_alpha: [Real; 3],
+    u_dv: [Real; 3],
+    u_dv_count: Int,
+    r: [Real; 3],
+    v: [Real; 3],
+    q: [Real; 4],
+    w: [Real; 3],
+    dv_total: Real,
+    shadow: Real,
 }
 
 /// Value references of the whole interface (positions in the variable table).
 #[derive(Debug, Clone, Copy)]
 struct Layout {
-    epoch: usize,
-    model: usize,
-    ephemeris_file: usize,
-    enable: [usize; 5],
-    rtol: usize,
-    atol: [usize; 4],
-    target_orbit: usize,
-    target_trajectory_file: usize,
-    target_r0: [usize; 3],
-    target_v0: [usize; 3],
-    target_q0: [usize; 4],
-    target_w0: [usize; 3],
-    chaser_init_frame: usize,
-    chaser_x0_lvlh: [usize; 3],
-    chaser_v0_lvlh: [usize; 3],
-    chaser_r0: [usize; 3],
-    chaser_v0: [usize; 3],
-    chaser_att_init: usize,
-    chaser_q0: [usize; 4],
-    chaser_w0: [usize; 3],
+    epoch: Real,
+    model: Int,
+    ephemeris_file: Str,
+    enable: [Bool; 5],
+    rtol: Real,
+    atol: [Real; 4],
+    target_orbit: Int,
+    target_trajectory_file: Str,
+    target_r0: [Real; 3],
+    target_v0: [Real; 3],
+    target_q0: [Real; 4],
+    target_w0: [Real; 3],
+    chaser_init_frame: Int,
+    chaser_x0_lvlh: [Real; 3],
+    chaser_v0_lvlh: [Real; 3],
+    chaser_r0: [Real; 3],
+    chaser_v0: [Real; 3],
+    chaser_att_init: Int,
+    chaser_q0: [Real; 4],
+    chaser_w0: [Real; 3],
     crafts: [CraftVars; 2],
-    rel_x: [usize; 3],
-    rel_xdot: [usize; 3],
-    rel_x_lvlh: [usize; 3],
-    rel_v_lvlh: [usize; 3],
-    rel_dq: [usize; 4],
-    rel_dw: [usize; 3],
-    rel_range: usize,
-    rel_range_rate: usize,
-    h_ctrl: [usize; 3],
-    h_ctrl_total: usize,
-    earth_r: [usize; 3],
-    sun_r: [usize; 3],
+    rel_x: [Real; 3],
+    rel_xdot: [Real; 3],
+    rel_x_lvlh: [Real; 3],
+    rel_v_lvlh: [Real; 3],
+    rel_dq: [Real; 4],
+    rel_dw: [Real; 3],
+    rel_range: Real,
+    rel_range_rate: Real,
+    h_ctrl: [Real; 3],
+    h_ctrl_total: Real,
+    earth_r: [Real; 3],
+    sun_r: [Real; 3],
 }
 
 const TARGET: usize = 0;
@@ -89,11 +89,11 @@ pub const DEFAULT_CRAFT: [(&str, f64, [f64; 3], f64, f64); 2] =
 /// `.srp.area`, `.srp.cr`, `.srp.cp`); shared with the guidance FMU, whose internal model takes the same data.
 #[derive(Debug, Clone, Copy)]
 pub struct CraftParams {
-    mass: usize,
-    inertia: [usize; 6],
-    srp_area: usize,
-    srp_cr: usize,
-    srp_cp: [usize; 3],
+    mass: Real,
+    inertia: [Real; 6],
+    srp_area: Real,
+    srp_cr: Real,
+    srp_cp: [Real; 3],
 }
 
 impl CraftParams {
@@ -154,7 +154,7 @@ pub fn ephemeris_path(user: &str, resources: Option<&Path>) -> PathBuf {
     }
 }
 
-fn craft_io(t: &mut TableBuilder, name: &str) -> ([usize; 3], [usize; 3], [usize; 3], usize) {
+fn craft_io(t: &mut TableBuilder, name: &str) -> ([Real; 3], [Real; 3], [Real; 3], Int) {
     let a = t.input_reals(
         &format!("{name}.u.a"),
         [0.0; 3],
@@ -181,7 +181,7 @@ fn craft_io(t: &mut TableBuilder, name: &str) -> ([usize; 3], [usize; 3], [usize
     (a, alpha, dv, count)
 }
 
-fn craft_outputs(t: &mut TableBuilder, name: &str) -> ([usize; 3], [usize; 3], [usize; 4], [usize; 3], usize, usize) {
+fn craft_outputs(t: &mut TableBuilder, name: &str) -> ([Real; 3], [Real; 3], [Real; 4], [Real; 3], Real, Real) {
     (
         t.output_reals(&format!("{name}.r"), Some("m"), "position, Moon-centred J2000"),
         t.output_reals(&format!("{name}.v"), Some("m/s"), "velocity, Moon-centred J2000"),
@@ -197,7 +197,7 @@ fn craft_outputs(t: &mut TableBuilder, name: &str) -> ([usize; 3], [usize; 3], [
 }
 
 /// Builds the variable table and the layout from one description, so the two cannot drift.
-fn table() -> (Layout, Vec<Variable>) {
+fn build_table() -> (Layout, Vec<Variable>) {
     let mut t = TableBuilder::new();
     let epoch = t.param_real("epoch", DEFAULT_EPOCH, Some("s"), "scenario epoch at t = 0, TDB seconds past J2000");
     let model = t.param_integer("model", 3, "dynamical model: 1 CR3BP, 2 ER3BP, 3 FER4BP");
@@ -268,8 +268,8 @@ fn table() -> (Layout, Vec<Variable>) {
     let to = craft_outputs(&mut t, "target");
     let co = craft_outputs(&mut t, "chaser");
     let craft = |params: CraftParams,
-                 io: ([usize; 3], [usize; 3], [usize; 3], usize),
-                 o: ([usize; 3], [usize; 3], [usize; 4], [usize; 3], usize, usize)| CraftVars {
+                 io: ([Real; 3], [Real; 3], [Real; 3], Int),
+                 o: ([Real; 3], [Real; 3], [Real; 4], [Real; 3], Real, Real)| CraftVars {
         params,
         u_a: io.0,
         u_alpha: io.1,
@@ -324,6 +324,12 @@ fn table() -> (Layout, Vec<Variable>) {
     (layout, t.finish())
 }
 
+/// The layout and the table, built once per process.
+fn table() -> &'static (Layout, Vec<Variable>) {
+    static TABLE: std::sync::OnceLock<(Layout, Vec<Variable>)> = std::sync::OnceLock::new();
+    TABLE.get_or_init(build_table)
+}
+
 fn layout() -> Layout {
     table().0
 }
@@ -346,7 +352,7 @@ pub struct DynamicsModel {
     h_ctrl_total: f64,
 }
 
-fn vec3(v: &Values, vrs: &[usize; 3]) -> Vector3<f64> {
+fn vec3(v: &Values, vrs: &[Real; 3]) -> Vector3<f64> {
     Vector3::from(v.reals(vrs))
 }
 
@@ -386,7 +392,7 @@ impl DynamicsModel {
         Ok(Dop853::new(tolerances(rtol, atol)))
     }
 
-    fn unit_quaternion(v: &Values, vrs: &[usize; 4], name: &str) -> Result<Vector4<f64>, FmuError> {
+    fn unit_quaternion(v: &Values, vrs: &[Real; 4], name: &str) -> Result<Vector4<f64>, FmuError> {
         let q = Vector4::from(v.reals(vrs));
         if !(q.norm() > 1e-6) {
             return Err(err(format!("{name} = {q:?}: quaternion norm must be > 0")));
@@ -508,7 +514,7 @@ impl FmuModel for DynamicsModel {
     const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 86_400.0, 60.0);
 
     fn variables() -> Vec<Variable> {
-        table().1
+        table().1.clone()
     }
 
     fn new(_resources: Option<PathBuf>) -> Self {

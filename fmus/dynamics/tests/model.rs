@@ -2,52 +2,9 @@
 //! harness/tests and python-check): interface conventions, parameter validation, and the reference result.
 
 use cislunar_dynamics::DynamicsModel;
-use fmi2::{Context, FmuError, FmuModel, Values, Variable};
+use fmi2::{FmuError, FmuModel};
 
-fn vr(vars: &[Variable], name: &str) -> usize {
-    vars.iter().position(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
-}
-
-struct Sim {
-    vars: Vec<Variable>,
-    v: Values,
-    m: DynamicsModel,
-    t: f64,
-}
-
-impl Sim {
-    fn new() -> Self {
-        let vars = DynamicsModel::variables();
-        let v = Values::start::<DynamicsModel>();
-        Self { vars, v, m: DynamicsModel::new(None), t: 0.0 }
-    }
-    fn set(&mut self, name: &str, x: f64) -> &mut Self {
-        let i = vr(&self.vars, name);
-        self.v.set_real(i, x);
-        self
-    }
-    fn set_int(&mut self, name: &str, x: i32) -> &mut Self {
-        let i = vr(&self.vars, name);
-        self.v.set_integer(i, x);
-        self
-    }
-    fn get(&self, name: &str) -> f64 {
-        self.v.real(vr(&self.vars, name))
-    }
-    fn get3(&self, name: &str) -> [f64; 3] {
-        [1, 2, 3].map(|k| self.get(&format!("{name}[{k}]")))
-    }
-    fn init(&mut self) -> Result<(), FmuError> {
-        self.m.initialize(&mut self.v, &mut Context::new(None))
-    }
-    fn step(&mut self, h: f64) -> Result<(), FmuError> {
-        let r = self.m.do_step(&mut self.v, self.t, h, &mut Context::new(None));
-        if r.is_ok() {
-            self.t += h;
-        }
-        r
-    }
-}
+type Sim = fmi2::testing::Sim<DynamicsModel>;
 
 #[test]
 fn table_passes_the_layer_checks() {
@@ -63,17 +20,25 @@ fn checked_in_model_description_is_current() {
 }
 
 #[test]
+fn readme_interface_table_is_current() {
+    fmi2::testing::check_interface_table::<DynamicsModel>(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/readme.md"
+    )));
+}
+
+#[test]
 fn default_chaser_is_one_km_behind_on_vbar_and_aligned() {
-    let mut s = Sim::new();
+    let mut s = Sim::default();
     s.init().unwrap();
-    let x = s.get3("rel.x_lvlh");
+    let x = s.get_vec::<3>("rel.x_lvlh");
     assert!((x[0] + 1000.0).abs() < 1e-9 && x[1].abs() < 1e-9 && x[2].abs() < 1e-9, "{x:?}");
-    let v = s.get3("rel.v_lvlh");
+    let v = s.get_vec::<3>("rel.v_lvlh");
     assert!(v.iter().all(|c| c.abs() < 1e-12), "{v:?}");
     assert!((s.get("rel.range") - 1000.0).abs() < 1e-9);
     assert_eq!(s.get("rel.dq[4]"), 1.0);
     // The target starts at the 9:2 NRHO apolune: r_a = 71 222 km (docs/constants.md §NRHO).
-    let r = s.get3("target.r");
+    let r = s.get_vec::<3>("target.r");
     let rn = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
     assert!((rn / 1e3 - 71_222.1).abs() < 1.0, "apolune radius {} km", rn / 1e3);
 }
@@ -82,7 +47,7 @@ fn default_chaser_is_one_km_behind_on_vbar_and_aligned() {
 /// its absolute attitude outputs.
 #[test]
 fn relative_attitude_outputs_compose_absolute_attitudes() {
-    let mut s = Sim::new();
+    let mut s = Sim::default();
     s.set_int("chaser.att_init", 1);
     let q = nalgebra::UnitQuaternion::from_euler_angles(0.1, -0.2, 0.3).into_inner().coords;
     for k in 0..4 {
@@ -97,29 +62,30 @@ fn relative_attitude_outputs_compose_absolute_attitudes() {
     };
     let (qt, qc, dq) = (quat("target.q"), quat("chaser.q"), quat("rel.dq"));
     assert!(((qt * dq).angle_to(&qc)).abs() < 1e-12);
-    let (wt, wc) = (nalgebra::Vector3::from(s.get3("target.w")), nalgebra::Vector3::from(s.get3("chaser.w")));
+    let (wt, wc) =
+        (nalgebra::Vector3::from(s.get_vec::<3>("target.w")), nalgebra::Vector3::from(s.get_vec::<3>("chaser.w")));
     let dw_expected = qc.inverse() * (qc * wc - qt * wt);
-    assert!((nalgebra::Vector3::from(s.get3("rel.dw")) - dw_expected).amax() < 1e-15);
+    assert!((nalgebra::Vector3::from(s.get_vec::<3>("rel.dw")) - dw_expected).amax() < 1e-15);
 }
 
 #[test]
 fn impulse_is_applied_once_per_counter_change() {
-    let mut s = Sim::new();
+    let mut s = Sim::default();
     s.set_int("model", 3);
     s.init().unwrap();
     s.step(1.0).unwrap();
-    let v0 = s.get3("rel.xdot");
+    let v0 = s.get_vec::<3>("rel.xdot");
     s.set("chaser.u.dv[1]", 0.05).set_int("chaser.u.dv_count", 1);
     s.step(1.0).unwrap();
     s.step(1.0).unwrap();
-    let v1 = s.get3("rel.xdot");
+    let v1 = s.get_vec::<3>("rel.xdot");
     assert!((v1[0] - v0[0] - 0.05).abs() < 1e-6, "{v0:?} -> {v1:?}");
     assert!((s.get("chaser.dv_total") - 0.05).abs() < 1e-15);
 }
 
 #[test]
 fn control_accumulators_integrate_held_inputs() {
-    let mut s = Sim::new();
+    let mut s = Sim::default();
     s.init().unwrap();
     s.set("chaser.u.a[2]", 3e-3).set("chaser.u.alpha[3]", 1e-4);
     for _ in 0..10 {
@@ -131,54 +97,45 @@ fn control_accumulators_integrate_held_inputs() {
     assert!((s.get("chaser.h_ctrl[3]") - 150.0).abs() < 1e-9);
 }
 
-fn init_error(f: impl FnOnce(&mut Sim)) -> String {
-    let mut s = Sim::new();
-    f(&mut s);
-    match s.init() {
-        Err(FmuError::Error(m)) => m,
-        other => panic!("expected an error, got {other:?}"),
-    }
-}
-
 #[test]
 fn bad_parameters_are_rejected_with_the_variable_named() {
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("chaser.mass", -1.0);
     })
     .contains("chaser.mass"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("target.mass", 0.0);
     })
     .contains("target.mass"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("target.inertia.xx", -5.0);
     })
     .contains("target.inertia"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("chaser.inertia.zz", 1e9);
     })
     .contains("chaser.inertia"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set_int("model", 7);
     })
     .contains("model"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("rtol", 0.0);
     })
     .contains("rtol"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("atol.w", -1.0);
     })
     .contains("atol.w"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("target.q0[4]", 0.0);
     })
     .contains("target.q0"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set_int("target.orbit", 0);
     })
     .contains("target.r0"));
-    let far = init_error(|s| {
+    let far = Sim::init_error(|s| {
         s.set("epoch", 3.0e9);
     });
     assert!(far.contains("epoch") && far.contains("outside"), "{far}");
@@ -186,10 +143,8 @@ fn bad_parameters_are_rejected_with_the_variable_named() {
 
 #[test]
 fn missing_or_corrupt_ephemeris_file_is_named() {
-    let vars = DynamicsModel::variables();
-    let i = vr(&vars, "ephemeris_file");
-    let mut s = Sim::new();
-    s.v.set_string(i, "/nonexistent/de440.bsp");
+    let mut s = Sim::default();
+    s.set_str("ephemeris_file", "/nonexistent/de440.bsp");
     let m = match s.init() {
         Err(FmuError::Error(m)) => m,
         other => panic!("{other:?}"),
@@ -197,8 +152,8 @@ fn missing_or_corrupt_ephemeris_file_is_named() {
     assert!(m.contains("/nonexistent/de440.bsp"), "{m}");
     let bad = std::env::temp_dir().join(format!("corrupt-{}.bsp", std::process::id()));
     std::fs::write(&bad, vec![7u8; 5000]).unwrap();
-    let mut s = Sim::new();
-    s.v.set_string(i, bad.to_str().unwrap());
+    let mut s = Sim::default();
+    s.set_str("ephemeris_file", bad.to_str().unwrap());
     let m = match s.init() {
         Err(FmuError::Error(m)) => m,
         other => panic!("{other:?}"),
@@ -209,18 +164,18 @@ fn missing_or_corrupt_ephemeris_file_is_named() {
 
 #[test]
 fn step_beyond_the_ephemeris_is_discarded_and_loses_nothing() {
-    let mut s = Sim::new();
+    let mut s = Sim::default();
     s.set(
         "epoch",
         cislunar::ephemeris::Ephemeris::from_file(&cislunar::ephemeris::bundled_path()).unwrap().coverage().1 - 100.0,
     );
     s.init().unwrap();
-    let before = s.get3("target.r");
+    let before = s.get_vec::<3>("target.r");
     match s.step(1000.0) {
         Err(FmuError::Discard(m)) => assert!(m.contains("outside") || m.contains("range"), "{m}"),
         other => panic!("{other:?}"),
     }
-    assert_eq!(s.get3("target.r"), before);
+    assert_eq!(s.get_vec::<3>("target.r"), before);
     s.step(50.0).unwrap();
 }
 
@@ -240,7 +195,7 @@ fn reference_result_regression() {
         "chaser.w[2]",
         "earth.r[1]",
     ];
-    let mut s = Sim::new();
+    let mut s = Sim::default();
     s.init().unwrap();
     let mut rows = vec![];
     let row = |s: &Sim| {
@@ -276,25 +231,23 @@ fn target_from_an_ephemeris_trajectory_file_follows_it() {
     write_binary(&file, &tr.nodes, false).unwrap();
     let trajectory = NodeTrajectory::new(tr.nodes.clone(), eph, false).unwrap();
     let epoch = tr.nodes[0].et + 9.3 * 86_400.0; // between patch points, in the second revolution
-    let mut s = Sim::new();
-    let f = vr(&s.vars, "target.trajectory_file");
-    s.v.set_string(f, file.to_str().unwrap());
+    let mut s = Sim::default();
+    s.set_str("target.trajectory_file", file.to_str().unwrap());
     s.set_int("target.orbit", 3).set("epoch", epoch);
-    let srp = vr(&s.vars, "enable.srp");
-    s.v.set_boolean(srp, false);
+    s.set_bool("enable.srp", false);
     s.init().unwrap();
     let expected = trajectory.state_at(epoch).unwrap();
-    let r0 = nalgebra::Vector3::from(s.get3("target.r"));
+    let r0 = nalgebra::Vector3::from(s.get_vec::<3>("target.r"));
     assert!((r0 - expected.fixed_rows::<3>(0)).norm() < 1e-6);
     for _ in 0..24 {
         s.step(3600.0).unwrap();
     }
     let later = trajectory.state_at(epoch + 86_400.0).unwrap();
-    let d = (nalgebra::Vector3::from(s.get3("target.r")) - later.fixed_rows::<3>(0)).norm();
+    let d = (nalgebra::Vector3::from(s.get_vec::<3>("target.r")) - later.fixed_rows::<3>(0)).norm();
     assert!(d < 1.0, "FMU vs trajectory after 1 d: {d} m");
     // Outside the trajectory's span: an error naming the parameter.
-    let mut s = Sim::new();
-    s.v.set_string(f, file.to_str().unwrap());
+    let mut s = Sim::default();
+    s.set_str("target.trajectory_file", file.to_str().unwrap());
     s.set_int("target.orbit", 3).set("epoch", tr.nodes[0].et - 86_400.0);
     let m = match s.init() {
         Err(FmuError::Error(m)) => m,

@@ -11,57 +11,89 @@ use cislunar::constants::DEFAULT_EPOCH;
 use cislunar::ephemeris::Ephemeris;
 use cislunar::plant::{idx, Model, Plant, State};
 use cislunar_dynamics::{ephemeris_path, CraftParams};
-use fmi2::{Context, FmuError, FmuModel, TableBuilder, Values, Variable};
+use fmi2::{Bool, Context, FmuError, FmuModel, Int, Real, Str, TableBuilder, Values, Variable};
 use nalgebra::{Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
 #[derive(Debug, Clone)]
 struct Layout {
-    epoch: usize,
-    ephemeris_file: usize,
+    epoch: Real,
+    ephemeris_file: Str,
     crafts: [CraftParams; 2],
-    sequence: usize,
-    tof: [usize; 4],
-    hp2_x: [usize; 3],
-    hp2_v: [usize; 3],
-    port_t: [usize; 3],
-    port_c: [usize; 3],
-    axis_t: [usize; 3],
-    reals: [usize; 9],
-    form: usize,
-    ints: [usize; 6],
-    a_max: usize,
-    alpha_max: usize,
-    nav_source: usize,
-    nav_range: usize,
-    target: [usize; 13],
-    est: [[usize; 3]; 2],
-    est_dq: [usize; 4],
-    est_dw: [usize; 3],
-    truth: [[usize; 3]; 2],
-    truth_dq: [usize; 4],
-    truth_dw: [usize; 3],
-    u_a: [usize; 3],
-    u_alpha: [usize; 3],
-    u_dv: [usize; 3],
-    u_dv_count: usize,
-    phase: usize,
-    status: usize,
-    iterations: usize,
-    solves: usize,
-    failures: usize,
-    cost: usize,
-    plan_dv: usize,
-    dv_used: usize,
-    using_estimate: usize,
-    pred_x: [usize; 3],
-    pred_xdot: [usize; 3],
-    pred_dq: [usize; 4],
-    dock_err: [usize; 3],
+    sequence: Str,
+    tof: [Real; 4],
+    hp2_x: [Real; 3],
+    hp2_v: [Real; 3],
+    port_t: [Real; 3],
+    port_c: [Real; 3],
+    axis_t: [Real; 3],
+    tuning: Tuning<Real>,
+    form: Int,
+    sizes: Sizes<Int>,
+    a_max: Real,
+    alpha_max: Real,
+    nav_source: Int,
+    nav_range: Real,
+    target: [Real; 13],
+    est: [[Real; 3]; 2],
+    est_dq: [Real; 4],
+    est_dw: [Real; 3],
+    truth: [[Real; 3]; 2],
+    truth_dq: [Real; 4],
+    truth_dw: [Real; 3],
+    u_a: [Real; 3],
+    u_alpha: [Real; 3],
+    u_dv: [Real; 3],
+    u_dv_count: Int,
+    phase: Int,
+    status: Int,
+    iterations: Int,
+    solves: Int,
+    failures: Int,
+    cost: Real,
+    plan_dv: Real,
+    dv_used: Real,
+    using_estimate: Bool,
+    pred_x: [Real; 3],
+    pred_xdot: [Real; 3],
+    pred_dq: [Real; 4],
+    dock_err: [Real; 3],
 }
 
-/// Names and defaults of the real settings in `Layout::reals` (order of `REAL_NAMES`).
+/// A struct of named fields of one type, built from and read as an array in field order.
+macro_rules! named_array {
+    ($(#[$m:meta])* $name:ident, $n:literal { $($f:ident),+ }) => {
+        $(#[$m])*
+        #[derive(Debug, Clone, Copy)]
+        struct $name<T> {
+            $($f: T),+
+        }
+
+        impl<T> $name<T> {
+            fn from_array([$($f),+]: [T; $n]) -> Self {
+                Self { $($f),+ }
+            }
+            fn into_array(self) -> [T; $n] {
+                [$(self.$f),+]
+            }
+            fn map<U>(self, f: impl FnMut(T) -> U) -> $name<U> {
+                $name::from_array(self.into_array().map(f))
+            }
+        }
+    };
+}
+
+named_array!(
+    /// The real settings, in the order of `REAL_NAMES`.
+    Tuning, 9 { fas, v_max, corridor, replan, min_horizon, cam_factor, cam_dv, cam_miss, seed }
+);
+named_array!(
+    /// The integer settings, in the order of `INT_NAMES`.
+    Sizes, 6 { poly_degree, fourier_order, bound_nodes, path_nodes, starts, max_iter }
+);
+
+/// Names and defaults of the real settings ([`Tuning`] field order).
 const REAL_NAMES: [(&str, f64, Option<&str>, &str); 9] = [
     (
         "fas",
@@ -78,6 +110,7 @@ const REAL_NAMES: [(&str, f64, Option<&str>, &str); 9] = [
     ("cam.miss", 1.0, Some("m"), "CAM when a final-translation replan fails and the last plan misses the port by more"),
     ("seed", 1.0, None, "seed of the random multi-start guesses"),
 ];
+/// Names and defaults of the integer settings ([`Sizes`] field order).
 const INT_NAMES: [(&str, i32, &str); 6] = [
     ("poly_degree", 2, "degree of the translational polynomial (eq. 22), 0..3"),
     ("fourier_order", 4, "order of the rotational Fourier series (eq. 23), 0..4"),
@@ -87,7 +120,7 @@ const INT_NAMES: [(&str, i32, &str); 6] = [
     ("max_iter", 60, "SQP iteration limit per start"),
 ];
 
-fn table() -> (Layout, Vec<Variable>) {
+fn build_table() -> (Layout, Vec<Variable>) {
     let mut t = TableBuilder::new();
     let epoch = t.param_real("epoch", DEFAULT_EPOCH, Some("s"), "scenario epoch at t = 0, TDB seconds past J2000");
     let ephemeris_file = t.param_string("ephemeris_file", "", "SPK type-2 kernel path; empty = bundled DE421 excerpt");
@@ -115,14 +148,14 @@ fn table() -> (Layout, Vec<Variable>) {
         None,
         "docking axis, target body axes, from the target port towards the chaser",
     );
-    let reals = REAL_NAMES.map(|(n, v, u, desc)| t.param_real(n, v, u, desc));
+    let tuning = Tuning::from_array(REAL_NAMES.map(|(n, v, u, desc)| t.param_real(n, v, u, desc)));
     let form = t.param_integer(
         "attitude_constraint",
         0,
         "terminal attitude constraint: 0 scalar H = 1 - dq_e4^2 (paper 3.1.4), 1 vector dq_e,v = 0",
     );
     t.with_min_max(form, 0.0, 1.0);
-    let ints = INT_NAMES.map(|(n, v, desc)| t.param_integer(n, v, desc));
+    let sizes = Sizes::from_array(INT_NAMES.map(|(n, v, desc)| t.param_integer(n, v, desc)));
     let a_max = t.param_real("a_max", 1.0, Some("m/s2"), "translational control scale (eq. 17)");
     let alpha_max = t.param_real("alpha_max", 1.0, Some("rad/s2"), "rotational control scale (eq. 17)");
     let nav_source = t.param_integer(
@@ -137,11 +170,7 @@ fn table() -> (Layout, Vec<Variable>) {
     let tv = t.input_reals("target.v", [0.0; 3], Some("m/s"), "target velocity, MCI");
     let tq = t.input_reals("target.q", [0.0, 0.0, 0.0, 1.0], None, "target q_IB, scalar last");
     let tw = t.input_reals("target.w", [0.0; 3], Some("rad/s"), "target body rate");
-    let mut target = [0; 13];
-    target[0..3].copy_from_slice(&tr);
-    target[3..6].copy_from_slice(&tv);
-    target[6..10].copy_from_slice(&tq);
-    target[10..13].copy_from_slice(&tw);
+    let target: [Real; 13] = [&tr[..], &tv, &tq, &tw].concat().try_into().expect("13 target inputs");
     let est = [
         t.input_reals("est.x", [0.0, 0.0, -200.0], Some("m"), "navigation estimate of x = r_C - r_T, MCI"),
         t.input_reals("est.xdot", [0.0; 3], Some("m/s"), "navigation estimate of xdot, MCI"),
@@ -166,9 +195,9 @@ fn table() -> (Layout, Vec<Variable>) {
         port_t,
         port_c,
         axis_t,
-        reals,
+        tuning,
         form,
-        ints,
+        sizes,
         a_max,
         alpha_max,
         nav_source,
@@ -214,8 +243,14 @@ fn table() -> (Layout, Vec<Variable>) {
     (layout, t.finish())
 }
 
+/// The layout and the table, built once per process.
+fn table() -> &'static (Layout, Vec<Variable>) {
+    static TABLE: std::sync::OnceLock<(Layout, Vec<Variable>)> = std::sync::OnceLock::new();
+    TABLE.get_or_init(build_table)
+}
+
 fn layout() -> Layout {
-    table().0
+    table().0.clone()
 }
 
 fn err(msg: String) -> FmuError {
@@ -248,21 +283,22 @@ impl GuidanceModel {
             })
             .collect::<Result<Vec<_>, _>>()
             .map_err(err)?;
-        let r = l.reals.map(|vr| v.real(vr));
-        let n = l.ints.map(|vr| v.integer(vr));
-        if let Some(k) = n.iter().position(|x| *x < 0) {
-            return Err(err(format!("{} = {}: must be ≥ 0", INT_NAMES[k].0, n[k])));
+        let r = l.tuning.map(|vr| v.real(vr));
+        let n = l.sizes.map(|vr| v.integer(vr));
+        if let Some((k, x)) = n.into_array().into_iter().enumerate().find(|(_, x)| *x < 0) {
+            return Err(err(format!("{} = {x}: must be ≥ 0", INT_NAMES[k].0)));
         }
+        let n = n.map(|x| x as usize);
         let form = match v.integer(l.form) {
             0 => AttitudeForm::Scalar,
             1 => AttitudeForm::Vector,
             f => return Err(err(format!("attitude_constraint = {f}: must be 0 (scalar) or 1 (vector)"))),
         };
-        let v3 = |vrs: &[usize; 3]| Vector3::from(v.reals(vrs));
+        let v3 = |vrs: &[Real; 3]| Vector3::from(v.reals(vrs));
         let cfg = Config {
             par: crate::control::Parametrisation {
-                poly_degree: n[0] as usize,
-                fourier_order: n[1] as usize,
+                poly_degree: n.poly_degree,
+                fourier_order: n.fourier_order,
                 a_max: v.real(l.a_max),
                 alpha_max: v.real(l.alpha_max),
             },
@@ -271,20 +307,20 @@ impl GuidanceModel {
             hp2_x: v3(&l.hp2_x),
             hp2_v: v3(&l.hp2_v),
             docking: Docking { port_t: v3(&l.port_t), port_c: v3(&l.port_c), axis_t: v3(&l.axis_t) },
-            fas: r[0],
-            v_max: r[1],
-            corridor: r[2],
-            replan: r[3],
-            min_horizon: r[4],
-            cam_factor: r[5],
-            cam_dv: r[6],
-            cam_miss: r[7],
+            fas: r.fas,
+            v_max: r.v_max,
+            corridor: r.corridor,
+            replan: r.replan,
+            min_horizon: r.min_horizon,
+            cam_factor: r.cam_factor,
+            cam_dv: r.cam_dv,
+            cam_miss: r.cam_miss,
             form,
-            bound_nodes: n[2] as usize,
-            path_nodes: n[3] as usize,
-            starts: n[4] as usize,
-            seed: r[8] as u64,
-            max_iter: n[5] as usize,
+            bound_nodes: n.bound_nodes,
+            path_nodes: n.path_nodes,
+            starts: n.starts,
+            seed: r.seed as u64,
+            max_iter: n.max_iter,
         };
         cfg.validate().map_err(err)?;
         Ok(cfg)
@@ -306,7 +342,7 @@ impl GuidanceModel {
     /// The 26-state the guidance plans from, with the check that every input used is finite.
     fn inputs(&mut self, v: &Values) -> Result<State, FmuError> {
         let l = &self.layout;
-        let finite = |vrs: &[usize], name: &str| -> Result<Vec<f64>, FmuError> {
+        let finite = |vrs: &[Real], name: &str| -> Result<Vec<f64>, FmuError> {
             let x: Vec<f64> = vrs.iter().map(|vr| v.real(*vr)).collect();
             match x.iter().position(|c| !c.is_finite()) {
                 Some(k) => Err(FmuError::Discard(format!(
@@ -397,7 +433,7 @@ impl FmuModel for GuidanceModel {
     const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 7200.0, 1.0);
 
     fn variables() -> Vec<Variable> {
-        table().1
+        table().1.clone()
     }
 
     fn new(_resources: Option<std::path::PathBuf>) -> Self {

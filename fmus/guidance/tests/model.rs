@@ -138,6 +138,11 @@ fn model_description_is_current() {
 }
 
 #[test]
+fn readme_interface_table_is_current() {
+    fmi2::testing::check_interface_table::<GuidanceModel>(&Path::new(env!("CARGO_MANIFEST_DIR")).join("readme.md"));
+}
+
+#[test]
 fn state_restore_continues_identically() {
     let (mut d, mut g) = system();
     g.init().unwrap();

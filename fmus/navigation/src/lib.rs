@@ -7,7 +7,7 @@ pub mod ekf;
 use cislunar_vision::params::{self, RigVars};
 use cislunar_vision::MAX_MARKERS;
 use ekf::{Estimate, FilterModel, Mat12, Onboard, UpdateReport, ITH, IV, IW, IX};
-use fmi2::{Context, FmuError, FmuModel, TableBuilder, Values, Variable};
+use fmi2::{Bool, Context, FmuError, FmuModel, Int, Real, TableBuilder, Values, Variable};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -20,42 +20,42 @@ pub const PIXEL_NAMES: [&str; 4] = ["uL", "vL", "uR", "vR"];
 #[derive(Debug, Clone)]
 struct Layout {
     rig: RigVars,
-    sigma_pix: usize,
-    rate: usize,
-    var: [[usize; 3]; 4],
-    q_acc: usize,
-    q_alpha: usize,
-    gate: usize,
-    inertia: [[usize; 6]; 2],
-    init_x: [usize; 3],
-    init_v: [usize; 3],
-    init_dq: [usize; 4],
-    init_dw: [usize; 3],
-    meas_t: usize,
-    meas: Vec<([usize; 4], usize)>,
-    chaser_q: [usize; 4],
-    chaser_w: [usize; 3],
-    u_a: [usize; 3],
-    target_r: [usize; 3],
-    earth_r: [usize; 3],
-    truth_x: [usize; 3],
-    truth_v: [usize; 3],
-    truth_dq: [usize; 4],
-    truth_dw: [usize; 3],
-    est_x: [usize; 3],
-    est_v: [usize; 3],
-    est_dq: [usize; 4],
-    est_dw: [usize; 3],
-    sig: [[usize; 3]; 4],
-    nis: usize,
-    nis_dof: usize,
-    used: usize,
-    gated: usize,
-    invalid: usize,
-    update_t: usize,
-    err_rho: usize,
-    err_theta: usize,
-    nees: usize,
+    sigma_pix: Real,
+    rate: Real,
+    var: [[Real; 3]; 4],
+    q_acc: Real,
+    q_alpha: Real,
+    gate: Real,
+    inertia: [[Real; 6]; 2],
+    init_x: [Real; 3],
+    init_v: [Real; 3],
+    init_dq: [Real; 4],
+    init_dw: [Real; 3],
+    meas_t: Real,
+    meas: Vec<([Real; 4], Bool)>,
+    chaser_q: [Real; 4],
+    chaser_w: [Real; 3],
+    u_a: [Real; 3],
+    target_r: [Real; 3],
+    earth_r: [Real; 3],
+    truth_x: [Real; 3],
+    truth_v: [Real; 3],
+    truth_dq: [Real; 4],
+    truth_dw: [Real; 3],
+    est_x: [Real; 3],
+    est_v: [Real; 3],
+    est_dq: [Real; 4],
+    est_dw: [Real; 3],
+    sig: [[Real; 3]; 4],
+    nis: Real,
+    nis_dof: Int,
+    used: Int,
+    gated: Int,
+    invalid: Int,
+    update_t: Real,
+    err_rho: Real,
+    err_theta: Real,
+    nees: Real,
 }
 
 /// Box inertia `m (b² + c², a² + c², a² + b²)/12` (xx, yy, zz): the dynamics FMU's default spacecraft.
@@ -66,7 +66,7 @@ fn box_inertia(m: f64, a: f64, b: f64, c: f64) -> [f64; 6] {
 /// Eq. (33) as printed, read as variances: σ_ρ² = 1 m², σ_ρ̇² = 0.1 (m/s)², σ_q² = 1e-5, σ_ω² = 0.1 (deg/s)².
 pub const P0_PAPER: [f64; 4] = [1.0, 0.1, 1e-5, 0.1 * (std::f64::consts::PI / 180.0) * (std::f64::consts::PI / 180.0)];
 
-fn table() -> (Layout, Vec<Variable>) {
+fn build_table() -> (Layout, Vec<Variable>) {
     let mut t = TableBuilder::new();
     let rig = params::declare(&mut t);
     let sigma_pix =
@@ -226,8 +226,14 @@ fn table() -> (Layout, Vec<Variable>) {
     )
 }
 
+/// The layout and the table, built once per process.
+fn table() -> &'static (Layout, Vec<Variable>) {
+    static TABLE: std::sync::OnceLock<(Layout, Vec<Variable>)> = std::sync::OnceLock::new();
+    TABLE.get_or_init(build_table)
+}
+
 fn layout() -> Layout {
-    table().0
+    table().0.clone()
 }
 
 /// The navigation model: filter configuration, estimate, and the bookkeeping of the filter clock.
@@ -250,7 +256,7 @@ fn error(msg: String) -> FmuError {
     FmuError::Error(msg)
 }
 
-fn finite<const N: usize>(v: &Values, vrs: &[usize; N], name: &str) -> Result<[f64; N], FmuError> {
+fn finite<const N: usize>(v: &Values, vrs: &[Real; N], name: &str) -> Result<[f64; N], FmuError> {
     let x = v.reals(vrs);
     if let Some(k) = x.iter().position(|c| !c.is_finite()) {
         return Err(FmuError::Discard(format!("input {name}[{}] = {}: must be finite", k + 1, x[k])));
@@ -258,11 +264,11 @@ fn finite<const N: usize>(v: &Values, vrs: &[usize; N], name: &str) -> Result<[f
     Ok(x)
 }
 
-fn quaternion(v: &Values, vrs: &[usize; 4], name: &str) -> Result<UnitQuaternion<f64>, FmuError> {
+fn quaternion(v: &Values, vrs: &[Real; 4], name: &str) -> Result<UnitQuaternion<f64>, FmuError> {
     params::unit_quaternion(finite(v, vrs, name)?, &format!("input {name}")).map_err(FmuError::Discard)
 }
 
-fn inertia(v: &Values, vrs: &[usize; 6], who: &str) -> Result<(Matrix3<f64>, Matrix3<f64>), FmuError> {
+fn inertia(v: &Values, vrs: &[Real; 6], who: &str) -> Result<(Matrix3<f64>, Matrix3<f64>), FmuError> {
     let [xx, yy, zz, xy, xz, yz] = v.reals(vrs);
     let j = Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
     let ok = j.iter().all(|c| c.is_finite()) && j.cholesky().is_some();
@@ -342,7 +348,7 @@ impl FmuModel for NavigationModel {
     const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 100.0, 1.0);
 
     fn variables() -> Vec<Variable> {
-        table().1
+        table().1.clone()
     }
 
     fn new(_resources: Option<std::path::PathBuf>) -> Self {
@@ -363,7 +369,7 @@ impl FmuModel for NavigationModel {
         let l = self.layout.clone();
         let rig = l.rig.rig(v)?;
         let markers = l.rig.markers(v)?;
-        let positive = |vr: usize, name: &str| {
+        let positive = |vr: Real, name: &str| {
             let x = v.real(vr);
             if x > 0.0 && x.is_finite() {
                 Ok(x)
@@ -374,7 +380,7 @@ impl FmuModel for NavigationModel {
         let sigma_pix = positive(l.sigma_pix, "sigma_pix")?;
         let rate = positive(l.rate, "rate")?;
         let gate = positive(l.gate, "gate.chi2")?;
-        let nonneg = |vr: usize, name: &str| {
+        let nonneg = |vr: Real, name: &str| {
             let x = v.real(vr);
             if x >= 0.0 && x.is_finite() {
                 Ok(x)
@@ -396,7 +402,7 @@ impl FmuModel for NavigationModel {
                 p[(3 * b + k, 3 * b + k)] = if b == 2 { 4.0 * x } else { x };
             }
         }
-        let vec3 = |vrs: &[usize; 3], name: &str| {
+        let vec3 = |vrs: &[Real; 3], name: &str| {
             let x = v.reals(vrs);
             if x.iter().all(|c| c.is_finite()) {
                 Ok(Vector3::from(x))

@@ -4,15 +4,13 @@
 
 use cislunar_navigation::NavigationModel;
 use cislunar_vision::{random_markers, StereoRig, PAPER_BOX};
-use fmi2::{Context, FmuError, FmuModel, Values, Variable};
+use fmi2::FmuError;
 use nalgebra::{UnitQuaternion, Vector3};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 
-fn vr(vars: &[Variable], name: &str) -> usize {
-    vars.iter().position(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
-}
+type Sim = fmi2::testing::Sim<NavigationModel>;
 
 /// Truth: chaser closing at 5 cm/s from 80 m along its boresight, relative attitude fixed, no rotation.
 struct Truth {
@@ -34,50 +32,12 @@ impl Truth {
     }
 }
 
-#[derive(Clone)]
-struct Sim {
-    vars: Vec<Variable>,
-    v: Values,
-    m: NavigationModel,
-    t: f64,
+/// Scenario inputs on top of the shared [`fmi2::testing::Sim`].
+trait Feed {
+    fn feed(&mut self, truth: &Truth, t: f64, z: &[Option<[f64; 4]>]);
 }
 
-impl Sim {
-    fn new() -> Self {
-        Self {
-            vars: NavigationModel::variables(),
-            v: Values::start::<NavigationModel>(),
-            m: NavigationModel::new(None),
-            t: 0.0,
-        }
-    }
-    fn set(&mut self, name: &str, x: f64) -> &mut Self {
-        let i = vr(&self.vars, name);
-        self.v.set_real(i, x);
-        self
-    }
-    fn set_vec(&mut self, name: &str, x: &[f64]) -> &mut Self {
-        for (k, c) in x.iter().enumerate() {
-            self.set(&format!("{name}[{}]", k + 1), *c);
-        }
-        self
-    }
-    fn get(&self, name: &str) -> f64 {
-        self.v.real(vr(&self.vars, name))
-    }
-    fn int(&self, name: &str) -> i32 {
-        self.v.integer(vr(&self.vars, name))
-    }
-    fn init(&mut self) -> Result<(), FmuError> {
-        self.m.initialize(&mut self.v, &mut Context::new(None))
-    }
-    fn step(&mut self, h: f64) -> Result<(), FmuError> {
-        let r = self.m.do_step(&mut self.v, self.t, h, &mut Context::new(None));
-        if r.is_ok() {
-            self.t += h;
-        }
-        r
-    }
+impl Feed for Sim {
     /// Truth inputs and the camera measurement at time `t` (pixels from `z`).
     fn feed(&mut self, truth: &Truth, t: f64, z: &[Option<[f64; 4]>]) {
         let dq = truth.q_t.inverse() * truth.q_c;
@@ -87,8 +47,7 @@ impl Sim {
         self.set_vec("truth.dq", dq.as_ref().coords.as_slice());
         self.set("meas.t", t);
         for (i, zi) in z.iter().enumerate() {
-            let valid = vr(&self.vars, &format!("meas[{}].valid", i + 1));
-            self.v.set_boolean(valid, zi.is_some());
+            self.set_bool(&format!("meas[{}].valid", i + 1), zi.is_some());
             for (k, c) in ["uL", "vL", "uR", "vR"].iter().enumerate() {
                 self.set(&format!("meas[{}].{c}", i + 1), zi.map_or(0.0, |p| p[k]));
             }
@@ -125,7 +84,7 @@ fn measure(truth: &Truth, t: f64, rng: &mut ChaCha8Rng) -> Vec<Option<[f64; 4]>>
 
 /// A filter started 1 m / 0.1 m/s / 0.5° off the truth.
 fn started(truth: &Truth) -> Sim {
-    let mut s = Sim::new();
+    let mut s = Sim::default();
     let x0 = truth.x(0.0) + Vector3::new(0.8, -0.6, 0.5);
     let dq = (truth.q_t.inverse() * truth.q_c) * UnitQuaternion::from_euler_angles(0.005, -0.004, 0.006);
     s.set_vec("init.x", x0.as_slice()).set_vec("init.xdot", (truth.v + Vector3::new(0.1, -0.05, 0.08)).as_slice());
@@ -137,9 +96,8 @@ fn started(truth: &Truth) -> Sim {
 fn all_finite(s: &Sim) -> bool {
     s.vars
         .iter()
-        .enumerate()
-        .filter(|(_, v)| v.ty == fmi2::VarType::Real && !v.name.starts_with("marker[") && !v.name.starts_with("meas["))
-        .all(|(i, _)| s.v.real(i).is_finite())
+        .filter(|v| v.ty == fmi2::VarType::Real && !v.name.starts_with("marker[") && !v.name.starts_with("meas["))
+        .all(|v| s.get(&v.name).is_finite())
 }
 
 #[test]
@@ -152,6 +110,14 @@ fn checked_in_model_description_is_current() {
     fmi2::testing::check_model_description::<NavigationModel>(std::path::Path::new(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../modelDescription/VisionNavigation.xml"
+    )));
+}
+
+#[test]
+fn readme_interface_table_is_current() {
+    fmi2::testing::check_interface_table::<NavigationModel>(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/readme.md"
     )));
 }
 
@@ -276,47 +242,37 @@ fn restored_state_replays_bit_identically() {
     }
 }
 
-fn init_error(f: impl FnOnce(&mut Sim)) -> String {
-    let mut s = Sim::new();
-    f(&mut s);
-    match s.init() {
-        Err(FmuError::Error(m)) => m,
-        other => panic!("expected an error, got {other:?}"),
-    }
-}
-
 #[test]
 fn bad_parameters_are_rejected_with_the_variable_named() {
     let int = |s: &mut Sim, n: &str, x: i32| {
-        let i = vr(&s.vars, n);
-        s.v.set_integer(i, x);
+        s.set_int(n, x);
     };
-    assert!(init_error(|s| int(s, "markers.count", 65)).contains("markers.count"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| int(s, "markers.count", 65)).contains("markers.count"));
+    assert!(Sim::init_error(|s| {
         s.set("baseline", 0.0);
     })
     .contains("baseline"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("focal_length", 0.0);
     })
     .contains("focal_length"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("sigma_pix", 0.0);
     })
     .contains("sigma_pix"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("P0.var_x[2]", -1.0);
     })
     .contains("P0.var_x[2]"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("Q.acc", f64::NAN);
     })
     .contains("Q.acc"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set("target.inertia.xx", -1.0);
     })
     .contains("target.inertia"));
-    assert!(init_error(|s| {
+    assert!(Sim::init_error(|s| {
         s.set_vec("init.dq", &[0.0; 4]);
     })
     .contains("init.dq"));
@@ -324,9 +280,8 @@ fn bad_parameters_are_rejected_with_the_variable_named() {
     std::fs::create_dir_all(&dir).unwrap();
     let bad = dir.join("bad.txt");
     std::fs::write(&bad, "0 0\n").unwrap();
-    let m = init_error(|s| {
-        let i = vr(&s.vars, "markers.file");
-        s.v.set_string(i, bad.to_str().unwrap());
+    let m = Sim::init_error(|s| {
+        s.set_str("markers.file", bad.to_str().unwrap());
         int(s, "markers.count", 1);
     });
     assert!(m.contains("markers.file") && m.contains("line 1"), "{m}");

@@ -2,27 +2,27 @@
 //! filter are configured from one description.
 
 use crate::{parse_markers, random_markers, StereoRig, MAX_MARKERS, PAPER_BOX};
-use fmi2::{FmuError, TableBuilder, Values};
+use fmi2::{Bool, FmuError, Int, Real, Str, TableBuilder, Values};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 /// Value references of the rig and marker parameters.
 #[derive(Debug, Clone)]
 pub struct RigVars {
-    focal_length: usize,
-    pixel_pitch: usize,
-    image_size: [usize; 2],
-    principal_point: [usize; 2],
-    baseline: usize,
-    mount_q: [usize; 4],
-    mount_r: [usize; 3],
-    fov_limit: usize,
-    count: usize,
-    seed: usize,
-    file: usize,
-    lo: [usize; 3],
-    hi: [usize; 3],
+    focal_length: Real,
+    pixel_pitch: Real,
+    image_size: [Int; 2],
+    principal_point: [Real; 2],
+    baseline: Real,
+    mount_q: [Real; 4],
+    mount_r: [Real; 3],
+    fov_limit: Bool,
+    count: Int,
+    seed: Int,
+    file: Str,
+    lo: [Real; 3],
+    hi: [Real; 3],
     /// `marker[i].P[1..3]`: the marker set in use (calculated parameters).
-    pub marker_p: Vec<[usize; 3]>,
+    pub marker_p: Vec<[Real; 3]>,
 }
 
 fn err(msg: String) -> FmuError {
@@ -88,7 +88,7 @@ pub fn declare(t: &mut TableBuilder) -> RigVars {
     }
 }
 
-fn positive(v: &Values, vr: usize, name: &str) -> Result<f64, FmuError> {
+fn positive(v: &Values, vr: Real, name: &str) -> Result<f64, FmuError> {
     let x = v.real(vr);
     if !(x > 0.0 && x.is_finite()) {
         return Err(err(format!("{name} = {x}: must be finite and > 0")));
