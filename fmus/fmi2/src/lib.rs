@@ -10,8 +10,10 @@
 //!    model refuses (the layer rolls back) and [`FmuError::Error`] for a fatal problem, naming the variable.
 //! 3. In a thin `fmu.rs` behind the crate's `export` feature: `fmi2::export_fmi2_cs!(crate::MyModel);` — this
 //!    defines the 34 `fmi2*` C symbols and `model_description_xml()`.
-//! 4. Write `model_description::<MyModel>()` to the FMU's `modelDescription.xml` (its GUID is [`guid()`]), and have a
-//!    test call [`check_model::<MyModel>()`](check_model).
+//! 4. Write `model_description::<MyModel>()` to the FMU's `modelDescription.xml` (its GUID is [`guid()`]) and
+//!    [`interface_table::<MyModel>()`](interface_table) into its readme (between the [`interface`] markers), and have
+//!    tests call [`check_model::<MyModel>()`](check_model), [`testing::check_model_description`] and
+//!    [`testing::check_interface_table`].
 //!
 //! State machine, Discard/rollback and stop-time policy: see [`instance`]. FMU-state byte format: see [`state`].
 
