@@ -4,7 +4,7 @@
 
 use cislunar::plant::Spacecraft;
 use cislunar::spacecraft::{box_inertia, DEFAULT_CRAFT, DEFAULT_SRP_CR};
-use fmi2::{FmuError, TableBuilder, Values};
+use fmi2::{FmuError, Real, TableBuilder, Values};
 use nalgebra::{Matrix3, Vector3};
 
 /// Names of the six inertia components, in the order of [`box_inertia`].
@@ -17,7 +17,7 @@ pub fn declare_inertia(
     name: &str,
     inertia: [f64; 6],
     description: impl Fn(&str) -> String,
-) -> [usize; 6] {
+) -> [Real; 6] {
     INERTIA_COMPONENTS
         .iter()
         .zip(inertia)
@@ -30,11 +30,11 @@ pub fn declare_inertia(
 /// Value references of one spacecraft's mass-property and SRP parameters.
 #[derive(Debug, Clone, Copy)]
 pub struct CraftParams {
-    mass: usize,
-    inertia: [usize; 6],
-    srp_area: usize,
-    srp_cr: usize,
-    srp_cp: [usize; 3],
+    mass: Real,
+    inertia: [Real; 6],
+    srp_area: Real,
+    srp_cr: Real,
+    srp_cp: [Real; 3],
 }
 
 impl CraftParams {
