@@ -16,10 +16,6 @@ const NO_FMI: [&str; 3] = ["cislunar", "cislunar-vision", "cislunar-rendezvous"]
 const FMI: &str = "fmi2";
 /// Crates that may depend on FMU crates: they build the FMUs and write their modelDescription.xml.
 const FMU_BUILDERS: [&str; 1] = ["xtask"];
-/// The remaining direct edges to an FMU crate from a crate that is not an FMU builder. harness → navigation:
-/// the navigation campaigns read `P0_PAPER`, to be replaced by the FMU's modelDescription start values; remove
-/// the entry with the dependency.
-const ALLOWED: [(&str, &str); 1] = [("harness", "cislunar-navigation")];
 
 /// Each workspace crate's normal dependencies on other workspace crates.
 fn workspace_graph() -> BTreeMap<String, BTreeSet<String>> {
@@ -64,22 +60,16 @@ fn crate_boundaries() {
     for c in FMUS.iter().chain(&NO_FMI).chain(&FMU_BUILDERS).chain([&FMI]) {
         assert!(g.contains_key(*c), "{c} is not a workspace crate: update this test");
     }
-    let allowed = |from: &str, to: &str| FMU_BUILDERS.contains(&from) || ALLOWED.contains(&(from, to));
     let mut broken = Vec::new();
     for (from, direct) in &g {
         for (to, via) in reaches(&g, from) {
             let path = if via == to { format!("{from} -> {to}") } else { format!("{from} -> {via} -> … -> {to}") };
-            if FMUS.contains(&to.as_str()) && !(direct.contains(&to) && allowed(from, &to)) {
-                broken.push(format!("{path}: only {FMU_BUILDERS:?} and the ALLOWED edges depend on FMU crates"));
+            if FMUS.contains(&to.as_str()) && !(direct.contains(&to) && FMU_BUILDERS.contains(&from.as_str())) {
+                broken.push(format!("{path}: only {FMU_BUILDERS:?} depend on FMU crates"));
             }
             if to == FMI && NO_FMI.contains(&from.as_str()) {
                 broken.push(format!("{path}: {from} is a library without FMI"));
             }
-        }
-    }
-    for (from, to) in ALLOWED {
-        if !g[from].contains(to) {
-            broken.push(format!("{from} no longer depends on {to}: remove the entry from ALLOWED"));
         }
     }
     assert!(broken.is_empty(), "crate boundaries broken:\n{}", broken.join("\n"));
