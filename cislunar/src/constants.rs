@@ -2,6 +2,7 @@
 //! (docs/constants.md §GM), so that the FER4BP model is consistent with the ephemeris it reads.
 
 /// GM of the Sun, m³/s² (DE421 GMS).
+#[allow(clippy::excessive_precision)] // the DE421 header value as published; it rounds to the nearest f64
 pub const GM_SUN: f64 = 1.327_124_400_409_445_95e20;
 /// GM of the Earth, m³/s² (DE421 GMB·EMRAT/(1+EMRAT)).
 pub const GM_EARTH: f64 = 3.986_004_362_333_40e14;

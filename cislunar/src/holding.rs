@@ -188,7 +188,7 @@ pub fn drift(
     rel: &Vector6<f64>,
     span: f64,
     dt: f64,
-) -> Result<(f64, f64, Vec<(f64, Vector6<f64>)>), String> {
+) -> Result<(f64, f64, crate::StateSamples), String> {
     let mut y = targeting::pack(target0, rel);
     let mut t = t0;
     let mut min = rel.fixed_rows::<3>(0).norm();

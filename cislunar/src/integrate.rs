@@ -492,6 +492,7 @@ impl<const N: usize> Dop853<N> {
     }
 
     /// Hairer's initial step-size heuristic (dop853.f `hinit`, order 8).
+    #[allow(clippy::too_many_arguments)] // the argument list of dop853.f's HINIT, kept so the port reads against it
     fn initial_step<F>(
         &self,
         f: &F,

@@ -19,3 +19,6 @@ pub mod spacecraft;
 pub mod targeting;
 pub mod transition;
 pub mod variational;
+
+/// Time-tagged position–velocity states `(t s, [r m, v m/s])` sampled along a trajectory.
+pub type StateSamples = Vec<(f64, nalgebra::Vector6<f64>)>;

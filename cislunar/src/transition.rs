@@ -353,7 +353,7 @@ impl NodeTrajectory {
     }
 
     /// Samples every `dt` seconds (plus the patch points) and the apsides located on the dense output.
-    pub fn sample(&self, dt: f64) -> Result<(Vec<(f64, Vector6<f64>)>, Vec<Apsis>), String> {
+    pub fn sample(&self, dt: f64) -> Result<(crate::StateSamples, Vec<Apsis>), String> {
         let m = Fer4bp { plant: &self.plant };
         let f = |t: f64, s: &Vector6<f64>| m.rhs(t, s);
         let (mut samples, mut apsides) = (Vec::new(), Vec::new());

@@ -2,7 +2,9 @@
 //!
 //! - `fmus`   build every FMU library and package `target/fmu/<id>.fmu`; refresh `modelDescription/<id>.xml`
 //!   and the interface table of each FMU's readme.md
-//! - `test`   `fmus`, then `cargo test --release --workspace --exclude xtask`, then pytest on `python-check`
+//! - `test`   the gates `cargo fmt --all --check` and `cargo clippy --workspace --all-targets -- -D warnings`,
+//!   then `fmus`, then `cargo test --release --workspace` (xtask's own tests included), then pytest on
+//!   `python-check`
 //! - `run`    `fmus`, then `cargo run --release -p harness -- run --name NAME [ARGS...]`
 //! - `bench`  `cargo bench --workspace --exclude xtask [ARGS...]`
 //!
@@ -115,7 +117,8 @@ type Result<T> = std::result::Result<T, String>;
 const USAGE: &str = "usage: cargo xtask <command>
   fmus                 build the FMU libraries, write target/fmu/<id>.fmu and modelDescription/<id>.xml,
                        refresh the interface table of each FMU readme
-  test                 fmus + cargo test --release --workspace --exclude xtask + pytest python-check
+  test                 cargo fmt --check + cargo clippy -D warnings + fmus + cargo test --release --workspace
+                       + pytest python-check
   run [--name NAME] [ARGS...]
                        fmus + cargo run --release -p harness -- run --name NAME [ARGS...] (NAME: default)
   bench [ARGS...]      cargo bench --workspace --exclude xtask [ARGS...]";
@@ -355,19 +358,25 @@ fn html_escape(t: &str) -> String {
 // test / run / bench
 
 fn test() -> Result<ExitCode> {
-    banner("test 1/3: fmus");
+    banner("test 1/5: cargo fmt --all --check");
+    checked("test: cargo fmt --all --check (run `cargo fmt --all`)", &mut cargo(&["fmt", "--all", "--check"]))?;
+
+    banner("test 2/5: cargo clippy --workspace --all-targets -- -D warnings");
+    checked(
+        "test: cargo clippy --workspace --all-targets -- -D warnings",
+        &mut cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]),
+    )?;
+
+    banner("test 3/5: fmus");
     fmus()?;
 
-    banner("test 2/3: cargo test --release --workspace --exclude xtask");
-    checked(
-        "test: cargo test --release --workspace --exclude xtask",
-        &mut cargo(&["test", "--release", "--workspace", "--exclude", "xtask"]),
-    )?;
+    banner("test 4/5: cargo test --release --workspace");
+    checked("test: cargo test --release --workspace", &mut cargo(&["test", "--release", "--workspace"]))?;
 
     let root = workspace_root();
     let venv_python = root.join("python-check/.venv/bin/python");
     let python = if venv_python.is_file() { venv_python } else { PathBuf::from("python3") };
-    banner(&format!("test 3/3: {} -m pytest -q python-check", python.display()));
+    banner(&format!("test 5/5: {} -m pytest -q python-check", python.display()));
     let step = "test: pytest python-check";
     let mut cmd = Command::new(&python);
     cmd.args(["-m", "pytest", "-q", "python-check"]).current_dir(&root);
@@ -379,7 +388,7 @@ fn test() -> Result<ExitCode> {
         Some(c) => return Err(format!("{step}: failed with exit code {c}")),
         None => return Err(format!("{step}: killed by a signal")),
     }
-    println!("\n[xtask] test: all 3 stages passed (fmus, cargo test, pytest)");
+    println!("\n[xtask] test: all 5 stages passed (fmt, clippy, fmus, cargo test, pytest)");
     Ok(ExitCode::SUCCESS)
 }
 
