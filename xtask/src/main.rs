@@ -126,7 +126,7 @@ const USAGE: &str = "usage: cargo xtask <command>
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
-        Some("fmus") if args.len() == 1 => fmus().map(|_| ExitCode::SUCCESS),
+        Some("fmus") if args.len() == 1 => fmus(CheckedIn::Refresh).map(|_| ExitCode::SUCCESS),
         Some("test") if args.len() == 1 => test(),
         Some("run") => run(&args[1..]),
         Some("bench") => bench(&args[1..]),
@@ -186,14 +186,35 @@ fn checked(step: &str, cmd: &mut Command) -> Result<()> {
 // ---------------------------------------------------------------------------------------------
 // fmus
 
-fn fmus() -> Result<()> {
+/// What `fmus` does with the checked-in files it generates (`modelDescription/<id>.xml`, the readme tables).
+#[derive(Clone, Copy, PartialEq)]
+enum CheckedIn {
+    /// Rewrite them when the variable table changed (`cargo xtask fmus`, `run`).
+    Refresh,
+    /// Require them to be current and fail otherwise (`test`): a stale file is a change nobody committed.
+    Verify,
+}
+
+fn fmus(checked_in: CheckedIn) -> Result<()> {
     for fmu in FMUS {
-        build_fmu(fmu)?;
+        build_fmu(fmu, checked_in)?;
     }
     Ok(())
 }
 
-fn build_fmu(fmu: &Fmu) -> Result<()> {
+/// Writes the generated checked-in file `path`, or with [`CheckedIn::Verify`] fails if it differs from `data`.
+fn sync_checked_in(path: &Path, data: &[u8], checked_in: CheckedIn) -> Result<()> {
+    match checked_in {
+        CheckedIn::Refresh => write_if_changed(path, data).map(|_| ()),
+        CheckedIn::Verify if std::fs::read(path).is_ok_and(|old| old == data) => Ok(()),
+        CheckedIn::Verify => Err(format!(
+            "{} is stale: it no longer matches the variable table; run `cargo xtask fmus` and commit the result",
+            path.display()
+        )),
+    }
+}
+
+fn build_fmu(fmu: &Fmu, checked_in: CheckedIn) -> Result<()> {
     let id = fmu.model_identifier;
     let root = workspace_root();
     banner(&format!("fmus: build {} ({id})", fmu.package));
@@ -213,7 +234,7 @@ fn build_fmu(fmu: &Fmu) -> Result<()> {
         ));
     }
     let md_file = root.join("modelDescription").join(format!("{id}.xml"));
-    write_if_changed(&md_file, xml.as_bytes()).map_err(|e| format!("fmus: {id}: {e}"))?;
+    sync_checked_in(&md_file, xml.as_bytes(), checked_in).map_err(|e| format!("fmus: {id}: {e}"))?;
 
     let mut entries: Vec<(String, Vec<u8>)> =
         vec![("modelDescription.xml".into(), xml.into_bytes()), (format!("binaries/linux64/{id}.so"), lib)];
@@ -228,7 +249,7 @@ fn build_fmu(fmu: &Fmu) -> Result<()> {
         std::fs::read_to_string(&readme).map_err(|e| format!("fmus: {id}: cannot read {}: {e}", readme.display()))?;
     let text = fmi2::interface::splice(&text, &(fmu.interface_table)())
         .map_err(|e| format!("fmus: {id}: {}: {e}", readme.display()))?;
-    write_if_changed(&readme, text.as_bytes()).map_err(|e| format!("fmus: {id}: {e}"))?;
+    sync_checked_in(&readme, text.as_bytes(), checked_in).map_err(|e| format!("fmus: {id}: {e}"))?;
     entries.push(("documentation/index.html".into(), readme_html(id, &text).into_bytes()));
     for lic in LICENSE_FILES {
         let p = root.join(lic);
@@ -367,8 +388,8 @@ fn test() -> Result<ExitCode> {
         &mut cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]),
     )?;
 
-    banner("test 3/5: fmus");
-    fmus()?;
+    banner("test 3/5: fmus (checked-in modelDescription/*.xml and readme tables must be current)");
+    fmus(CheckedIn::Verify)?;
 
     banner("test 4/5: cargo test --release --workspace");
     checked("test: cargo test --release --workspace", &mut cargo(&["test", "--release", "--workspace"]))?;
@@ -405,7 +426,7 @@ fn run(args: &[String]) -> Result<ExitCode> {
             rest.push(a.clone());
         }
     }
-    fmus()?;
+    fmus(CheckedIn::Refresh)?;
     banner(&format!("run: cargo run --release -p harness -- run --name {name}"));
     let mut cmd = cargo(&["run", "--release", "-p", "harness", "--", "run", "--name", &name]);
     cmd.args(&rest);
@@ -415,7 +436,7 @@ fn run(args: &[String]) -> Result<ExitCode> {
 /// The FMUs (the doStep benchmark loads one), the criterion benchmarks, then the heyoka peer of the CR3BP
 /// benchmark in the same run when its venv exists (BENCHMARKS.md).
 fn bench(args: &[String]) -> Result<ExitCode> {
-    fmus()?;
+    fmus(CheckedIn::Refresh)?;
     banner("bench: cargo bench --workspace --exclude xtask");
     let mut cmd = cargo(&["bench", "--workspace", "--exclude", "xtask"]);
     cmd.args(args);
