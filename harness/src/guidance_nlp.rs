@@ -133,6 +133,7 @@ pub fn run(args: &NlpArgs, runs: &Path, name: &str) -> Result<NlpSummary, Error>
         &SolveOptions { starts: cfg.starts, seed: cfg.seed, ..SolveOptions::default() },
     )?;
     let wall = start.elapsed().as_secs_f64();
+    let status = format!("{} ({:?} attitude constraint)", sol.status, sol.form);
     let s_f = State::from_column_slice(&sol.s_f);
     let (x_d, v_d) = nlp::desired(&plant, prob.t0 + prob.tof, &s_f, &prob.terminal);
     let sw = plant.switches;
@@ -167,7 +168,7 @@ pub fn run(args: &NlpArgs, runs: &Path, name: &str) -> Result<NlpSummary, Error>
             "nodes": path.nodes,
         },
         "result": {
-            "p": sol.p, "cost": sol.cost, "dv": sol.dv, "iterations": sol.iterations, "status": sol.status,
+            "p": sol.p, "cost": sol.cost, "dv": sol.dv, "iterations": sol.iterations, "status": status,
             "con_violation": sol.defects.path.max(0.0), "converged": sol.converged, "feasible": sol.feasible,
         },
     });
@@ -207,7 +208,7 @@ pub fn run(args: &NlpArgs, runs: &Path, name: &str) -> Result<NlpSummary, Error>
         cost: sol.cost,
         converged: sol.converged,
         feasible: sol.feasible,
-        status: sol.status.clone(),
+        status,
         iterations: sol.iterations,
         propagations: sol.propagations,
         starts: sol.starts,

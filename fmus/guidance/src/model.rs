@@ -13,6 +13,7 @@ use cislunar_fmu_params::craft::CraftParams;
 use cislunar_fmu_params::ephemeris_path;
 use cislunar_rendezvous::guidance::{estimated_state, Config, Guidance, Phase, Status};
 use cislunar_rendezvous::nlp::AttitudeForm;
+use cislunar_rendezvous::GuidanceError;
 use fmi2::{Bool, Context, FmuError, FmuModel, Int, Real, Str, TableBuilder, Values, Variable};
 use nalgebra::{Vector3, Vector4};
 use serde::{Deserialize, Serialize};
@@ -259,6 +260,11 @@ fn err(msg: String) -> FmuError {
     FmuError::Error(msg)
 }
 
+/// The guidance library's errors at the FMI boundary: fmi2Error with the error's message.
+fn guidance_err(e: GuidanceError) -> FmuError {
+    FmuError::Error(e.to_string())
+}
+
 /// The guidance model: the sequencer state and its internal FER4BP model (rebuilt after a state restore).
 #[derive(Clone, Serialize, Deserialize)]
 pub struct GuidanceModel {
@@ -278,13 +284,13 @@ impl GuidanceModel {
             .string(l.sequence)
             .split(',')
             .map(|p| {
-                p.trim()
+                let id = p
+                    .trim()
                     .parse::<i64>()
-                    .map_err(|e| format!("phase.sequence '{}': {e}", v.string(l.sequence)))
-                    .and_then(Phase::from_id)
+                    .map_err(|e| err(format!("phase.sequence '{}': {e}", v.string(l.sequence))))?;
+                Phase::from_id(id).map_err(guidance_err)
             })
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(err)?;
+            .collect::<Result<Vec<_>, _>>()?;
         let r = l.tuning.map(|vr| v.real(vr));
         let n = l.sizes.map(|vr| v.integer(vr));
         if let Some((k, x)) = n.into_array().into_iter().enumerate().find(|(_, x)| *x < 0) {
@@ -324,7 +330,7 @@ impl GuidanceModel {
             seed: r.seed as u64,
             max_iter: n.max_iter,
         };
-        cfg.validate().map_err(err)?;
+        cfg.validate().map_err(guidance_err)?;
         Ok(cfg)
     }
 
@@ -454,7 +460,7 @@ impl FmuModel for GuidanceModel {
             return Err(err(format!("nav.range = {}: must be ≥ 0", self.nav_range)));
         }
         self.plant = Some(Self::build_plant(v, &l, ctx)?);
-        self.guidance = Some(Guidance::new(cfg, 0.0).map_err(err)?);
+        self.guidance = Some(Guidance::new(cfg, 0.0).map_err(guidance_err)?);
         self.advance(v, 0.0, ctx).map_err(|e| match e {
             FmuError::Discard(m) | FmuError::Error(m) => err(format!("initial inputs: {m}")),
         })

@@ -19,6 +19,7 @@
 //! The physical controls are `a_C = a_max u_trans` (m/s², MCI) and `α_C = alpha_max u_rot` (rad/s², body).
 //! `t_f` must be > 0.
 
+use crate::error::GuidanceError;
 use nalgebra::{DMatrix, DVector, Vector3, Vector6};
 use std::sync::OnceLock;
 
@@ -97,18 +98,18 @@ fn legendre(l: usize, s: f64) -> (f64, f64) {
 
 impl Parametrisation {
     /// Checks the settings; the error names the field.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), GuidanceError> {
         if self.poly_degree > 3 {
-            return Err(format!("poly_degree = {}: must be in 0..=3", self.poly_degree));
+            return Err(GuidanceError::parameter("poly_degree", self.poly_degree, "must be in 0..=3"));
         }
         if self.fourier_order > 4 {
-            return Err(format!("fourier_order = {}: must be in 0..=4", self.fourier_order));
+            return Err(GuidanceError::parameter("fourier_order", self.fourier_order, "must be in 0..=4"));
         }
         if !(self.a_max > 0.0 && self.a_max.is_finite()) {
-            return Err(format!("a_max = {}: must be finite and > 0", self.a_max));
+            return Err(GuidanceError::parameter("a_max", self.a_max, "must be finite and > 0"));
         }
         if !(self.alpha_max > 0.0 && self.alpha_max.is_finite()) {
-            return Err(format!("alpha_max = {}: must be finite and > 0", self.alpha_max));
+            return Err(GuidanceError::parameter("alpha_max", self.alpha_max, "must be finite and > 0"));
         }
         Ok(())
     }

@@ -24,6 +24,7 @@
 //! motion, which the mission design keeps outside the KOS (issue 3's safety analysis).
 
 use crate::control::Parametrisation;
+use crate::error::{GuidanceError, Value};
 use crate::nlp::{
     self, AttitudeForm, Corridor, Frame, PathConstraints, PhaseProblem, Solution, SolveOptions, Terminal,
 };
@@ -44,13 +45,13 @@ pub enum Phase {
 }
 
 impl Phase {
-    pub fn from_id(id: i64) -> Result<Self, String> {
+    pub fn from_id(id: i64) -> Result<Self, GuidanceError> {
         Ok(match id {
             1 => Self::CloseRange,
             2 => Self::Closing,
             3 => Self::Final,
             4 => Self::Impulsive,
-            _ => return Err(format!("phase id {id}: must be 1 (close range), 2 (closing), 3 (final), 4 (impulsive)")),
+            _ => return Err(GuidanceError::UnknownPhase { id }),
         })
     }
 }
@@ -127,39 +128,58 @@ impl Default for Config {
 
 impl Config {
     /// Checks the settings; the error names the parameter.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), GuidanceError> {
         self.par.validate()?;
         if self.sequence.is_empty() {
-            return Err("phase.sequence is empty".into());
+            return Err(GuidanceError::parameter(
+                "phase.sequence",
+                Value::Text(String::new()),
+                "must list at least one phase",
+            ));
         }
         for (k, t) in self.tof.iter().enumerate() {
             if !(*t > 0.0 && t.is_finite()) {
-                return Err(format!("tof.phase{} = {t} s: must be finite and > 0", k + 1));
+                return Err(GuidanceError::parameter_in(
+                    format!("tof.phase{}", k + 1),
+                    *t,
+                    "s",
+                    "must be finite and > 0",
+                ));
             }
         }
         let pos = [
-            ("fas", self.fas),
-            ("v_max", self.v_max),
-            ("corridor", self.corridor),
-            ("replan", self.replan),
-            ("cam.factor", self.cam_factor),
-            ("cam.miss", self.cam_miss),
+            ("fas", self.fas, Some("m")),
+            ("v_max", self.v_max, Some("m/s")),
+            ("corridor", self.corridor, Some("m")),
+            ("replan", self.replan, Some("s")),
+            ("cam.factor", self.cam_factor, None),
+            ("cam.miss", self.cam_miss, Some("m")),
         ];
-        for (name, v) in pos {
+        for (name, v, unit) in pos {
             if !(v > 0.0 && v.is_finite()) {
-                return Err(format!("{name} = {v}: must be finite and > 0"));
+                let unit = unit.map(String::from);
+                let reason = "must be finite and > 0".into();
+                return Err(GuidanceError::InvalidParameter { name: name.into(), value: v.into(), unit, reason });
             }
         }
-        if !(self.min_horizon >= 0.0 && self.cam_dv >= 0.0) {
-            return Err(format!("min_horizon = {}, cam.dv = {}: must be ≥ 0", self.min_horizon, self.cam_dv));
+        if !(self.min_horizon >= 0.0) {
+            return Err(GuidanceError::parameter_in("min_horizon", self.min_horizon, "s", "must be ≥ 0"));
         }
-        if !(self.docking.axis_t.norm() > 0.0)
-            || !self.docking.port_t.iter().chain(self.docking.port_c.iter()).all(|v| v.is_finite())
-        {
-            return Err("dock.axis must be non-zero and the ports finite".into());
+        if !(self.cam_dv >= 0.0) {
+            return Err(GuidanceError::parameter_in("cam.dv", self.cam_dv, "m/s", "must be ≥ 0"));
         }
-        if !self.hp2_x.iter().chain(self.hp2_v.iter()).all(|v| v.is_finite()) {
-            return Err("hp2.x / hp2.v must be finite".into());
+        if !(self.docking.axis_t.norm() > 0.0) {
+            return Err(GuidanceError::parameter("dock.axis", self.docking.axis_t, "must be non-zero"));
+        }
+        for (name, v) in [("dock.port_target", self.docking.port_t), ("dock.port_chaser", self.docking.port_c)] {
+            if !v.iter().all(|c| c.is_finite()) {
+                return Err(GuidanceError::parameter_in(name, v, "m", "must be finite"));
+            }
+        }
+        for (name, v, unit) in [("hp2.x_lvlh", self.hp2_x, "m"), ("hp2.v_lvlh", self.hp2_v, "m/s")] {
+            if !v.iter().all(|c| c.is_finite()) {
+                return Err(GuidanceError::parameter_in(name, v, unit, "must be finite"));
+            }
         }
         Ok(())
     }
@@ -283,7 +303,7 @@ pub struct Guidance {
 }
 
 impl Guidance {
-    pub fn new(cfg: Config, t0: f64) -> Result<Self, String> {
+    pub fn new(cfg: Config, t0: f64) -> Result<Self, GuidanceError> {
         cfg.validate()?;
         Ok(Self {
             cfg,
@@ -388,9 +408,12 @@ impl Guidance {
                 phase,
                 t,
                 s,
-                format!("{} after {} iterations, defects {:?}", sol.status, sol.iterations, sol.defects),
+                format!(
+                    "{} ({:?} attitude constraint) after {} iterations, defects {:?}",
+                    sol.status, sol.form, sol.iterations, sol.defects
+                ),
             ),
-            Err(e) => self.solve_failed(plant, phase, t, s, e),
+            Err(e) => self.solve_failed(plant, phase, t, s, e.to_string()),
         }
     }
 

@@ -2,6 +2,7 @@
 //! over the rendezvous phases of §5.1. A library without FMI: the RendezvousGuidance FMU (`fmus/guidance`) and the
 //! harness's guidance NLP command build on it.
 //!
+//! - [`error`]: [`GuidanceError`], the error of every fallible function here.
 //! - [`control`]: the control parametrisation of eqs. (22)–(23) and the objective of eq. (21).
 //! - [`shooting`]: controlled FER4BP 6-DOF propagation with sensitivities to the parameters.
 //! - [`sqp`]: a dense SQP (BFGS, L1 merit, QP subproblems by clarabel).
@@ -10,8 +11,11 @@
 //! - [`scenario`]: the default scenario (spacecraft, target orbit and attitude) for tests and tools.
 
 pub mod control;
+pub mod error;
 pub mod guidance;
 pub mod nlp;
 pub mod scenario;
 pub mod shooting;
 pub mod sqp;
+
+pub use error::GuidanceError;

@@ -8,6 +8,7 @@
 //! (docs/dependencies.md §SQP: SQP has no internal scaling).
 
 use crate::control::Parametrisation;
+use crate::error::GuidanceError;
 use crate::shooting::{self, Shot};
 use crate::sqp::{self, Eval, Options, Problem, Status};
 use cislunar::attitude::from_xyzw;
@@ -121,7 +122,11 @@ pub struct Solution {
     pub converged: bool,
     /// The re-shot defects pass [`accept`]: the plan reaches the terminal state within tolerance.
     pub feasible: bool,
-    pub status: String,
+    /// How the SQP of the returned attempt ended.
+    pub status: Status<GuidanceError>,
+    /// Form of the attitude constraint of the returned attempt (the configured one, or the vector form of the
+    /// fallback of [`solve`]).
+    pub form: AttitudeForm,
     pub iterations: usize,
     pub propagations: usize,
     pub defects: Defects,
@@ -267,23 +272,26 @@ pub struct Nlp<'a> {
 }
 
 impl<'a> Nlp<'a> {
-    pub fn new(plant: &'a Plant, prob: &'a PhaseProblem) -> Result<Self, String> {
+    pub fn new(plant: &'a Plant, prob: &'a PhaseProblem) -> Result<Self, GuidanceError> {
         prob.par.validate()?;
         if !(prob.tof > 0.0 && prob.tof.is_finite()) {
-            return Err(format!("time of flight {} s: must be finite and > 0", prob.tof));
+            return Err(GuidanceError::problem_in("time of flight", prob.tof, "s", "must be finite and > 0"));
         }
         if let Some(c) = prob.path.corridor {
-            if !(c.radius > 0.0 && c.axis.norm() > 0.0) {
-                return Err(format!("corridor radius {} m / axis {:?}: must be > 0 / non-zero", c.radius, c.axis));
+            if !(c.radius > 0.0) {
+                return Err(GuidanceError::problem_in("corridor radius", c.radius, "m", "must be > 0"));
+            }
+            if !(c.axis.norm() > 0.0) {
+                return Err(GuidanceError::problem("corridor axis", c.axis, "must be non-zero"));
             }
         }
         if let Some(v) = prob.path.speed_max {
             if !(v > 0.0) {
-                return Err(format!("speed limit {v} m/s: must be > 0"));
+                return Err(GuidanceError::problem_in("speed limit", v, "m/s", "must be > 0"));
             }
         }
-        if !prob.s0.iter().all(|v| v.is_finite()) {
-            return Err("initial state is not finite".into());
+        if let Some(k) = prob.s0.iter().position(|v| !v.is_finite()) {
+            return Err(GuidanceError::problem(format!("initial state[{k}]"), prob.s0[k], "must be finite"));
         }
         let par = &prob.par;
         let n = par.n();
@@ -334,7 +342,7 @@ impl<'a> Nlp<'a> {
         let k = prob.path.nodes;
         if let Some(r) = prob.path.keep_out {
             if !(r > 0.0) {
-                return Err(format!("keep-out radius {r} m: must be > 0"));
+                return Err(GuidanceError::problem_in("keep-out radius", r, "m", "must be > 0"));
             }
         }
         let samples = if prob.path.speed_max.is_some() || prob.path.corridor.is_some() || prob.path.keep_out.is_some() {
@@ -359,7 +367,7 @@ impl<'a> Nlp<'a> {
         DVector::from_iterator(self.free.len(), self.free.iter().zip(&self.scale).map(|(&i, s)| p[i] / s))
     }
 
-    fn shoot(&mut self, p: &[f64]) -> Result<Shot, String> {
+    fn shoot(&mut self, p: &[f64]) -> Result<Shot, GuidanceError> {
         self.propagations += 1;
         shooting::propagate(
             self.plant,
@@ -473,7 +481,7 @@ impl<'a> Nlp<'a> {
     }
 
     /// Evaluates everything at full p (unscaled defects and the scaled SQP data).
-    fn evaluate(&mut self, p: &[f64]) -> Result<(Eval, Shot, Defects), String> {
+    fn evaluate(&mut self, p: &[f64]) -> Result<(Eval, Shot, Defects), GuidanceError> {
         let shot = self.shoot(p)?;
         let (f, g, _) = self.prob.par.objective(p);
         let (ce, je, tols) = self.terminal(p, &shot);
@@ -513,6 +521,8 @@ impl<'a> Nlp<'a> {
 }
 
 impl Problem for Nlp<'_> {
+    type Error = GuidanceError;
+
     fn n(&self) -> usize {
         self.free.len()
     }
@@ -536,7 +546,7 @@ impl Problem for Nlp<'_> {
         (lo, hi)
     }
 
-    fn eval(&mut self, y: &DVector<f64>) -> Result<Eval, String> {
+    fn eval(&mut self, y: &DVector<f64>) -> Result<Eval, GuidanceError> {
         let p = self.params(y);
         self.evaluate(&p).map(|e| e.0)
     }
@@ -598,11 +608,22 @@ impl Default for SolveOptions {
 /// converged feasible attempt, else the cheapest feasible one, else the least-violating one. Defects are those
 /// of the configured problem from a fresh shot at the returned parameters (never the solver's word alone;
 /// docs/dependencies.md §SQP).
-pub fn solve(plant: &Plant, prob: &PhaseProblem, p0: Option<&[f64]>, opts: &SolveOptions) -> Result<Solution, String> {
+pub fn solve(
+    plant: &Plant,
+    prob: &PhaseProblem,
+    p0: Option<&[f64]>,
+    opts: &SolveOptions,
+) -> Result<Solution, GuidanceError> {
     let mut check = Nlp::new(plant, prob)?;
     let first = match p0 {
         Some(p) if p.len() == prob.par.n() => check.scaled(p),
-        Some(p) => return Err(format!("warm start has {} parameters, the parametrisation {}", p.len(), prob.par.n())),
+        Some(p) => {
+            return Err(GuidanceError::problem(
+                "warm start length",
+                p.len(),
+                format!("must be the parametrisation's {} parameters", prob.par.n()),
+            ))
+        }
         None => DVector::zeros(check.n()),
     };
     let mut vector = prob.clone();
@@ -621,13 +642,20 @@ pub fn solve(plant: &Plant, prob: &PhaseProblem, p0: Option<&[f64]>, opts: &Solv
     }
     let mut best: Option<Solution> = None;
     let (mut starts, mut propagations) = (0, 0);
+    let mut last_error = None;
     for (pr, y0) in attempts {
         let mut nlp = Nlp::new(plant, pr)?;
         starts += 1;
         let r = sqp::solve(&mut nlp, &y0, &opts.sqp);
         propagations += nlp.propagations;
         let p = nlp.params(&r.x);
-        let Ok((_, shot, d)) = check.evaluate(&p) else { continue };
+        let (shot, d) = match check.evaluate(&p) {
+            Ok((_, shot, d)) => (shot, d),
+            Err(e) => {
+                last_error = Some(e);
+                continue;
+            }
+        };
         let (f, _, _) = prob.par.objective(&p);
         let sol = Solution {
             dv: prob.par.delta_v(&p),
@@ -636,7 +664,8 @@ pub fn solve(plant: &Plant, prob: &PhaseProblem, p0: Option<&[f64]>, opts: &Solv
             cost: f,
             converged: r.status == Status::Converged,
             feasible: accept(&d, &prob.terminal),
-            status: format!("{:?} ({:?} attitude constraint)", r.status, pr.terminal.form),
+            status: r.status,
+            form: pr.terminal.form,
             iterations: r.iterations,
             propagations: 0,
             defects: d,
@@ -656,7 +685,11 @@ pub fn solve(plant: &Plant, prob: &PhaseProblem, p0: Option<&[f64]>, opts: &Solv
             break;
         }
     }
-    let mut b = best.ok_or("no attempt could be evaluated (propagation failed at every solver point)")?;
+    let mut b = match (best, last_error) {
+        (Some(b), _) => b,
+        (None, Some(last)) => return Err(GuidanceError::NoEvaluableAttempt { attempts: starts, last: Box::new(last) }),
+        (None, None) => unreachable!("every attempt either yields a solution or records its error"),
+    };
     b.propagations = propagations + check.propagations;
     b.starts = starts;
     Ok(b)

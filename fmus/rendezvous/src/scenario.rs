@@ -2,9 +2,10 @@
 //! spacecraft of [`cislunar::spacecraft`] (those of CislunarDynamics), and the target at the 9:2 NRHO aposelene
 //! at the epoch with body axes LVLH turned 180° about V-bar (z_B = −R-bar), the convention of `harness campaign`.
 
+use crate::error::GuidanceError;
 use cislunar::constants::DEFAULT_EPOCH;
 use cislunar::cr3bp::NRHO_9_2;
-use cislunar::ephemeris::{bundled_path, Ephemeris, EphemerisError};
+use cislunar::ephemeris::{bundled_path, Ephemeris};
 use cislunar::frames::lvlh_flipped;
 use cislunar::plant::{idx, Control, Model, Plant, State, Switches};
 use cislunar::spacecraft::default_spacecraft;
@@ -17,10 +18,9 @@ pub fn switches() -> Switches {
 }
 
 /// The guidance model at `epoch` with the bundled ephemeris.
-pub fn plant(epoch: f64) -> Result<Plant, String> {
-    let eph = Ephemeris::from_file(&bundled_path()).map_err(|e: EphemerisError| e.to_string())?;
-    Plant::new(Model::Fer4bp, epoch, Arc::new(eph), default_spacecraft(0), default_spacecraft(1), switches())
-        .map_err(|e| e.to_string())
+pub fn plant(epoch: f64) -> Result<Plant, GuidanceError> {
+    let eph = Ephemeris::from_file(&bundled_path())?;
+    Ok(Plant::new(Model::Fer4bp, epoch, Arc::new(eph), default_spacecraft(0), default_spacecraft(1), switches())?)
 }
 
 /// [`plant`] at the default epoch.

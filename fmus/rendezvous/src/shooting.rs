@@ -15,6 +15,7 @@
 //! control). The quaternions are renormalised only in the returned states, never during integration.
 
 use crate::control::Parametrisation;
+use crate::error::GuidanceError;
 use cislunar::attitude::from_xyzw;
 use cislunar::integrate::{Control as Step, Dop853, Tolerances};
 use cislunar::plant::{idx, Control, Model, Plant, State, N};
@@ -147,26 +148,26 @@ pub fn propagate(
     s0: &State,
     samples: &[f64],
     tol: &Tolerances<N>,
-) -> Result<Shot, String> {
+) -> Result<Shot, GuidanceError> {
     par.validate()?;
     let n = par.n();
     if p.len() != n {
-        return Err(format!("p has {} entries, the parametrisation needs {n}", p.len()));
+        return Err(GuidanceError::problem("p length", p.len(), format!("the parametrisation needs {n}")));
     }
     if plant.model != Model::Fer4bp {
-        return Err(format!("shooting needs the Fer4bp model, not {:?}", plant.model));
+        let model = crate::error::Value::Text(format!("{:?}", plant.model));
+        return Err(GuidanceError::problem("plant model", model, "shooting needs the Fer4bp model"));
     }
     let tf = p[par.tf_index()];
     if !(tf > 0.0 && tf.is_finite()) {
-        return Err(format!("t_f = {tf}: must be finite and > 0"));
+        return Err(GuidanceError::problem_in("t_f", tf, "s", "must be finite and > 0"));
     }
     if let Some(f) = samples.iter().find(|f| !(**f >= 0.0 && **f <= 1.0)) {
-        return Err(format!("sample fraction {f} outside [0, 1]"));
+        return Err(GuidanceError::problem("sample fraction", *f, "must be in [0, 1]"));
     }
-    plant.check_span(t0, t0 + tf).map_err(|e| e.to_string())?;
+    plant.check_span(t0, t0 + tf)?;
     let chaser_plant =
-        Plant::new(plant.model, plant.epoch, plant.ephemeris.clone(), plant.chaser, plant.chaser, plant.switches)
-            .map_err(|e| e.to_string())?;
+        Plant::new(plant.model, plant.epoch, plant.ephemeris.clone(), plant.chaser, plant.chaser, plant.switches)?;
 
     let evals = Cell::new(0usize);
     let control = |t: f64| {
@@ -234,7 +235,7 @@ pub fn propagate(
             }
             Step::Continue
         })
-        .map_err(|e| format!("controlled propagation: {e}"))?;
+        .map_err(GuidanceError::Propagation)?;
     let sens_f = sensitivity(t1, &y1, 1.0);
     Ok(Shot {
         s_f: renormalised(y1.fixed_rows::<N>(0).into_owned()),

@@ -20,6 +20,7 @@
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use nalgebra::{DMatrix, DVector};
+use serde::{Deserialize, Serialize};
 
 /// Values and first derivatives at one point. `c_in ≤ 0` is feasible; Jacobian rows = constraints.
 #[derive(Debug, Clone)]
@@ -34,11 +35,13 @@ pub struct Eval {
 
 /// A nonlinear program.
 pub trait Problem {
+    /// Why an evaluation failed (carried to the caller in [`Status::EvalFailed`]).
+    type Error;
     fn n(&self) -> usize;
     /// Variable bounds (may contain ±INFINITY).
     fn bounds(&self) -> (DVector<f64>, DVector<f64>);
     /// `Err` = evaluation failed (e.g. integrator); never return NaN.
-    fn eval(&mut self, x: &DVector<f64>) -> Result<Eval, String>;
+    fn eval(&mut self, x: &DVector<f64>) -> Result<Eval, Self::Error>;
     /// Initial Lagrangian Hessian guess (e.g. the objective's exact Hessian), symmetric.
     fn hessian0(&self, x: &DVector<f64>) -> DMatrix<f64>;
 }
@@ -60,22 +63,41 @@ impl Default for Options {
     }
 }
 
-#[derive(Debug, Clone, PartialEq)]
-pub enum Status {
+/// How a solve ended; `E` is the problem's evaluation error ([`Problem::Error`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum Status<E> {
     Converged,
     MaxIterations,
     MaxEvaluations,
     LineSearchFailed,
     /// The QP failed, or the elastic QP stalled at an infeasible point (locally infeasible NLP).
     InfeasibleQp,
-    EvalFailed(String),
+    /// The evaluation at the start point failed (later failed evaluations only shrink the line-search step).
+    EvalFailed(E),
+    /// The evaluation at the start point returned a NaN or an infinity.
+    NonFiniteEval,
+}
+
+/// The variant's name, and the evaluation error's message in parentheses.
+impl<E: std::fmt::Display> std::fmt::Display for Status<E> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Converged => write!(f, "Converged"),
+            Self::MaxIterations => write!(f, "MaxIterations"),
+            Self::MaxEvaluations => write!(f, "MaxEvaluations"),
+            Self::LineSearchFailed => write!(f, "LineSearchFailed"),
+            Self::InfeasibleQp => write!(f, "InfeasibleQp"),
+            Self::EvalFailed(e) => write!(f, "EvalFailed({e})"),
+            Self::NonFiniteEval => write!(f, "NonFiniteEval"),
+        }
+    }
 }
 
 #[derive(Debug, Clone)]
-pub struct Solution {
+pub struct Solution<E> {
     pub x: DVector<f64>,
     pub f: f64,
-    pub status: Status,
+    pub status: Status<E>,
     pub iterations: usize,
     pub evaluations: usize,
     /// max(‖c_eq‖∞, max(c_in, 0), bound violation).
@@ -202,9 +224,9 @@ fn viol_inf(e: &Eval, x: &DVector<f64>, lo: &DVector<f64>, hi: &DVector<f64>) ->
     e.c_eq.iter().map(|v| v.abs()).chain(e.c_in.iter().map(|v| v.max(0.0))).chain(b).fold(0.0, f64::max)
 }
 
-fn checked_eval<P: Problem>(p: &mut P, x: &DVector<f64>, count: &mut usize) -> Result<Eval, String> {
+fn checked_eval<P: Problem>(p: &mut P, x: &DVector<f64>, count: &mut usize) -> Result<Eval, Status<P::Error>> {
     *count += 1;
-    let e = p.eval(x)?;
+    let e = p.eval(x).map_err(Status::EvalFailed)?;
     let finite = |v: &[f64]| v.iter().all(|v| v.is_finite());
     if e.f.is_finite()
         && [e.grad.as_slice(), e.c_eq.as_slice(), e.j_eq.as_slice(), e.c_in.as_slice(), e.j_in.as_slice()]
@@ -213,7 +235,7 @@ fn checked_eval<P: Problem>(p: &mut P, x: &DVector<f64>, count: &mut usize) -> R
     {
         Ok(e)
     } else {
-        Err("non-finite evaluation".into())
+        Err(Status::NonFiniteEval)
     }
 }
 
@@ -223,16 +245,16 @@ fn grad_lag(e: &Eval, lam: &DVector<f64>, mu: &DVector<f64>) -> DVector<f64> {
 }
 
 /// Runs the SQP from `x0` (projected onto the bounds).
-pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Solution {
+pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Solution<P::Error> {
     let (lo, hi) = p.bounds();
     let mut x = x0.zip_zip_map(&lo, &hi, |x, l, h| x.max(l).min(h));
     let mut evals = 0;
     let mut e = match checked_eval(p, &x, &mut evals) {
         Ok(e) => e,
-        Err(msg) => {
+        Err(status) => {
             return Solution {
                 f: f64::INFINITY,
-                status: Status::EvalFailed(msg),
+                status,
                 iterations: 0,
                 evaluations: evals,
                 con_violation: f64::INFINITY,

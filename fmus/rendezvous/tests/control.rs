@@ -1,6 +1,7 @@
 //! Control parametrisation (eqs. 17, 22, 23) and objective (eq. 21) against finite differences and brute force.
 
 use cislunar_rendezvous::control::Parametrisation;
+use cislunar_rendezvous::error::{GuidanceError, Value};
 use nalgebra::{DMatrix, DVector};
 
 /// A parameter vector with every block non-zero (τ, t_f realistic).
@@ -49,10 +50,30 @@ fn default_layout_has_40_parameters_and_validation_names_fields() {
     assert_eq!(Parametrisation { poly_degree: 3, fourier_order: 4, ..par }.n(), 43);
     assert_eq!(Parametrisation { poly_degree: 0, fourier_order: 0, ..par }.n(), 10);
     assert!(par.validate().is_ok());
-    assert!(Parametrisation { poly_degree: 4, ..par }.validate().unwrap_err().contains("poly_degree"));
-    assert!(Parametrisation { fourier_order: 5, ..par }.validate().unwrap_err().contains("fourier_order"));
-    assert!(Parametrisation { a_max: 0.0, ..par }.validate().unwrap_err().contains("a_max"));
-    assert!(Parametrisation { alpha_max: f64::NAN, ..par }.validate().unwrap_err().contains("alpha_max"));
+    let refused = |p: Parametrisation, field: &str, value: Value, text: &str| {
+        let e = p.validate().unwrap_err();
+        assert!(
+            matches!(&e, GuidanceError::InvalidParameter { name, value: v, .. } if name == field && *v == value),
+            "{e:?}"
+        );
+        assert_eq!(e.to_string(), text);
+    };
+    refused(
+        Parametrisation { poly_degree: 4, ..par },
+        "poly_degree",
+        Value::Integer(4),
+        "poly_degree = 4: must be in 0..=3",
+    );
+    refused(
+        Parametrisation { fourier_order: 5, ..par },
+        "fourier_order",
+        Value::Integer(5),
+        "fourier_order = 5: must be in 0..=4",
+    );
+    refused(Parametrisation { a_max: 0.0, ..par }, "a_max", Value::Real(0.0), "a_max = 0: must be finite and > 0");
+    // NaN ≠ NaN: the value is checked through the message.
+    let e = Parametrisation { alpha_max: f64::NAN, ..par }.validate().unwrap_err();
+    assert_eq!(e.to_string(), "alpha_max = NaN: must be finite and > 0");
 }
 
 #[test]

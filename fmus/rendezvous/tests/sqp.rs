@@ -24,6 +24,8 @@ struct Fns {
 }
 
 impl Problem for Fns {
+    type Error = String;
+
     fn n(&self) -> usize {
         self.lo.len()
     }
@@ -44,7 +46,7 @@ fn ev(f: f64, grad: DVector<f64>, c_eq: Vec<f64>, j_eq: Vec<Vec<f64>>, c_in: Vec
     Eval { f, grad, c_eq: DVector::from_vec(c_eq), j_eq: mat(j_eq), c_in: DVector::from_vec(c_in), j_in: mat(j_in) }
 }
 
-fn run(p: &mut Fns, x0: DVector<f64>) -> Solution {
+fn run(p: &mut Fns, x0: DVector<f64>) -> Solution<String> {
     let opts = Options { verbose: std::env::var_os("SQP_VERBOSE").is_some(), ..Options::default() };
     let s = solve(p, &x0, &opts);
     eprintln!(
@@ -60,7 +62,7 @@ fn run(p: &mut Fns, x0: DVector<f64>) -> Solution {
     s
 }
 
-fn assert_opt(s: &Solution, x: &[f64], f: f64, tol: f64) {
+fn assert_opt(s: &Solution<String>, x: &[f64], f: f64, tol: f64) {
     assert_eq!(s.status, Status::Converged);
     assert!((s.f - f).abs() <= tol, "f = {} vs {f}", s.f);
     for (a, b) in s.x.iter().zip(x) {

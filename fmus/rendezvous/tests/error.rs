@@ -1,0 +1,54 @@
+//! `GuidanceError`: the named quantity, its value and the reason in the variant and the message; wrapped
+//! lower-layer errors reachable through `source()`.
+
+use cislunar_rendezvous::error::{GuidanceError, Value};
+use cislunar_rendezvous::guidance::{Config, Phase};
+use cislunar_rendezvous::{scenario, shooting};
+use std::error::Error;
+
+#[test]
+fn settings_are_refused_by_name_value_and_reason() {
+    let cfg = Config { tof: [36_000.0, -1.0, 3_600.0, 72_000.0], ..Config::default() };
+    let e = cfg.validate().unwrap_err();
+    assert_eq!(
+        e,
+        GuidanceError::InvalidParameter {
+            name: "tof.phase2".into(),
+            value: Value::Real(-1.0),
+            unit: Some("s".into()),
+            reason: "must be finite and > 0".into()
+        }
+    );
+    assert_eq!(e.to_string(), "tof.phase2 = -1 s: must be finite and > 0");
+    assert!(e.source().is_none());
+    let e = Config { cam_dv: -0.5, ..Config::default() }.validate().unwrap_err();
+    assert_eq!(e.to_string(), "cam.dv = -0.5 m/s: must be ≥ 0");
+    let e = Phase::from_id(7).unwrap_err();
+    assert_eq!(e, GuidanceError::UnknownPhase { id: 7 });
+    assert!(e.to_string().starts_with("phase id 7: must be 1 (close range)"), "{e}");
+}
+
+#[test]
+fn plant_errors_are_wrapped_with_their_source() {
+    let plant = scenario::default_plant();
+    let cfg = Config::default();
+    let mut p = vec![0.0; cfg.par.n()];
+    p[cfg.par.tf_index()] = 3600.0;
+    let s0 = scenario::state(
+        &plant,
+        nalgebra::Vector3::new(-1000.0, 0.0, 0.0),
+        nalgebra::Vector3::zeros(),
+        Default::default(),
+    );
+    // 1000 years on: outside the bundled ephemeris.
+    let e = shooting::propagate(&plant, &cfg.par, &p, 3.2e10, &s0, &[], &cislunar_rendezvous::nlp::shot_tolerances())
+        .unwrap_err();
+    assert!(matches!(e, GuidanceError::Plant(_)), "{e:?}");
+    let source = e.source().expect("the plant error");
+    assert_eq!(source.to_string(), e.to_string());
+    // A bad shot length names the quantity.
+    p[cfg.par.tf_index()] = f64::INFINITY;
+    let e = shooting::propagate(&plant, &cfg.par, &p, 0.0, &s0, &[], &cislunar_rendezvous::nlp::shot_tolerances())
+        .unwrap_err();
+    assert_eq!(e.to_string(), "t_f = inf s: must be finite and > 0");
+}
