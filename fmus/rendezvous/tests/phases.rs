@@ -9,7 +9,7 @@ use cislunar_rendezvous::guidance::{Config, Phase};
 use cislunar_rendezvous::nlp::{self, Nlp, SolveOptions};
 use cislunar_rendezvous::shooting;
 use cislunar_rendezvous::sqp::Problem;
-use nalgebra::{DVector, UnitQuaternion, Vector3};
+use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};
 
 fn hp2() -> Vector3<f64> {
     Vector3::new(-1000.0, 0.0, 0.0)
@@ -24,8 +24,15 @@ fn nlp_jacobians_match_finite_differences() {
         Vector3::new(0.001, 0.0, -0.05),
         UnitQuaternion::from_euler_angles(0.02, -0.01, 0.03),
     );
+    // The free-t_f case with a target turning at ~1 mrad/s: the desired state and the target attitude in the
+    // terminal rows then move with t_f by O(1) of the rows' scales, which the t_f column must carry (a target at
+    // rest leaves the target-attitude t_f term below the tolerance).
+    let mut turning = s0;
+    turning.fixed_rows_mut::<3>(idx::W_T).copy_from(&Vector3::new(2e-4, 1e-3, -3e-4));
     let cfg = Config::default();
-    for (phase, tof_free) in [(Phase::Closing, false), (Phase::Final, false), (Phase::Closing, true)] {
+    for (phase, tof_free, s0) in
+        [(Phase::Closing, false, s0), (Phase::Final, false, s0), (Phase::Closing, true, turning)]
+    {
         let mut prob = cfg.phase_problem(phase, 0.0, &s0, 1800.0);
         prob.tof_free = tof_free;
         let mut nlp = Nlp::new(&p, &prob).unwrap();
@@ -35,6 +42,7 @@ fn nlp_jacobians_match_finite_differences() {
             y[n - 1] = 1.0; // t_f (the last free variable, scaled by the TOF guess)
         }
         let e = nlp.eval(&y).unwrap();
+        let (mut fd_eq_all, mut fd_in_all) = (DMatrix::zeros(e.j_eq.nrows(), n), DMatrix::zeros(e.j_in.nrows(), n));
         for k in 0..n {
             let h = 1e-3;
             let mut yp = y.clone();
@@ -44,6 +52,8 @@ fn nlp_jacobians_match_finite_differences() {
             let (ep, em) = (nlp.eval(&yp).unwrap(), nlp.eval(&ym).unwrap());
             let fd_eq = (&ep.c_eq - &em.c_eq) / (2.0 * h);
             let fd_in = (&ep.c_in - &em.c_in) / (2.0 * h);
+            fd_eq_all.set_column(k, &fd_eq);
+            fd_in_all.set_column(k, &fd_in);
             let an_eq = e.j_eq.column(k);
             let an_in = e.j_in.column(k);
             let scale = 1.0 + fd_eq.amax();
@@ -58,6 +68,26 @@ fn nlp_jacobians_match_finite_differences() {
                 (&an_in - &fd_in).amax()
             );
         }
+        // Row by row, relative to the row's largest entry: every constraint's gradient (in particular the t_f
+        // entry of the attitude rows, which is the only term the target's rotation adds to them) to 1e-4.
+        let mut worst: (f64, usize) = (0.0, 0);
+        for (what, an, fd) in [("eq", &e.j_eq, &fd_eq_all), ("ineq", &e.j_in, &fd_in_all)] {
+            for r in 0..an.nrows() {
+                let (a, f) = (an.row(r), fd.row(r));
+                let rel = (a - f).amax() / f.amax();
+                assert!(
+                    rel < 1e-4,
+                    "{phase:?} (free t_f {tof_free}) {what} row {r}: relative error {rel:.2e}\n{a}\nvs {f}"
+                );
+                if what == "eq" && rel > worst.0 {
+                    worst = (rel, r);
+                }
+            }
+        }
+        eprintln!(
+            "{phase:?} (free t_f {tof_free}): largest relative row error of J_eq {:.2e} (row {})",
+            worst.0, worst.1
+        );
     }
 }
 
@@ -92,8 +122,22 @@ fn closing_reaches_hp3_aligned_and_synchronised() {
         &cislunar::attitude::from_xyzw(&shot.s_f.fixed_rows::<4>(idx::Q_C).into_owned()),
     );
     assert!(cislunar::attitude::angle(&dq) < 1e-3, "attitude error {} rad", cislunar::attitude::angle(&dq));
-    // Table 2: 0.81 m/s for closing; the energy optimum here is of the same order.
-    assert!(sol.dv > 0.1 && sol.dv < 3.0, "closing ΔV {}", sol.dv);
+    // Synchronised: δω = ω_C − R ω_T with R = R(q_C)ᵀ R(q_T) the T→C matrix (docs/conventions.md §Relative
+    // attitude), from the absolute attitudes of the re-shot, within the acceptance bound of the rate rows
+    // (10 × TOL_W, as the position and velocity bounds above are 10 × TOL_POS and 10 × TOL_VEL).
+    let rot = |i: usize| {
+        cislunar::attitude::from_xyzw(&shot.s_f.fixed_rows::<4>(i).into_owned()).to_rotation_matrix().into_inner()
+    };
+    let r_tc = rot(idx::Q_C).transpose() * rot(idx::Q_T);
+    let dw = shot.s_f.fixed_rows::<3>(idx::W_C) - r_tc * shot.s_f.fixed_rows::<3>(idx::W_T);
+    eprintln!(
+        "closing: |δω| {:.3e} rad/s at HP3 (target rate {:.3e} rad/s)",
+        dw.norm(),
+        shot.s_f.fixed_rows::<3>(idx::W_T).norm()
+    );
+    assert!(dw.norm() < 10.0 * nlp::TOL_W, "relative angular velocity {} rad/s", dw.norm());
+    // Table 2: 0.81 m/s for closing, within 20 % (as harness/tests/guidance.rs).
+    assert!((sol.dv / 0.81 - 1.0).abs() < 0.2, "closing ΔV {} vs paper 0.81 m/s", sol.dv);
 }
 
 #[test]
@@ -120,5 +164,14 @@ fn final_translation_docks_inside_the_corridor_below_the_speed_limit() {
     }
     eprintln!("final translation: max speed {vmax:.4} m/s");
     assert!(vmax <= 0.1 * 1.02, "speed {vmax}");
-    assert!(sol.dv > 0.05 && sol.dv < 0.5, "final ΔV {}", sol.dv);
+    // Docked: the chaser port on the target port at rest in the target frame, from the re-shot (bounds as in
+    // the closing test: 10 × TOL_POS, 10 × TOL_VEL).
+    let (x_d, v_d) = nlp::desired(&p, 3600.0, &shot.s_f, &prob.terminal);
+    let (ex, ev) =
+        ((shot.s_f.fixed_rows::<3>(idx::X) - x_d).norm(), (shot.s_f.fixed_rows::<3>(idx::XDOT) - v_d).norm());
+    eprintln!("final translation: port miss {ex:.3e} m, {ev:.3e} m/s");
+    assert!(ex < 10.0 * nlp::TOL_POS, "port position miss {ex} m");
+    assert!(ev < 10.0 * nlp::TOL_VEL, "port velocity miss {ev} m/s");
+    // Table 2: 0.16 m/s for the final translation, within 20 % (as harness/tests/guidance.rs).
+    assert!((sol.dv / 0.16 - 1.0).abs() < 0.2, "final ΔV {} vs paper 0.16 m/s", sol.dv);
 }
