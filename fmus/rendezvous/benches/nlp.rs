@@ -11,8 +11,8 @@ use nalgebra::{UnitQuaternion, Vector3};
 
 fn report(what: &str, s: &Solution) {
     eprintln!(
-        "{what}: converged {} feasible {} ({}), {} iterations, {} propagations, {} attempts, ΔV {:.4} m/s; defects |x| {:.2e} m, |ẋ| {:.2e} m/s, H {:.2e}, |δω| {:.2e} rad/s",
-        s.converged, s.feasible, format!("{} ({:?} attitude constraint)", s.status, s.form), s.iterations, s.propagations, s.starts, s.dv, s.defects.pos, s.defects.vel, s.defects.att, s.defects.rate
+        "{what}: converged {} feasible {} ({} ({:?} attitude constraint)), {} iterations, {} propagations, {} attempts, ΔV {:.4} m/s; defects |x| {:.2e} m, |ẋ| {:.2e} m/s, H {:.2e}, |δω| {:.2e} rad/s",
+        s.converged, s.feasible, s.status, s.form, s.iterations, s.propagations, s.starts, s.dv, s.defects.pos, s.defects.vel, s.defects.att, s.defects.rate
     );
 }
 

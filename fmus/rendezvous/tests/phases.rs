@@ -58,14 +58,14 @@ fn nlp_jacobians_match_finite_differences() {
             let an_in = e.j_in.column(k);
             let scale = 1.0 + fd_eq.amax();
             assert!(
-                (&an_eq - &fd_eq).amax() < 1e-4 * scale,
+                (an_eq - &fd_eq).amax() < 1e-4 * scale,
                 "{phase:?} (free t_f {tof_free}) eq column {k}: {an_eq} vs {fd_eq}"
             );
             let scale = 1.0 + fd_in.amax();
             assert!(
-                (&an_in - &fd_in).amax() < 1e-4 * scale,
+                (an_in - &fd_in).amax() < 1e-4 * scale,
                 "{phase:?} ineq column {k}: max diff {}",
-                (&an_in - &fd_in).amax()
+                (an_in - &fd_in).amax()
             );
         }
         // Row by row, relative to the row's largest entry: every constraint's gradient (in particular the t_f

@@ -182,21 +182,3 @@ fn constant_controls_give_uniform_acceleration() {
     let expected = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.5 * 1e-4 * t * t);
     assert!(q.angle_to(&expected) < 1e-7, "{}", q.angle_to(&expected));
 }
-
-/// Cost of one 1 h shot with the default 40 parameters (run with --release --nocapture for the figures).
-#[test]
-fn one_hour_shot_cost() {
-    let pl = plant(Switches::default());
-    let par = Parametrisation::default();
-    let p = sample_p(&par);
-    let s0 = start(&pl);
-    for (name, tol) in [
-        ("guidance (rtol 1e-11; 1e-5 m, 1e-8 m/s)", tolerances(1e-11, [1e-5, 1e-8, 1e-12, 1e-13])),
-        ("tight (rtol 1e-13; 1e-7 m, 1e-10 m/s)", tight()),
-    ] {
-        let clock = std::time::Instant::now();
-        let shot = propagate(&pl, &par, &p, 0.0, &s0, &[0.25, 0.5, 0.75], &tol).unwrap();
-        println!("1 h shot, {name}: {} rhs evaluations, {:.1} ms", shot.rhs_evals, clock.elapsed().as_secs_f64() * 1e3);
-        assert!(shot.rhs_evals > 0);
-    }
-}
