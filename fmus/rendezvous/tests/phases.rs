@@ -100,8 +100,8 @@ fn solve(phase: Phase, s0: &cislunar::plant::State, tof: f64) -> (nlp::Solution,
     opts.sqp.verbose = std::env::var("SQP_VERBOSE").is_ok();
     let sol = nlp::solve(&p, &prob, None, &opts).unwrap();
     eprintln!(
-        "{phase:?}: converged {} feasible {} status {} cost {:.6e} dv {:.4} m/s, {} iterations, {} propagations, {} starts, defects {:?}, {:.2} s",
-        sol.converged, sol.feasible, sol.status, sol.cost, sol.dv, sol.iterations, sol.propagations, sol.starts, sol.defects, t.elapsed().as_secs_f64()
+        "{phase:?}: converged {} feasible {} status {} ({:?} attitude constraint) cost {:.6e} dv {:.4} m/s, {} iterations, {} propagations, {} starts, defects {:?}, {:.2} s",
+        sol.converged, sol.feasible, sol.status, sol.form, sol.cost, sol.dv, sol.iterations, sol.propagations, sol.starts, sol.defects, t.elapsed().as_secs_f64()
     );
     (sol, prob)
 }
