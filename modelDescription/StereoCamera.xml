@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="StereoCamera"
-  guid="{73df162f-6fbc-81dc-95ec-5da8d6b95527}"
+  guid="{7a7a7aec-00db-8b09-82cb-0a26c62b99db}"
   description="Stereo pinhole camera on the chaser observing target-fixed markers with Gaussian pixel noise, Colagrossi et al. 2021 eqs. 26-30"
   generationTool="cislunar-gnc fmi2 export layer 0.1.0"
   variableNamingConvention="structured">
@@ -2258,6 +2258,10 @@
     <ScalarVariable name="meas[64].valid" valueReference="553" description="the marker is in front of both cameras and inside both images" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
+    <!-- index 555 -->
+    <ScalarVariable name="markers.checksum" valueReference="554" description="fingerprint of the marker map imaged (FNV-1a 32 of the coordinates; connect to the navigation&apos;s markers.checksum)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -2584,6 +2588,7 @@
       <Unknown index="552" dependencies="221 222 223 224 225 226 227 228 229 230 231" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="553" dependencies="221 222 223 224 225 226 227 228 229 230 231" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="554" dependencies="221 222 223 224 225 226 227 228 229 230 231" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="555" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -3101,6 +3106,7 @@
       <Unknown index="552" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="553" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="554" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="555" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -3,7 +3,7 @@
 //! Geometry in [`cislunar_vision`]; interface and sampling rules in this folder's readme.md.
 
 use cislunar_fmu_params::rig::{self, RigVars};
-use cislunar_vision::{StereoRig, MAX_MARKERS, PIXEL_NAMES};
+use cislunar_vision::{marker_checksum, StereoRig, MAX_MARKERS, PIXEL_NAMES};
 use fmi2::{Bool, Context, FmuError, FmuModel, Int, Real, TableBuilder, ValueRef, Values, Variable};
 use nalgebra::{UnitQuaternion, Vector3};
 use rand::{RngExt, SeedableRng};
@@ -41,6 +41,7 @@ struct Layout {
     meas_k: Int,
     meas_count: Int,
     slots: Vec<SlotVars>,
+    checksum: Int,
 }
 
 fn build_table() -> (Layout, Vec<Variable>) {
@@ -82,6 +83,10 @@ fn build_table() -> (Layout, Vec<Variable>) {
         t.feedthrough(s.valid, &inputs);
     }
     t.feedthrough(meas_count, &inputs);
+    let checksum = t.output_integer(
+        "markers.checksum",
+        "fingerprint of the marker map imaged (FNV-1a 32 of the coordinates; connect to the navigation's markers.checksum)",
+    );
     (
         Layout {
             rig,
@@ -96,6 +101,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
             meas_k,
             meas_count,
             slots,
+            checksum,
         },
         t.finish(),
     )
@@ -131,6 +137,8 @@ pub struct CameraModel {
     rate: f64,
     rng: ChaCha8Rng,
     last: Option<Measurement>,
+    /// [`marker_checksum`] of `markers`.
+    checksum: i32,
 }
 
 /// Reads a finite real input vector, or a Discard naming the variable.
@@ -184,6 +192,7 @@ impl CameraModel {
         v.set_real(l.meas_t, m.t);
         v.set_integer(l.meas_k, m.k as i32);
         v.set_integer(l.meas_count, m.z.iter().filter(|z| z.is_some()).count() as i32);
+        v.set_integer(l.checksum, self.checksum);
         for (i, s) in l.slots.iter().enumerate() {
             let zi = m.z.get(i).copied().flatten();
             v.set_reals(&s.z, zi.unwrap_or([NO_PIXEL; 4]));
@@ -216,6 +225,7 @@ impl FmuModel for CameraModel {
             rate: 1.0,
             rng: ChaCha8Rng::seed_from_u64(0),
             last: None,
+            checksum: 0,
         }
     }
 
@@ -223,6 +233,7 @@ impl FmuModel for CameraModel {
         let l = self.layout.clone();
         self.rig = Some(l.rig.rig(v)?);
         self.markers = l.rig.markers(v)?;
+        self.checksum = marker_checksum(&self.markers);
         let sigma = v.real(l.sigma_pix);
         if !(sigma >= 0.0 && sigma.is_finite()) {
             return Err(FmuError::Error(format!("sigma_pix = {sigma}: must be finite and >= 0")));

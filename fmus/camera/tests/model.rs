@@ -248,6 +248,31 @@ fn marker_file_is_used() {
     s.init().unwrap();
     assert_eq!(s.marker(3), Vector3::new(0.5, -2.0, 1.0));
     assert!(s.valid(3) && !s.valid(4));
+    let file_map = [Vector3::zeros(), Vector3::new(1.0, 1.0, 1.0), Vector3::new(0.5, -2.0, 1.0)];
+    assert_eq!(s.int("markers.checksum"), cislunar_vision::marker_checksum(&file_map));
+}
+
+/// `markers.checksum` is the fingerprint of the map in use (drawn from markers.seed/count/box here), constant
+/// over the run, and differs for another seed.
+#[test]
+fn markers_checksum_is_the_fingerprint_of_the_map_imaged() {
+    use cislunar_vision::{marker_checksum, random_markers, PAPER_BOX};
+    let (x, q_c, q_t) = looking_pose();
+    let mut s = Sim::default();
+    s.pose(x, q_c, q_t);
+    s.init().unwrap();
+    let own = marker_checksum(&random_markers(25, 1, PAPER_BOX.0, PAPER_BOX.1));
+    assert_ne!(own, 0);
+    assert_eq!(s.int("markers.checksum"), own);
+    for _ in 0..3 {
+        s.step(1.0).unwrap();
+        assert_eq!(s.int("markers.checksum"), own);
+    }
+    let mut other = Sim::default();
+    other.set_int("markers.seed", 2).pose(x, q_c, q_t);
+    other.init().unwrap();
+    assert_eq!(other.int("markers.checksum"), marker_checksum(&random_markers(25, 2, PAPER_BOX.0, PAPER_BOX.1)));
+    assert_ne!(other.int("markers.checksum"), own);
 }
 
 #[test]

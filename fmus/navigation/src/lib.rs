@@ -7,7 +7,7 @@ pub mod ekf;
 use cislunar::spacecraft::{box_inertia, DEFAULT_CRAFT};
 use cislunar_fmu_params::craft::declare_inertia;
 use cislunar_fmu_params::rig::{self, RigVars};
-use cislunar_vision::{MAX_MARKERS, PIXEL_NAMES};
+use cislunar_vision::{marker_checksum, MAX_MARKERS, PIXEL_NAMES};
 use ekf::{Estimate, FilterModel, Mat12, Onboard, UpdateReport, ITH, IV, IW, IX};
 use fmi2::{Bool, Context, FmuError, FmuModel, Int, Real, TableBuilder, Values, Variable};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
@@ -55,6 +55,8 @@ struct Layout {
     err_rho: Real,
     err_theta: Real,
     nees: Real,
+    checksum_in: Int,
+    checksum_map: Int,
 }
 
 /// Eq. (33) as printed, read as variances: σ_ρ² = 1 m², σ_ρ̇² = 0.1 (m/s)², σ_q² = 1e-5, σ_ω² = 0.1 (deg/s)².
@@ -168,6 +170,15 @@ fn build_table() -> (Layout, Vec<Variable>) {
     let err_theta = t.output_real("err.theta", Some("rad"), "eq. (32): 2 atan2(|q_v|, |q_w|) of truth.dq est.dq^-1");
     let nees =
         t.output_real("nees", None, "normalised estimation error squared (12 dof, multiplicative attitude error)");
+    let checksum_in = t.input_integer(
+        "markers.checksum",
+        0,
+        "the camera's marker-map fingerprint (its markers.checksum); must equal markers.checksum_map, 0 = unchecked",
+    );
+    let checksum_map = t.output_integer(
+        "markers.checksum_map",
+        "fingerprint of this filter's marker map (FNV-1a 32 of the coordinates, as the camera's markers.checksum)",
+    );
     (
         Layout {
             rig,
@@ -207,6 +218,8 @@ fn build_table() -> (Layout, Vec<Variable>) {
             err_rho,
             err_theta,
             nees,
+            checksum_in,
+            checksum_map,
         },
         t.finish(),
     )
@@ -236,6 +249,10 @@ pub struct NavigationModel {
     last_tag: Option<f64>,
     report: UpdateReport,
     update_t: f64,
+    /// [`marker_checksum`] of the filter's markers.
+    checksum: i32,
+    /// The "marker map agreement unchecked" warning was logged (input `markers.checksum` = 0).
+    unchecked_warned: bool,
 }
 
 fn error(msg: String) -> FmuError {
@@ -319,6 +336,34 @@ impl NavigationModel {
         v.set_real(l.err_rho, rho);
         v.set_real(l.err_theta, theta);
         v.set_real(l.nees, nees);
+        v.set_integer(l.checksum_map, self.checksum);
+    }
+
+    /// Marker map agreement (docs/fmi.md §Marker map agreement): the camera's fingerprint (input
+    /// `markers.checksum`) must equal this filter's; 0 (not connected) is accepted with one warning.
+    fn check_markers(&mut self, v: &Values, ctx: &mut Context) -> Result<(), FmuError> {
+        let theirs = v.integer(self.layout.checksum_in);
+        if theirs == 0 {
+            if !self.unchecked_warned {
+                self.unchecked_warned = true;
+                ctx.log_warning(&format!(
+                    "input markers.checksum is 0 (not connected): the agreement of the camera's marker map with this \
+                     filter's (markers.checksum_map = {}) is unchecked; connect the camera's markers.checksum",
+                    self.checksum
+                ));
+            }
+            return Ok(());
+        }
+        if theirs != self.checksum {
+            return Err(error(format!(
+                "marker map mismatch: input markers.checksum = {theirs} (the camera's marker map) but this filter's \
+                 markers.checksum_map = {}: the camera and the navigation must be given the same markers.count, \
+                 markers.seed, markers.lo, markers.hi and markers.file (navigation: {})",
+                self.checksum,
+                self.layout.rig.describe_markers(v)
+            )));
+        }
+        Ok(())
     }
 
     /// The filter state (for in-process use and tests).
@@ -348,6 +393,8 @@ impl FmuModel for NavigationModel {
             last_tag: None,
             report: UpdateReport::default(),
             update_t: -1.0,
+            checksum: 0,
+            unchecked_warned: false,
         }
     }
 
@@ -404,6 +451,8 @@ impl FmuModel for NavigationModel {
             dw: vec3(&l.init_dw, "init.dw")?,
             p,
         });
+        self.checksum = marker_checksum(&markers);
+        self.unchecked_warned = false;
         self.model = Some(FilterModel { rig, markers, i_c, i_t, i_c_inv, i_t_inv, sigma_pix, q_acc, q_alpha, gate });
         self.rate = rate;
         self.t = 0.0;
@@ -416,23 +465,28 @@ impl FmuModel for NavigationModel {
         Ok(())
     }
 
-    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _ctx: &mut Context) -> Result<(), FmuError> {
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, ctx: &mut Context) -> Result<(), FmuError> {
         let t1 = t + h;
         let k1 = ((t1 * self.rate) + 1e-9 * (1.0 + t1 * self.rate)).floor() as i64;
         if k1 > self.k {
             let ob = self.onboard(v)?;
+            // Update at the last filter instant of this step if a new measurement is tagged within half a filter
+            // period of it; its marker map must be this filter's (checked before any state changes).
+            let t_last = k1 as f64 / self.rate;
+            let tag = v.real(self.layout.meas_t);
+            let fresh = tag.is_finite() && self.last_tag != Some(tag) && (tag - t_last).abs() <= 0.5 / self.rate;
+            if fresh {
+                self.check_markers(v, ctx)?;
+            }
             let model = self.model.as_ref().expect("model built at initialisation");
             let mut est = self.est.clone().expect("estimate initialised");
             let mut report = UpdateReport::default();
-            // Predict to each filter instant reached in this step (inputs held); update at the last one with a
-            // new measurement tagged within half a filter period of it.
+            // Predict to each filter instant reached in this step (inputs held).
             for k in self.k + 1..=k1 {
                 let tk = k as f64 / self.rate;
                 model.predict(&mut est, &ob, tk - self.t);
                 self.t = tk;
             }
-            let tag = v.real(self.layout.meas_t);
-            let fresh = tag.is_finite() && self.last_tag != Some(tag) && (tag - self.t).abs() <= 0.5 / self.rate;
             if fresh {
                 let z = self.measurement(v, model.markers.len());
                 report = model.update(&mut est, &ob.q_c, &z);

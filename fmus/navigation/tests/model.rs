@@ -3,8 +3,8 @@
 //! measurements, state restore, bad parameters.
 
 use cislunar_navigation::NavigationModel;
-use cislunar_vision::{random_markers, StereoRig, PAPER_BOX};
-use fmi2::FmuError;
+use cislunar_vision::{marker_checksum, random_markers, StereoRig, PAPER_BOX};
+use fmi2::{Context, FmuError, FmuModel, LogKind};
 use nalgebra::{UnitQuaternion, Vector3};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -296,6 +296,104 @@ fn non_finite_onboard_input_discards_the_step_naming_it() {
         Err(FmuError::Discard(m)) => assert!(m.contains("chaser.w[3]"), "{m}"),
         other => panic!("{other:?}"),
     }
+}
+
+/// One step of `h` with a detached context whose messages are returned (the clock advances only on success).
+fn step_logged(s: &mut Sim, h: f64) -> (Result<(), FmuError>, Vec<(LogKind, String)>) {
+    let mut ctx = Context::new(None);
+    let r = s.m.do_step(&mut s.v, s.t, h, &mut ctx);
+    if r.is_ok() {
+        s.t += h;
+    }
+    (r, ctx.messages().to_vec())
+}
+
+/// Marker map agreement (issue 14): the camera's `markers.checksum` must equal the filter's own fingerprint
+/// `markers.checksum_map` at every step that processes a measurement; 0 (not connected) warns once.
+#[test]
+fn marker_map_fingerprint_is_checked_against_the_camera() {
+    let truth = Truth::new();
+    let own = marker_checksum(&random_markers(25, 1, PAPER_BOX.0, PAPER_BOX.1));
+    let other = marker_checksum(&random_markers(25, 2, PAPER_BOX.0, PAPER_BOX.1));
+    assert_ne!(own, other);
+    let mut rng = ChaCha8Rng::seed_from_u64(16);
+    let zs: Vec<_> = (1..=4).map(|k| measure(&truth, k as f64, &mut rng)).collect();
+
+    // Matching: the steps pass, without a message, and the filter updates.
+    let mut s = started(&truth);
+    assert_eq!(s.int("markers.checksum_map"), own);
+    s.set_int("markers.checksum", own);
+    for k in 1..=2 {
+        s.feed(&truth, k as f64, &zs[k - 1]);
+        let (r, msgs) = step_logged(&mut s, 1.0);
+        r.unwrap();
+        assert!(msgs.is_empty(), "{msgs:?}");
+        assert_eq!(s.int("markers.used") + s.int("markers.gated"), 25);
+        assert_eq!(s.int("markers.checksum_map"), own);
+    }
+
+    // Mismatching: the step with a measurement fails with an error naming both values and the parameters, and
+    // leaves the estimate alone.
+    let before = s.m.estimate().unwrap().x;
+    s.set_int("markers.checksum", other);
+    s.feed(&truth, 3.0, &zs[2]);
+    match step_logged(&mut s, 1.0).0 {
+        Err(FmuError::Error(m)) => {
+            assert!(m.contains(&format!("markers.checksum = {other}")), "{m}");
+            assert!(m.contains(&format!("markers.checksum_map = {own}")), "{m}");
+            for p in ["markers.count", "markers.seed", "markers.lo", "markers.hi", "markers.file"] {
+                assert!(m.contains(p), "{p} not named: {m}");
+            }
+            assert!(m.contains("markers.seed = 1"), "the filter's own setting: {m}");
+        }
+        other => panic!("expected an error, got {other:?}"),
+    }
+    assert_eq!(s.m.estimate().unwrap().x, before);
+
+    // A step that processes no measurement (the same tag again) is not checked.
+    let mut q = started(&truth);
+    q.set_int("markers.checksum", own);
+    q.feed(&truth, 1.0, &zs[0]);
+    q.step(1.0).unwrap();
+    q.set_int("markers.checksum", other);
+    q.step(1.0).unwrap();
+    assert_eq!(q.int("markers.used"), 0);
+
+    // Not connected (0, the start value): one warning that the agreement is unchecked, then silence; the
+    // estimate is the one of a matching checksum.
+    let mut u = started(&truth);
+    let mut warnings = vec![];
+    for k in 1..=4 {
+        u.feed(&truth, k as f64, &zs[k - 1]);
+        let (r, msgs) = step_logged(&mut u, 1.0);
+        r.unwrap();
+        warnings.extend(msgs);
+    }
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert_eq!(warnings[0].0, LogKind::Warning);
+    assert!(warnings[0].1.contains("markers.checksum") && warnings[0].1.contains("unchecked"), "{warnings:?}");
+    assert!(warnings[0].1.contains(&own.to_string()), "{warnings:?}");
+    let mut m = started(&truth);
+    m.set_int("markers.checksum", own);
+    for k in 1..=4 {
+        m.feed(&truth, k as f64, &zs[k - 1]);
+        m.step(1.0).unwrap();
+    }
+    assert_eq!(m.m.estimate().unwrap().x, u.m.estimate().unwrap().x);
+}
+
+/// A marker file gives the fingerprint of the markers it holds.
+#[test]
+fn marker_file_map_has_its_fingerprint() {
+    let dir = std::env::temp_dir().join(format!("nav-markers-sum-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("m.txt");
+    std::fs::write(&file, "0 0 0\n1 1 1\n0.5 -2 1\n").unwrap();
+    let mut s = Sim::default();
+    s.set_str("markers.file", file.to_str().unwrap()).set_int("markers.count", 3);
+    s.init().unwrap();
+    let map = [Vector3::zeros(), Vector3::new(1.0, 1.0, 1.0), Vector3::new(0.5, -2.0, 1.0)];
+    assert_eq!(s.int("markers.checksum_map"), marker_checksum(&map));
 }
 
 /// Regression against the committed reference result (fmus/navigation/reference.csv): 30 filter steps on the

@@ -165,6 +165,22 @@ impl RigVars {
         Ok(random_markers(n as usize, seed as u64, lo, hi))
     }
 
+    /// The marker parameters as set, for messages: `markers.count = 25, markers.seed = 1, markers.lo = [..],
+    /// markers.hi = [..]`, or `markers.count = 25, markers.file = 'm.txt'` when a file is given.
+    pub fn describe_markers(&self, v: &Values) -> String {
+        let (n, file) = (v.integer(self.count), v.string(self.file));
+        if file.is_empty() {
+            format!(
+                "markers.count = {n}, markers.seed = {}, markers.lo = {:?}, markers.hi = {:?}, markers.file = ''",
+                v.integer(self.seed),
+                v.reals(&self.lo),
+                v.reals(&self.hi)
+            )
+        } else {
+            format!("markers.count = {n}, markers.file = '{file}'")
+        }
+    }
+
     /// Writes `marker[i].P` (NaN for unused slots).
     pub fn write_markers(&self, v: &mut Values, markers: &[Vector3<f64>]) {
         for (i, vrs) in self.marker_p.iter().enumerate() {

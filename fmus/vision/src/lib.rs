@@ -30,6 +30,22 @@ pub fn random_markers(count: usize, seed: u64, lo: [f64; 3], hi: [f64; 3]) -> Ve
     (0..count).map(|_| Vector3::from_fn(|k, _| lo[k] + (hi[k] - lo[k]) * rng.random::<f64>())).collect()
 }
 
+/// The marker-map fingerprint: FNV-1a (32 bit) over the little-endian bytes of the `f64` bits of every
+/// coordinate, x y z per marker, markers in order; 0 is mapped to 1, so that 0 can mean "no fingerprint" (an
+/// unconnected input). StereoCamera outputs it as `markers.checksum`, VisionNavigation compares it with the
+/// fingerprint of its own map (docs/fmi.md §Marker map agreement). As an FMI Integer it is the same 32 bits read
+/// as `i32`.
+pub fn marker_checksum(markers: &[Vector3<f64>]) -> i32 {
+    const OFFSET: u32 = 0x811c_9dc5;
+    const PRIME: u32 = 0x0100_0193;
+    let mut h = OFFSET;
+    for b in markers.iter().flat_map(|p| p.iter().flat_map(|c| c.to_bits().to_le_bytes())) {
+        h ^= u32::from(b);
+        h = h.wrapping_mul(PRIME);
+    }
+    (if h == 0 { 1 } else { h }) as i32
+}
+
 /// Parses a marker file: one marker per line, three numbers `x y z` in metres (target body axes), separated by
 /// blanks or commas; `#` starts a comment; blank lines are skipped. Errors name the line.
 pub fn parse_markers(text: &str) -> Result<Vec<Vector3<f64>>, String> {
@@ -171,6 +187,27 @@ mod tests {
         // Uniform: the sample mean of 64 draws on b_y = [-2, 2] lies within 4 standard errors of 0.
         let mean_y = a.iter().map(|p| p[1]).sum::<f64>() / 64.0;
         assert!(mean_y.abs() < 4.0 * (16.0f64 / 12.0 / 64.0).sqrt(), "{mean_y}");
+    }
+
+    #[test]
+    fn marker_checksum_is_fnv1a_of_the_coordinates_and_tells_maps_apart() {
+        // FNV-1a 32 of no bytes is the offset basis; of the 24 bytes of one marker at the origin (all zero bits):
+        assert_eq!(marker_checksum(&[]) as u32, 0x811c_9dc5);
+        let mut h: u32 = 0x811c_9dc5;
+        for _ in 0..24 {
+            h = h.wrapping_mul(0x0100_0193);
+        }
+        assert_eq!(marker_checksum(&[Vector3::zeros()]) as u32, h);
+        let (lo, hi) = PAPER_BOX;
+        let a = random_markers(25, 1, lo, hi);
+        assert_eq!(marker_checksum(&a), marker_checksum(&random_markers(25, 1, lo, hi)));
+        assert_ne!(marker_checksum(&a), marker_checksum(&random_markers(25, 2, lo, hi)), "seed");
+        assert_ne!(marker_checksum(&a), marker_checksum(&random_markers(24, 1, lo, hi)), "count");
+        assert_ne!(marker_checksum(&a), marker_checksum(&random_markers(25, 1, lo, [1.3, 2.0, 1.2])), "box");
+        let mut b = a.clone();
+        b.swap(0, 1);
+        assert_ne!(marker_checksum(&a), marker_checksum(&b), "order");
+        assert_ne!(marker_checksum(&a), 0);
     }
 
     #[test]
