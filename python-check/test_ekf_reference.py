@@ -65,7 +65,7 @@ WIRED = {("dynamics.rel.x", "camera.rel.x"), ("dynamics.chaser.q", "camera.chase
          ("dynamics.chaser.w", "navigation.chaser.w"), ("dynamics.target.r", "navigation.target.r"),
          ("dynamics.earth.r", "navigation.earth.r"), ("dynamics.rel.x", "navigation.truth.x"),
          ("dynamics.rel.xdot", "navigation.truth.xdot"), ("dynamics.rel.dq", "navigation.truth.dq"),
-         ("dynamics.rel.dw", "navigation.truth.dw")}
+         ("dynamics.rel.dw", "navigation.truth.dw"), ("camera.markers.checksum", "navigation.markers.checksum")}
 assert {(c["from"], c["to"]) for c in _SYS["connections"]} == WIRED, "harness/systems/nav.json changed"
 # A tumbling variant: target and chaser with body rates and a relative rate, so the rotational prediction
 # (eq. 12, its transition matrix) is exercised, not only the translation.
@@ -200,7 +200,12 @@ def closed_loop(tmp, dyn_extra=None, nav_extra=None, cam_extra=None) -> Run:
     cam.set(cam_inputs())
     cam.fmu.exitInitializationMode()
     nav.set(nav_inputs(0))
+    # camera.markers.checksum -> navigation.markers.checksum (constant after initialisation, so set once): the
+    # filter fails a step on a different marker map.
+    checksum = cam.fmu.getInteger(cam.vr(["markers.checksum"]))
+    nav.fmu.setInteger(nav.vr(["markers.checksum"]), checksum)
     nav.fmu.exitInitializationMode()
+    assert nav.fmu.getInteger(nav.vr(["markers.checksum_map"])) == checksum
     markers = np.array([nav.real([f"marker[{i}].P[{k}]" for k in (1, 2, 3)]) for i in range(1, N_MARKERS + 1)])
     cam_markers = np.array([cam.real([f"marker[{i}].P[{k}]" for k in (1, 2, 3)]) for i in range(1, N_MARKERS + 1)])
     assert np.array_equal(markers, cam_markers)
