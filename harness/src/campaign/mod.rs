@@ -8,7 +8,9 @@
 //! 180° about V-bar, so the chaser's +z boresight (left camera) looks at the target. Differential gravity and SRP
 //! bend the line by a measured amount (`max_lateral_m` in the summary).
 //!
-//! Per run r (0-based) with master seed s: markers drawn with `markers.seed = 100000 s + r`, pixel noise ChaCha8
+//! Per run r (0-based) with master seed s: markers drawn with `markers.seed = 100000 s + r` (set on both the camera
+//! and the navigation; the system file's `camera.markers.checksum` → `navigation.markers.checksum` connection makes
+//! the filter fail a run whose two marker maps differ, docs/fmi.md §Marker map agreement), pixel noise ChaCha8
 //! `seed_from_u64(s)` stream r, initial estimate = truth + N(0, P0 of eq. 33) from ChaCha8
 //! `seed_from_u64(s ^ INIT_SALT)` stream r, with the navigation's P0 (system file, else its modelDescription
 //! start values). Runs are independent and collected in order, so results are bit-identical on any number of
