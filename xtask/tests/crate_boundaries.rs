@@ -1,6 +1,8 @@
-//! Crate boundaries: the FMU crates build on library crates, never on each other; the libraries below them have
-//! no FMI; the harness imports FMUs as FMUs, not their Rust internals (docs/dependencies.md). Read from
-//! `cargo metadata` (normal dependencies, followed transitively through the workspace).
+//! Crate boundaries: the FMU crates build on library crates, never on each other, not even for their tests or
+//! build scripts; the libraries below them have no FMI; the harness imports FMUs as FMUs, not their Rust internals
+//! (docs/dependencies.md). Read from `cargo metadata`: a crate's direct dependencies of every kind (normal, dev,
+//! build), then what those link in turn (their normal and build dependencies, followed transitively through the
+//! workspace; a dependency's own dev-dependencies are never built for its dependents).
 
 use serde_json::Value;
 use std::collections::btree_map::Entry;
@@ -14,11 +16,21 @@ const FMUS: [&str; 4] = ["cislunar-dynamics", "cislunar-camera", "cislunar-navig
 const NO_FMI: [&str; 3] = ["cislunar", "cislunar-vision", "cislunar-rendezvous"];
 /// The FMI layer.
 const FMI: &str = "fmi2";
-/// Crates that may depend on FMU crates: they build the FMUs and write their modelDescription.xml.
-const FMU_BUILDERS: [&str; 1] = ["xtask"];
+/// The rule "only FMU builders and system tests depend on FMU crates": the crates allowed a direct dependency
+/// (of any kind) on FMU crates. xtask builds the FMUs and writes their modelDescription.xml; the system tests
+/// (`tests/`) step several FMU models together in process. Nothing may depend on an FMU crate through them.
+const FMU_DEPENDENTS: [&str; 2] = ["xtask", "cislunar-system-tests"];
 
-/// Each workspace crate's normal dependencies on other workspace crates.
-fn workspace_graph() -> BTreeMap<String, BTreeSet<String>> {
+/// Dependency kinds as `cargo metadata` names them (`null` is a normal dependency).
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Debug)]
+enum Kind {
+    Normal,
+    Dev,
+    Build,
+}
+
+/// Each workspace crate's direct dependencies on other workspace crates, with their kinds.
+fn workspace_graph() -> BTreeMap<String, BTreeSet<(String, Kind)>> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let out = Command::new(env!("CARGO"))
         .args(["metadata", "--format-version", "1", "--no-deps"])
@@ -29,25 +41,32 @@ fn workspace_graph() -> BTreeMap<String, BTreeSet<String>> {
     let meta: Value = serde_json::from_slice(&out.stdout).expect("cargo metadata JSON");
     let packages = meta["packages"].as_array().expect("packages");
     let name = |v: &Value| v["name"].as_str().expect("name").to_string();
+    let kind = |v: &Value| match v["kind"].as_str() {
+        None => Kind::Normal,
+        Some("dev") => Kind::Dev,
+        Some("build") => Kind::Build,
+        Some(k) => panic!("unknown dependency kind {k}: update this test"),
+    };
     let members: BTreeSet<String> = packages.iter().map(name).collect();
     packages
         .iter()
         .map(|p| {
             let deps = p["dependencies"].as_array().expect("dependencies");
-            let normal = deps.iter().filter(|d| d["kind"].is_null()).map(name).filter(|d| members.contains(d));
-            (name(p), normal.collect())
+            let ws = deps.iter().filter(|d| members.contains(&name(d))).map(|d| (name(d), kind(d)));
+            (name(p), ws.collect())
         })
         .collect()
 }
 
-/// Every workspace crate that `from` reaches by normal dependencies, each with the direct dependency it is
-/// reached through.
-fn reaches(g: &BTreeMap<String, BTreeSet<String>>, from: &str) -> BTreeMap<String, String> {
+/// Every workspace crate that `from` builds with: its direct dependencies of every kind, then their normal and
+/// build dependencies transitively; each with the direct dependency (and its kind) it is reached through.
+fn reaches(g: &BTreeMap<String, BTreeSet<(String, Kind)>>, from: &str) -> BTreeMap<String, (String, Kind)> {
+    let linked = |c: &str| g[c].iter().filter(|(_, k)| *k != Kind::Dev).map(|(d, _)| d.clone()).collect::<Vec<_>>();
     let mut seen = BTreeMap::new();
-    let mut stack: Vec<(String, String)> = g[from].iter().map(|d| (d.clone(), d.clone())).collect();
+    let mut stack: Vec<(String, (String, Kind))> = g[from].iter().map(|(d, k)| (d.clone(), (d.clone(), *k))).collect();
     while let Some((c, via)) = stack.pop() {
         if let Entry::Vacant(e) = seen.entry(c) {
-            stack.extend(g[e.key()].iter().map(|d| (d.clone(), via.clone())));
+            stack.extend(linked(e.key()).into_iter().map(|d| (d, via.clone())));
             e.insert(via);
         }
     }
@@ -57,17 +76,26 @@ fn reaches(g: &BTreeMap<String, BTreeSet<String>>, from: &str) -> BTreeMap<Strin
 #[test]
 fn crate_boundaries() {
     let g = workspace_graph();
-    for c in FMUS.iter().chain(&NO_FMI).chain(&FMU_BUILDERS).chain([&FMI]) {
+    for c in FMUS.iter().chain(&NO_FMI).chain(&FMU_DEPENDENTS).chain([&FMI]) {
         assert!(g.contains_key(*c), "{c} is not a workspace crate: update this test");
     }
     let mut broken = Vec::new();
     for (from, direct) in &g {
-        for (to, via) in reaches(&g, from) {
-            let path = if via == to { format!("{from} -> {to}") } else { format!("{from} -> {via} -> … -> {to}") };
-            if FMUS.contains(&to.as_str()) && !(direct.contains(&to) && FMU_BUILDERS.contains(&from.as_str())) {
-                broken.push(format!("{path}: only {FMU_BUILDERS:?} depend on FMU crates"));
+        for (to, (via, kind)) in reaches(&g, from) {
+            let arrow = match kind {
+                Kind::Normal => "->".to_string(),
+                k => format!("-({})->", format!("{k:?}").to_lowercase()),
+            };
+            let path =
+                if via == to { format!("{from} {arrow} {to}") } else { format!("{from} {arrow} {via} -> … -> {to}") };
+            let is_direct = direct.iter().any(|(d, _)| *d == to);
+            if FMUS.contains(&to.as_str()) && !(is_direct && FMU_DEPENDENTS.contains(&from.as_str())) {
+                broken.push(format!(
+                    "{path}: only FMU builders and system tests {FMU_DEPENDENTS:?} depend on FMU crates"
+                ));
             }
-            if to == FMI && NO_FMI.contains(&from.as_str()) {
+            // What a library links (its tests may use FMI, e.g. to check it stays usable from an FMU).
+            if to == FMI && NO_FMI.contains(&from.as_str()) && kind != Kind::Dev {
                 broken.push(format!("{path}: {from} is a library without FMI"));
             }
         }
