@@ -28,6 +28,37 @@ fn campaign_is_bit_identical_on_one_and_two_threads() {
     assert_eq!(a[0].steps, 40);
 }
 
+/// Paper §5.2.6 (Fig. 14, 25 markers, σ_pix = 1 px, 1 Hz): "the error in the estimation of the relative position is
+/// lower than 0.1 m and the relative attitude error is always lower than 0.2° at steady state". The project's
+/// acceptance reads steady state as t ≥ 300 s; the bound is checked on the 50-run mean errors (the paper's run count,
+/// the curve Fig. 14 plots) at every step of that window, recomputed here from the per-run series, over 400 s.
+#[test]
+fn converged_errors_meet_the_paper_bound_after_300_s() {
+    let cfg = NavCampaign { runs: 50, seed: 11, duration: Some(400.0), record: None };
+    let s = &campaign::run(&campaign::default_system_file(), &fmu_dir(), &cfg, &[Point::default()]).unwrap()[0];
+    assert_eq!(s.steps, 400);
+    let runs = s.series.len() as f64;
+    let mean_at = |f: &dyn Fn(&campaign::RunSeries) -> f64| s.series.iter().map(f).sum::<f64>() / runs;
+    let (mut worst_rho, mut worst_theta, mut sum_rho, mut sum_theta, mut n) = (0.0f64, 0.0f64, 0.0, 0.0, 0);
+    for i in 300..=400 {
+        let rho = mean_at(&|r| r.e_rho[i]);
+        let theta = mean_at(&|r| r.e_theta[i]).to_degrees();
+        assert!(
+            rho < 0.1 && theta < 0.2,
+            "t = {i} s: mean e_rho {rho} m, mean e_theta {theta} deg (§5.2.6: 0.1 m, 0.2°)"
+        );
+        (worst_rho, worst_theta) = (worst_rho.max(rho), worst_theta.max(theta));
+        (sum_rho, sum_theta, n) = (sum_rho + rho, sum_theta + theta, n + 1);
+    }
+    eprintln!(
+        "t >= 300 s: mean e_rho {:.4} m (max {worst_rho:.4}), mean e_theta {:.4} deg (max {worst_theta:.4})",
+        sum_rho / n as f64,
+        sum_theta / n as f64
+    );
+    // The initial error is the P0 draw, far above the bound, so the window is after a real convergence.
+    assert!(mean_at(&|r| r.e_rho[0]) > 0.1, "initial mean e_rho {}", mean_at(&|r| r.e_rho[0]));
+}
+
 #[test]
 fn bad_connections_are_reported_with_file_key_and_reason() {
     let text = std::fs::read_to_string(campaign::default_system_file()).unwrap();
