@@ -83,6 +83,50 @@ fn impulse_is_applied_once_per_counter_change() {
     assert!((s.get("chaser.dv_total") - 0.05).abs() < 1e-15);
 }
 
+/// Every Real output and local, bit for bit (the inputs differ on purpose).
+fn outputs(s: &Sim) -> Vec<(String, u64)> {
+    s.vars
+        .iter()
+        .filter(|v| v.ty == fmi2::VarType::Real && v.causality != fmi2::Causality::Input)
+        .map(|v| (v.name.clone(), s.get(&v.name).to_bits()))
+        .collect()
+}
+
+/// The latch: a new u.dv with an unchanged dv_count is ignored (the state equals a run without it, bit for bit);
+/// the next counter change applies it once, and a further step with the same counter does not apply it again.
+#[test]
+fn impulse_vector_is_latched_by_the_counter() {
+    let (mut a, mut b) = (Sim::default(), Sim::default());
+    for s in [&mut a, &mut b] {
+        s.set_int("model", 3);
+        s.init().unwrap();
+        s.step(1.0).unwrap();
+    }
+    b.set("chaser.u.dv[1]", 0.05).set("chaser.u.dv[3]", -0.02);
+    a.step(1.0).unwrap();
+    b.step(1.0).unwrap();
+    let (oa, ob) = (outputs(&a), outputs(&b));
+    assert!(oa.len() > 20, "{} outputs", oa.len());
+    for (x, y) in oa.iter().zip(&ob) {
+        assert_eq!(x, y, "u.dv without a counter change moved {}", x.0);
+    }
+    b.set_int("chaser.u.dv_count", 1);
+    a.step(1.0).unwrap();
+    b.step(1.0).unwrap();
+    let (va, vb) = (a.get_vec::<3>("rel.xdot"), b.get_vec::<3>("rel.xdot"));
+    // Over 1 s the gravity-gradient difference of the two trajectories is ~n² × 0.05 m ≈ 1e-12 m/s.
+    for (k, dv) in [0.05, 0.0, -0.02].iter().enumerate() {
+        assert!((vb[k] - va[k] - dv).abs() < 1e-9, "axis {k}: {va:?} vs {vb:?}");
+    }
+    let total = (0.05f64 * 0.05 + 0.02 * 0.02).sqrt();
+    assert!((b.get("chaser.dv_total") - total).abs() < 1e-15 && a.get("chaser.dv_total") == 0.0);
+    a.step(1.0).unwrap();
+    b.step(1.0).unwrap();
+    assert!((b.get("chaser.dv_total") - total).abs() < 1e-15, "applied again without a counter change");
+    let (va, vb) = (a.get_vec::<3>("rel.xdot"), b.get_vec::<3>("rel.xdot"));
+    assert!((vb[0] - va[0] - 0.05).abs() < 1e-9, "{va:?} vs {vb:?}");
+}
+
 #[test]
 fn control_accumulators_integrate_held_inputs() {
     let mut s = Sim::default();
