@@ -258,6 +258,32 @@ mod tests {
             ls.spectrum.lambda_u,
             ls.spectrum.eigenvalues
         );
+        // Exact beside it: the FER4BP flow is Hamiltonian (gravity only, inertial axes), so its one-revolution STM is
+        // symplectic, Φ̃ᵀ J Φ̃ = J, in the conjugate scaling x̃ = (r, TU v) (any common scale of r and TU v keeps
+        // J up to a factor). Re-propagated here as local_spectrum does; a gravity-gradient Jacobian that is not
+        // symmetric, or a wrong Φ block, breaks it at O(1).
+        let p = &traj.plant;
+        let fm = Fer4bp { plant: p };
+        let tol = variational::tolerances::<42>(1e-12, [1e-4, 1e-9], 1e30);
+        let (y, _) = Dop853::new(tol)
+            .propagate(
+                &|t: f64, y: &Augmented| fm.rhs_stm(t, y),
+                apo - p.epoch,
+                variational::pack(&ls.target, &Matrix6::identity()),
+                apo - p.epoch + period,
+            )
+            .unwrap();
+        let (_, phi) = variational::unpack(&y);
+        let d =
+            Matrix6::from_diagonal(&Vector6::new(1.0, 1.0, 1.0, crate::cr3bp::TU, crate::cr3bp::TU, crate::cr3bp::TU));
+        let phit = d * phi * d.try_inverse().unwrap();
+        let mut j = Matrix6::zeros();
+        j.fixed_view_mut::<3, 3>(0, 3).copy_from(&nalgebra::Matrix3::identity());
+        j.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-nalgebra::Matrix3::identity()));
+        let sym = (phit.transpose() * j * phit - j).amax() / phit.amax().powi(2);
+        eprintln!("symplectic defect {sym:e}, |Φ̃| {:e}, det Φ − 1 = {:e}", phit.amax(), phi.determinant() - 1.0);
+        assert!(sym < 1e-8, "one-revolution STM not symplectic: {sym:e}");
+        assert!((phi.determinant() - 1.0).abs() < 1e-7, "det Φ = {}", phi.determinant());
         let hp1 = place(&ls, Direction::Centre, 100e3, 1.0).unwrap();
         let x = hp1.rel();
         assert!((x.fixed_rows::<3>(0).norm() - 100e3).abs() < 1e-6);
