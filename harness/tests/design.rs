@@ -129,6 +129,38 @@ fn far_range_dispersion_is_along_the_relative_velocity() {
         design::far_range::run(&far_range_default(vec![1.5, 2.0], vec![2.5, 3.0], 160, 2021), &r, "far-mc").unwrap();
     assert!(s.failed_cells.is_empty() && s.nominal.miss < 1e-2, "{:?}", s.failed_cells);
     assert!(s.nominal.dv_total > 50.0 && s.nominal.dv_total < 300.0, "ΔV {}", s.nominal.dv_total);
+    // Exact beside the plausibility range: the reported burns, applied to HP0 and re-propagated here in 6 h
+    // pieces (a step sequence of its own), reach HP1 within the 1 cm targeting tolerance, and Δv₂ is what stops
+    // the chaser on HP1's state. HP0/HP1 are rebuilt as far_range::run builds them (1.5 d before the apolune
+    // after the 5.5 d transfer window, TOF 2.5 d, HP0 radial on the centre plane at 10 000 km, HP1 at 100 km).
+    let target = design::Target::build(&cfg6()).unwrap();
+    let day = 86_400.0;
+    let longest = 3.0 + 2.0; // the longest TOF + days-before of the grid above
+    let apo = target.apolune((longest * day / target.period).ceil() + 1.0).unwrap();
+    let (et1, et0) = (apo - 1.5 * day, apo - 4.0 * day);
+    let hp0 = cislunar::holding::place_centre_radial(&target.spectrum(et0).unwrap(), 10_000e3, 1.0).unwrap().rel();
+    let hp1 =
+        cislunar::holding::place(&target.spectrum(et1).unwrap(), cislunar::holding::Direction::Centre, 100e3, 1.0)
+            .unwrap()
+            .rel();
+    let mut rel = hp0;
+    for i in 0..3 {
+        rel[3 + i] += s.nominal.dv1[i];
+    }
+    let m = target.relative();
+    let (t0, t1) = (target.t(et0), target.t(et1));
+    let mut y = cislunar::targeting::pack(&target.traj.state_at(et0).unwrap(), &rel);
+    let mut t = t0;
+    while t < t1 {
+        let tn = (t + 6.0 * 3600.0).min(t1);
+        y = cislunar::targeting::propagate(&m, t, &y, tn).unwrap();
+        t = tn;
+    }
+    let miss = (0..3).map(|i| (y[6 + i] - hp1[i]).powi(2)).sum::<f64>().sqrt();
+    let dv2_err = (0..3).map(|i| (hp1[3 + i] - y[9 + i] - s.nominal.dv2[i]).powi(2)).sum::<f64>().sqrt();
+    eprintln!("re-propagated HP1 miss {miss:e} m (targeter {:e}), Δv₂ mismatch {dv2_err:e} m/s", s.nominal.miss);
+    assert!(miss < 1e-2, "the nominal arc misses HP1 by {miss} m");
+    assert!(dv2_err < 1e-6, "Δv₂ differs from HP1 velocity − arrival velocity by {dv2_err} m/s");
     // A magnitude error scales the burn: the cloud is one-dimensional.
     assert!(s.dispersion_sigmas_m[1] < 0.01 * s.dispersion_sigmas_m[0], "{:?}", s.dispersion_sigmas_m);
     assert!(
