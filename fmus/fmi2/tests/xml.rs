@@ -1,4 +1,4 @@
-//! modelDescription.xml: structure checked with roxmltree, then fmpy's validator when the venv exists.
+//! modelDescription.xml: structure checked with roxmltree, then fmpy's validator (python-check/.venv required).
 
 mod common;
 
@@ -294,15 +294,22 @@ fn real_formatting_round_trips() {
     assert_eq!(xml::escape_attr("a<b>&\"c\"'\n"), "a&lt;b&gt;&amp;&quot;c&quot;&apos;&#10;");
 }
 
-fn python() -> Option<PathBuf> {
+/// The fmpy venv; its absence is a failure, not a skip (`.ci/run` creates `python-check/.venv`, CI always has it).
+fn python() -> PathBuf {
     let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../python-check/.venv/bin/python");
-    p.exists().then_some(p)
+    assert!(
+        p.exists(),
+        "{} is missing: create python-check/.venv (`.ci/run` does: python3 -m venv python-check/.venv && \
+         python-check/.venv/bin/pip install -r python-check/requirements.txt)",
+        p.display()
+    );
+    p
 }
 
 /// fmpy's own validator (XSD, names, start values, combinations, units, ModelStructure) on a directory with
 /// only modelDescription.xml.
-fn fmpy_problems(name: &str, xml: &str) -> Option<String> {
-    let py = python()?;
+fn fmpy_problems(name: &str, xml: &str) -> String {
+    let py = python();
     let dir = std::env::temp_dir().join(format!("fmi2-xml-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("modelDescription.xml"), xml).unwrap();
@@ -315,21 +322,17 @@ fn fmpy_problems(name: &str, xml: &str) -> Option<String> {
     let _ = std::fs::remove_dir_all(&dir);
     let text = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
     assert!(out.status.success(), "fmpy found problems in {name}:\n{text}\n{xml}");
-    Some(text)
+    text
 }
 
 #[test]
 fn fmpy_validates_the_model_descriptions() {
-    if python().is_none() {
-        println!("note: python-check/.venv absent; fmpy validation skipped (CI runs fmpy on the real FMUs)");
-        return;
-    }
     for (name, xml) in [
         ("toy", model_description::<Toy>()),
         ("exact", model_description::<ExactOut>()),
         ("bare", model_description::<Bare>()),
     ] {
-        let t = fmpy_problems(name, &xml).unwrap();
+        let t = fmpy_problems(name, &xml);
         assert!(t.contains("checked"), "{t}");
     }
 }
@@ -337,10 +340,7 @@ fn fmpy_validates_the_model_descriptions() {
 #[test]
 fn fmpy_detects_a_broken_description() {
     // guards against a validator call that can never fail
-    if python().is_none() {
-        println!("note: fmpy absent; skipped");
-        return;
-    }
+    python(); // fails here, not inside catch_unwind, when the venv is missing
     let broken =
         model_description::<Toy>().replace("<Unknown index=\"11\" dependencies=\"\" dependenciesKind=\"\"/>\n", "");
     let r = std::panic::catch_unwind(|| fmpy_problems("broken", &broken));

@@ -329,14 +329,10 @@ mod tests {
         assert!(e.message.contains("binaries/linux64/NotAnFmu.so"), "{e}");
 
         // A real shared library without fmi2 symbols: a copy of libm.
-        let Some(libm) = ["/lib/x86_64-linux-gnu/libm.so.6", "/usr/lib/x86_64-linux-gnu/libm.so.6", "/lib64/libm.so.6"]
-            .iter()
-            .map(Path::new)
-            .find(|p| p.is_file())
-        else {
-            eprintln!("no libm found; skipping the missing-symbol check");
-            return;
-        };
+        let paths = ["/lib/x86_64-linux-gnu/libm.so.6", "/usr/lib/x86_64-linux-gnu/libm.so.6", "/lib64/libm.so.6"];
+        let libm = paths.iter().map(Path::new).find(|p| p.is_file()).unwrap_or_else(|| {
+            panic!("libm (part of glibc, always present on Linux) not found at any of {paths:?}: the missing-symbol check needs it")
+        });
         let so = std::fs::read(libm).unwrap();
         write_fmu(&p, &[("modelDescription.xml", MD.as_bytes()), ("binaries/linux64/NotAnFmu.so", &so)]);
         let e = Fmu::load(&p).unwrap_err();
