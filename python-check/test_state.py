@@ -189,33 +189,50 @@ def test_rejected_input_leaves_previous_value(inst_factory):
 
 def test_impulsive_dv(inst_factory):
     """chaser.u.dv is applied at the start of the step after chaser.u.dv_count changes
-    (once), in MCI axes; dv_total grows by |dv|.  Reference: the FMU's own state before
-    the step + dv, propagated 60 s with reference.dynamics."""
+    (once), in MCI axes; dv_total grows by |dv|.  The vector alone, held over a full
+    doStep with the counter unchanged, does nothing: that step is bit-identical to a
+    second instance that never saw u.dv.  Reference: the twin instance (bit equality),
+    and the FMU's own state before the impulse step + dv, propagated 60 s with
+    reference.dynamics."""
     from reference import dynamics as D
 
     a = inst_factory("dv", params={})
+    b = inst_factory("nodv", params={})
     a.run(0, 2, {})
+    b.run(0, 2, {})
     get = lambda n: np.array(a.fmu.getReal([a.vars[f"{n}[{i}]"].valueReference for i in (1, 2, 3)]))  # noqa: E731
+    tot = lambda i: i.fmu.getReal([i.vars["chaser.dv_total"].valueReference])[0]  # noqa: E731
     dv = np.array([0.1, -0.2, 0.05])
     for i in range(3):
         a.set(f"chaser.u.dv[{i + 1}]", dv[i])
-    # the vector alone does nothing until the counter changes
-    r0, v0 = get("chaser.r"), get("chaser.v")
-    tot0 = a.fmu.getReal([a.vars["chaser.dv_total"].valueReference])[0]
-    a.set("chaser.u.dv_count", 1)
+    # the vector alone does nothing until the counter changes: step both instances
     a.fmu.doStep(2 * H, H, noSetFMUStatePriorToCurrentPoint=False)
+    b.fmu.doStep(2 * H, H, noSetFMUStatePriorToCurrentPoint=False)
+    ya, yb = a.outputs(), b.outputs()
+    assert _same(ya, yb), "u.dv without a counter change: " + _diff(a.out_names, ya, yb)
+    assert tot(a) == 0.0, tot(a)
+    # now the counter changes: the impulse is applied at the start of the next step
+    r0, v0 = get("chaser.r"), get("chaser.v")
+    tot0 = tot(a)
+    a.set("chaser.u.dv_count", 1)
+    a.fmu.doStep(3 * H, H, noSetFMUStatePriorToCurrentPoint=False)
+    b.fmu.doStep(3 * H, H, noSetFMUStatePriorToCurrentPoint=False)
     r1, v1 = get("chaser.r"), get("chaser.v")
-    tot1 = a.fmu.getReal([a.vars["chaser.dv_total"].valueReference])[0]
+    tot1 = tot(a)
     sc = D.spacecraft_from_params("chaser", {})
     cfg = D.config_from_params({})
-    _, rr, vr = D.propagate_translation(r0, v0 + dv, np.array([2 * H, 3 * H]), sc, cfg)
-    _, rn, _ = D.propagate_translation(r0, v0, np.array([2 * H, 3 * H]), sc, cfg)
+    _, rr, vr = D.propagate_translation(r0, v0 + dv, np.array([3 * H, 4 * H]), sc, cfg)
+    _, rn, _ = D.propagate_translation(r0, v0, np.array([3 * H, 4 * H]), sc, cfg)
     msg = (f"|r - ref| = {np.linalg.norm(r1 - rr[-1]):.3e} m, |v - ref| = "
            f"{np.linalg.norm(v1 - vr[-1]):.3e} m/s (no-impulse distance "
            f"{np.linalg.norm(r1 - rn[-1]):.3f} m); dv_total {tot0} -> {tot1}")
     assert np.linalg.norm(r1 - rr[-1]) < 1e-4 and np.linalg.norm(v1 - vr[-1]) < 1e-7, msg
     assert abs((tot1 - tot0) - np.linalg.norm(dv)) < 1e-12, msg
+    # the twin without the impulse follows the no-impulse reference and is now far off
+    rb = np.array(b.fmu.getReal([b.vars[f"chaser.r[{i}]"].valueReference for i in (1, 2, 3)]))
+    assert np.linalg.norm(rb - rn[-1]) < 1e-4, (np.linalg.norm(rb - rn[-1]), msg)
+    assert tot(b) == 0.0, tot(b)
     # unchanged counter: no second impulse
-    a.fmu.doStep(3 * H, H, noSetFMUStatePriorToCurrentPoint=False)
-    tot2 = a.fmu.getReal([a.vars["chaser.dv_total"].valueReference])[0]
+    a.fmu.doStep(4 * H, H, noSetFMUStatePriorToCurrentPoint=False)
+    tot2 = tot(a)
     assert tot2 == tot1, (tot1, tot2)
