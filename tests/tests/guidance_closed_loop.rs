@@ -55,6 +55,23 @@ fn system() -> (Sim<DynamicsModel>, Sim<GuidanceModel>) {
     (d, g)
 }
 
+/// Port-to-port position and velocity errors (m, m/s) and the attitude error angle (rad) computed from the
+/// dynamics outputs alone: rel.x, rel.xdot, target/chaser q and w, rel.dq. The ports are the default
+/// [`cislunar::docking::Docking`] geometry, checked against the guidance's parameters so both use the same ports.
+fn plant_docking_error(d: &Sim<DynamicsModel>, g: &Sim<GuidanceModel>) -> (f64, f64, f64) {
+    use cislunar::attitude::{angle, from_xyzw};
+    use nalgebra::{Vector3, Vector4};
+    let dock = cislunar::docking::Docking::default();
+    let pt: [f64; 3] = g.get_vec("dock.port_target");
+    let pc: [f64; 3] = g.get_vec("dock.port_chaser");
+    assert_eq!((Vector3::from(pt), Vector3::from(pc)), (dock.port_t, dock.port_c), "guidance docking ports");
+    let v3 = |n: &str| Vector3::from(d.get_vec::<3>(n));
+    let q4 = |n: &str| from_xyzw(&Vector4::from(d.get_vec::<4>(n)));
+    let (pos, vel) =
+        dock.error(&v3("rel.x"), &v3("rel.xdot"), &q4("target.q"), &v3("target.w"), &q4("chaser.q"), &v3("chaser.w"));
+    (pos, vel, angle(&q4("rel.dq")))
+}
+
 #[test]
 fn closed_loop_on_truth_docks_within_tolerance() {
     let (mut d, mut g) = system();
@@ -105,10 +122,19 @@ fn closed_loop_on_truth_docks_within_tolerance() {
             assert!(u.iter().all(|x| x.is_finite()), "{name} = {u:?} at t = {}", d.t);
         }
     }
-    let (pos, vel, att) = (g.get("dock.err_pos"), g.get("dock.err_vel"), g.get("dock.err_att"));
+    // Docking errors from the plant's outputs (not the guidance's own dock.err_*): port-to-port position
+    // |x + A_C p_C - A_T p_T| and velocity from rel.x, rel.xdot and the true attitudes and rates, and the
+    // attitude error angle of the plant's rel.dq (paper §5.1.3: 5 cm, 1 cm/s, 0.5 deg).
+    let (pos, vel, att) = plant_docking_error(&d, &g);
+    eprintln!(
+        "guidance's own dock.err_*: {:.3e} m, {:.3e} m/s, {:.3e} deg",
+        g.get("dock.err_pos"),
+        g.get("dock.err_vel"),
+        g.get("dock.err_att").to_degrees()
+    );
     let dv = d.get("chaser.dv_total");
     let h_ex = d.get("chaser.h_ctrl_total");
-    eprintln!("docking: {pos:.4} m, {vel:.5} m/s, {:.4} deg; max |v| in FAS {vmax_fas:.4} m/s; dv {dv:.4} m/s; |h| {h_ex:.3} N m s; solves {} failures {}", att.to_degrees(), g.int("solver.solves"), g.int("solver.failures"));
+    eprintln!("docking (plant): {pos:.3e} m, {vel:.3e} m/s, {:.3e} deg; max |v| in FAS {vmax_fas:.4} m/s; dv {dv:.4} m/s; |h| {h_ex:.3} N m s; solves {} failures {}", att.to_degrees(), g.int("solver.solves"), g.int("solver.failures"));
     assert!(pos < 0.05 && vel < 0.01 && att.to_degrees() < 0.5, "docking errors {pos} m, {vel} m/s, {att} rad");
     assert!(vmax_fas <= 0.1, "speed inside the FAS {vmax_fas}");
     assert!(h_ex < 100.0, "angular momentum exchanged {h_ex}");
