@@ -1,6 +1,6 @@
 //! `harness campaign approach` on the built FMUs (target/fmu, `cargo xtask fmus`), reduced to 2 runs of the full
-//! 7200 s: both dock within the issue-5 tolerances, the summary counts agree with the per-run table, and 1 and 2
-//! threads give bit-identical results. Slow (minutes in release).
+//! 7200 s: both dock within the issue-5 tolerances, the summary counts agree with the per-run table, and 1, 2, 3
+//! and 8 threads give bit-identical results (the 1-thread run is the reference). Slow (minutes in release).
 
 use harness::campaign::approach::{self, ApproachCampaign};
 use std::path::{Path, PathBuf};
@@ -22,7 +22,7 @@ fn summary(dir: &Path) -> serde_json::Value {
 }
 
 #[test]
-fn two_runs_dock_and_are_bit_identical_on_one_and_two_threads() {
+fn two_runs_dock_and_are_bit_identical_on_1_2_3_and_8_threads() {
     let tmp = tempfile::tempdir().unwrap();
     let cfg = ApproachCampaign { runs: 2, seed: 1, record: None };
     let go = |threads: usize| {
@@ -31,11 +31,14 @@ fn two_runs_dock_and_are_bit_identical_on_one_and_two_threads() {
         pool.install(|| approach::approach_command(&approach::default_system_file(), &fmu_dir(), &out, &cfg).unwrap());
         out
     };
-    let (a, b) = (go(1), go(2));
+    let a = go(1);
     let table = |d: &Path| std::fs::read(d.join("runs.csv")).unwrap();
-    assert_eq!(table(&a), table(&b), "runs.csv differs between 1 and 2 threads");
     let s = summary(&a);
-    assert_eq!(s, summary(&b), "summary.json differs between 1 and 2 threads");
+    for threads in [2, 3, 8] {
+        let b = go(threads);
+        assert!(table(&a) == table(&b), "runs.csv differs between 1 and {threads} threads");
+        assert_eq!(s, summary(&b), "summary.json differs between 1 and {threads} threads");
+    }
     assert_eq!(s["runs"], 2);
     assert_eq!(s["docked"].as_u64().unwrap() + s["failed"].as_u64().unwrap(), 2);
     assert_eq!(s["failures"].as_array().unwrap().len() as u64, s["failed"].as_u64().unwrap());
