@@ -1,71 +1,21 @@
 //! Cost of one controlled 1 h shot with sensitivities (`shooting::propagate`, 40 parameters, three dense-output
 //! samples): wall time per shot, and the right-hand-side evaluations of each (printed once before the timing),
-//! at the guidance NLP's tolerances ([`shot_tolerances`]), at 10× tighter ones and at tight ones. Scenario as
-//! tests/shooting.rs: Gateway-like target on the 9:2 NRHO and a 10 t chaser ~200 m away, both slowly tumbling,
-//! all perturbations on.
+//! at the guidance NLP's tolerances ([`shot_tolerances`]), at 10× tighter ones and at tight ones. The scenario
+//! (tests/common/shot_scenario.rs, shared with tests/shooting.rs): a Gateway-like target on the 9:2 NRHO and a
+//! 10 t chaser ~200 m away, both slowly tumbling, all perturbations on.
 
-use cislunar::attitude::to_xyzw;
-use cislunar::constants::DEFAULT_EPOCH;
-use cislunar::cr3bp::NRHO_9_2;
-use cislunar::ephemeris::{bundled_path, Ephemeris};
-use cislunar::plant::{idx, tolerances, Model, Plant, Spacecraft, State, Switches};
+use cislunar::plant::{tolerances, Switches};
 use cislunar_rendezvous::control::Parametrisation;
 use cislunar_rendezvous::nlp::shot_tolerances;
 use cislunar_rendezvous::shooting::propagate;
 use criterion::{criterion_group, criterion_main, Criterion};
-use nalgebra::{Matrix3, UnitQuaternion, Vector3};
-use std::sync::Arc;
+#[path = "../tests/common/shot_scenario.rs"]
+mod shot_scenario;
 
-/// Gateway-like target and a 10 t chaser (tests/shooting.rs).
-fn plant() -> Plant {
-    let eph = Arc::new(Ephemeris::from_file(&bundled_path()).expect("bundled ephemeris"));
-    let target = Spacecraft {
-        mass: 4e5,
-        inertia: Matrix3::from_diagonal(&Vector3::new(1.2e7, 1.1e7, 0.9e7)),
-        srp_area: 1000.0,
-        srp_cr: 1.3,
-        cp: Vector3::new(0.0, 0.0, 0.1),
-    };
-    let chaser = Spacecraft {
-        mass: 1e4,
-        inertia: Matrix3::from_diagonal(&Vector3::new(2.5e4, 2.0e4, 1.5e4)),
-        srp_area: 50.0,
-        srp_cr: 1.3,
-        cp: Vector3::new(0.02, -0.03, 0.05),
-    };
-    Plant::new(Model::Fer4bp, DEFAULT_EPOCH, eph, target, chaser, Switches::default()).expect("plant")
-}
-
-/// Target on the 9:2 NRHO, chaser ~200 m away, both slowly tumbling (tests/shooting.rs).
-fn start(p: &Plant) -> State {
-    let (r, v) = p.synodic.to_mci(0.0, &NRHO_9_2.state());
-    let mut s = State::zeros();
-    s.fixed_rows_mut::<3>(idx::R_T).copy_from(&r);
-    s.fixed_rows_mut::<3>(idx::V_T).copy_from(&v);
-    s.fixed_rows_mut::<4>(idx::Q_T).copy_from(&to_xyzw(&UnitQuaternion::from_euler_angles(0.3, -0.2, 1.1)));
-    s.fixed_rows_mut::<3>(idx::W_T).copy_from(&Vector3::new(1e-4, -2e-4, 3e-4));
-    s.fixed_rows_mut::<3>(idx::X).copy_from(&Vector3::new(-150.0, 120.0, 50.0));
-    s.fixed_rows_mut::<3>(idx::XDOT).copy_from(&Vector3::new(0.02, -0.01, 0.005));
-    s.fixed_rows_mut::<4>(idx::Q_C).copy_from(&to_xyzw(&UnitQuaternion::from_euler_angles(-0.5, 0.4, 2.0)));
-    s.fixed_rows_mut::<3>(idx::W_C).copy_from(&Vector3::new(2e-3, -1e-3, 1.5e-3));
-    s
-}
-
-/// A realistic parameter vector for a 200 m, 1 h manoeuvre: translational u ~ 1e-4, rotational u ~ 1e-6.
-fn sample_p(par: &Parametrisation) -> Vec<f64> {
-    let mut p: Vec<f64> = (0..par.n()).map(|i| (i as f64 * 2.3 + 0.7).sin()).collect();
-    let alpha = 3 * (par.poly_degree + 1);
-    for (i, x) in p.iter_mut().enumerate() {
-        *x *= if i < alpha { 1e-4 } else { 1e-6 };
-    }
-    let tau = par.tau_index();
-    p[tau..tau + 3].copy_from_slice(&[6.0, 3.0, 4.5]);
-    p[par.tf_index()] = 3600.0;
-    p
-}
+use shot_scenario::{plant, sample_p, start};
 
 fn bench(c: &mut Criterion) {
-    let pl = plant();
+    let pl = plant(Switches::default());
     let par = Parametrisation::default();
     let p = sample_p(&par);
     let s0 = start(&pl);
