@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AttitudeSensors"
-  guid="{9d5b0ec9-4c95-8df5-8c0a-624eda0af287}"
+  guid="{218cfdf2-6034-870e-9237-4f3e9439c0d2}"
   description="Chaser star tracker and gyro with a multiplicative EKF, and the target&apos;s attitude telemetry over the cross-link (issue 9)"
   generationTool="cislunar-gnc fmi2 export layer 0.1.0"
   variableNamingConvention="structured">
@@ -119,7 +119,7 @@
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="tlm.sigma_w" valueReference="18" description="target telemetry 1 sigma rate error per target axis" causality="parameter" variability="fixed">
-      <Real unit="rad/s" start="3e-5"/>
+      <Real unit="rad/s" start="3e-6"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="chaser.q[1]" valueReference="19" description="truth chaser attitude q_IC, scalar last" causality="input" variability="continuous">

@@ -1,9 +1,11 @@
 """VisionNavigation against an independent numpy EKF (issue 15, item 1). Kind: independent.
 
-The three FMUs are run closed-loop through fmpy as harness/systems/nav.json wires them (its parameters and
-connections are read from the file; Gauss-Seidel CislunarDynamics -> StereoCamera -> VisionNavigation, 1 s
-steps, 300 s), with a known piecewise-constant commanded acceleration fed both to the plant (`chaser.u.a`) and
-to the filter (`u.a`), so the forced response of the prediction is exercised. As in `harness campaign nav`,
+The three FMUs are run closed-loop through fmpy with the parameters of harness/systems/nav.json and its
+camera-to-filter connections (Gauss-Seidel CislunarDynamics -> StereoCamera -> VisionNavigation, 1 s steps,
+300 s; the filter's chaser attitude, rate and target position come from the plant here, where nav.json takes them
+from AttitudeSensors and RadiometricNavigation: the reference checks the filter's equations, not the sensors), with a known piecewise-constant commanded acceleration and angular acceleration fed both to the plant
+(`chaser.u.a`, `chaser.u.alpha`) and to the filter (`u.a`, `u.alpha`), so the forced responses of the translational
+and rotational predictions are exercised. As in `harness campaign nav`,
 the target attitude is set so that the chaser's +z boresight sees the markers, and the initial estimate is
 the t = 0 truth plus a fixed draw of the P0 sigmas. Cases: nav.json (chaser aligned and synchronised with
 the target), tumbling (body rates and a relative rate), tight-gate (gate.chi2 = 6: gating exercised), fov-edge (camera mount turned 10.4 deg and offset: 5-8
@@ -54,19 +56,19 @@ def _flat(params: dict) -> dict:
 
 
 _SYS = _nav_json()
-assert _SYS["step"] == 1.0 and _SYS["order"] == ["dynamics", "camera", "navigation"]
+assert _SYS["step"] == 1.0
 DYN_PARAMS = _flat(_SYS["fmus"]["dynamics"]["parameters"])
 CAM_PARAMS = _flat(_SYS["fmus"]["camera"]["parameters"])
 NAV_PARAMS = _flat(_SYS["fmus"]["navigation"]["parameters"])
 N_MARKERS = int(NAV_PARAMS["markers.count"])
 assert int(CAM_PARAMS["markers.count"]) == N_MARKERS
-# The wiring closed_loop() implements (plus u.a, which nav.json leaves unconnected: here the known command).
-WIRED = {("dynamics.rel.x", "camera.rel.x"), ("dynamics.chaser.q", "camera.chaser.q"),
-         ("dynamics.target.q", "camera.target.q"), ("camera.meas.t", "navigation.meas.t"),
-         ("camera.meas[*", "navigation.meas[*"), ("dynamics.chaser.q", "navigation.chaser.q"),
-         ("dynamics.chaser.w", "navigation.chaser.w"), ("dynamics.target.r", "navigation.target.r"),
-         ("camera.markers.checksum", "navigation.markers.checksum")}
-assert {(c["from"], c["to"]) for c in _SYS["connections"]} == WIRED, "harness/systems/nav.json changed"
+# The camera-to-filter wiring closed_loop() shares with nav.json. nav.json feeds the filter's chaser attitude
+# and target position from AttitudeSensors and RadiometricNavigation; this rig feeds them from the plant (perfect
+# sensors), so the reference is checked on the filter's equations alone.
+SHARED = {("dynamics.rel.x", "camera.rel.x"), ("dynamics.chaser.q", "camera.chaser.q"),
+          ("dynamics.target.q", "camera.target.q"), ("camera.meas.t", "navigation.meas.t"),
+          ("camera.meas[*", "navigation.meas[*"), ("camera.markers.checksum", "navigation.markers.checksum")}
+assert SHARED <= {(c["from"], c["to"]) for c in _SYS["connections"]}, "harness/systems/nav.json changed"
 # A tumbling variant: target and chaser with body rates and a relative rate, so the rotational prediction
 # (eq. 12, its transition matrix) is exercised, not only the translation.
 TUMBLE = {"chaser.att_init": 1, "target.w0[1]": 2e-4, "target.w0[2]": -1e-4, "target.w0[3]": 3e-4,
@@ -81,6 +83,15 @@ TOL = 1e-9
 def u_command(k: int) -> np.ndarray:
     """Known commanded chaser acceleration (MCI, m/s^2) over step k -> k+1: piecewise constant, ~1e-5."""
     table = [np.zeros(3), np.array([1e-5, -2e-5, 0.5e-5]), np.array([-1.5e-5, 0.5e-5, 1e-5]), np.zeros(3)]
+    return table[min(k // 75, 3)]
+
+
+def alpha_command(k: int) -> np.ndarray:
+    """Known commanded chaser angular acceleration (chaser axes, rad/s^2) over step k -> k+1: piecewise constant,
+    ~3e-7 (the closed loop's shrinking-horizon replans command up to ~1e-6 near contact), +a then -a, so the chaser
+    turns by ~0.1 deg and the fov-edge markers stay where that case puts them."""
+    a = np.array([2e-7, -4e-7, 1e-7])
+    table = [np.zeros(3), a, -a, np.zeros(3)]
     return table[min(k // 75, 3)]
 
 
@@ -177,8 +188,8 @@ def closed_loop(tmp, dyn_extra=None, nav_extra=None, cam_extra=None) -> Run:
         for name, n in (("chaser.q", 4), ("chaser.w", 3), ("target.r", 3)):
             vals = _vec(dyn, name, n)
             d.update({f"{name}[{i + 1}]": vals[i] for i in range(n)})
-        d.update({f"u.a[{i + 1}]": u_command(k - 1)[i] for i in range(3)} if k > 0 else
-                 {f"u.a[{i + 1}]": 0.0 for i in range(3)})
+        for name, cmd in (("u.a", u_command), ("u.alpha", alpha_command)):
+            d.update({f"{name}[{i + 1}]": cmd(k - 1)[i] if k > 0 else 0.0 for i in range(3)})
         d["meas.t"] = cam.real(["meas.t"])[0]
         names = [f"meas[{i}].{c}" for i in range(1, N_MARKERS + 1) for c in PIX]
         d.update(dict(zip(names, cam.real(names))))
@@ -213,6 +224,7 @@ def closed_loop(tmp, dyn_extra=None, nav_extra=None, cam_extra=None) -> Run:
     for k in range(1, DURATION + 1):
         t0 = float(k - 1)
         dyn.set({f"chaser.u.a[{i + 1}]": u_command(k - 1)[i] for i in range(3)})
+        dyn.set({f"chaser.u.alpha[{i + 1}]": alpha_command(k - 1)[i] for i in range(3)})
         dyn.fmu.doStep(currentCommunicationPoint=t0, communicationStepSize=1.0)
         cam.set(cam_inputs())
         cam.fmu.doStep(currentCommunicationPoint=t0, communicationStepSize=1.0)
@@ -231,7 +243,8 @@ def closed_loop(tmp, dyn_extra=None, nav_extra=None, cam_extra=None) -> Run:
                update_t=np.array([o[4] for o in out]))
 
 
-def run_reference(run: Run, ignore_control=False, **override):
+def run_reference(run: Run, ignore=(), **override):
+    """The numpy EKF on the recorded inputs; the known controls named in `ignore` ("u.a", "u.alpha") are zeroed."""
     p = ref.params_from_fmu_values(run.params, run.markers)
     p = dataclasses.replace(p, **override)
     f = ref.EKF(p)
@@ -250,7 +263,8 @@ def run_reference(run: Run, ignore_control=False, **override):
     for k, d in enumerate(run.inputs, start=1):
         vec = lambda name, n: np.array([d[f"{name}[{i}]"] for i in range(1, n + 1)], float)
         ob = {"chaser.q": vec("chaser.q", 4), "chaser.w": vec("chaser.w", 3), "target.r": vec("target.r", 3),
-              "earth.r": run.earth[k - 1], "u.a": 0.0 * vec("u.a", 3) if ignore_control else vec("u.a", 3),
+              "earth.r": run.earth[k - 1],
+              **{u: vec(u, 3) * (0.0 if u in ignore else 1.0) for u in ("u.a", "u.alpha")},
               "meas.t": float(d["meas.t"]),
               "z": np.array([[d[f"meas[{i}].{c}"] for c in PIX] for i in range(1, N_MARKERS + 1)], float),
               "valid": np.array([d[f"meas[{i}].valid"] for i in range(1, N_MARKERS + 1)], bool)}
@@ -346,6 +360,8 @@ def test_run_is_a_real_navigation_run(run):
     assert np.all(run.update_t[1:] == np.arange(1, DURATION + 1))
     ua = np.array([[d[f"u.a[{i}]"] for i in (1, 2, 3)] for d in run.inputs])
     assert np.count_nonzero(np.linalg.norm(ua, axis=1)) >= 100
+    ualpha = np.array([[d[f"u.alpha[{i}]"] for i in (1, 2, 3)] for d in run.inputs])
+    assert np.count_nonzero(np.linalg.norm(ualpha, axis=1)) >= 100
     assert run.sig[-1, 0] < 0.1 * run.sig[0, 0]
     if run.case == "tumbling":
         assert np.max(np.abs(run.est[:, 10:13])) > 1e-4
@@ -373,7 +389,7 @@ def test_eq12_as_printed_equals_the_first_principles_rate(tumbling_run):
         w_c = rng.normal(size=3) * 1e-2
         R = ref.rot(dq).T
         a = ref.eq12_as_printed(R, dw, R.T @ (w_c - dw), p.I_c, p.I_t)
-        b = f.dw_rate(dq, dw, w_c)
+        b = f.dw_rate(dq, dw, w_c, np.zeros(3))
         worst = max(worst, float(np.max(np.abs(a - b)) / np.max(np.abs(b))))
     print(f"\neq. (12) as printed vs first principles: max rel {worst:.2e}")
     assert worst < 1e-12
@@ -390,10 +406,12 @@ def test_comparison_is_sensitive_to_a_perturbed_filter_parameter(tumbling_run, o
     assert not _passes(c), f"the comparison does not see {override}: {c}"
 
 
-def test_comparison_sees_the_known_control(tumbling_run):
-    """The reference without the commanded acceleration u.a (its forced response) must disagree."""
-    c = compare(tumbling_run, run_reference(tumbling_run, ignore_control=True))
-    _report("reference ignoring u.a (tumbling)", c)
+@pytest.mark.parametrize("control", ["u.a", "u.alpha"])
+def test_comparison_sees_the_known_control(tumbling_run, control):
+    """The reference without the commanded acceleration u.a, or without the commanded angular acceleration u.alpha
+    (their forced responses), must disagree."""
+    c = compare(tumbling_run, run_reference(tumbling_run, ignore=(control,)))
+    _report(f"reference ignoring {control} (tumbling)", c)
     assert not _passes(c), c
 
 

@@ -35,8 +35,9 @@ BUILD_HARNESS = "run `cargo build --release -p harness` (cargo xtask test does)"
 COMMAND = [f"u.{n}[{k}]" for n in ("a", "alpha", "dv") for k in (1, 2, 3)] + ["u.dv_count", "phase", "status"]
 OUTPUTS = COMMAND + ["plan.cost"]
 # State test: snapshot after k steps, then N_STATE steps. Windows: the closing's replans at 120 s and 240 s; the
-# switch to the final translation at 3600 s; the handover from the radiometric inputs to the vision estimate
-# (estimated range below approach.json's nav.range_in = 200 m, from ~4160 s).
+# end of the closing at 3600 s with the handover from the radiometric to the vision estimate and the HP3 hold
+# (approach.json: the vision filter starts at 3600 s and is valid to the FAS values after ~300 s); the final
+# translation on the vision estimate.
 K_STATE, N_STATE = (100, 3550, 4100), 150
 
 
@@ -68,7 +69,7 @@ class Recording:
 
 @pytest.fixture(scope="module")
 def recording(tmp_path_factory) -> Recording:
-    """One closed-loop approach run (7200 s of 1 s steps, four FMUs) with --record, once per module."""
+    """One closed-loop approach run (approach.json: 9000 s of 1 s steps, seven FMUs) with --record, once per module."""
     _guidance_fmu()
     if not HARNESS.is_file():
         pytest.fail(f"{HARNESS} not found: {BUILD_HARNESS}", pytrace=False)

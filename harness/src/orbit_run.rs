@@ -1,6 +1,6 @@
 //! The main job (`harness run`): the default target (9:2 NRHO apolune) and chaser (1 km on −V-bar) propagated over
 //! one NRHO period through the CislunarDynamics FMU and the Rust importer, a check of the dynamics FMU on its own;
-//! the rendezvous scenario with all four FMUs is `harness campaign approach` ([`crate::campaign::approach`]).
+//! the closed-loop rendezvous from HP2 on sensors and estimators is `harness campaign approach` ([`crate::campaign::approach`]).
 //! Writes `trajectory.csv`, `trajectory.png` and `summary.json` into the run directory.
 
 use crate::fmi::{Fmu, Instance};

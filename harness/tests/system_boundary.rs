@@ -1,12 +1,9 @@
-//! The flight-software boundary of the shipped system files that fly on sensors only (issue 9 item 4): no output
-//! of the plant (CislunarDynamics) reaches an input of VisionNavigation, RadiometricNavigation or
-//! RendezvousGuidance. The FMUs are identified by the modelIdentifier of the built `.fmu` each entry loads
-//! (target/fmu, `cargo xtask fmus`). `nav.json` and `approach.json` are not among them yet: their vision filter
-//! still takes the chaser's attitude and the target position from the plant (nav.json is also the wiring the
-//! python-check EKF reference replays), and approach.json's guidance the radiometric relative state, the target's
-//! state and the chaser's attitude (the closed loop on the sensor chain does not dock yet; issue 9).
-//! `nav_sensors.json` is the navigation chain on the sensors, and its navigation errors are checked here against
-//! the paper's bounds.
+//! The flight-software boundary of the shipped system files (issue 9 item 4): no output of the plant
+//! (CislunarDynamics) reaches an input of VisionNavigation, RadiometricNavigation or RendezvousGuidance, in any
+//! system file under harness/systems. The FMUs are identified by the modelIdentifier of the built `.fmu` each
+//! entry loads (target/fmu, `cargo xtask fmus`). The check is shown not to be blind on a copy of approach.json
+//! with one connection put back on the plant, and `nav.json` (the vision chain on AttitudeSensors and
+//! RadiometricNavigation) is checked against the paper's navigation bounds.
 
 use harness::campaign::{self, NavCampaign, Point};
 
@@ -20,25 +17,40 @@ fn fmu_dir() -> PathBuf {
 }
 
 #[test]
-fn sensor_systems_connect_no_plant_output_to_flight_software() {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+fn no_system_file_connects_a_plant_output_to_flight_software() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("systems");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 3, "system files in {}: {files:?}", dir.display());
     let mut broken = Vec::new();
-    for name in ["nav_sensors.json", "radionav.json"] {
-        let f = root.join("systems").join(name);
-        let found = check_file(&f, &fmu_dir()).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
-        broken.extend(found.into_iter().map(|v| format!("{name}: {v}")));
+    for f in &files {
+        let found = check_file(f, &fmu_dir()).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        broken.extend(found.into_iter().map(|v| format!("{}: {v}", f.display())));
     }
     assert!(broken.is_empty(), "flight software wired to the plant:\n{}", broken.join("\n"));
 }
 
 #[test]
-fn the_check_finds_the_plant_connections_left_in_approach_json() {
-    // The check is not blind on a real file: approach.json's stand-ins are reported, by connection.
+fn the_check_finds_a_plant_connection_put_back_into_approach_json() {
+    // The check is not blind on a real file: approach.json with the guidance's radiometric relative position taken
+    // from the plant instead of RadiometricNavigation is reported, by connection.
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let found = check_file(&root.join("systems/approach.json"), &fmu_dir()).unwrap();
+    let text = std::fs::read_to_string(root.join("systems/approach.json")).unwrap();
+    let wired = r#"{ "from": "radionav.est.x", "to": "guidance.rad.x" }"#;
+    assert!(text.contains(wired), "approach.json no longer has {wired}");
+    let tmp = std::env::temp_dir().join(format!("cislunar-boundary-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).unwrap();
+    let f = tmp.join("approach_on_truth.json");
+    std::fs::write(&f, text.replace(wired, r#"{ "from": "dynamics.rel.x", "to": "guidance.rad.x" }"#)).unwrap();
+    let found = check_file(&f, &fmu_dir()).unwrap();
+    std::fs::remove_dir_all(&tmp).unwrap();
     assert!(
-        found.iter().any(|v| v.from == "dynamics.rel.x" && v.to == "guidance.rad.x"),
-        "the plant's rel.x into the guidance's rad.x is not reported: {found:?}"
+        found.len() == 1 && found[0].from == "dynamics.rel.x" && found[0].to == "guidance.rad.x",
+        "expected exactly the plant's rel.x into the guidance's rad.x: {found:?}"
     );
 }
 
@@ -46,7 +58,7 @@ fn the_check_finds_the_plant_connections_left_in_approach_json() {
 fn vision_navigation_on_the_sensor_chain_meets_the_paper_bounds() {
     // Paper §5.2.6: after convergence e_ρ < 0.1 m and e_θ < 0.2°, here with the chaser attitude from
     // AttitudeSensors and the target position from RadiometricNavigation instead of the plant (4 runs, 200 m → 10 m).
-    let f = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("systems/nav_sensors.json");
+    let f = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("systems/nav.json");
     let cfg = NavCampaign { runs: 4, seed: 1, duration: None, record: None };
     let s = campaign::run(&f, &fmu_dir(), &cfg, &[Point::default()]).unwrap();
     let p = &s[0];

@@ -11,9 +11,11 @@ Paper equations implemented
   (eqs. 7, 11).
 - Translational prediction: eq. (13) without perturbations plus the known control (eq. 15),
   xddot = Xi(t) x + a_C, Xi from eq. (14) with mu_E, mu_M of the dynamics readme.
-- Rotational prediction: the torque-free relative attitude dynamics. Implemented here from first principles
-  (eq. 3 for each body, eq. 11 and R_TC' = R_TC [w_T x] - [w_C x] R_TC):
-  dw' = I_C^-1(-w_C x I_C w_C) + w_C x (R_TC w_T) - R_TC I_T^-1(-w_T x I_T w_T), with w_C = dw + R_TC w_T.
+- Rotational prediction: the relative attitude dynamics with the chaser's known commanded angular acceleration
+  alpha_C (u.alpha, chaser axes; the plant adds it to w_C') and no other torque. Implemented here from first
+  principles (eq. 3 for each body, eq. 11 and R_TC' = R_TC [w_T x] - [w_C x] R_TC):
+  dw' = I_C^-1(-w_C x I_C w_C) + alpha_C + w_C x (R_TC w_T) - R_TC I_T^-1(-w_T x I_T w_T),
+  with w_C = dw + R_TC w_T.
   `eq12_as_printed` is eq. (12) term by term; the test checks both forms agree (the printed form is what the
   readme names; the first-principles form is the one propagated here).
   Kinematics dq' = 1/2 dq (x) (dw, 0) (eq. 4 for the relative quaternion).
@@ -27,7 +29,7 @@ Choices taken from the readme (and confirmed in ekf.rs/lib.rs)
 - Multiplicative attitude error: 12-state error e = [dx, dxdot, theta, d(dw)], true dq = dq_hat (x) exp(theta/2),
   theta in chaser axes; after the update dq_hat <- dq_hat (x) exp(theta/2) (exp = rotation by |theta| about
   theta/|theta|), theta reset to 0; var theta_i = 4 var q_i at t = 0.
-- Onboard inputs (chaser.q, chaser.w, target.r, earth.r, u.a) are the values set before the doStep (under the
+- Onboard inputs (chaser.q, chaser.w, target.r, earth.r, u.a, u.alpha) are the values set before the doStep (under the
   Gauss-Seidel master: the truth at t + h) and are held over the filter step; w_C is the gyro value, and
   w_T = R_TC^T (w_C - dw).
 - Translation propagated exactly: Phi = expm(A dt), forced response of the held a_C = the upper-right block of
@@ -191,16 +193,16 @@ class EKF:
         self.update_t = -1.0
 
     # --- rotation
-    def dw_rate(self, dq, dw, w_c):
+    def dw_rate(self, dq, dw, w_c, alpha_c):
         p = self.p
         R = rot(dq).T                      # R_TC
         w_t = R.T @ (w_c - dw)
         u = R @ w_t                        # = w_C - dw
-        wdot_c = self._I_c_inv @ -cross(w_c, p.I_c @ w_c)
+        wdot_c = self._I_c_inv @ -cross(w_c, p.I_c @ w_c) + alpha_c
         wdot_t = self._I_t_inv @ -cross(w_t, p.I_t @ w_t)
         return wdot_c + cross(w_c, u) - R @ wdot_t
 
-    def rot_jacobian(self, dq, dw, w_c):
+    def rot_jacobian(self, dq, dw, w_c, alpha_c):
         F = np.zeros((6, 6))
         F[0:3, 0:3] = -skew(dw)
         F[0:3, 3:6] = np.eye(3)
@@ -208,14 +210,14 @@ class EKF:
             e = np.zeros(3, complex)
             e[j] = 1j * CS_STEP
             dq_p = qmul(dq.astype(complex), np.concatenate([e / 2, [1.0]]))
-            F[3:6, j] = self.dw_rate(dq_p, dw.astype(complex), w_c).imag / CS_STEP
-            F[3:6, 3 + j] = self.dw_rate(dq.astype(complex), dw + e, w_c).imag / CS_STEP
+            F[3:6, j] = self.dw_rate(dq_p, dw.astype(complex), w_c, alpha_c).imag / CS_STEP
+            F[3:6, 3 + j] = self.dw_rate(dq.astype(complex), dw + e, w_c, alpha_c).imag / CS_STEP
         return F
 
-    def rot_step(self, dt, w_c):
+    def rot_step(self, dt, w_c, alpha_c):
         def rhs(q, w, phi):
             qdot = 0.5 * qmul(q, np.concatenate([w, [0.0]]))
-            return qdot, self.dw_rate(q, w, w_c), self.rot_jacobian(q, w, w_c) @ phi
+            return qdot, self.dw_rate(q, w, w_c, alpha_c), self.rot_jacobian(q, w, w_c, alpha_c) @ phi
 
         q0, w0, p0 = self.dq, self.dw, np.eye(6)
         k1 = rhs(q0, w0, p0)
@@ -235,7 +237,7 @@ class EKF:
         E = expm(M * dt)
         phi_t, gamma = E[0:6, 0:6], E[0:6, 6:9]
         xv = phi_t @ np.concatenate([self.x, self.v]) + gamma @ ob["u.a"]
-        self.dq, self.dw, phi_r = self.rot_step(dt, ob["chaser.w"])
+        self.dq, self.dw, phi_r = self.rot_step(dt, ob["chaser.w"], ob["u.alpha"])
         self.x, self.v = xv[0:3], xv[3:6]
         Phi = np.zeros((12, 12))
         Phi[0:6, 0:6] = phi_t
@@ -325,7 +327,7 @@ class EKF:
 
     # --- FMU timing
     def do_step(self, t, h, inputs: dict):
-        """inputs: 'chaser.q', 'chaser.w', 'target.r', 'earth.r', 'u.a' (arrays), 'meas.t', 'z' (n, 4), 'valid' (n,)."""
+        """inputs: 'chaser.q', 'chaser.w', 'target.r', 'earth.r', 'u.a', 'u.alpha' (arrays), 'meas.t', 'z' (n, 4), 'valid' (n,)."""
         t1 = t + h
         r = self.p.rate
         k1 = math.floor(t1 * r + 1e-9 * (1 + t1 * r))

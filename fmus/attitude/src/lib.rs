@@ -127,7 +127,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
         "target telemetry 1 sigma attitude error per target axis",
     );
     let tlm_sigma_w =
-        t.param_real("tlm.sigma_w", 3e-5, Some("rad/s"), "target telemetry 1 sigma rate error per target axis");
+        t.param_real("tlm.sigma_w", 3e-6, Some("rad/s"), "target telemetry 1 sigma rate error per target axis");
     let chaser_q = t.input_reals("chaser.q", [0.0, 0.0, 0.0, 1.0], None, "truth chaser attitude q_IC, scalar last");
     let chaser_w = t.input_reals("chaser.w", [0.0; 3], Some("rad/s"), "truth chaser body rate, chaser axes");
     let target_q = t.input_reals("target.q", [0.0, 0.0, 0.0, 1.0], None, "truth target attitude q_IT, scalar last");

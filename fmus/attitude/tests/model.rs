@@ -314,11 +314,13 @@ fn star_tracker_samples_at_its_rate() {
 #[test]
 fn target_telemetry_has_the_set_noise_and_rate() {
     let turn = Turn::chaser();
+    let (sq, sw) = (10.0 * ARCSEC, 3e-5);
     let mut s = started(&turn, |s| {
         s.set("tlm.rate", 0.5);
+        s.set("tlm.sigma_q", sq);
+        s.set("tlm.sigma_w", sw);
     });
     let tt = Turn { q0: UnitQuaternion::from_euler_angles(1.0, 0.2, -0.7), w: Vector3::new(1e-4, -3e-4, 2e-4) };
-    let (sq, sw) = (10.0 * ARCSEC, 3e-5);
     let (mut xq, mut xw, mut frames) = (0.0, 0.0, 0usize);
     let mut prev = s.q("target.q_tlm");
     for k in 1..=4000 {

@@ -47,6 +47,7 @@ struct Layout {
     nav_source: Int,
     range_in: Real,
     range_out: Real,
+    rate_tau: Real,
     target: [Real; 13],
     vis: [[Real; 3]; 2],
     vis_dq: [Real; 4],
@@ -103,7 +104,7 @@ macro_rules! named_array {
 
 named_array!(
     /// The real settings, in the order of `REAL_NAMES`.
-    Tuning, 9 { fas, v_max, corridor, replan, min_horizon, cam_factor, cam_dv, cam_miss, seed }
+    Tuning, 11 { fas, v_max, corridor, replan, min_horizon, cam_factor, cam_dv, cam_miss, hold_horizon, hold_max, seed }
 );
 named_array!(
     /// The integer settings, in the order of `INT_NAMES`.
@@ -111,7 +112,7 @@ named_array!(
 );
 
 /// Names and defaults of the real settings ([`Tuning`] field order).
-const REAL_NAMES: [(&str, f64, Option<&str>, &str); 9] = [
+const REAL_NAMES: [(&str, f64, Option<&str>, &str); 11] = [
     (
         "fas",
         FAS_RADIUS,
@@ -125,6 +126,13 @@ const REAL_NAMES: [(&str, f64, Option<&str>, &str); 9] = [
     ("cam.factor", 1.5, None, "CAM when the speed or corridor limit is exceeded by this factor"),
     ("cam.dv", 0.2, Some("m/s"), "CAM impulse away from the target (after cancelling the relative velocity)"),
     ("cam.miss", 1.0, Some("m"), "CAM when a final-translation replan fails and the last plan misses the port by more"),
+    (
+        "hold.horizon",
+        300.0,
+        Some("s"),
+        "rolling horizon of the HP3 hold plans (final translation waits for a precise estimate)",
+    ),
+    ("hold.max", 1800.0, Some("s"), "longest HP3 hold for a precise estimate before backing off with a CAM"),
     ("seed", 1.0, None, "seed of the random multi-start guesses"),
 ];
 /// Names and defaults of the integer settings ([`Sizes`] field order).
@@ -186,6 +194,12 @@ fn build_table() -> (Layout, Vec<Variable>) {
         250.0,
         Some("m"),
         "nav.source 3: hand over to vision when vis.valid and the estimated range |vis.x| is below this",
+    );
+    let rate_tau = t.param_real(
+        "rate.tau",
+        100.0,
+        Some("s"),
+        "time constant of the smoothing of chaser.w and target.w with the known commanded rate change (0: raw)",
     );
     let range_out = t.param_real(
         "nav.range_out",
@@ -277,6 +291,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
         nav_source,
         range_in,
         range_out,
+        rate_tau,
         target,
         vis,
         vis_dq,
@@ -290,7 +305,10 @@ fn build_table() -> (Layout, Vec<Variable>) {
         u_alpha: t.output_reals("u.alpha", Some("rad/s2"), "commanded chaser angular acceleration, chaser body axes"),
         u_dv: t.output_reals("u.dv", Some("m/s"), "latest commanded impulse, MCI"),
         u_dv_count: t.output_integer("u.dv_count", "impulse counter (the plant applies u.dv when it changes)"),
-        phase: t.output_integer("phase", "current phase: 1..4 as phase.sequence, 0 sequence done, 5 after a CAM"),
+        phase: t.output_integer(
+            "phase",
+            "current phase: 1..4 as phase.sequence, 0 sequence done, 5 after a CAM, 6 holding HP3 for a precise estimate",
+        ),
         status: t.output_integer("status", "0 ok, 1 last solve failed (last good plan kept), 2 CAM commanded, 3 done"),
         iterations: t.output_integer("solver.iterations", "SQP iterations of the last solve"),
         solves: t.output_integer("solver.solves", "solves so far"),
@@ -424,6 +442,40 @@ impl Default for NavState {
     }
 }
 
+/// Smoothing of a measured body rate (readme §Rates): ω̂ ← ω̂ + α Δt with the known angular acceleration α held
+/// over Δt, then ω̂ ← ω̂ + k (ω_m − ω̂) with k = min(Δt/τ, 1); the first sample initialises ω̂, and τ = 0 passes
+/// ω_m through. On white measurement noise σ the output noise is σ √(k/(2 − k)) (0.07 σ at k = 0.01), with no
+/// lag on the known part of the motion.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct RateSmoother {
+    /// The smoothed rate and its time.
+    last: Option<(Vector3<f64>, f64)>,
+}
+
+impl RateSmoother {
+    /// The smoothed rate at time `t` from the measurement `w_m`, with `alpha` held since the last call.
+    pub fn update(&mut self, t: f64, w_m: &Vector3<f64>, alpha: &Vector3<f64>, tau: f64) -> Vector3<f64> {
+        let w = match self.last {
+            Some((w0, t0)) if tau > 0.0 => {
+                let dt = t - t0;
+                let predicted = w0 + alpha * dt;
+                predicted + (w_m - predicted) * (dt / tau).min(1.0)
+            }
+            _ => *w_m,
+        };
+        self.last = Some((w, t));
+        w
+    }
+}
+
+/// The smoothed chaser and target rates the guidance plans from.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+struct Rates {
+    tau: f64,
+    chaser: RateSmoother,
+    target: RateSmoother,
+}
+
 /// The guidance model: the sequencer state and its internal FER4BP model (rebuilt after a state restore).
 #[derive(Clone, Serialize, Deserialize)]
 pub struct GuidanceModel {
@@ -433,6 +485,7 @@ pub struct GuidanceModel {
     plant: Option<Plant>,
     guidance: Option<Guidance>,
     nav: NavState,
+    rates: Rates,
 }
 
 /// The 26-state from the target's absolute state and a relative state whose attitude part comes from the absolute
@@ -497,6 +550,8 @@ impl GuidanceModel {
             cam_factor: r.cam_factor,
             cam_dv: r.cam_dv,
             cam_miss: r.cam_miss,
+            hold_horizon: r.hold_horizon,
+            hold_max: r.hold_max,
             form,
             bound_nodes: n.bound_nodes,
             path_nodes: n.path_nodes,
@@ -522,8 +577,10 @@ impl GuidanceModel {
     }
 
     /// The 26-state the guidance plans from at time `t` (source chosen by `nav.source`), with the check that
-    /// every input used is finite; handover and degraded-source messages are pushed to `events`.
-    fn inputs(&mut self, v: &Values, t: f64, events: &mut Vec<String>) -> Result<State, FmuError> {
+    /// every input used is finite, and whether it is precise enough for the final translation (the HP3 hold,
+    /// `cislunar_rendezvous::guidance`): the valid flag of the one source with `nav.source` 1 or 2, a valid
+    /// vision estimate with the automatic handover 3. Handover and degraded-source messages are pushed to `events`.
+    fn inputs(&mut self, v: &Values, t: f64, events: &mut Vec<String>) -> Result<(State, bool), FmuError> {
         let l = &self.layout;
         let finite = |vrs: &[Real], name: &str| -> Result<Vec<f64>, FmuError> {
             let x: Vec<f64> = vrs.iter().map(|vr| v.real(*vr)).collect();
@@ -540,6 +597,16 @@ impl GuidanceModel {
         for (name, r) in [("target.r", 0..3), ("target.v", 3..6), ("target.q", 6..10), ("target.w", 10..13)] {
             target[r.clone()].copy_from_slice(&finite(&l.target[r], name)?);
         }
+        // The chaser's known rate change over the last step is the angular acceleration commanded then (held by
+        // the plant over it); the target's is taken as zero (no disturbance torque model).
+        let alpha = self.guidance.as_ref().map_or(Vector3::zeros(), |g| g.cmd.alpha);
+        let w_t = Vector3::new(target[10], target[11], target[12]);
+        // On a copy: a step that fails below leaves the smoothers as they were.
+        let mut rates = self.rates;
+        let w_t = rates.target.update(t, &w_t, &Vector3::zeros(), rates.tau);
+        target[10..13].copy_from_slice(w_t.as_slice());
+        let w_c = Vector3::from_column_slice(&finite(&l.chaser_w, "chaser.w")?);
+        let w_c = rates.chaser.update(t, &w_c, &alpha, rates.tau);
         let q = Vector4::new(target[6], target[7], target[8], target[9]);
         if !(q.norm() > 0.5) {
             return Err(FmuError::Discard(format!("input target.q = {q:?}: not a unit quaternion")));
@@ -582,11 +649,11 @@ impl GuidanceModel {
                 let x = Vector3::from_column_slice(&finite(&l.rad[0], "rad.x")?);
                 let xdot = Vector3::from_column_slice(&finite(&l.rad[1], "rad.xdot")?);
                 let q_c = unit(finite(&l.chaser_q, "chaser.q")?, "chaser.q")?;
-                let w_c = Vector3::from_column_slice(&finite(&l.chaser_w, "chaser.w")?);
                 radiometric_state(&target, &x, &xdot, &q_c, &w_c)
             }
         };
         // Every input read: commit the bookkeeping.
+        self.rates = rates;
         if used != self.nav.used {
             self.nav.handovers += 1;
             self.nav.handover_t = t;
@@ -607,7 +674,7 @@ impl GuidanceModel {
             }
         }
         self.nav.was_degraded = !valid;
-        Ok(state)
+        Ok((state, valid && (self.nav.mode != 3 || used == Source::Vision)))
     }
 
     fn write(&self, v: &mut Values, s: &State) {
@@ -644,13 +711,13 @@ impl GuidanceModel {
 
     fn advance(&mut self, v: &mut Values, t: f64, ctx: &mut Context) -> Result<(), FmuError> {
         let mut events = Vec::new();
-        let s = self.inputs(v, t, &mut events)?;
+        let (s, precise) = self.inputs(v, t, &mut events)?;
         for e in &events {
             ctx.log_info(e);
         }
         let plant = self.plant.as_ref().expect("plant built at initialisation");
         let g = self.guidance.as_mut().expect("guidance built at initialisation");
-        g.step(plant, t, &s);
+        g.step(plant, t, &s, precise);
         if let Some(m) = &g.message {
             if g.status == Status::Ok || g.status == Status::Done {
                 ctx.log_info(m);
@@ -674,7 +741,7 @@ impl FmuModel for GuidanceModel {
     }
 
     fn new(_resources: Option<std::path::PathBuf>) -> Self {
-        Self { layout: layout(), plant: None, guidance: None, nav: NavState::default() }
+        Self { layout: layout(), plant: None, guidance: None, nav: NavState::default(), rates: Rates::default() }
     }
 
     fn initialize(&mut self, v: &mut Values, ctx: &mut Context) -> Result<(), FmuError> {
@@ -693,6 +760,11 @@ impl FmuModel for GuidanceModel {
                 "nav.range_out = {range_out}: must be finite and ≥ nav.range_in = {range_in} (the hysteresis band)"
             )));
         }
+        let tau = v.real(l.rate_tau);
+        if !(tau >= 0.0 && tau.is_finite()) {
+            return Err(err(format!("rate.tau = {tau} s: must be finite and ≥ 0")));
+        }
+        self.rates = Rates { tau, ..Rates::default() };
         // Automatic mode starts on the radiometric estimate (far range); the handover rule applies from t = 0.
         let used = if mode == 1 { Source::Vision } else { Source::Radiometric };
         self.nav = NavState { mode, handover: Handover { range_in, range_out }, used, ..NavState::default() };
@@ -718,6 +790,46 @@ impl FmuModel for GuidanceModel {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A rate that changes only by the known angular acceleration is followed exactly (no lag), whatever τ.
+    #[test]
+    fn rate_smoother_follows_the_known_rate_change_without_lag() {
+        let (w0, alpha) = (Vector3::new(1e-3, -2e-4, 5e-4), Vector3::new(2e-6, 1e-6, -3e-6));
+        let mut s = RateSmoother::default();
+        let mut worst: f64 = 0.0;
+        for k in 0..=2000 {
+            let t = k as f64;
+            let truth = w0 + alpha * t;
+            let a = if k == 0 { Vector3::zeros() } else { alpha };
+            worst = worst.max((s.update(t, &truth, &a, 100.0) - truth).amax());
+        }
+        assert!(worst < 1e-15, "lag {worst} rad/s");
+    }
+
+    /// On white noise σ, the output noise is σ √(k/(2 − k)) at k = Δt/τ (first-order filter), here k = 0.01:
+    /// 20 000 samples give the standard deviation to ~1 % (10 % allowed); τ = 0 passes the samples through.
+    #[test]
+    fn rate_smoother_reduces_white_noise_as_a_first_order_filter() {
+        use rand::SeedableRng;
+        use rand_distr::{Distribution, StandardNormal};
+        let sigma = 2.9e-5;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let (mut s, mut raw) = (RateSmoother::default(), RateSmoother::default());
+        let (mut sum2, mut n) = (0.0, 0usize);
+        for k in 0..21_000 {
+            let m = Vector3::from_fn(|_, _| {
+                sigma * <StandardNormal as Distribution<f64>>::sample(&StandardNormal, &mut rng)
+            });
+            let w = s.update(k as f64, &m, &Vector3::zeros(), 100.0);
+            assert_eq!(raw.update(k as f64, &m, &Vector3::zeros(), 0.0), m);
+            if k >= 1000 {
+                sum2 += w.norm_squared();
+                n += 3;
+            }
+        }
+        let (got, want) = ((sum2 / n as f64).sqrt(), sigma * (0.01f64 / 1.99).sqrt());
+        assert!((got / want - 1.0).abs() < 0.1, "output sigma {got:e} vs {want:e}");
+    }
     use cislunar::ephemeris::bundled_path;
     use nalgebra::UnitQuaternion;
 

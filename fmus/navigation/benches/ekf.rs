@@ -36,6 +36,7 @@ fn bench(c: &mut Criterion) {
         w_c: Vector3::new(1e-4, -2e-4, 5e-5),
         xi: xi(&Vector3::new(3e6, -1e7, -6.9e7), &Vector3::new(-3.2e8, -2e8, -5e7)),
         a_c: Vector3::zeros(),
+        alpha_c: Vector3::zeros(),
     };
     let x = -(q_c * Vector3::new(0.2, -0.1, 50.0));
     let e0 = Estimate {

@@ -5,8 +5,10 @@
 //!
 //! - Prediction: eq. (13) without perturbations, `ẍ = Ξ(t) x` with Ξ from eq. (14) (held over a filter step:
 //!   the target's position relative to Earth and Moon is an onboard input), propagated exactly by the matrix
-//!   exponential series; the relative attitude by `δq̇ = ½ δq ⊗ δω_C` and eq. (12) torque-free, RK4, with the
-//!   target rate `ω_T = R_TCᵀ (ω_C − δω_C)` from the onboard gyro rate ω_C.
+//!   exponential series, forced by the known commanded acceleration (eq. 15); the relative attitude by
+//!   `δq̇ = ½ δq ⊗ δω_C` and eq. (12) with the chaser's known control torque `n_C = I_C α_C` (α_C the commanded
+//!   angular acceleration, as the plant applies it) and no disturbance torques, RK4, with the target rate
+//!   `ω_T = R_TCᵀ (ω_C − δω_C)` from the onboard gyro rate ω_C.
 //! - Measurement: eqs. (26)–(30) through [`cislunar_vision::StereoRig`] with `ρ_C = R_TC P − ᶜAᴵ x`.
 //! - Update: per-marker χ² gate on the 4-dof innovation, then one batch update of the accepted markers in
 //!   information form (12×12 Cholesky, no 4m×4m inverse).
@@ -93,6 +95,9 @@ pub struct Onboard {
     pub xi: Matrix3<f64>,
     /// Known commanded chaser acceleration, MCI, held over the step (eq. 15: ẍ = Ξ x + a_C).
     pub a_c: Vector3<f64>,
+    /// Known commanded chaser angular acceleration α_C, chaser axes, held over the step: the plant adds it to
+    /// ω̇_C, i.e. eq. (12) with the control torque n_C = I_C α_C.
+    pub alpha_c: Vector3<f64>,
 }
 
 /// Estimate and error covariance.
@@ -117,15 +122,23 @@ pub struct UpdateReport {
 }
 
 impl FilterModel {
-    /// δω̇_C from eq. (12) torque-free, with ω_T = R_TCᵀ (ω_C − δω_C).
-    pub fn dw_rate(&self, dq: &UnitQuaternion<f64>, dw: &Vector3<f64>, w_c: &Vector3<f64>) -> Vector3<f64> {
+    /// δω̇_C from eq. (12) with the chaser control torque n_C = I_C α_C and no target torque, with
+    /// ω_T = R_TCᵀ (ω_C − δω_C).
+    pub fn dw_rate(
+        &self,
+        dq: &UnitQuaternion<f64>,
+        dw: &Vector3<f64>,
+        w_c: &Vector3<f64>,
+        alpha_c: &Vector3<f64>,
+    ) -> Vector3<f64> {
         let r = cislunar::relative::target_to_chaser(dq);
         let w_t = r.transpose() * (w_c - dw);
-        let z = Vector3::zeros();
-        eq12(&r, dw, &w_t, &self.i_c, &self.i_c_inv, &self.i_t, &self.i_t_inv, &z, &z)
+        let n_c = self.i_c * alpha_c;
+        eq12(&r, dw, &w_t, &self.i_c, &self.i_c_inv, &self.i_t, &self.i_t_inv, &n_c, &Vector3::zeros())
     }
 
-    /// Continuous-time error-state Jacobian of the rotational block (θ, δω), 6×6.
+    /// Continuous-time error-state Jacobian of the rotational block (θ, δω), 6×6 (the known α_C of
+    /// [`Self::dw_rate`] adds a state-independent term, so it does not appear here).
     ///
     /// With u = ω_C − δω = R ω_T and J = R I_T Rᵀ (target inertia in chaser axes), eq. (12) torque-free equals
     /// `δω̇ = ω̇_C + δω × u + J⁻¹ (u × J u)`; with R = (I − [θ×]) R̂ this gives
@@ -154,11 +167,13 @@ impl FilterModel {
         dq: &UnitQuaternion<f64>,
         dw: &Vector3<f64>,
         w_c: &Vector3<f64>,
+        alpha_c: &Vector3<f64>,
         dt: f64,
     ) -> (UnitQuaternion<f64>, Vector3<f64>, Mat6) {
         let rhs = |q: &Vector4<f64>, w: &Vector3<f64>, phi: &Mat6| {
             let uq = cislunar::attitude::from_xyzw(q);
-            (cislunar::attitude::quaternion_rate(q, w), self.dw_rate(&uq, w, w_c), self.rot_jacobian(&uq, w, w_c) * phi)
+            let dw_dot = self.dw_rate(&uq, w, w_c, alpha_c);
+            (cislunar::attitude::quaternion_rate(q, w), dw_dot, self.rot_jacobian(&uq, w, w_c) * phi)
         };
         let (q0, w0, p0) = (cislunar::attitude::to_xyzw(dq), *dw, Mat6::identity());
         let (k1q, k1w, k1p) = rhs(&q0, &w0, &p0);
@@ -187,7 +202,7 @@ impl FilterModel {
             phi_t += term;
             gamma += term * (dt / (k + 1) as f64);
         }
-        let (dq, dw, phi_r) = self.rot_step(&e.dq, &e.dw, &ob.w_c, dt);
+        let (dq, dw, phi_r) = self.rot_step(&e.dq, &e.dw, &ob.w_c, &ob.alpha_c, dt);
         let forced = gamma.fixed_view::<6, 3>(0, 3) * ob.a_c;
         let xv = phi_t * SVector::<f64, 6>::new(e.x[0], e.x[1], e.x[2], e.v[0], e.v[1], e.v[2]) + forced;
         e.x = xv.fixed_rows::<3>(0).into_owned();
@@ -374,6 +389,7 @@ mod tests {
             w_c: Vector3::new(0.03, -0.01, 0.02),
             xi: xi(&r_t, &earth),
             a_c: Vector3::zeros(),
+            alpha_c: Vector3::new(1e-5, -2e-5, 4e-6),
         }
     }
 
@@ -402,6 +418,25 @@ mod tests {
         assert!((e2.v - e1.v - ob.a_c * dt).norm() < 1e-12);
     }
 
+    /// A known α_C changes the predicted δω by α_C dt and δq by the rotation ½ α_C dt² to first order (its
+    /// coupling through eq. (12)'s gyroscopic terms is O(|ω| dt) smaller).
+    #[test]
+    fn known_angular_control_adds_its_forced_response() {
+        let m = model();
+        let ob0 = Onboard { alpha_c: Vector3::zeros(), w_c: Vector3::new(1e-4, -2e-4, 5e-5), ..onboard() };
+        let ob = Onboard { alpha_c: Vector3::new(2e-5, -1e-5, 3e-5), ..ob0 };
+        let mut e0 = estimate(&ob0.q_c);
+        e0.dw = Vector3::new(1e-5, 2e-5, -1e-5);
+        let (mut e1, mut e2) = (e0.clone(), e0.clone());
+        let dt = 1.0;
+        m.propagate(&mut e1, &ob0, dt);
+        m.propagate(&mut e2, &ob, dt);
+        let a = ob.alpha_c;
+        assert!((e2.dw - e1.dw - a * dt).norm() < 1e-3 * (a * dt).norm(), "{:?}", e2.dw - e1.dw);
+        let turn = (e1.dq.inverse() * e2.dq).scaled_axis();
+        assert!((turn - a * (0.5 * dt * dt)).norm() < 1e-3 * (a * 0.5 * dt * dt).norm(), "{turn:?}");
+    }
+
     #[test]
     fn xi_is_the_gradient_of_earth_and_moon_gravity() {
         let r_t = Vector3::new(3.0e6, -1.0e7, -6.9e7);
@@ -420,48 +455,54 @@ mod tests {
         }
     }
 
-    /// Eq. (12) against two independently propagated torque-free rigid bodies (eqs. 3–4) and eq. (11): the
-    /// numerical derivative of δω_C = ω_C − R ω_T.
+    /// Eq. (12) against two independently propagated rigid bodies (eqs. 3–4; the chaser with a commanded angular
+    /// acceleration α_C added to ω̇_C as the plant applies it, `cislunar::plant`) and eq. (11): the numerical
+    /// derivative of δω_C = ω_C − R ω_T, torque-free and with α_C.
     #[test]
     fn eq12_matches_the_derivative_of_eq11_along_absolute_motion() {
         let m = model();
-        let mut q_t = to_xyzw(&UnitQuaternion::from_euler_angles(0.3, 0.2, -0.5));
-        let mut q_c = to_xyzw(&UnitQuaternion::from_euler_angles(-0.4, 0.1, 0.9));
-        let mut w_t = Vector3::new(0.01, -0.03, 0.02);
-        let mut w_c = Vector3::new(-0.02, 0.04, 0.015);
         let z = Vector3::zeros();
-        let dw_of = |q_t: &Vector4<f64>, q_c: &Vector4<f64>, w_t: &Vector3<f64>, w_c: &Vector3<f64>| {
-            cislunar::relative::delta_omega(&cislunar::relative::delta_q(&from_xyzw(q_t), &from_xyzw(q_c)), w_t, w_c)
-        };
-        // RK4 of both bodies with a tiny step, recording δω at t = 0, h, 2h.
-        let h = 1e-3;
-        let mut samples = vec![dw_of(&q_t, &q_c, &w_t, &w_c)];
-        let mut at_mid = None;
-        for step in 0..2 {
-            let f = |q: &Vector4<f64>, w: &Vector3<f64>, j: &Matrix3<f64>, ji: &Matrix3<f64>| {
-                (quaternion_rate(q, w), euler_rate(j, ji, w, &z))
+        for alpha in [z, Vector3::new(2e-4, -5e-4, 3e-4)] {
+            let mut q_t = to_xyzw(&UnitQuaternion::from_euler_angles(0.3, 0.2, -0.5));
+            let mut q_c = to_xyzw(&UnitQuaternion::from_euler_angles(-0.4, 0.1, 0.9));
+            let mut w_t = Vector3::new(0.01, -0.03, 0.02);
+            let mut w_c = Vector3::new(-0.02, 0.04, 0.015);
+            let dw_of = |q_t: &Vector4<f64>, q_c: &Vector4<f64>, w_t: &Vector3<f64>, w_c: &Vector3<f64>| {
+                let dq = cislunar::relative::delta_q(&from_xyzw(q_t), &from_xyzw(q_c));
+                cislunar::relative::delta_omega(&dq, w_t, w_c)
             };
-            for (q, w, j, ji) in [(&mut q_t, &mut w_t, m.i_t, m.i_t_inv), (&mut q_c, &mut w_c, m.i_c, m.i_c_inv)] {
-                let (a1, b1) = f(q, w, &j, &ji);
-                let (a2, b2) = f(&(*q + a1 * h / 2.0), &(*w + b1 * h / 2.0), &j, &ji);
-                let (a3, b3) = f(&(*q + a2 * h / 2.0), &(*w + b2 * h / 2.0), &j, &ji);
-                let (a4, b4) = f(&(*q + a3 * h), &(*w + b3 * h), &j, &ji);
-                *q += (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (h / 6.0);
-                *w += (b1 + b2 * 2.0 + b3 * 2.0 + b4) * (h / 6.0);
+            // RK4 of both bodies with a tiny step, recording δω at t = 0, h, 2h.
+            let h = 1e-3;
+            let mut samples = vec![dw_of(&q_t, &q_c, &w_t, &w_c)];
+            let mut at_mid = None;
+            for step in 0..2 {
+                for (q, w, j, ji, a) in
+                    [(&mut q_t, &mut w_t, m.i_t, m.i_t_inv, z), (&mut q_c, &mut w_c, m.i_c, m.i_c_inv, alpha)]
+                {
+                    let f =
+                        |q: &Vector4<f64>, w: &Vector3<f64>| (quaternion_rate(q, w), euler_rate(&j, &ji, w, &z) + a);
+                    let (a1, b1) = f(q, w);
+                    let (a2, b2) = f(&(*q + a1 * h / 2.0), &(*w + b1 * h / 2.0));
+                    let (a3, b3) = f(&(*q + a2 * h / 2.0), &(*w + b2 * h / 2.0));
+                    let (a4, b4) = f(&(*q + a3 * h), &(*w + b3 * h));
+                    *q += (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (h / 6.0);
+                    *w += (b1 + b2 * 2.0 + b3 * 2.0 + b4) * (h / 6.0);
+                }
+                if step == 0 {
+                    at_mid = Some((q_t, q_c, w_t, w_c));
+                }
+                samples.push(dw_of(&q_t, &q_c, &w_t, &w_c));
             }
-            if step == 0 {
-                at_mid = Some((q_t, q_c, w_t, w_c));
-            }
-            samples.push(dw_of(&q_t, &q_c, &w_t, &w_c));
+            let fd = (samples[2] - samples[0]) / (2.0 * h);
+            let (qt, qc, wt, wc) = at_mid.unwrap();
+            let dq = cislunar::relative::delta_q(&from_xyzw(&qt), &from_xyzw(&qc));
+            let r = cislunar::relative::target_to_chaser(&dq);
+            let n_c = m.i_c * alpha;
+            let got = eq12(&r, &samples[1], &wt, &m.i_c, &m.i_c_inv, &m.i_t, &m.i_t_inv, &n_c, &z);
+            assert!((got - fd).amax() < 1e-8 * fd.amax().max(1e-6), "α {alpha:?}: eq12 {got:?} vs fd {fd:?}");
+            // And the filter's form with ω_T recovered from the gyro rate.
+            assert!((m.dw_rate(&dq, &samples[1], &wc, &alpha) - got).amax() < 1e-15);
         }
-        let fd = (samples[2] - samples[0]) / (2.0 * h);
-        let (qt, qc, wt, wc) = at_mid.unwrap();
-        let dq = cislunar::relative::delta_q(&from_xyzw(&qt), &from_xyzw(&qc));
-        let r = cislunar::relative::target_to_chaser(&dq);
-        let got = eq12(&r, &samples[1], &wt, &m.i_c, &m.i_c_inv, &m.i_t, &m.i_t_inv, &z, &z);
-        assert!((got - fd).amax() < 1e-8 * fd.amax().max(1e-6), "eq12 {got:?} vs fd {fd:?}");
-        // And the filter's form with ω_T recovered from the gyro rate.
-        assert!((m.dw_rate(&dq, &samples[1], &wc) - got).amax() < 1e-15);
     }
 
     #[test]
@@ -472,7 +513,7 @@ mod tests {
         let f = m.rot_jacobian(&e.dq, &e.dw, &ob.w_c);
         let g = |d: &Vec12| {
             let p = perturb(&e, d);
-            m.dw_rate(&p.dq, &p.dw, &ob.w_c)
+            m.dw_rate(&p.dq, &p.dw, &ob.w_c, &ob.alpha_c)
         };
         for j in 0..6 {
             let h = 1e-6;

@@ -44,6 +44,7 @@ struct Layout {
     chaser_q: [Real; 4],
     chaser_w: [Real; 3],
     u_a: [Real; 3],
+    u_alpha: [Real; 3],
     u_dv: [Real; 3],
     u_dv_count: Int,
     target_r: [Real; 3],
@@ -160,6 +161,13 @@ fn build_table() -> (Layout, Vec<Variable>) {
         Some("m/s2"),
         "commanded chaser acceleration, MCI: the known control of the prediction (eq. 15)",
     );
+    let u_alpha = t.input_reals(
+        "u.alpha",
+        [0.0; 3],
+        Some("rad/s2"),
+        "commanded chaser angular acceleration, chaser axes: the known control of the rotational prediction \
+         (eq. 12 with n_C = I_C u.alpha)",
+    );
     let u_dv = t.input_reals(
         "u.dv",
         [0.0; 3],
@@ -246,6 +254,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
             chaser_q,
             chaser_w,
             u_a,
+            u_alpha,
             u_dv,
             u_dv_count,
             target_r,
@@ -378,7 +387,8 @@ impl NavigationModel {
             )));
         }
         let a_c = Vector3::from(finite(v, &l.u_a, "u.a")?);
-        Ok(Onboard { q_c, w_c, xi: ekf::xi(&r_t, &e_r), a_c })
+        let alpha_c = Vector3::from(finite(v, &l.u_alpha, "u.alpha")?);
+        Ok(Onboard { q_c, w_c, xi: ekf::xi(&r_t, &e_r), a_c, alpha_c })
     }
 
     /// The camera measurement: per marker in use, the pixels if flagged valid (non-finite values are kept and

@@ -15,6 +15,13 @@
 //! the new horizon ([`shift`]), until less than `min_horizon` remains. Between replans the plan's profile is
 //! applied. A failed replan keeps the last good plan (status [`Status::SolverFailed`]).
 //!
+//! Hold at HP3: the final translation starts only on a precise relative estimate (the caller's `precise` flag;
+//! RendezvousGuidance sets it when it plans from the vision estimate and that is valid, paper §5.1.3: the FAS is
+//! entered with < 1 m and 0.1 cm/s of navigation dispersion). When the closing ends without it, the guidance holds
+//! HP3 (phase [`PHASE_HOLD`]): the closing problem re-solved every `replan` s over a rolling `hold_horizon`, to HP3
+//! at rest and aligned. The final translation starts at the first step with a precise estimate; after
+//! `hold_max` s without one the guidance backs off with a CAM.
+//!
 //! CAM: in the final translation or inside the FAS sphere (|x| < `fas`; the closing keeps out of it by a path
 //! constraint), if the estimated relative speed (target frame) exceeds `cam_factor · v_max`, or
 //! in the final translation the lateral distance from the corridor axis exceeds `cam_factor · corridor`, or a
@@ -59,6 +66,8 @@ impl Phase {
 /// Phase output while idle (sequence finished) and after a CAM.
 pub const PHASE_DONE: i32 = 0;
 pub const PHASE_CAM: i32 = 5;
+/// Phase output while holding HP3 for a precise estimate (end of the closing, before the final translation).
+pub const PHASE_HOLD: i32 = 6;
 
 /// Solver / guidance status (FMU output `status`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -91,6 +100,9 @@ pub struct Config {
     pub cam_factor: f64,
     pub cam_dv: f64,
     pub cam_miss: f64,
+    /// Rolling horizon of the HP3 hold plans and the longest hold before backing off, s.
+    pub hold_horizon: f64,
+    pub hold_max: f64,
     pub form: AttitudeForm,
     pub bound_nodes: usize,
     pub path_nodes: usize,
@@ -116,6 +128,8 @@ impl Default for Config {
             cam_factor: 1.5,
             cam_dv: 0.2,
             cam_miss: 1.0,
+            hold_horizon: 300.0,
+            hold_max: 1800.0,
             form: AttitudeForm::Scalar,
             bound_nodes: 11,
             path_nodes: 12,
@@ -154,6 +168,7 @@ impl Config {
             ("replan", self.replan, Some("s")),
             ("cam.factor", self.cam_factor, None),
             ("cam.miss", self.cam_miss, Some("m")),
+            ("hold.horizon", self.hold_horizon, Some("s")),
         ];
         for (name, v, unit) in pos {
             if !(v > 0.0 && v.is_finite()) {
@@ -164,6 +179,9 @@ impl Config {
         }
         if !(self.min_horizon >= 0.0) {
             return Err(GuidanceError::parameter_in("min_horizon", self.min_horizon, "s", "must be ≥ 0"));
+        }
+        if !(self.hold_max >= 0.0) {
+            return Err(GuidanceError::parameter_in("hold.max", self.hold_max, "s", "must be ≥ 0"));
         }
         if !(self.cam_dv >= 0.0) {
             return Err(GuidanceError::parameter_in("cam.dv", self.cam_dv, "m/s", "must be ≥ 0"));
@@ -296,6 +314,8 @@ pub struct Guidance {
     pub cmd: Command,
     /// Pending second impulse of the impulsive phase: (time, Δv).
     pub pending: Option<(f64, Vector3<f64>)>,
+    /// Start of the HP3 hold, while holding.
+    pub hold_since: Option<f64>,
     pub solves: usize,
     pub failures: usize,
     pub dv_used: f64,
@@ -315,6 +335,7 @@ impl Guidance {
             cam: false,
             cmd: Command::default(),
             pending: None,
+            hold_since: None,
             solves: 0,
             failures: 0,
             dv_used: 0.0,
@@ -326,6 +347,8 @@ impl Guidance {
     pub fn phase_id(&self) -> i32 {
         if self.cam {
             PHASE_CAM
+        } else if self.hold_since.is_some() {
+            PHASE_HOLD
         } else {
             self.cfg.sequence.get(self.stage).map_or(PHASE_DONE, |p| *p as i32)
         }
@@ -336,9 +359,10 @@ impl Guidance {
     }
 
     /// One guidance step at FMU time `t` with the estimated 26-state `s` (target from its own knowledge, chaser
-    /// relative state from navigation). Returns the commands to hold until the next step. `message` is set when
-    /// something noteworthy happened (phase change, failed solve, CAM).
-    pub fn step(&mut self, plant: &Plant, t: f64, s: &State) -> Command {
+    /// relative state from navigation); `precise` says whether that relative estimate is good enough to start the
+    /// final translation (see the HP3 hold in the module docs). Returns the commands to hold until the next step.
+    /// `message` is set when something noteworthy happened (phase change, hold, failed solve, CAM).
+    pub fn step(&mut self, plant: &Plant, t: f64, s: &State, precise: bool) -> Command {
         self.message = None;
         self.cmd.a = Vector3::zeros();
         self.cmd.alpha = Vector3::zeros();
@@ -353,11 +377,18 @@ impl Guidance {
             }
         }
         if self.phase_end().is_some_and(|e| t >= e - 1e-9) {
+            if self.cfg.sequence.get(self.stage + 1) == Some(&Phase::Final) && !precise {
+                return self.hold(plant, t, s);
+            }
+            if let Some(t0) = self.hold_since.take() {
+                self.message = Some(format!("t = {t} s: precise estimate after {} s holding HP3", t - t0));
+            }
             self.stage += 1;
             self.phase_start = t;
             self.plan = None;
             self.last_solve = None;
-            self.message = Some(format!("t = {t} s: phase {}", self.phase_id()));
+            let held = self.message.take().map_or(String::new(), |m| format!(" ({m})"));
+            self.message = Some(format!("t = {t} s: phase {}{held}", self.phase_id()));
             if self.stage >= self.cfg.sequence.len() {
                 self.status = Status::Done;
                 return self.cmd;
@@ -380,6 +411,40 @@ impl Guidance {
         if due && remaining > 0.0 {
             self.replan(plant, phase, t, s, remaining);
         }
+        self.apply_plan(t);
+        self.cmd
+    }
+
+    /// One step of the HP3 hold: the closing problem over the rolling `hold_horizon`, re-solved every `replan`
+    /// s; a CAM after `hold_max` s.
+    fn hold(&mut self, plant: &Plant, t: f64, s: &State) -> Command {
+        let since = *self.hold_since.get_or_insert_with(|| {
+            self.message = Some(format!(
+                "t = {t} s: holding HP3: the final translation waits for a precise relative estimate (at most {} s)",
+                self.cfg.hold_max
+            ));
+            // A fresh plan on the hold horizon.
+            self.last_solve = None;
+            t
+        });
+        if t - since > self.cfg.hold_max {
+            self.hold_since = None;
+            self.collision_avoidance(s, format!("no precise relative estimate after {} s holding HP3", t - since));
+            return self.cmd;
+        }
+        if self.safety(s, Phase::Closing) {
+            self.hold_since = None;
+            return self.cmd;
+        }
+        if self.last_solve.is_none_or(|l| t - l >= self.cfg.replan - 1e-9) {
+            self.replan(plant, Phase::Closing, t, s, self.cfg.hold_horizon);
+        }
+        self.apply_plan(t);
+        self.cmd
+    }
+
+    /// The current plan's commands at `t` (left at zero if they are not finite).
+    fn apply_plan(&mut self, t: f64) {
         if let Some(plan) = &self.plan {
             let (a, alpha) = nlp::command(&self.cfg.par, plan, t);
             if a.iter().chain(alpha.iter()).all(|v| v.is_finite()) {
@@ -387,7 +452,6 @@ impl Guidance {
                 self.cmd.alpha = alpha;
             }
         }
-        self.cmd
     }
 
     fn replan(&mut self, plant: &Plant, phase: Phase, t: f64, s: &State, remaining: f64) {

@@ -1,38 +1,42 @@
-//! Closed-loop approach Monte Carlo (paper §5.1.3, Table 2, Figs. 11–13; issue 5 acceptance 2 and 4) through the
-//! Gauss-Seidel master: dynamics → camera → navigation → guidance, system file `harness/systems/approach.json`.
+//! Closed-loop approach Monte Carlo (paper §5.1.3, Table 2, Figs. 11–13; issue 5 acceptance 2 and 4; issue 9
+//! acceptance 4) through the Gauss-Seidel master, system file `harness/systems/approach.json`: the plant, the
+//! sensors (GroundStations, AttitudeSensors, StereoCamera), the estimators (RadiometricNavigation,
+//! VisionNavigation) and the guidance. Every flight-software input is a sensor output or an estimate
+//! ([`crate::system_lint`] checks the file).
 //!
 //! Scenario: the chaser starts at rest in LVLH at HP2 (1 km behind the target on V-bar), attitude aligned and
 //! synchronised with the target, whose body axes are LVLH turned 180° about V-bar (z_B = −R-bar, as in the
-//! navigation campaign). RendezvousGuidance flies the closing (HP2 → HP3 on the 200 m FAS, 1 h) and the final
-//! translation (HP3 → docking along R-bar, 1 h). Its commands reach the dynamics one step later (feedback
-//! connection). Seeds per run as the navigation campaign (module `campaign`); σ_pix, the marker count and every
-//! other parameter are the system file's (σ_pix = 1 px, 25 markers in approach.json), or the FMUs' defaults.
+//! navigation campaign). RendezvousGuidance flies the closing (HP2 → HP3 on the 200 m FAS, 1 h), holds HP3 until
+//! its relative estimate is precise, and flies the final translation (HP3 → docking along R-bar, 1 h from its
+//! start). Its commands reach the dynamics one step later (feedback connection). Seeds per run as the navigation
+//! campaign (module `campaign`); σ_pix, the marker count and every other parameter are the system file's (σ_pix =
+//! 1 px, 25 markers in approach.json), or the FMUs' defaults. The stop time, 9000 s, leaves room for the longest
+//! hold (`hold.max` 1800 s).
 //!
-//! Flight software on estimates (issue 9): the guidance has no truth input. It plans on the radiometric source
-//! (`rad.x`, `rad.xdot`, with the relative attitude built from `target.q/w` and `chaser.q/w`) and hands over to
-//! VisionNavigation (`vis.*`, `vis.valid` ← `navigation.valid`) with a hysteretic handover (`nav.source` 3: to
-//! vision when vision is valid and the *estimated* range |vis.x| < `nav.range_in`, back when vision is not valid
-//! or |vis.x| > `nav.range_out`); each handover is logged by the FMU and counted (`nav.handovers`). approach.json
-//! sets 200 m / 250 m (the FMU defaults are 250 m / 300 m): the navigation starts at HP3, 213 m from the target's
-//! centre, and at 250 m the guidance would take its estimate 40 s after the start (once `valid`), while its
-//! attitude is still converging (e_θ 0.17° mean, 0.4° max at the handover over runs 0–9 of seed 1, and 3 of 10
-//! runs then miss the 0.5° or 5 cm docking criteria); at 200 m it takes it 560 s later (e_θ 0.05°). Until RadiometricNavigation and AttitudeSensors are wired, approach.json still feeds the
-//! radiometric inputs, the target state and the chaser attitude from the plant (`rad.valid` set true there):
-//! those connections are the ones [`crate::system_lint`] reports.
-//!
-//! Vision navigation from 200 m: during the closing the chaser's camera (+z_B, aligned with the target's
-//! z_B = −R-bar) looks 90° away from the target (the line of sight is V-bar at HP2; it comes within ~20° only
-//! near HP3), so a filter started at t = 0 gets no markers. The camera and the filter therefore start at HP3
-//! (`"start": 3600` in the system file; initial estimate = truth + a P0 draw then, as in the navigation
-//! campaign, whose scenario starts there; `epoch` = the plant's + 3600 s for its own ephemeris). The guidance's
-//! commands `u.a`, `u.dv`, `u.dv_count` are connected to the navigation too, the known control of its
-//! prediction (eq. 15), so the filter keeps its coasting process noise (`Q.acc` default 7e-14 m²/s³) while the
-//! chaser thrusts.
+//! Navigation in flight (issue 9):
+//! - Closing on RadiometricNavigation (ground tracking and the cross-link of GroundStations): `rad.x`, `rad.xdot`,
+//!   `rad.valid`, the target's absolute state `target.r/v`; the relative attitude from the target's attitude
+//!   telemetry (`target.q/w` ← AttitudeSensors `target.q_tlm/w_tlm`) and the chaser's attitude solution
+//!   (`chaser.q/w` ← `chaser.q_est/w_est`). The filter starts at t = 0 from truth + N(0, P0) with approach.json's
+//!   P0 (25 m², 1e-8 m²/s² per component of each spacecraft: the order of the converged dispersion `campaign
+//!   radionav` reaches at HP2 after 3 days of tracking, 7.3 m and 1.3e-4 m/s 3σ relative).
+//! - VisionNavigation from HP3: during the closing the chaser's camera (+z_B, aligned with the target's
+//!   z_B = −R-bar) looks 90° away from the target (the line of sight is V-bar at HP2; it comes within ~20° only
+//!   near HP3), so the camera and the filter start at 3600 s (`"start"` in the system file; initial estimate =
+//!   truth + an eq. (33) P0 draw then, as in the navigation campaign; `epoch` = the plant's + 3600 s for its own
+//!   ephemeris). Its chaser attitude and rate come from AttitudeSensors, the target position from
+//!   RadiometricNavigation, and every known control from the guidance (`u.a`, `u.alpha`, `u.dv`, `u.dv_count`).
+//! - Handover (`nav.source` 3, hysteretic: to vision when `vis.valid` and the *estimated* range |vis.x| <
+//!   `nav.range_in` = 250 m, back above 300 m or when vision is not valid; logged and counted, `nav.handovers`).
+//!   HP3 is 213 m from the target's centre, so the handover can happen there. approach.json tightens
+//!   VisionNavigation's `valid` to the §5.1.3 FAS values (√trace σ ≤ 0.577 m and 5.77e-4 m/s: 1 m and 0.1 cm/s
+//!   3σ per axis), and the guidance holds HP3 until it plans on a valid vision estimate (phase 6; about 300 s).
 //!
 //! The navigation errors (e_ρ, e_θ) and the docking errors are computed by the harness from the plant's outputs
 //! ([`crate::metrics`]): port-to-port position |x + A_C p_C − A_T p_T| and velocity
 //! |ẋ + ω_C × A_C p_C − ω_T × A_T p_T| (MCI, A = rotation of q_IB, ports and axis the guidance's `dock.*`
-//! parameters), attitude = rotation angle of the plant's δq, at the stop time.
+//! parameters), attitude = rotation angle of the plant's δq, at contact: the first step at which the guidance
+//! reports the final translation done (`status` 3), else at the stop time.
 
 use super::data::ApproachSeries;
 use super::{
@@ -64,8 +68,6 @@ fn fails(c: &Criterion, r: &RunResult) -> bool {
     let v = c.2(r);
     v.is_nan() || v > c.3
 }
-/// The closing ends and the final translation starts here (s).
-const SWITCH_S: f64 = 3600.0;
 /// What the paper reports, for `summary.json`.
 const PAPER_CRITERIA: &str = concat!(
     "§5.1.3 / Table 2: closing 0.81 m/s, 1 h; final translation 0.16 m/s, 1 h; docking < 5 cm, < 1 cm/s, ",
@@ -74,8 +76,18 @@ const PAPER_CRITERIA: &str = concat!(
 /// Table 2: closing and final-translation ΔV (m/s) and TOF (s).
 const PAPER: [(&str, f64, f64); 2] = [("closing", 0.81, 3600.0), ("final translation", 0.16, 3600.0)];
 /// Guidance outputs recorded for the python replay (with every guidance input).
-const GUIDANCE_RECORDED_OUTPUTS: [&str; 8] =
-    ["u.a", "u.alpha", "u.dv", "u.dv_count", "phase", "status", "plan.cost", "nav.used"];
+const GUIDANCE_RECORDED_OUTPUTS: [&str; 10] = [
+    "u.a",
+    "u.alpha",
+    "u.dv",
+    "u.dv_count",
+    "phase",
+    "status",
+    "plan.cost",
+    "nav.used",
+    "solver.solves",
+    "solver.iterations",
+];
 
 /// The system file of the closed-loop approach.
 pub fn default_system_file() -> PathBuf {
@@ -115,7 +127,7 @@ pub struct RunResult {
     pub solver_solves: i32,
     /// Handovers between the navigation sources (`nav.handovers`).
     pub nav_handovers: i32,
-    /// First time the guidance plans from the vision estimate, and the navigation errors then and at the end.
+    /// First time the guidance plans from the vision estimate, and the navigation errors then and at contact.
     pub nav_switch_s: Option<f64>,
     pub e_rho_at_switch_m: Option<f64>,
     pub e_theta_at_switch_deg: Option<f64>,
@@ -165,6 +177,7 @@ fn run_one(
     let gui_int = plan.fmus[gui_i].vrs(&["phase", "status"])?;
     let used_vr = plan.fmus[gui_i].vrs(&["nav.used"])?;
     let (mut dv_switch, mut planned) = (None, [0.0; 2]);
+    let mut docked_at = None;
     let mut nav_switch: Option<(f64, f64, f64)> = None;
     let mut max_speed_fas: f64 = 0.0;
     for k in 0..=steps {
@@ -190,11 +203,14 @@ fn run_one(
         if k == 0 {
             planned[0] = g[3];
         }
-        if gi[0] == 3 && s.phase.last() == Some(&2) {
+        // The final translation starts (after the closing and any HP3 hold, phase 6).
+        if gi[0] == 3 && s.phase.last().is_some_and(|&p| p != 3) {
             planned[1] = g[3];
-        }
-        if (t - SWITCH_S).abs() < 0.5 * h {
             dv_switch = Some(d[7]);
+        }
+        // Contact: the guidance reports the final translation done (status 3) — the docking errors are read here.
+        if gi[1] == 3 && docked_at.is_none() {
+            docked_at = Some((read_docking_errors(&mut sys.members[dyn_i], &dock)?, e));
         }
         if vision && nav_switch.is_none() {
             nav_switch = Some((t, e[0], e[1].to_degrees()));
@@ -212,7 +228,12 @@ fn run_one(
         }
     }
     let dm = &mut sys.members[dyn_i];
-    let de = read_docking_errors(dm, &dock)?;
+    let (de, e_end) = match docked_at {
+        Some(d) => d,
+        None => {
+            (read_docking_errors(dm, &dock)?, [*s.e_rho.last().expect("samples"), *s.e_theta.last().expect("samples")])
+        }
+    };
     let [dv_total, h_ex] = reals_named(dm, ["chaser.dv_total", "chaser.h_ctrl_total"])?;
     let counts = sys.members[gui_i].inst.get_integer(&plan.fmus[gui_i].vrs(&[
         "solver.failures",
@@ -224,7 +245,8 @@ fn run_one(
         r.write(dir, &sys.parameters[gui_i])?;
     }
     let (pos, vel, att) = (de.pos, de.vel, de.att.to_degrees());
-    let dv_closing = dv_switch.ok_or("the stop time is before the closing's end")?;
+    // No final translation (a CAM, or the stop before it): the whole ΔV is the closing's.
+    let dv_closing = dv_switch.unwrap_or(dv_total);
     let time_of = |f: &dyn Fn(usize) -> bool| (0..s.phase.len()).find(|&i| f(i)).map(|i| i as f64 * h);
     let switch = time_of(&|i| s.phase[i] == 3);
     let done = time_of(&|i| s.status[i] == 3);
@@ -250,8 +272,8 @@ fn run_one(
         nav_switch_s: nav_switch.map(|n| n.0),
         e_rho_at_switch_m: nav_switch.map(|n| n.1),
         e_theta_at_switch_deg: nav_switch.map(|n| n.2),
-        final_e_rho_m: *s.e_rho.last().expect("samples"),
-        final_e_theta_deg: s.e_theta.last().expect("samples").to_degrees(),
+        final_e_rho_m: e_end[0],
+        final_e_theta_deg: e_end[1].to_degrees(),
         failures: String::new(),
     };
     let mut failures: Vec<String> = CRITERIA

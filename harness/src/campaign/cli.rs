@@ -36,7 +36,7 @@ pub enum Campaign {
         #[arg(long)]
         record: Option<PathBuf>,
     },
-    /// Closed-loop closing and final translation with all four FMUs (paper §5.1.3, Table 2, Figs. 11–12;
+    /// Closed-loop closing, HP3 hold and final translation on sensors and estimators (paper §5.1.3, Table 2, Figs. 11–12;
     /// issue 5): docking errors, |v| inside the FAS, exchanged angular momentum, per-phase ΔV. Results in
     /// `<runs-dir>/<name>/`.
     Approach {
