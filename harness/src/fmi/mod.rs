@@ -5,6 +5,12 @@
 //! 34 `fmi2*` functions (a missing one is an error that names it). [`Fmu::instantiate`] gives
 //! an [`Instance`] whose methods map one-to-one onto the FMI calls.
 //!
+//! The archive is not trusted (docs/fmi.md §Hostile FMUs): entries that would land outside the
+//! unpack folder, symlinks, zip bombs ([`Limits`]), a missing or foreign binary (its ELF header
+//! is checked before `dlopen`), an oversized, malformed or too deeply nested modelDescription,
+//! conflicting value references and an unknown `fmiVersion` are refused with a [`Refusal`]
+//! naming the cause. The unpack folder is removed on every error, and after the last user.
+//!
 //! The importer does **not** enforce the FMI state machine itself: calls are passed straight
 //! to the FMU, so tests can check that the FMU rejects calls made in the wrong state
 //! (e.g. `do_step` before initialization returns `Err` carrying the FMU's log message).
@@ -18,17 +24,23 @@
 //! through an `Arc`, so the directory (and `resources/`) stays alive until the last instance
 //! is dropped, whatever the drop order.
 
+mod elf;
 mod ffi;
 mod instance;
 mod model_description;
+mod refusal;
+mod unpack;
 
 use std::fmt;
-use std::fs::File;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 pub use instance::{FmuState, Instance};
-pub use model_description::{Causality, ModelDescription, ScalarVariable, VarType};
+pub use model_description::{
+    Causality, ModelDescription, ScalarVariable, VarType, MAX_MODEL_DESCRIPTION_BYTES, MAX_XML_DEPTH,
+};
+pub use refusal::Refusal;
+pub use unpack::{Limits, MAX_ENTRIES, MAX_ENTRY_BYTES, MAX_TOTAL_BYTES};
 
 /// `fmi2Status`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -96,11 +108,18 @@ pub struct FmiError {
     pub status: Option<Status>,
     /// What went wrong, including the FMU's log lines for the failing call.
     pub message: String,
+    /// Why the importer refused the archive, when it did (the message then starts with its text).
+    pub refusal: Option<Refusal>,
 }
 
 impl FmiError {
     pub(crate) fn new(call: impl Into<String>, status: Option<Status>, message: impl Into<String>) -> FmiError {
-        FmiError { call: call.into(), status, message: message.into() }
+        FmiError { call: call.into(), status, message: message.into(), refusal: None }
+    }
+
+    /// The importer refused the archive: the message is the refusal's text.
+    pub(crate) fn refused(call: impl Into<String>, refusal: Refusal) -> FmiError {
+        FmiError { call: call.into(), status: None, message: refusal.to_string(), refusal: Some(refusal) }
     }
 }
 
@@ -144,34 +163,45 @@ pub struct Fmu {
 
 impl Fmu {
     /// Unzips `path` into a new temporary directory, parses `modelDescription.xml`, loads
-    /// `binaries/linux64/<modelIdentifier>.so` and resolves all 34 FMI 2.0 CS functions.
+    /// `binaries/linux64/<modelIdentifier>.so` and resolves all 34 FMI 2.0 CS functions, under the
+    /// default [`Limits`] and in the system temporary directory.
     pub fn load(path: &Path) -> Result<Fmu, FmiError> {
-        let lerr = |m: String| FmiError::new("load", None, m);
-        let file = File::open(path).map_err(|e| lerr(format!("cannot open {}: {e}", path.display())))?;
-        let mut archive =
-            zip::ZipArchive::new(file).map_err(|e| lerr(format!("{} is not a zip archive: {e}", path.display())))?;
-        let dir = tempfile::Builder::new()
-            .prefix("fmu-")
-            .tempdir()
-            .map_err(|e| lerr(format!("cannot create a temporary directory: {e}")))?;
-        // `extract` refuses entries whose names escape the directory.
-        archive.extract(dir.path()).map_err(|e| lerr(format!("cannot unzip {}: {e}", path.display())))?;
+        Fmu::load_in(path, &std::env::temp_dir(), &Limits::DEFAULT)
+    }
 
-        let md_path = dir.path().join("modelDescription.xml");
-        let xml = std::fs::read_to_string(&md_path)
-            .map_err(|e| lerr(format!("{} has no readable modelDescription.xml: {e}", path.display())))?;
-        let md = ModelDescription::parse(&xml).map_err(|mut e| {
+    /// [`Fmu::load`] with the unpack folder created inside `parent` and the given archive limits.
+    /// On any error the unpack folder is removed before returning, and the message starts with
+    /// the archive path.
+    pub fn load_in(path: &Path, parent: &Path, limits: &Limits) -> Result<Fmu, FmiError> {
+        let dir = tempfile::Builder::new().prefix("fmu-").tempdir_in(parent).map_err(|e| {
+            FmiError::new("load", None, format!("cannot create a temporary directory in {}: {e}", parent.display()))
+        })?;
+        // `dir` is a `TempDir`: returning early drops it, which deletes the folder and all it holds.
+        Fmu::load_from(path, dir, limits).map_err(|mut e| {
             e.message = format!("{}: {}", path.display(), e.message);
             e
-        })?;
+        })
+    }
+
+    fn load_from(path: &Path, dir: tempfile::TempDir, limits: &Limits) -> Result<Fmu, FmiError> {
+        let lerr = |m: String| FmiError::new("load", None, m);
+        unpack::unpack(path, dir.path(), limits)?;
+        let md = ModelDescription::read(&dir.path().join("modelDescription.xml"))?;
 
         let (plat, ext) = PLATFORM;
-        let lib_path: PathBuf = dir.path().join("binaries").join(plat).join(format!("{}.{ext}", md.model_identifier));
+        let rel = format!("binaries/{plat}/{}.{ext}", md.model_identifier);
+        let lib_path: PathBuf = dir.path().join(&rel);
         if !lib_path.is_file() {
-            return Err(lerr(format!("{} has no binaries/{plat}/{}.{ext}", path.display(), md.model_identifier)));
+            let mut platforms: Vec<String> = std::fs::read_dir(dir.path().join("binaries"))
+                .map(|d| d.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).collect())
+                .unwrap_or_default();
+            platforms.sort();
+            return Err(FmiError::refused("load", Refusal::MissingBinary { expected: rel, platforms }));
         }
+        elf::check_shared_library(&lib_path)
+            .map_err(|reason| FmiError::refused("load", Refusal::WrongBinary { path: rel, reason }))?;
         // SAFETY: loading a library runs its initialisers; an FMU's shared library is trusted
-        // code by the nature of co-simulation.
+        // code by the nature of co-simulation (the checks above only make sure it is one).
         let lib = unsafe { libloading::Library::new(&lib_path) }
             .map_err(|e| lerr(format!("cannot load {}: {e}", lib_path.display())))?;
         // SAFETY: the pointers are stored next to `lib` in `FmuInner`, which drops them first.
@@ -275,6 +305,7 @@ pub(crate) fn file_uri(path: &Path) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::fs::File;
 
     #[test]
     fn file_uri_encodes() {
@@ -327,6 +358,10 @@ mod tests {
         write_fmu(&p, &[("modelDescription.xml", MD.as_bytes())]);
         let e = Fmu::load(&p).unwrap_err();
         assert!(e.message.contains("binaries/linux64/NotAnFmu.so"), "{e}");
+        assert_eq!(
+            e.refusal,
+            Some(Refusal::MissingBinary { expected: "binaries/linux64/NotAnFmu.so".into(), platforms: vec![] })
+        );
 
         // A real shared library without fmi2 symbols: a copy of libm.
         let paths = ["/lib/x86_64-linux-gnu/libm.so.6", "/usr/lib/x86_64-linux-gnu/libm.so.6", "/lib64/libm.so.6"];

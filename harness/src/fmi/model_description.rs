@@ -1,9 +1,19 @@
 //! The parts of an FMI 2.0 `modelDescription.xml` a Co-Simulation master needs, parsed with
-//! `roxmltree` (lenient: unknown elements and attributes are ignored).
+//! `roxmltree` (lenient: unknown elements and attributes are ignored, but a DTD, a size over
+//! [`MAX_MODEL_DESCRIPTION_BYTES`], nesting deeper than [`MAX_XML_DEPTH`] and conflicting value
+//! references are refused: docs/fmi.md §Hostile FMUs).
 
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
+use std::io::Read;
+use std::path::Path;
 
-use super::FmiError;
+use super::{FmiError, Refusal};
+
+/// Largest `modelDescription.xml` the importer reads: 16 MiB (the project's largest is about 120 kB).
+pub const MAX_MODEL_DESCRIPTION_BYTES: u64 = 16 << 20;
+/// Deepest element nesting accepted in `modelDescription.xml`: 64 (FMI 2.0 needs 5, e.g.
+/// `fmiModelDescription/ModelStructure/Outputs/Unknown`, plus vendor annotations).
+pub const MAX_XML_DEPTH: usize = 64;
 
 /// Base type of a scalar variable. Enumerations are accessed with the Integer functions.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -108,11 +118,98 @@ pub struct ModelDescription {
     by_name: HashMap<String, usize>,
 }
 
+/// The base type whose get/set functions access a variable: value references are unique per
+/// such type (FMI 2.0 §2.2.7), and Enumerations share the Integer functions.
+fn access_type(ty: VarType) -> VarType {
+    match ty {
+        VarType::Enumeration => VarType::Integer,
+        t => t,
+    }
+}
+
+/// Why an alias set (variables of one base type sharing a value reference) is not allowed, if it
+/// is not. FMI 2.0 §2.2.7: aliases hold one value, so at most one of them may be set by the
+/// importer (causality parameter or input), a constant cannot share its value with a variable
+/// that changes, and at most one non-constant alias may define the start value.
+fn alias_conflict(set: &[&ScalarVariable]) -> Option<&'static str> {
+    let settable = set.iter().filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input)).count();
+    let constant = set.iter().filter(|v| v.variability == "constant").count();
+    let starts = set.iter().filter(|v| v.variability != "constant" && v.start.is_some()).count();
+    if settable > 1 {
+        Some("more than one of them is a parameter or an input: setting one would overwrite the other")
+    } else if constant > 0 && constant < set.len() {
+        Some("a constant may not share its value with a variable that is not constant")
+    } else if starts > 1 {
+        Some("more than one of them defines a start value")
+    } else {
+        None
+    }
+}
+
+/// Refuses the first alias set that FMI 2.0 does not allow (in value-reference order).
+fn check_value_references(variables: &[ScalarVariable]) -> Result<(), FmiError> {
+    let mut sets: BTreeMap<(u8, u32), Vec<&ScalarVariable>> = BTreeMap::new();
+    for v in variables {
+        sets.entry((access_type(v.ty) as u8, v.value_reference)).or_default().push(v);
+    }
+    for set in sets.values().filter(|s| s.len() > 1) {
+        if let Some(reason) = alias_conflict(set) {
+            return Err(FmiError::refused(
+                "modelDescription.xml",
+                Refusal::DuplicateValueReference {
+                    value_reference: set[0].value_reference,
+                    ty: access_type(set[0].ty),
+                    names: set.iter().map(|v| v.name.clone()).collect(),
+                    reason,
+                },
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Deepest element nesting of the document (the root element is depth 1), without recursion:
+/// nodes come in document order, so a node's parent has its depth before the node is seen.
+fn element_depth(doc: &roxmltree::Document) -> usize {
+    let mut depth = vec![0usize; doc.descendants().count() + 1];
+    let mut max = 0;
+    for n in doc.descendants().filter(|n| n.is_element()) {
+        let d = n.parent().map_or(0, |p| depth[p.id().get_usize()]) + 1;
+        depth[n.id().get_usize()] = d;
+        max = max.max(d);
+    }
+    max
+}
+
 impl ModelDescription {
+    /// Reads and parses the file at `path` (an unpacked FMU's `modelDescription.xml`), refusing a
+    /// missing file or one over [`MAX_MODEL_DESCRIPTION_BYTES`] before reading it whole.
+    pub fn read(path: &Path) -> Result<ModelDescription, FmiError> {
+        let refused = |r| FmiError::refused("modelDescription.xml", r);
+        let file = std::fs::File::open(path).map_err(|_| refused(Refusal::NoModelDescription))?;
+        let mut bytes = Vec::new();
+        file.take(MAX_MODEL_DESCRIPTION_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .map_err(|e| FmiError::new("modelDescription.xml", None, format!("cannot read {}: {e}", path.display())))?;
+        if bytes.len() as u64 > MAX_MODEL_DESCRIPTION_BYTES {
+            let size = std::fs::metadata(path).map(|m| m.len()).unwrap_or(bytes.len() as u64);
+            return Err(refused(Refusal::ModelDescriptionTooLarge { bytes: size, limit: MAX_MODEL_DESCRIPTION_BYTES }));
+        }
+        let xml = String::from_utf8(bytes)
+            .map_err(|e| refused(Refusal::MalformedModelDescription { reason: format!("not UTF-8: {e}") }))?;
+        ModelDescription::parse(&xml)
+    }
+
     /// Parses modelDescription.xml text. Only FMI 2.0 Co-Simulation descriptions are accepted.
     pub fn parse(xml: &str) -> Result<ModelDescription, FmiError> {
         let err = |m: String| FmiError::new("modelDescription.xml", None, m);
-        let doc = roxmltree::Document::parse(xml).map_err(|e| err(format!("not well-formed XML: {e}")))?;
+        let refused = |r| FmiError::refused("modelDescription.xml", r);
+        let doc = roxmltree::Document::parse(xml)
+            .map_err(|e| refused(Refusal::MalformedModelDescription { reason: format!("not well-formed XML: {e}") }))?;
+        let depth = element_depth(&doc);
+        if depth > MAX_XML_DEPTH {
+            return Err(refused(Refusal::ModelDescriptionTooDeep { depth, limit: MAX_XML_DEPTH }));
+        }
         let root = doc.root_element();
         if root.tag_name().name() != "fmiModelDescription" {
             return Err(err(format!("root element is <{}>, expected <fmiModelDescription>", root.tag_name().name())));
@@ -124,7 +221,7 @@ impl ModelDescription {
         };
         let fmi_version = req(root, "fmiVersion")?;
         if fmi_version != "2.0" {
-            return Err(err(format!("fmiVersion is \"{fmi_version}\", this importer handles \"2.0\" only")));
+            return Err(refused(Refusal::UnknownFmiVersion { version: fmi_version }));
         }
         let model_name = req(root, "modelName")?;
         let guid = req(root, "guid")?;
@@ -228,6 +325,8 @@ impl ModelDescription {
                 });
             }
         }
+
+        check_value_references(&variables)?;
 
         let mut outputs = Vec::new();
         let mut initial_unknowns = Vec::new();
