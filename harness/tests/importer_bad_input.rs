@@ -1,6 +1,8 @@
 //! Bad input through the FMI API of the CislunarDynamics FMU (issue 2, acceptance 5): each case returns
 //! fmi2Error (or fmi2Discard for a step that cannot be completed) with a log message naming the cause, the
 //! instance keeps what it had, and nothing crashes the importer. Build the FMU first with `cargo xtask fmus`.
+//! Hostile archives (zip slip, symlinks, zip bombs, foreign binaries, bad modelDescription) are refused at load
+//! time instead: tests/importer_hostile.rs.
 
 use harness::fmi::{Fmu, Instance, Status};
 use std::path::PathBuf;

@@ -108,8 +108,8 @@ pub struct FmiError {
     pub status: Option<Status>,
     /// What went wrong, including the FMU's log lines for the failing call.
     pub message: String,
-    /// Why the importer refused the archive, when it did (the message then starts with its text).
-    pub refusal: Option<Refusal>,
+    /// Why the importer refused the archive, when it did (boxed: errors stay small on the happy path).
+    refusal: Option<Box<Refusal>>,
 }
 
 impl FmiError {
@@ -119,7 +119,12 @@ impl FmiError {
 
     /// The importer refused the archive: the message is the refusal's text.
     pub(crate) fn refused(call: impl Into<String>, refusal: Refusal) -> FmiError {
-        FmiError { call: call.into(), status: None, message: refusal.to_string(), refusal: Some(refusal) }
+        FmiError { call: call.into(), status: None, message: refusal.to_string(), refusal: Some(Box::new(refusal)) }
+    }
+
+    /// Why the importer refused the archive, if it did; the message then holds the refusal's text.
+    pub fn refusal(&self) -> Option<&Refusal> {
+        self.refusal.as_deref()
     }
 }
 
@@ -359,8 +364,8 @@ mod tests {
         let e = Fmu::load(&p).unwrap_err();
         assert!(e.message.contains("binaries/linux64/NotAnFmu.so"), "{e}");
         assert_eq!(
-            e.refusal,
-            Some(Refusal::MissingBinary { expected: "binaries/linux64/NotAnFmu.so".into(), platforms: vec![] })
+            e.refusal(),
+            Some(&Refusal::MissingBinary { expected: "binaries/linux64/NotAnFmu.so".into(), platforms: vec![] })
         );
 
         // A real shared library without fmi2 symbols: a copy of libm.

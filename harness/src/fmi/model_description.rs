@@ -447,4 +447,37 @@ mod tests {
         assert!(ModelDescription::parse(&bad_causality).unwrap_err().message.contains("\"inputs\""));
         assert!(ModelDescription::parse("<a").is_err());
     }
+
+    #[test]
+    fn value_reference_aliases_follow_fmi2() {
+        let with = |vars: &str| XML.replace("</ModelVariables>", &format!("{vars}</ModelVariables>"));
+        let sv = |name: &str, attrs: &str, ty: &str| {
+            format!(r#"<ScalarVariable name="alias_{name}" valueReference="9" {attrs}><{ty}/></ScalarVariable>"#)
+        };
+        // Allowed: an input read back through an output alias; a local alias of a parameter; the same
+        // value reference on different base types.
+        for ok in [
+            sv("u", r#"causality="input""#, "Real start=\"0\"") + &sv("yy", r#"causality="output""#, "Real"),
+            sv("p", r#"causality="parameter""#, "Integer start=\"2\"") + &sv("l", "", "Integer"),
+            sv("r", r#"causality="input""#, "Real start=\"0\"")
+                + &sv("i", r#"causality="input""#, "Integer start=\"0\""),
+        ] {
+            ModelDescription::parse(&with(&ok)).unwrap_or_else(|e| panic!("{ok}: {e}"));
+        }
+        for (bad, why) in [
+            (
+                sv("a", r#"causality="parameter""#, "Boolean") + &sv("b", r#"causality="parameter""#, "Boolean"),
+                "parameter or an input",
+            ),
+            (
+                sv("c", r#"variability="constant""#, "Real start=\"1\"") + &sv("d", r#"causality="output""#, "Real"),
+                "constant",
+            ),
+            (sv("e", "", "Real start=\"1\"") + &sv("f", r#"causality="output""#, "Real start=\"2\""), "start value"),
+        ] {
+            let e = ModelDescription::parse(&with(&bad)).unwrap_err();
+            assert!(matches!(e.refusal(), Some(Refusal::DuplicateValueReference { value_reference: 9, .. })), "{e}");
+            assert!(e.message.contains(why), "{why}: {e}");
+        }
+    }
 }

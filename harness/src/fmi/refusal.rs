@@ -20,13 +20,15 @@ pub enum Refusal {
     SpecialFile { entry: String, mode: u32 },
     /// More entries than [`Limits::max_entries`](super::Limits::max_entries).
     TooManyEntries { count: usize, limit: usize },
-    /// An entry larger than [`Limits::max_entry_bytes`](super::Limits::max_entry_bytes): as its header
-    /// claims (`measured: false`, refused before inflating) or as actually inflated (`measured: true`,
-    /// `bytes` is how far the importer read before stopping).
-    EntryTooLarge { entry: String, bytes: u64, limit: u64, measured: bool },
-    /// All entries together larger than [`Limits::max_total_bytes`](super::Limits::max_total_bytes),
-    /// claimed or measured as for [`Refusal::EntryTooLarge`].
-    ArchiveTooLarge { bytes: u64, limit: u64, measured: bool },
+    /// An entry whose header declares more than [`Limits::max_entry_bytes`](super::Limits::max_entry_bytes)
+    /// uncompressed bytes (refused before inflating anything).
+    EntryTooLarge { entry: String, bytes: u64, limit: u64 },
+    /// Entries whose headers declare more than [`Limits::max_total_bytes`](super::Limits::max_total_bytes)
+    /// uncompressed bytes in all.
+    ArchiveTooLarge { bytes: u64, limit: u64 },
+    /// An entry that inflates to more bytes than its header declares: inflating stopped at the
+    /// declared size (`written` bytes were written before the excess was seen).
+    UnderstatedSize { entry: String, declared: u64, written: u64 },
     /// No shared library for this platform; `platforms` lists the `binaries/` folders the archive has.
     MissingBinary { expected: String, platforms: Vec<String> },
     /// The shared library is not a loadable ELF object for this machine (checked before `dlopen`).
@@ -47,7 +49,6 @@ pub enum Refusal {
 
 impl fmt::Display for Refusal {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let how = |measured: bool| if measured { "inflates to at least" } else { "declares" };
         match self {
             Refusal::UnsafeEntryPath { entry, reason } => {
                 write!(f, "zip slip: entry \"{entry}\" has {reason}, it would be written outside the unpack folder")
@@ -59,15 +60,18 @@ impl fmt::Display for Refusal {
             Refusal::TooManyEntries { count, limit } => {
                 write!(f, "zip bomb: {count} entries, more than the limit of {limit}")
             }
-            Refusal::EntryTooLarge { entry, bytes, limit, measured } => write!(
+            Refusal::EntryTooLarge { entry, bytes, limit } => write!(
                 f,
-                "zip bomb: entry \"{entry}\" {} {bytes} uncompressed bytes, more than the per-entry limit of {limit}",
-                how(*measured)
+                "zip bomb: entry \"{entry}\" declares {bytes} uncompressed bytes, more than the per-entry limit of {limit}"
             ),
-            Refusal::ArchiveTooLarge { bytes, limit, measured } => write!(
+            Refusal::ArchiveTooLarge { bytes, limit } => write!(
                 f,
-                "zip bomb: the archive {} {bytes} uncompressed bytes in all, more than the total limit of {limit}",
-                how(*measured)
+                "zip bomb: the entries declare {bytes} uncompressed bytes in all, more than the total limit of {limit}"
+            ),
+            Refusal::UnderstatedSize { entry, declared, written } => write!(
+                f,
+                "zip bomb: entry \"{entry}\" inflates to more than the {declared} bytes its header declares \
+                 (stopped after writing {written})"
             ),
             Refusal::MissingBinary { expected, platforms } if platforms.is_empty() => {
                 write!(f, "missing binary: no {expected} and no binaries/ folder at all")

@@ -3,9 +3,10 @@
 //! Every entry is checked before a byte is written: its name must stay inside the unpack folder,
 //! it must be a regular file or a directory (no symlinks, devices, FIFOs), and the entry count and
 //! declared sizes must be within [`Limits`]. Then the entries are inflated one by one into new
-//! files (`create_new`, so nothing existing is overwritten or followed), counting the bytes
-//! actually produced against the same limits: a header that understates a size does not help a
-//! zip bomb. The caller owns the folder and deletes it on any error.
+//! files (`create_new`, so nothing existing is overwritten or followed). The bytes actually
+//! inflated are held to the declared size (the zip reader stops with an error at one byte more,
+//! which is refused as [`Refusal::UnderstatedSize`]), so a header that understates a size does
+//! not get a zip bomb past the limits. The caller owns the folder and deletes it on any error.
 
 use std::fs::{File, OpenOptions};
 use std::io::{Read, Write};
@@ -13,8 +14,8 @@ use std::path::{Path, PathBuf};
 
 use super::{FmiError, Refusal};
 
-/// Size limits on an archive, checked against the headers first and then against the bytes
-/// actually inflated.
+/// Size limits on an archive: on the sizes the headers declare, to which the bytes actually
+/// inflated are then held.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Limits {
     /// Most entries (files and directories) an archive may have.
@@ -92,6 +93,8 @@ struct Entry {
     rel: PathBuf,
     is_dir: bool,
     name: String,
+    /// Uncompressed size from the header.
+    declared: u64,
 }
 
 /// Checks every header (names, types, count, declared sizes) without inflating anything.
@@ -124,18 +127,13 @@ fn check_headers(archive: &mut zip::ZipArchive<File>, src: &Path, limits: &Limit
                 entry: name,
                 bytes: e.size(),
                 limit: limits.max_entry_bytes,
-                measured: false,
             }));
         }
         declared_total = declared_total.saturating_add(e.size());
         if declared_total > limits.max_total_bytes {
-            return Err(refused(Refusal::ArchiveTooLarge {
-                bytes: declared_total,
-                limit: limits.max_total_bytes,
-                measured: false,
-            }));
+            return Err(refused(Refusal::ArchiveTooLarge { bytes: declared_total, limit: limits.max_total_bytes }));
         }
-        entries.push(Entry { index, rel, is_dir: e.is_dir(), name });
+        entries.push(Entry { index, rel, is_dir: e.is_dir(), name, declared: e.size() });
     }
     Ok(entries)
 }
@@ -148,7 +146,6 @@ pub(crate) fn unpack(src: &Path, dir: &Path, limits: &Limits) -> Result<(), FmiE
         zip::ZipArchive::new(file).map_err(|e| lerr(format!("{} is not a zip archive: {e}", src.display())))?;
     let entries = check_headers(&mut archive, src, limits)?;
 
-    let mut total = 0u64;
     let mut buf = vec![0u8; 64 << 10];
     for entry in entries {
         let out = dir.join(&entry.rel);
@@ -169,30 +166,23 @@ pub(crate) fn unpack(src: &Path, dir: &Path, limits: &Limits) -> Result<(), FmiE
             .map_err(|e| lerr(format!("cannot create {} for entry \"{}\": {e}", out.display(), entry.name)))?;
         let mut written = 0u64;
         loop {
-            let n = reader
-                .read(&mut buf)
-                .map_err(|e| lerr(format!("cannot inflate entry \"{}\" of {}: {e}", entry.name, src.display())))?;
-            if n == 0 {
-                break;
-            }
-            written += n as u64;
-            total += n as u64;
-            if written > limits.max_entry_bytes {
-                return Err(refused(Refusal::EntryTooLarge {
-                    entry: entry.name,
-                    bytes: written,
-                    limit: limits.max_entry_bytes,
-                    measured: true,
-                }));
-            }
-            if total > limits.max_total_bytes {
-                return Err(refused(Refusal::ArchiveTooLarge {
-                    bytes: total,
-                    limit: limits.max_total_bytes,
-                    measured: true,
-                }));
-            }
+            let n = match reader.read(&mut buf) {
+                Ok(0) => break,
+                Ok(n) => n,
+                // The reader holds the entry to its declared size and fails at the first byte more.
+                Err(e) if e.kind() == std::io::ErrorKind::InvalidData && e.to_string().contains("declared") => {
+                    return Err(refused(Refusal::UnderstatedSize {
+                        entry: entry.name,
+                        declared: entry.declared,
+                        written,
+                    }))
+                }
+                Err(e) => {
+                    return Err(lerr(format!("cannot inflate entry \"{}\" of {}: {e}", entry.name, src.display())))
+                }
+            };
             w.write_all(&buf[..n]).map_err(|e| lerr(format!("cannot write {}: {e}", out.display())))?;
+            written += n as u64;
         }
     }
     Ok(())
