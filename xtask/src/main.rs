@@ -23,7 +23,7 @@ struct Fmu {
     /// Folder with the FMU's `readme.md` (becomes `documentation/index.html`).
     dir: &'static str,
     model_identifier: &'static str,
-    /// File name of the built library in `target/release/`.
+    /// File name of the built library in `target/release/` (`target/<triple>/release/` with zig).
     lib: &'static str,
     /// The modelDescription.xml text.
     model_description: fn() -> String,
@@ -232,10 +232,96 @@ enum CheckedIn {
 }
 
 fn fmus(checked_in: CheckedIn) -> Result<()> {
+    let linker = fmu_linker();
     for fmu in FMUS {
-        build_fmu(fmu, checked_in)?;
+        build_fmu(fmu, checked_in, &linker)?;
     }
     Ok(())
+}
+
+/// The glibc baseline of the FMU binaries (docs/fmi.md §Binary baseline): manylinux2014's, so the FMUs load on
+/// every Linux with glibc 2.17 or newer. `tests/glibc_baseline.rs` checks the packed binaries against it.
+const GLIBC_BASELINE: &str = "2.17";
+/// The Rust target the FMU libraries are built for, and the same with the glibc version cargo-zigbuild links against.
+const FMU_TARGET: &str = "x86_64-unknown-linux-gnu";
+/// Pinned versions of the PyPI packages xtask installs into [`tools_venv`] when cargo-zigbuild or zig is missing
+/// (docs/dependencies.md §cargo-zigbuild and ziglang).
+const CARGO_ZIGBUILD_VERSION: &str = "0.24.0";
+const ZIGLANG_VERSION: &str = "0.17.0";
+
+/// How the FMU libraries are linked.
+enum Linker {
+    /// `cargo zigbuild --target x86_64-unknown-linux-gnu.2.17`, with `PATH` giving cargo-zigbuild and zig.
+    Zig { path: std::ffi::OsString },
+    /// The host toolchain (`cargo build`): the binaries need the build machine's glibc.
+    Host,
+}
+
+/// `target/tools/venv`: a Python venv holding the pinned cargo-zigbuild and ziglang wheels.
+fn tools_venv() -> PathBuf {
+    target_dir().join("tools/venv")
+}
+
+/// Whether `cmd` runs and exits 0 (its output is discarded).
+fn succeeds(cmd: &mut Command) -> bool {
+    cmd.stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null()).status().is_ok_and(|s| s.success())
+}
+
+/// Picks the FMU linker: zig when cargo-zigbuild and zig are found (in [`tools_venv`] or on `PATH`), after
+/// installing them into [`tools_venv`] from PyPI if needed; otherwise the host toolchain, with a warning.
+/// `XTASK_FMU_LINKER=host` forces the host toolchain.
+fn fmu_linker() -> Linker {
+    let host = |why: String| {
+        eprintln!(
+            "\n[xtask] WARNING: {why}.\n[xtask] WARNING: building the FMU binaries with the host toolchain: they need \
+             this machine's glibc, not the glibc {GLIBC_BASELINE} baseline, and xtask's glibc_baseline test will fail."
+        );
+        Linker::Host
+    };
+    if std::env::var("XTASK_FMU_LINKER").is_ok_and(|v| v == "host") {
+        return host("XTASK_FMU_LINKER=host is set".into());
+    }
+    if !cfg!(all(target_os = "linux", target_arch = "x86_64")) {
+        return host(format!("the glibc {GLIBC_BASELINE} build is set up for x86_64 Linux hosts only"));
+    }
+    let venv_bin = tools_venv().join("bin");
+    let mut dirs = vec![venv_bin.clone()];
+    dirs.extend(std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default()));
+    let path = std::env::join_paths(&dirs).expect("PATH entries are joinable");
+    // cargo-zigbuild finds zig on PATH, or runs `python3 -m ziglang` (the venv's python3 comes first on PATH).
+    let found = || {
+        succeeds(Command::new("cargo-zigbuild").arg("--version").env("PATH", &path))
+            && (succeeds(Command::new("zig").arg("version").env("PATH", &path))
+                || succeeds(Command::new("python3").args(["-m", "ziglang", "version"]).env("PATH", &path)))
+    };
+    if !found() {
+        banner(&format!(
+            "fmus: installing cargo-zigbuild {CARGO_ZIGBUILD_VERSION} and ziglang {ZIGLANG_VERSION} from PyPI into {}",
+            tools_venv().display()
+        ));
+        let python = venv_bin.join("python");
+        let installed = (python.is_file() || succeeds(Command::new("python3").arg("-m").arg("venv").arg(tools_venv())))
+            && checked(
+                "fmus: pip install cargo-zigbuild ziglang",
+                Command::new(&python).args([
+                    "-m",
+                    "pip",
+                    "install",
+                    "-q",
+                    "--disable-pip-version-check",
+                    &format!("cargo-zigbuild=={CARGO_ZIGBUILD_VERSION}"),
+                    &format!("ziglang=={ZIGLANG_VERSION}"),
+                ]),
+            )
+            .is_ok();
+        if !installed || !found() {
+            return host(format!(
+                "cargo-zigbuild or zig is missing and could not be installed into {} (needs python3 -m venv and PyPI)",
+                tools_venv().display()
+            ));
+        }
+    }
+    Linker::Zig { path }
 }
 
 /// Writes the generated checked-in file `path`, or with [`CheckedIn::Verify`] fails if it differs from `data`.
@@ -250,16 +336,24 @@ fn sync_checked_in(path: &Path, data: &[u8], checked_in: CheckedIn) -> Result<()
     }
 }
 
-fn build_fmu(fmu: &Fmu, checked_in: CheckedIn) -> Result<()> {
+fn build_fmu(fmu: &Fmu, checked_in: CheckedIn, linker: &Linker) -> Result<()> {
     let id = fmu.model_identifier;
     let root = workspace_root();
     banner(&format!("fmus: build {} ({id})", fmu.package));
-    checked(
-        &format!("fmus: cargo build --release -p {} --lib --features export", fmu.package),
-        &mut cargo(&["build", "--release", "-p", fmu.package, "--lib", "--features", "export"]),
-    )?;
-
-    let lib_path = target_dir().join("release").join(fmu.lib);
+    let build = ["--release", "-p", fmu.package, "--lib", "--features", "export"];
+    let lib_path = match linker {
+        Linker::Zig { path } => {
+            let target = format!("{FMU_TARGET}.{GLIBC_BASELINE}");
+            let mut cmd = cargo(&["zigbuild"]);
+            cmd.args(build).args(["--target", &target]).env("PATH", path);
+            checked(&format!("fmus: cargo zigbuild {} --target {target}", build.join(" ")), &mut cmd)?;
+            target_dir().join(FMU_TARGET).join("release").join(fmu.lib)
+        }
+        Linker::Host => {
+            checked(&format!("fmus: cargo build {}", build.join(" ")), cargo(&["build"]).args(build))?;
+            target_dir().join("release").join(fmu.lib)
+        }
+    };
     let lib = std::fs::read(&lib_path).map_err(|e| format!("fmus: {id}: cannot read {}: {e}", lib_path.display()))?;
     check_exports(&lib_path).map_err(|e| format!("fmus: {id}: {e}"))?;
 
