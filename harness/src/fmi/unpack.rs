@@ -98,7 +98,7 @@ struct Entry {
 }
 
 /// Checks every header (names, types, count, declared sizes) without inflating anything.
-fn check_headers(archive: &mut zip::ZipArchive<File>, src: &Path, limits: &Limits) -> Result<Vec<Entry>, FmiError> {
+fn check_headers(archive: &mut zip::ZipArchive<File>, limits: &Limits) -> Result<Vec<Entry>, FmiError> {
     if archive.len() > limits.max_entries {
         return Err(refused(Refusal::TooManyEntries { count: archive.len(), limit: limits.max_entries }));
     }
@@ -107,12 +107,10 @@ fn check_headers(archive: &mut zip::ZipArchive<File>, src: &Path, limits: &Limit
     for index in 0..archive.len() {
         let e = archive
             .by_index_raw(index)
-            .map_err(|e| FmiError::new("load", None, format!("cannot read entry {index} of {}: {e}", src.display())))?;
+            .map_err(|e| FmiError::new("load", None, format!("cannot read entry {index}: {e}")))?;
         let name = e
             .name()
-            .map_err(|err| {
-                FmiError::new("load", None, format!("entry {index} of {} has no valid name: {err}", src.display()))
-            })?
+            .map_err(|err| FmiError::new("load", None, format!("entry {index} has no valid name: {err}")))?
             .into_owned();
         let rel = safe_relative_path(&name).map_err(refused)?;
         let file_type = e.unix_mode().map(|m| m & S_IFMT).unwrap_or(0);
@@ -141,10 +139,9 @@ fn check_headers(archive: &mut zip::ZipArchive<File>, src: &Path, limits: &Limit
 /// Unpacks the archive at `src` into the empty folder `dir` under `limits`.
 pub(crate) fn unpack(src: &Path, dir: &Path, limits: &Limits) -> Result<(), FmiError> {
     let lerr = |m: String| FmiError::new("load", None, m);
-    let file = File::open(src).map_err(|e| lerr(format!("cannot open {}: {e}", src.display())))?;
-    let mut archive =
-        zip::ZipArchive::new(file).map_err(|e| lerr(format!("{} is not a zip archive: {e}", src.display())))?;
-    let entries = check_headers(&mut archive, src, limits)?;
+    let file = File::open(src).map_err(|e| lerr(format!("cannot open the archive: {e}")))?;
+    let mut archive = zip::ZipArchive::new(file).map_err(|e| lerr(format!("not a zip archive: {e}")))?;
+    let entries = check_headers(&mut archive, limits)?;
 
     let mut buf = vec![0u8; 64 << 10];
     for entry in entries {
@@ -155,9 +152,8 @@ pub(crate) fn unpack(src: &Path, dir: &Path, limits: &Limits) -> Result<(), FmiE
         if entry.is_dir {
             continue;
         }
-        let mut reader = archive
-            .by_index(entry.index)
-            .map_err(|e| lerr(format!("cannot read entry \"{}\" of {}: {e}", entry.name, src.display())))?;
+        let mut reader =
+            archive.by_index(entry.index).map_err(|e| lerr(format!("cannot read entry \"{}\": {e}", entry.name)))?;
         // `create_new` fails on anything already there (a duplicate entry name), and never follows a link.
         let mut w = OpenOptions::new()
             .write(true)
@@ -177,9 +173,7 @@ pub(crate) fn unpack(src: &Path, dir: &Path, limits: &Limits) -> Result<(), FmiE
                         written,
                     }))
                 }
-                Err(e) => {
-                    return Err(lerr(format!("cannot inflate entry \"{}\" of {}: {e}", entry.name, src.display())))
-                }
+                Err(e) => return Err(lerr(format!("cannot inflate entry \"{}\": {e}", entry.name))),
             };
             w.write_all(&buf[..n]).map_err(|e| lerr(format!("cannot write {}: {e}", out.display())))?;
             written += n as u64;
