@@ -35,6 +35,7 @@
 //! parameters), attitude = rotation angle of the plant's δq, at the stop time.
 
 use super::data::ApproachSeries;
+use super::shard::{self, Input, Kind, Manifest, Shard};
 use super::{
     bundled_system_file, figures, load, pair, progress_bar, start_run, target_attitude, vision_parameters, Recorder,
 };
@@ -44,7 +45,7 @@ use cislunar::docking::{Docking, FAS_RADIUS};
 use indicatif::ParallelProgressIterator;
 use nalgebra::Vector3;
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 type Res<T> = Result<T, Box<dyn std::error::Error + Send + Sync>>;
@@ -92,7 +93,7 @@ pub struct ApproachCampaign {
 }
 
 /// End-of-run results of one run (a row of `runs.csv`).
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct RunResult {
     pub run: usize,
     pub docked: bool,
@@ -280,26 +281,72 @@ fn reals_named<const N: usize>(m: &mut crate::master::Member, names: [&str; N]) 
     Ok(std::array::from_fn(|k| v[k]))
 }
 
-/// The system as the runs use it (the system file, no override) and every run's series and results (in parallel,
-/// collected in order: bit-identical on any number of threads).
+/// What the summary reads from the system: the file as given, its communication step and the camera's and the
+/// navigation's parameters (the same in every shard).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ApproachContext {
+    pub system_file: String,
+    pub step: f64,
+    pub vision: serde_json::Value,
+}
+
+/// One run's series and results, the record a shard keeps.
+pub type Record = (ApproachSeries, RunResult);
+
+/// The context and the records of runs `tasks` (in parallel, collected in order: bit-identical on any number of
+/// threads and in any shard). The system is the system file with no override.
 pub fn run(
     system_file: &Path,
     fmu_dir: &Path,
     cfg: &ApproachCampaign,
-) -> Res<(Plan, Vec<(ApproachSeries, RunResult)>)> {
+    tasks: &[usize],
+) -> Res<(ApproachContext, Vec<(usize, Record)>)> {
     let (plan, _) = load(system_file, fmu_dir, None)?; // no stop-time option, hence no override
     let q_t0 = target_attitude(&plan)?;
-    let pb = progress_bar(cfg.runs as u64);
-    let runs = (0..cfg.runs)
-        .into_par_iter()
+    let pb = progress_bar(tasks.len() as u64);
+    let runs = tasks
+        .par_iter()
         .progress_with(pb.clone())
-        .map(|r| {
+        .map(|&r| {
             run_one(&plan, q_t0, cfg.seed, r, if r == 0 { cfg.record.as_deref() } else { None })
+                .map(|rec| (r, rec))
                 .map_err(|e| format!("run {r}: {e}"))
         })
         .collect::<Result<_, String>>()?;
     pb.finish_and_clear();
-    Ok((plan, runs))
+    let context = ApproachContext {
+        system_file: system_file.display().to_string(),
+        step: plan.spec.step,
+        vision: vision_parameters(&plan)?,
+    };
+    Ok((context, runs))
+}
+
+/// The shard manifest of the campaign.
+fn manifest(system_file: &Path, cfg: &ApproachCampaign) -> Res<Manifest> {
+    let parameters = serde_json::json!({ "system_file": system_file.display().to_string() });
+    Ok(Manifest::new(Kind::Approach, cfg.seed, cfg.runs, cfg.runs, vec![Input::of(system_file)?], parameters))
+}
+
+/// `harness campaign approach --shard k/M`: runs the shard's runs and writes its records and manifest into `out`.
+pub fn approach_shard(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &ApproachCampaign, s: Shard) -> Res<String> {
+    let start = std::time::Instant::now();
+    let man = manifest(system_file, cfg)?;
+    let (context, tasks) = run(system_file, fmu_dir, cfg, &s.tasks(cfg.runs))?;
+    shard::write(out, man, s, start.elapsed().as_secs_f64(), &context, &tasks)?;
+    Ok(format!(
+        "shard {s}: {} of {} runs, wrote {}/{{manifest.json, records.cbor}}",
+        tasks.len(),
+        cfg.runs,
+        out.display()
+    ))
+}
+
+/// `harness campaign merge` of approach shards: the local run's outputs from the shards' records.
+pub fn approach_merge(dirs: &[PathBuf], out: &Path) -> Res<String> {
+    let start = std::time::Instant::now();
+    let (man, wall, context, records) = shard::merge::<ApproachContext, Record>(dirs)?;
+    write_outputs(out, man.seed, &context, records, start, wall)
 }
 
 /// Mean and maximum.
@@ -384,20 +431,34 @@ fn explain(phase: &str, dv: f64, planned: f64, paper: f64, excess: f64) -> Strin
     format!("{phase}: ΔV {dv:.3} m/s is {:.0} % above Table 2's {paper} m/s; {split} {why}.", 100.0 * excess)
 }
 
-/// `harness campaign approach`: runs the campaign and writes `summary.json`, `runs.csv` and the figures into `out`.
+/// `harness campaign approach`: runs the campaign (every run as one shard) and writes its outputs into `out`.
 pub fn approach_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &ApproachCampaign) -> Res<String> {
     let start = std::time::Instant::now();
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let (plan, runs) = run(system_file, fmu_dir, cfg)?;
-    let vision = vision_parameters(&plan)?;
-    let (series, results): (Vec<ApproachSeries>, Vec<RunResult>) = runs.into_iter().unzip();
-    figures::approach(out, plan.spec.step, &series)?;
+    let (context, tasks) = run(system_file, fmu_dir, cfg, &Shard::WHOLE.tasks(cfg.runs))?;
+    write_outputs(out, cfg.seed, &context, tasks.into_iter().map(|t| t.1).collect(), start, 0.0)
+}
+
+/// `summary.json`, `runs.csv` and the figures of the runs `records` (in run order) into `out`; the wall time is
+/// `start`'s elapsed time plus `shard_wall_s` (the shards' own).
+fn write_outputs(
+    out: &Path,
+    seed: u64,
+    context: &ApproachContext,
+    records: Vec<Record>,
+    start: std::time::Instant,
+    shard_wall_s: f64,
+) -> Res<String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let vision = &context.vision;
+    let (series, results): (Vec<ApproachSeries>, Vec<RunResult>) = records.into_iter().unzip();
+    figures::approach(out, context.step, &series)?;
     let mut w = csv::Writer::from_path(out.join("runs.csv"))?;
     for r in &results {
         w.serialize(r)?;
     }
     w.flush()?;
-    let wall = start.elapsed().as_secs_f64();
+    let wall = shard_wall_s + start.elapsed().as_secs_f64();
     let failed: Vec<_> =
         results.iter().filter(|r| !r.docked).map(|r| serde_json::json!({ "run": r.run, "why": r.failures })).collect();
     let criteria: serde_json::Map<String, serde_json::Value> = CRITERIA
@@ -424,8 +485,8 @@ pub fn approach_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ap
         results.iter().map(|r| r.solver_solves as i64).sum::<i64>(),
     );
     let summary = serde_json::json!({
-        "system_file": system_file.display().to_string(),
-        "seed": cfg.seed,
+        "system_file": context.system_file,
+        "seed": seed,
         "runs": results.len(),
         "vision_parameters": vision,
         "threads": rayon::current_num_threads(),

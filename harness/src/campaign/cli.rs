@@ -1,8 +1,9 @@
 //! `harness campaign …` subcommands.
 
-use super::approach::{self, approach_command, ApproachCampaign};
-use super::radionav::{self, radionav_command, RadionavCampaign};
-use super::{default_system_file, nav_command, NavCampaign, Sweep};
+use super::approach::{self, approach_command, approach_merge, approach_shard, ApproachCampaign};
+use super::radionav::{self, radionav_command, radionav_merge, radionav_shard, RadionavCampaign};
+use super::shard::{self, Kind, Shard};
+use super::{default_system_file, nav_command, nav_merge, nav_shard, NavCampaign, Sweep};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -35,6 +36,10 @@ pub enum Campaign {
         /// Also write run 0's navigation inputs/outputs (navigation_io.csv) and parameters into this folder.
         #[arg(long)]
         record: Option<PathBuf>,
+        /// Run only shard k of M (run indices i with i % M == k - 1) and write its records and manifest into
+        /// `<runs-dir>/<name>/` for `harness campaign merge`.
+        #[arg(long)]
+        shard: Option<Shard>,
     },
     /// Closed-loop closing and final translation with all four FMUs (paper §5.1.3, Table 2, Figs. 11–12;
     /// issue 5): docking errors, |v| inside the FAS, exchanged angular momentum, per-phase ΔV. Results in
@@ -58,6 +63,10 @@ pub enum Campaign {
         /// Also write run 0's guidance inputs/outputs (guidance_io.csv) and parameters into this folder.
         #[arg(long)]
         record: Option<PathBuf>,
+        /// Run only shard k of M (run indices i with i % M == k - 1) and write its records and manifest into
+        /// `<runs-dir>/<name>/` for `harness campaign merge`.
+        #[arg(long)]
+        shard: Option<Shard>,
     },
     /// Radiometric navigation Monte Carlo (paper §5.2.1; issue 9): dynamics → ground stations → radiometric
     /// navigation at 100 km and at HP2 (1 km), NEES consistency and relative errors next to the §5.1.2–5.1.3
@@ -81,6 +90,22 @@ pub enum Campaign {
         /// System file (JSON).
         #[arg(long, default_value_os_t = radionav::default_system_file())]
         system: PathBuf,
+        /// Run only shard k of M (run indices i with i % M == k - 1) and write its records and manifest into
+        /// `<runs-dir>/<name>/` for `harness campaign merge`.
+        #[arg(long)]
+        shard: Option<Shard>,
+    },
+    /// Merges the shard folders of one campaign (`--shard k/M` of `campaign approach|nav|radionav` or `design
+    /// far-range`) into the outputs the local run writes: the same runs.csv, summary.json and figures, bit for
+    /// bit (the wall time aside). Refuses missing or duplicate shards, shards of different seeds, runs, system
+    /// files or harness versions, and corrupt record files. Results in `<runs-dir>/<name>/`.
+    Merge {
+        /// Shard folders (each with manifest.json and records.cbor).
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// Run name of the merged results.
+        #[arg(long, default_value = "merged")]
+        name: String,
     },
 }
 
@@ -108,9 +133,21 @@ fn report(name: &str, r: Result<String, Box<dyn std::error::Error + Send + Sync>
     }
 }
 
+/// Merges shard folders with the merge of the first shard's campaign kind.
+fn merge(dirs: &[PathBuf], runs_dir: &Path, name: &str) -> Result<String, Box<dyn std::error::Error + Send + Sync>> {
+    let first = dirs.first().ok_or(shard::ShardError::NoShards)?;
+    let out = runs_dir.join(name);
+    match shard::read_manifest(first)?.kind {
+        Kind::Approach => approach_merge(dirs, &out),
+        Kind::Nav => nav_merge(dirs, &out),
+        Kind::Radionav => radionav_merge(dirs, &out),
+        Kind::FarRange => crate::design::far_range::merge(dirs, &out),
+    }
+}
+
 pub fn main(what: Campaign, fmu_dir: &Path, runs_dir: &Path) -> ExitCode {
     match what {
-        Campaign::Nav { name, runs, seed, sweep, threads: n, duration, system, record } => {
+        Campaign::Nav { name, runs, seed, sweep, threads: n, duration, system, record, shard } => {
             if runs == 0 || duration.is_some_and(|d| d.is_nan() || d <= 0.0) {
                 eprintln!("error: --runs must be >= 1 and --duration > 0");
                 return ExitCode::FAILURE;
@@ -124,18 +161,14 @@ pub fn main(what: Campaign, fmu_dir: &Path, runs_dir: &Path) -> ExitCode {
                 Some(Sweep::Sigma) => "nav_sigma".into(),
                 Some(Sweep::Markers) => "nav_markers".into(),
             });
-            report(
-                &name,
-                nav_command(
-                    &system,
-                    fmu_dir,
-                    &runs_dir.join(&name),
-                    &NavCampaign { runs, seed, duration, record },
-                    sweep,
-                ),
-            )
+            let (out, cfg) = (runs_dir.join(&name), NavCampaign { runs, seed, duration, record });
+            let r = match shard {
+                Some(s) => nav_shard(&system, fmu_dir, &out, &cfg, sweep, s),
+                None => nav_command(&system, fmu_dir, &out, &cfg, sweep),
+            };
+            report(&name, r)
         }
-        Campaign::Approach { name, runs, seed, threads: n, system, record } => {
+        Campaign::Approach { name, runs, seed, threads: n, system, record, shard } => {
             if runs == 0 {
                 eprintln!("error: --runs must be >= 1");
                 return ExitCode::FAILURE;
@@ -144,12 +177,14 @@ pub fn main(what: Campaign, fmu_dir: &Path, runs_dir: &Path) -> ExitCode {
                 eprintln!("error: {e}");
                 return ExitCode::FAILURE;
             }
-            report(
-                &name,
-                approach_command(&system, fmu_dir, &runs_dir.join(&name), &ApproachCampaign { runs, seed, record }),
-            )
+            let (out, cfg) = (runs_dir.join(&name), ApproachCampaign { runs, seed, record });
+            let r = match shard {
+                Some(s) => approach_shard(&system, fmu_dir, &out, &cfg, s),
+                None => approach_command(&system, fmu_dir, &out, &cfg),
+            };
+            report(&name, r)
         }
-        Campaign::Radionav { name, runs, seed, threads: n, duration, system } => {
+        Campaign::Radionav { name, runs, seed, threads: n, duration, system, shard } => {
             if runs == 0 || duration.is_some_and(|d| d.is_nan() || d <= 0.0) {
                 eprintln!("error: --runs must be >= 1 and --duration > 0");
                 return ExitCode::FAILURE;
@@ -158,10 +193,13 @@ pub fn main(what: Campaign, fmu_dir: &Path, runs_dir: &Path) -> ExitCode {
                 eprintln!("error: {e}");
                 return ExitCode::FAILURE;
             }
-            report(
-                &name,
-                radionav_command(&system, fmu_dir, &runs_dir.join(&name), &RadionavCampaign { runs, seed, duration }),
-            )
+            let (out, cfg) = (runs_dir.join(&name), RadionavCampaign { runs, seed, duration });
+            let r = match shard {
+                Some(s) => radionav_shard(&system, fmu_dir, &out, &cfg, s),
+                None => radionav_command(&system, fmu_dir, &out, &cfg),
+            };
+            report(&name, r)
         }
+        Campaign::Merge { dirs, name } => report(&name, merge(&dirs, runs_dir, &name)),
     }
 }

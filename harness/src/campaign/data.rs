@@ -1,7 +1,7 @@
 //! The data the campaigns produce and their figures and statistics read: per-run series, point settings and
 //! summaries, and the overrides a campaign applies over its system file.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// A Monte Carlo point of the navigation campaign: parameters of the camera and the navigation overridden over
 /// the system file (`None`: as the file sets them, or the FMU's default). `Point::default()` is the nominal case.
@@ -14,7 +14,7 @@ pub struct Point {
 }
 
 /// The σ_pix and marker count a point ran with (the camera's and the navigation's agree).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Setting {
     pub sigma_pix: f64,
     pub markers: i32,
@@ -22,7 +22,7 @@ pub struct Setting {
 
 /// A value of the system file that a campaign replaced on purpose (a `--sweep` point, `--duration`): printed with
 /// the campaign's text and recorded in `summary.json`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Override {
     /// JSON path of the key in the system file, e.g. `fmus.camera.parameters.sigma_pix` or `stop`.
     pub key: String,
@@ -39,7 +39,7 @@ impl std::fmt::Display for Override {
 }
 
 /// Per-step series of one navigation run.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct RunSeries {
     pub e_rho: Vec<f64>,
     pub e_theta: Vec<f64>,
@@ -86,7 +86,7 @@ pub struct PointSummary {
 }
 
 /// Per-step series of one closed-loop approach run (one sample after initialisation and one after each step).
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct ApproachSeries {
     pub range: Vec<f64>,
     pub x_lvlh: Vec<[f64; 3]>,

@@ -14,7 +14,8 @@
 //! `seed_from_u64(s)` stream r, initial estimate = truth + N(0, P0 of eq. 33) from ChaCha8
 //! `seed_from_u64(s ^ INIT_SALT)` stream r, with the navigation's P0 (system file, else its modelDescription
 //! start values). Runs are independent and collected in order, so results are bit-identical on any number of
-//! threads; sweep points reuse the same seeds.
+//! threads; sweep points reuse the same seeds. The runs of all points are the campaign's tasks (task i = run
+//! i % runs of point i / runs); `--shard k/M` runs a share of them for `campaign merge` ([`shard`]).
 //!
 //! Systems with the flight-software boundary's sensors and radiometric filter (instances `ground`, `attitude`,
 //! `radionav`): GroundStations `seed = 100000 s + r`, AttitudeSensors noise `seed_from_u64(s)` stream r, and
@@ -31,9 +32,13 @@ pub mod cli;
 pub mod data;
 pub mod figures;
 pub mod radionav;
+pub mod shard;
 pub mod stats;
 
 pub use data::{Override, Point, PointSummary, RunSeries, Setting};
+
+use serde::{Deserialize, Serialize};
+use shard::{Input, Kind, Manifest, Shard};
 
 use crate::fmi::FmiError;
 use crate::master::{MasterError, Member, Plan, System, SystemSpec, Value};
@@ -444,40 +449,87 @@ fn run_one(
     Ok(out)
 }
 
-/// Loads the system (with the optional stop-time override) and runs every point (the system file with the point's
-/// overrides); one progress bar for all.
+/// What the navigation summaries read from the system: the file as given, the communication step and each
+/// point's setting and overrides (the same in every shard).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct NavContext {
+    pub system_file: String,
+    pub step: f64,
+    pub sweep: Option<Sweep>,
+    pub points: Vec<(Setting, Vec<Override>)>,
+}
+
+/// The context and `(task index, series)` of a navigation campaign's tasks.
+pub type NavTasks = (NavContext, Vec<(usize, RunSeries)>);
+
+/// Loads the system (with the optional stop-time override) and runs tasks `tasks` of the points' runs: task
+/// `i` is run `i % runs` of point `i / runs` (the system file with the point's overrides). One progress bar for
+/// all; results in task order.
+pub fn run_tasks(
+    system_file: &Path,
+    fmu_dir: &Path,
+    cfg: &NavCampaign,
+    points: &[Point],
+    tasks: &[usize],
+) -> Result<NavTasks, Box<dyn std::error::Error + Send + Sync>> {
+    let (file_plan, stop) = load(system_file, fmu_dir, cfg.duration)?;
+    let q_t0 = target_attitude(&file_plan)?;
+    let mut plans = Vec::new();
+    let mut settings = Vec::new();
+    for point in points {
+        let (plan, overrides) = point.apply(&file_plan)?;
+        settings.push((Setting::of(&plan)?, stop.iter().cloned().chain(overrides).collect()));
+        plans.push(plan);
+    }
+    let pb = progress_bar(tasks.len() as u64);
+    let series = tasks
+        .par_iter()
+        .progress_with(pb.clone())
+        .map(|&i| {
+            let (p, r) = (i / cfg.runs, i % cfg.runs);
+            let rec = if i == 0 { cfg.record.as_deref() } else { None };
+            run_one(&plans[p], q_t0, cfg.seed, r, rec)
+                .map(|s| (i, s))
+                .map_err(|e| format!("point {:?} run {r}: {e}", settings[p].0))
+        })
+        .collect::<Result<_, String>>()?;
+    pb.finish_and_clear();
+    let context = NavContext {
+        system_file: system_file.display().to_string(),
+        step: file_plan.spec.step,
+        sweep: None,
+        points: settings,
+    };
+    Ok((context, series))
+}
+
+/// The summary of each point of `context` from the runs' series in task order.
+fn summaries(context: &NavContext, series: Vec<RunSeries>, runs: usize) -> Vec<PointSummary> {
+    let mut it = series.into_iter();
+    let chunks: Vec<Vec<RunSeries>> = context.points.iter().map(|_| it.by_ref().take(runs).collect()).collect();
+    context
+        .points
+        .iter()
+        .zip(chunks)
+        .map(|((setting, overrides), s)| stats::summarise(*setting, overrides.clone(), context.step, s))
+        .collect()
+}
+
+/// Runs every point (all tasks) and summarises each.
 pub fn run(
     system_file: &Path,
     fmu_dir: &Path,
     cfg: &NavCampaign,
     points: &[Point],
 ) -> Result<Vec<PointSummary>, Box<dyn std::error::Error + Send + Sync>> {
-    let (file_plan, stop) = load(system_file, fmu_dir, cfg.duration)?;
-    let q_t0 = target_attitude(&file_plan)?;
-    let total = (cfg.runs * points.len()) as u64;
-    let pb = progress_bar(total);
-    let mut out = Vec::new();
-    for (pi, point) in points.iter().enumerate() {
-        let (plan, overrides) = point.apply(&file_plan)?;
-        let setting = Setting::of(&plan)?;
-        let series: Vec<RunSeries> = (0..cfg.runs)
-            .into_par_iter()
-            .progress_with(pb.clone())
-            .map(|r| {
-                let rec = if pi == 0 && r == 0 { cfg.record.as_deref() } else { None };
-                run_one(&plan, q_t0, cfg.seed, r, rec).map_err(|e| format!("point {setting:?} run {r}: {e}"))
-            })
-            .collect::<Result<_, String>>()?;
-        let overrides = stop.iter().cloned().chain(overrides).collect();
-        out.push(stats::summarise(setting, overrides, plan.spec.step, series));
-    }
-    pb.finish_and_clear();
-    Ok(out)
+    let tasks = Shard::WHOLE.tasks(cfg.runs * points.len());
+    let (context, series) = run_tasks(system_file, fmu_dir, cfg, points, &tasks)?;
+    Ok(summaries(&context, series.into_iter().map(|s| s.1).collect(), cfg.runs))
 }
 
 /// Which sweep of §5.2.7 / §5.2.8. Its points override the system file's value of the swept parameter of the camera
 /// and the navigation (printed and recorded in `summary.json`); the other parameters are the file's.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Serialize, Deserialize)]
 pub enum Sweep {
     /// σ_pix = 0.5, 1.0, 1.5, 2.0, 2.5 px (Fig. 15; 25 markers in nav.json).
     Sigma,
@@ -485,7 +537,33 @@ pub enum Sweep {
     Markers,
 }
 
-/// `harness campaign nav`: runs the nominal case or a sweep and writes figures and `summary.json` into `out`.
+/// The points of the nominal case or of a sweep.
+fn sweep_points(sweep: Option<Sweep>) -> Vec<Point> {
+    match sweep {
+        None => vec![Point::default()],
+        Some(Sweep::Sigma) => {
+            [0.5, 1.0, 1.5, 2.0, 2.5].iter().map(|&s| Point { sigma_pix: Some(s), markers: None }).collect()
+        }
+        Some(Sweep::Markers) => {
+            [10, 15, 20, 25, 30].iter().map(|&m| Point { sigma_pix: None, markers: Some(m) }).collect()
+        }
+    }
+}
+
+/// The context and the series of tasks `tasks` of the nominal case or a sweep.
+fn nav_tasks(
+    system_file: &Path,
+    fmu_dir: &Path,
+    cfg: &NavCampaign,
+    sweep: Option<Sweep>,
+    tasks: &[usize],
+) -> Result<NavTasks, Box<dyn std::error::Error + Send + Sync>> {
+    let (context, series) = run_tasks(system_file, fmu_dir, cfg, &sweep_points(sweep), tasks)?;
+    Ok((NavContext { sweep, ..context }, series))
+}
+
+/// `harness campaign nav`: runs the nominal case or a sweep (every run as one shard) and writes figures and
+/// `summary.json` into `out`.
 pub fn nav_command(
     system_file: &Path,
     fmu_dir: &Path,
@@ -494,17 +572,55 @@ pub fn nav_command(
     sweep: Option<Sweep>,
 ) -> Result<String, Box<dyn std::error::Error + Send + Sync>> {
     let start = std::time::Instant::now();
-    let points: Vec<Point> = match sweep {
-        None => vec![Point::default()],
-        Some(Sweep::Sigma) => {
-            [0.5, 1.0, 1.5, 2.0, 2.5].iter().map(|&s| Point { sigma_pix: Some(s), markers: None }).collect()
-        }
-        Some(Sweep::Markers) => {
-            [10, 15, 20, 25, 30].iter().map(|&m| Point { sigma_pix: None, markers: Some(m) }).collect()
-        }
-    };
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let summaries = run(system_file, fmu_dir, cfg, &points)?;
+    let total = cfg.runs * sweep_points(sweep).len();
+    let (context, series) = nav_tasks(system_file, fmu_dir, cfg, sweep, &Shard::WHOLE.tasks(total))?;
+    nav_outputs(out, cfg.seed, cfg.runs, &context, series.into_iter().map(|s| s.1).collect(), start, 0.0)
+}
+
+/// `harness campaign nav --shard k/M`: runs the shard's tasks and writes its records and manifest into `out`.
+pub fn nav_shard(
+    system_file: &Path,
+    fmu_dir: &Path,
+    out: &Path,
+    cfg: &NavCampaign,
+    sweep: Option<Sweep>,
+    s: Shard,
+) -> Result<String, Box<dyn std::error::Error + Send + Sync>> {
+    let start = std::time::Instant::now();
+    let total = cfg.runs * sweep_points(sweep).len();
+    let parameters = serde_json::json!({
+        "system_file": system_file.display().to_string(),
+        "sweep": sweep,
+        "duration": cfg.duration,
+    });
+    let man = Manifest::new(Kind::Nav, cfg.seed, cfg.runs, total, vec![Input::of(system_file)?], parameters);
+    let (context, tasks) = nav_tasks(system_file, fmu_dir, cfg, sweep, &s.tasks(total))?;
+    shard::write(out, man, s, start.elapsed().as_secs_f64(), &context, &tasks)?;
+    Ok(format!("shard {s}: {} of {total} runs, wrote {}/{{manifest.json, records.cbor}}", tasks.len(), out.display()))
+}
+
+/// `harness campaign merge` of navigation shards: the local run's outputs from the shards' records.
+pub fn nav_merge(dirs: &[PathBuf], out: &Path) -> Result<String, Box<dyn std::error::Error + Send + Sync>> {
+    let start = std::time::Instant::now();
+    let (man, wall, context, series) = shard::merge::<NavContext, RunSeries>(dirs)?;
+    nav_outputs(out, man.seed, man.runs, &context, series, start, wall)
+}
+
+/// Figures, `mean_errors.csv` and `summary.json` of the points of `context` from the runs' series in task order;
+/// the wall time is `start`'s elapsed time plus `shard_wall_s` (the shards' own).
+fn nav_outputs(
+    out: &Path,
+    seed: u64,
+    runs: usize,
+    context: &NavContext,
+    series: Vec<RunSeries>,
+    start: std::time::Instant,
+    shard_wall_s: f64,
+) -> Result<String, Box<dyn std::error::Error + Send + Sync>> {
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let sweep = context.sweep;
+    let summaries = summaries(context, series, runs);
     match sweep {
         None => figures::nominal(out, &summaries[0])?,
         Some(Sweep::Sigma) => {
@@ -529,7 +645,7 @@ pub fn nav_command(
         w.write_record(&row)?;
     }
     w.flush()?;
-    let wall = start.elapsed().as_secs_f64();
+    let wall = shard_wall_s + start.elapsed().as_secs_f64();
     // "Up to 40 %" (§5.2.8): improvement of the mean errors after 300 s relative to 10 markers.
     let improvement =
         (sweep == Some(Sweep::Markers)).then(|| {
@@ -544,9 +660,9 @@ pub fn nav_command(
             .collect::<Vec<_>>()
         });
     let summary = serde_json::json!({
-        "system_file": system_file.display().to_string(),
-        "seed": cfg.seed,
-        "runs": cfg.runs,
+        "system_file": context.system_file,
+        "seed": seed,
+        "runs": runs,
         "threads": rayon::current_num_threads(),
         "wall_time_s": wall,
         "points": summaries,
@@ -559,8 +675,8 @@ pub fn nav_command(
     std::fs::write(out.join("summary.json"), serde_json::to_string_pretty(&summary)?)?;
     let mut text = format!(
         "{} runs x {} point(s) in {wall:.1} s on {} threads\n",
-        cfg.runs,
-        points.len(),
+        runs,
+        summaries.len(),
         rayon::current_num_threads()
     );
     for p in &summaries {

@@ -20,6 +20,7 @@
 //! Accuracy: relative position and velocity errors in LVLH at the end, 3σ = 3 × RMS over the runs, next to the
 //! paper's design values (§5.1.2: 100 m and 1 cm/s 3σ at HP2; §5.1.3: < 1 m and 0.1 cm/s at the 200 m FAS).
 
+use super::shard::{self, Input, Kind, Manifest, Shard};
 use super::stats::nees_bounds;
 use super::{
     bundled_system_file, load, progress_bar, radionav_init, radionav_sigmas, run_seed, vec_params, Override, INIT_SALT,
@@ -32,7 +33,7 @@ use plotters::prelude::*;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 type Res<T> = Result<T, Box<dyn std::error::Error + Send + Sync>>;
@@ -71,9 +72,9 @@ pub struct RadionavCampaign {
     pub duration: Option<f64>,
 }
 
-/// Per-step values of one run.
-#[derive(Debug, Clone, Default)]
-struct Series {
+/// Per-step values of one run (the record a shard keeps).
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub struct Series {
     nees_abs: Vec<f64>,
     nees_rel: Vec<f64>,
     /// Relative position and velocity errors, truth − estimate, each in its LVLH frame.
@@ -83,6 +84,8 @@ struct Series {
     sigma_x: Vec<f64>,
     used: i64,
     rejected: i64,
+    /// The filter's `valid` at the end.
+    valid: bool,
 }
 
 /// End-of-run results (a row of `runs.csv`).
@@ -136,7 +139,7 @@ fn nees(e: &SVector<f64, 12>, p: &SMatrix<f64, 12, 12>) -> (f64, f64) {
 }
 
 /// One run of one geometry.
-fn run_one(plan: &Plan, g: &Geometry, seed: u64, run: usize) -> Res<(Series, RunResult)> {
+fn run_one(plan: &Plan, g: &Geometry, seed: u64, run: usize) -> Res<Series> {
     let (dyn_i, gs_i, nav_i) = (plan.index("dynamics")?, plan.index("ground")?, plan.index("radionav")?);
     let sd = radionav_sigmas(plan, nav_i)?;
     let mut sys = System::instantiate(plan, &format!("{}_r{run}", g.key))?;
@@ -177,7 +180,6 @@ fn run_one(plan: &Plan, g: &Geometry, seed: u64, run: usize) -> Res<(Series, Run
     let count_vrs = plan.fmus[nav_i].vrs(&["meas.used", "meas.rejected"])?;
     let valid_vr = plan.fmus[nav_i].vrs(&["valid"])?;
     let mut s = Series::default();
-    let mut valid = false;
     let mut sample = |sys: &mut System| -> Res<()> {
         let truth = sys.members[dyn_i].inst.get_real(&truth_vrs)?;
         let est = sys.members[nav_i].inst.get_real(&est_vrs)?;
@@ -196,7 +198,7 @@ fn run_one(plan: &Plan, g: &Geometry, seed: u64, run: usize) -> Res<(Series, Run
         let counts = sys.members[nav_i].inst.get_integer(&count_vrs)?;
         s.used += i64::from(counts[0]);
         s.rejected += i64::from(counts[1]);
-        valid = sys.members[nav_i].inst.get_boolean(&valid_vr)?[0];
+        s.valid = sys.members[nav_i].inst.get_boolean(&valid_vr)?[0];
         Ok(())
     };
     sample(&mut sys)?;
@@ -205,20 +207,26 @@ fn run_one(plan: &Plan, g: &Geometry, seed: u64, run: usize) -> Res<(Series, Run
         sample(&mut sys)?;
     }
     sys.terminate()?;
-    let norm = |v: &[f64; 3]| Vector3::from(*v).norm();
-    let result = RunResult {
-        geometry: g.key,
-        run,
-        final_e_x_m: norm(s.e_x.last().expect("samples")),
-        final_e_v_mps: norm(s.e_v.last().expect("samples")),
-        final_sigma_x_m: *s.sigma_x.last().expect("samples"),
-        final_nees_abs: *s.nees_abs.last().expect("samples"),
-        final_nees_rel: *s.nees_rel.last().expect("samples"),
-        valid_at_end: valid,
-        meas_used: s.used,
-        meas_rejected: s.rejected,
-    };
-    Ok((s, result))
+    Ok(s)
+}
+
+impl RunResult {
+    /// The `runs.csv` row of run `run` of geometry `g`.
+    fn of(g: &Geometry, run: usize, s: &Series) -> RunResult {
+        let norm = |v: &[f64; 3]| Vector3::from(*v).norm();
+        RunResult {
+            geometry: g.key,
+            run,
+            final_e_x_m: norm(s.e_x.last().expect("samples")),
+            final_e_v_mps: norm(s.e_v.last().expect("samples")),
+            final_sigma_x_m: *s.sigma_x.last().expect("samples"),
+            final_nees_abs: *s.nees_abs.last().expect("samples"),
+            final_nees_rel: *s.nees_rel.last().expect("samples"),
+            valid_at_end: s.valid,
+            meas_used: s.used,
+            meas_rejected: s.rejected,
+        }
+    }
 }
 
 /// Mean over the runs at each sample.
@@ -316,34 +324,101 @@ fn error_figure(path: &Path, g: &GeometrySummary, t: &[f64], series: &[Series]) 
     Ok(())
 }
 
-/// `harness campaign radionav`: both geometries, figures, `runs.csv`, `nees.csv` and `summary.json` into `out`.
+/// What the summary reads from the system: the file as given, its step and stop time, and the `--duration`
+/// override (the same in every shard).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RadionavContext {
+    pub system_file: String,
+    pub step: f64,
+    pub stop: f64,
+    pub overrides: Vec<Override>,
+}
+
+/// The context and the series of tasks `tasks`: task `i` is run `i % runs` of geometry `i / runs`; in parallel,
+/// in task order.
+fn run_tasks(
+    system_file: &Path,
+    fmu_dir: &Path,
+    cfg: &RadionavCampaign,
+    tasks: &[usize],
+) -> Res<(RadionavContext, Vec<(usize, Series)>)> {
+    let (plan, stop) = load(system_file, fmu_dir, cfg.duration)?;
+    let pb = progress_bar(tasks.len() as u64);
+    let series = tasks
+        .par_iter()
+        .progress_with(pb.clone())
+        .map(|&i| {
+            let (g, r) = (&GEOMETRIES[i / cfg.runs], i % cfg.runs);
+            run_one(&plan, g, cfg.seed, r).map(|s| (i, s)).map_err(|e| format!("{} run {r}: {e}", g.key))
+        })
+        .collect::<Result<_, String>>()?;
+    pb.finish_and_clear();
+    let context = RadionavContext {
+        system_file: system_file.display().to_string(),
+        step: plan.spec.step,
+        stop: plan.spec.stop,
+        overrides: stop.into_iter().collect(),
+    };
+    Ok((context, series))
+}
+
+/// `harness campaign radionav`: both geometries (every run as one shard), figures, `runs.csv`, `nees.csv` and
+/// `summary.json` into `out`.
 pub fn radionav_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &RadionavCampaign) -> Res<String> {
     let start = std::time::Instant::now();
-    let (plan, stop) = load(system_file, fmu_dir, cfg.duration)?;
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let pb = progress_bar((cfg.runs * GEOMETRIES.len()) as u64);
+    let tasks = Shard::WHOLE.tasks(cfg.runs * GEOMETRIES.len());
+    let (context, series) = run_tasks(system_file, fmu_dir, cfg, &tasks)?;
+    radionav_outputs(out, cfg.seed, cfg.runs, &context, series.into_iter().map(|s| s.1).collect(), start, 0.0)
+}
+
+/// `harness campaign radionav --shard k/M`: runs the shard's tasks and writes its records and manifest into `out`.
+pub fn radionav_shard(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &RadionavCampaign, s: Shard) -> Res<String> {
+    let start = std::time::Instant::now();
+    let total = cfg.runs * GEOMETRIES.len();
+    let parameters = serde_json::json!({ "system_file": system_file.display().to_string(), "duration": cfg.duration });
+    let man = Manifest::new(Kind::Radionav, cfg.seed, cfg.runs, total, vec![Input::of(system_file)?], parameters);
+    let (context, tasks) = run_tasks(system_file, fmu_dir, cfg, &s.tasks(total))?;
+    shard::write(out, man, s, start.elapsed().as_secs_f64(), &context, &tasks)?;
+    Ok(format!("shard {s}: {} of {total} runs, wrote {}/{{manifest.json, records.cbor}}", tasks.len(), out.display()))
+}
+
+/// `harness campaign merge` of radionav shards: the local run's outputs from the shards' records.
+pub fn radionav_merge(dirs: &[PathBuf], out: &Path) -> Res<String> {
+    let start = std::time::Instant::now();
+    let (man, wall, context, series) = shard::merge::<RadionavContext, Series>(dirs)?;
+    radionav_outputs(out, man.seed, man.runs, &context, series, start, wall)
+}
+
+/// The outputs of both geometries from the runs' series in task order; the wall time is `start`'s elapsed time
+/// plus `shard_wall_s` (the shards' own).
+fn radionav_outputs(
+    out: &Path,
+    seed: u64,
+    runs: usize,
+    context: &RadionavContext,
+    series: Vec<Series>,
+    start: std::time::Instant,
+    shard_wall_s: f64,
+) -> Res<String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let mut summaries = Vec::new();
     let mut rows = Vec::new();
     let mut nees_cols: Vec<(String, Vec<f64>)> = Vec::new();
     let mut t = Vec::new();
+    let mut it = series.into_iter();
     for g in &GEOMETRIES {
-        let results: Vec<(Series, RunResult)> = (0..cfg.runs)
-            .into_par_iter()
-            .progress_with(pb.clone())
-            .map(|r| run_one(&plan, g, cfg.seed, r).map_err(|e| format!("{} run {r}: {e}", g.key)))
-            .collect::<Result<_, String>>()?;
-        let (series, runs): (Vec<Series>, Vec<RunResult>) = results.into_iter().unzip();
-        t = (0..series[0].nees_abs.len()).map(|i| i as f64 * plan.spec.step).collect();
+        let series: Vec<Series> = it.by_ref().take(runs).collect();
+        rows.extend(series.iter().enumerate().map(|(r, s)| RunResult::of(g, r, s)));
+        t = (0..series[0].nees_abs.len()).map(|i| i as f64 * context.step).collect();
         let (summary, means) = summarise(g, &series);
         nees_figure(&out.join(format!("nees_{}.png", g.key)), &summary, &t, &means)?;
         error_figure(&out.join(format!("rel_error_{}.png", g.key)), &summary, &t, &series)?;
         let [abs, rel] = means;
         nees_cols.push((format!("nees_abs_{}", g.key), abs));
         nees_cols.push((format!("nees_rel_{}", g.key), rel));
-        rows.extend(runs);
         summaries.push(summary);
     }
-    pb.finish_and_clear();
     let mut w = csv::Writer::from_path(out.join("runs.csv"))?;
     for r in &rows {
         w.serialize(r)?;
@@ -359,7 +434,7 @@ pub fn radionav_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ra
         w.write_record(&row)?;
     }
     w.flush()?;
-    let wall = start.elapsed().as_secs_f64();
+    let wall = shard_wall_s + start.elapsed().as_secs_f64();
     let hp2 = &summaries[1];
     let hp2_meets = hp2.final_3sigma_x_m <= DESIGN[0].1 && hp2.final_3sigma_v_mps <= DESIGN[0].2;
     let fas_meets = hp2.final_3sigma_x_m < DESIGN[1].1 && hp2.final_3sigma_v_mps < DESIGN[1].2;
@@ -374,11 +449,11 @@ pub fn radionav_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ra
             hp2.final_3sigma_x_m, hp2.final_3sigma_v_mps
         )
     };
-    let overrides: Vec<Override> = stop.into_iter().collect();
+    let overrides = &context.overrides;
     let summary = serde_json::json!({
-        "system_file": system_file.display().to_string(),
-        "seed": cfg.seed,
-        "runs": cfg.runs,
+        "system_file": context.system_file,
+        "seed": seed,
+        "runs": runs,
         "threads": rayon::current_num_threads(),
         "wall_time_s": wall,
         "overrides": overrides,
@@ -393,9 +468,9 @@ pub fn radionav_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ra
     std::fs::write(out.join("summary.json"), serde_json::to_string_pretty(&summary)?)?;
     let mut text = format!(
         "{} runs x {} geometries over {:.1} h in {wall:.1} s on {} threads\n",
-        cfg.runs,
+        runs,
         GEOMETRIES.len(),
-        plan.spec.stop / 3600.0,
+        context.stop / 3600.0,
         rayon::current_num_threads()
     );
     for s in &summaries {
@@ -426,7 +501,7 @@ pub fn radionav_command(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Ra
         "  HP2 {} the 100 m / 1 cm/s design values; {handover}\n",
         if hp2_meets { "meets" } else { "does NOT meet" }
     );
-    for o in &overrides {
+    for o in overrides {
         text += &format!("  override: {o}\n");
     }
     text += &format!("  wrote {}/{{summary.json, runs.csv, nees.csv, *.png}}", out.display());

@@ -3,16 +3,19 @@
 use super::far_range::FarRange;
 use super::nrho::Nrho;
 use super::{orbit, Error};
+use crate::campaign::shard::Shard;
 use cislunar::transition::Config;
 use clap::{Args, Subcommand};
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::process::ExitCode;
 
 /// Target-orbit options shared by the design subcommands.
-#[derive(Args, Debug, Clone)]
+#[derive(Args, Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OrbitArgs {
     /// Run name: results go to `<runs-dir>/<name>/` (default: the subcommand name).
     #[arg(long)]
+    #[serde(skip)]
     pub name: Option<String>,
     /// CR3BP seed orbit: 9:2 (default, docs/constants.md §NRHO) or 7d (the literal-reading variant).
     #[arg(long, default_value = "9:2")]
@@ -43,6 +46,66 @@ impl OrbitArgs {
     }
 }
 
+/// Options of `design far-range` (also the context of its shards: the merge rebuilds the run from them).
+#[derive(Args, Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FarRangeArgs {
+    #[command(flatten)]
+    pub o: OrbitArgs,
+    #[arg(long, default_value_t = 1000)]
+    pub runs: usize,
+    #[arg(long, default_value_t = 2021)]
+    pub seed: u64,
+    /// HP1 locations, days before aposelene (comma separated).
+    #[arg(long, value_delimiter = ',', default_value = "0,0.5,1,1.5,2,2.5,3")]
+    pub days_before: Vec<f64>,
+    /// TOFs, days (comma separated).
+    #[arg(long, value_delimiter = ',', default_value = "1.5,2,2.5,3,3.5")]
+    pub tofs: Vec<f64>,
+    /// Nominal Monte Carlo transfer: HP1 1.5 d before aposelene, TOF 2.5 d (HP0 4 d before aposelene,
+    /// 0.7 d before perilune, on the radial phase of the centre plane, `--hp0-phase`; ΔV ≈ 133 m/s).
+    /// Paper §5.1.1 / Fig. 6 place the rendezvous relative to the aposelene and Fig. 7a finds the HP1
+    /// dispersion "clustered along the relative velocity direction".
+    ///
+    /// Measured (12 revolutions): the dispersion axis of a magnitude error of Δv₁ is, to first order,
+    /// −(natural drift of HP0 over the TOF), and the arrival velocity ≈ −Φ_rv⁻ᵀ x₀, so they align when the
+    /// natural HP0 motion stays along the line of sight. With HP0 on the −V-bar phase (the HP1 rule) the
+    /// natural speed at 10 000 km (30–70 m/s away from perilune) is mostly across the line of sight and no
+    /// transfer with TOF ≥ 1 d and ΔV < 300 m/s comes within 17° (sweep HP1 −1.5…3.5 d before aposelene ×
+    /// TOF 0.5…5 d, both signs at HP0 and HP1); ≤ 10° needs TOF ≤ 0.6 d (ΔV 390–490 m/s). With the radial
+    /// phase (only available within ~1 d of perilune, where the centre plane holds a state moving along its
+    /// position) HP1 1.5–2 d before aposelene with TOF 2.5–3 d gives 3–9°; this nominal 3.2° (the other
+    /// sign of HP0 gives 78°). The former default (2 d, 3 d, −V-bar phase) gave 70°.
+    #[arg(long, default_value_t = 1.5)]
+    pub nominal_days_before: f64,
+    #[arg(long, default_value_t = 2.5)]
+    pub nominal_tof: f64,
+    /// Phase of HP0 in the centre plane.
+    #[arg(long, value_enum, default_value = "radial")]
+    pub hp0_phase: super::far_range::Hp0Phase,
+    /// Run only the Monte Carlo runs of shard k of M (runs i with i % M == k - 1) and write their records and
+    /// manifest into `<runs-dir>/<name>/` for `harness campaign merge` (which computes the ΔV grid).
+    #[arg(long)]
+    #[serde(skip)]
+    pub shard: Option<Shard>,
+}
+
+impl FarRangeArgs {
+    /// The run's settings.
+    pub fn far_range(&self) -> Result<FarRange, Error> {
+        Ok(FarRange {
+            hp0_phase: self.hp0_phase,
+            transition: self.o.config()?,
+            days_before: self.days_before.clone(),
+            tofs: self.tofs.clone(),
+            nominal_days_before: self.nominal_days_before,
+            nominal_tof: self.nominal_tof,
+            runs: self.runs,
+            seed: self.seed,
+            sigma: 0.005,
+        })
+    }
+}
+
 #[derive(Subcommand, Debug)]
 pub enum Design {
     /// CR3BP and FER4BP target orbits (corrector, continuation, ephemeris transition).
@@ -66,41 +129,7 @@ pub enum Design {
         o: OrbitArgs,
     },
     /// Paper Fig. 6–7: HP0 → HP1 ΔV map and HP0-burn Monte Carlo.
-    FarRange {
-        #[command(flatten)]
-        o: OrbitArgs,
-        #[arg(long, default_value_t = 1000)]
-        runs: usize,
-        #[arg(long, default_value_t = 2021)]
-        seed: u64,
-        /// HP1 locations, days before aposelene (comma separated).
-        #[arg(long, value_delimiter = ',', default_value = "0,0.5,1,1.5,2,2.5,3")]
-        days_before: Vec<f64>,
-        /// TOFs, days (comma separated).
-        #[arg(long, value_delimiter = ',', default_value = "1.5,2,2.5,3,3.5")]
-        tofs: Vec<f64>,
-        /// Nominal Monte Carlo transfer: HP1 1.5 d before aposelene, TOF 2.5 d (HP0 4 d before aposelene,
-        /// 0.7 d before perilune, on the radial phase of the centre plane, `--hp0-phase`; ΔV ≈ 133 m/s).
-        /// Paper §5.1.1 / Fig. 6 place the rendezvous relative to the aposelene and Fig. 7a finds the HP1
-        /// dispersion "clustered along the relative velocity direction".
-        ///
-        /// Measured (12 revolutions): the dispersion axis of a magnitude error of Δv₁ is, to first order,
-        /// −(natural drift of HP0 over the TOF), and the arrival velocity ≈ −Φ_rv⁻ᵀ x₀, so they align when the
-        /// natural HP0 motion stays along the line of sight. With HP0 on the −V-bar phase (the HP1 rule) the
-        /// natural speed at 10 000 km (30–70 m/s away from perilune) is mostly across the line of sight and no
-        /// transfer with TOF ≥ 1 d and ΔV < 300 m/s comes within 17° (sweep HP1 −1.5…3.5 d before aposelene ×
-        /// TOF 0.5…5 d, both signs at HP0 and HP1); ≤ 10° needs TOF ≤ 0.6 d (ΔV 390–490 m/s). With the radial
-        /// phase (only available within ~1 d of perilune, where the centre plane holds a state moving along its
-        /// position) HP1 1.5–2 d before aposelene with TOF 2.5–3 d gives 3–9°; this nominal 3.2° (the other
-        /// sign of HP0 gives 78°). The former default (2 d, 3 d, −V-bar phase) gave 70°.
-        #[arg(long, default_value_t = 1.5)]
-        nominal_days_before: f64,
-        #[arg(long, default_value_t = 2.5)]
-        nominal_tof: f64,
-        /// Phase of HP0 in the centre plane.
-        #[arg(long, value_enum, default_value = "radial")]
-        hp0_phase: super::far_range::Hp0Phase,
-    },
+    FarRange(FarRangeArgs),
     /// Paper Fig. 9 / Table 1: HP1 → HP2 two-impulse transfer.
     CloseRange {
         #[command(flatten)]
@@ -140,20 +169,13 @@ fn dispatch(d: Design, runs: &Path) -> Result<String, Error> {
             let n = name(&o, "compare-models");
             (n.clone(), json(&super::compare_models::run(&o.config()?, runs, &n)?))
         }
-        Design::FarRange { o, runs: r, seed, days_before, tofs, nominal_days_before, nominal_tof, hp0_phase } => {
-            let n = name(&o, "far-range");
-            let cfg = FarRange {
-                hp0_phase,
-                transition: o.config()?,
-                days_before,
-                tofs,
-                nominal_days_before,
-                nominal_tof,
-                runs: r,
-                seed,
-                sigma: 0.005,
-            };
-            (n.clone(), json(&super::far_range::run(&cfg, runs, &n)?))
+        Design::FarRange(args) => {
+            let n = name(&args.o, "far-range");
+            let cfg = args.far_range()?;
+            match args.shard {
+                Some(s) => (n.clone(), super::far_range::shard(&args, &cfg, runs, &n, s)?),
+                None => (n.clone(), json(&super::far_range::run(&cfg, runs, &n)?)),
+            }
         }
         Design::CloseRange { o, tof_h } => {
             let n = name(&o, "close-range");

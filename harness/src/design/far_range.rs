@@ -11,7 +11,9 @@
 //! Transfers start from the straight-line guess (see [`solve`]); the zero guess reached a far branch on some
 //! arcs across perilune (1385 m/s instead of 162 m/s for HP1 3 d before aposelene, TOF 3.5 d).
 
+use super::cli::FarRangeArgs;
 use super::{out_dir, write_summary, Error, Target};
+use crate::campaign::shard::{self, Kind, Manifest, Shard};
 use crate::plot::{self, Line};
 use crate::results::CsvWriter;
 use cislunar::constants::DAY;
@@ -23,10 +25,10 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use rayon::prelude::*;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Phase of HP0 in the centre plane (the paper fixes only its distance, §5.1.1).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
 pub enum Hp0Phase {
     /// The state whose natural relative velocity is along the line of sight ([`place_centre_radial`]): the
     /// natural drift over the TOF then stays along the HP0 direction, and so does the dispersion of a
@@ -161,15 +163,108 @@ fn solve(target: &Target, c: &Case) -> Result<Transfer, Error> {
     Ok(two_impulse_from(&target.relative(), c.t0, &c.target0, &c.hp0, c.t1, &c.hp1, 1e-2, &guess)?)
 }
 
-/// Runs the subcommand.
+/// The target trajectory, the apolune the grid and the Monte Carlo are placed relative to, and the nominal
+/// transfer of the Monte Carlo.
+struct Nominal {
+    target: Target,
+    apo: f64,
+    c: Case,
+    transfer: Transfer,
+}
+
+impl Nominal {
+    fn of(cfg: &FarRange) -> Result<Nominal, Error> {
+        let target = Target::build(&cfg.transition)?;
+        let longest = cfg.tofs.iter().chain([&cfg.nominal_tof]).fold(0.0_f64, |a, b| a.max(*b))
+            + cfg.days_before.iter().chain([&cfg.nominal_days_before]).fold(0.0_f64, |a, b| a.max(*b));
+        // The first apolune late enough for the longest transfer to start on the trajectory.
+        let apo = target.apolune((longest * DAY / target.period).ceil() + 1.0)?;
+        let c = case(&target, apo, cfg.nominal_days_before, cfg.nominal_tof, cfg.hp0_phase)?;
+        let transfer = solve(&target, &c)?;
+        Ok(Nominal { target, apo, c, transfer })
+    }
+
+    /// The relative state at t₁ (MCI) after the nominal HP0 burn scaled by `scale`.
+    fn arrive(&self, scale: f64) -> Result<Vector6<f64>, String> {
+        let mut rel = self.c.hp0;
+        for i in 0..3 {
+            rel[3 + i] += self.transfer.dv1[i] * scale;
+        }
+        let (m, c) = (self.target.relative(), &self.c);
+        let y = targeting::propagate(&m, c.t0, &targeting::pack(&c.target0, &rel), c.t1).map_err(|e| e.to_string())?;
+        Ok(y.fixed_rows::<6>(6).into_owned())
+    }
+}
+
+/// The arrivals of Monte Carlo runs `tasks` (the record a shard keeps): run `run` scales the burn by
+/// 1 + σ ξ, ξ from ChaCha8 `seed_from_u64(seed)` stream `run`; in parallel, in task order.
+fn arrivals(cfg: &FarRange, nom: &Nominal, tasks: &[usize]) -> Result<Vec<(usize, [f64; 6])>, Error> {
+    let bar = indicatif::ProgressBar::new(tasks.len() as u64);
+    let arrivals = tasks
+        .par_iter()
+        .map(|&run| {
+            let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+            rng.set_stream(run as u64);
+            let xi: f64 = StandardNormal.sample(&mut rng);
+            let r = nom.arrive(1.0 + cfg.sigma * xi).map(|a| (run, a.into()));
+            bar.inc(1);
+            r
+        })
+        .collect::<Result<_, _>>()?;
+    bar.finish_and_clear();
+    Ok(arrivals)
+}
+
+/// Runs the subcommand (every Monte Carlo run as one shard).
 pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummary, Error> {
     let start = std::time::Instant::now();
     let dir = out_dir(runs_dir, name)?;
-    let target = Target::build(&cfg.transition)?;
-    let longest = cfg.tofs.iter().chain([&cfg.nominal_tof]).fold(0.0_f64, |a, b| a.max(*b))
-        + cfg.days_before.iter().chain([&cfg.nominal_days_before]).fold(0.0_f64, |a, b| a.max(*b));
-    // The first apolune late enough for the longest transfer to start on the trajectory.
-    let apo = target.apolune((longest * DAY / target.period).ceil() + 1.0)?;
+    let nom = Nominal::of(cfg)?;
+    let tasks = arrivals(cfg, &nom, &Shard::WHOLE.tasks(cfg.runs))?;
+    summarise(cfg, &nom, &dir, tasks.into_iter().map(|t| Vector6::from(t.1)).collect(), start, 0.0)
+}
+
+/// `harness design far-range --shard k/M`: the shard's Monte Carlo runs, records and manifest into
+/// `<runs_dir>/<name>/`. The ΔV grid is computed by the merge.
+pub fn shard(args: &FarRangeArgs, cfg: &FarRange, runs_dir: &Path, name: &str, s: Shard) -> Result<String, Error> {
+    let start = std::time::Instant::now();
+    let dir = out_dir(runs_dir, name)?;
+    let parameters = serde_json::to_value(args)?;
+    let man = Manifest::new(Kind::FarRange, cfg.seed, cfg.runs, cfg.runs, Vec::new(), parameters);
+    let nom = Nominal::of(cfg)?;
+    let tasks = arrivals(cfg, &nom, &s.tasks(cfg.runs))?;
+    shard::write(&dir, man, s, start.elapsed().as_secs_f64(), args, &tasks)?;
+    Ok(format!(
+        "shard {s}: {} of {} runs, wrote {}/{{manifest.json, records.cbor}}",
+        tasks.len(),
+        cfg.runs,
+        dir.display()
+    ))
+}
+
+/// `harness campaign merge` of far-range shards: the ΔV grid and the nominal transfer recomputed from the shards'
+/// parameters, the Monte Carlo from their records; the local run's outputs into `out`.
+pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<String, Error> {
+    let start = std::time::Instant::now();
+    let (_, wall, args, tasks) = shard::merge::<FarRangeArgs, [f64; 6]>(dirs)?;
+    let cfg = args.far_range()?;
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let nom = Nominal::of(&cfg)?;
+    let s = summarise(&cfg, &nom, out, tasks.into_iter().map(Vector6::from).collect(), start, wall)?;
+    Ok(serde_json::to_string_pretty(&s)?)
+}
+
+/// The ΔV grid, the Monte Carlo statistics of the arrivals (in run order), the figures, the CSV files and
+/// `summary.json` into `dir`; the wall time is `start`'s elapsed time plus `shard_wall_s` (the shards' own).
+fn summarise(
+    cfg: &FarRange,
+    nom: &Nominal,
+    dir: &Path,
+    arrivals: Vec<Vector6<f64>>,
+    start: std::time::Instant,
+    shard_wall_s: f64,
+) -> Result<FarRangeSummary, Error> {
+    let (target, apo) = (&nom.target, nom.apo);
     let (_, apsides) = target.traj.sample(3600.0)?;
     let crosses = |d: f64, tof: f64| {
         let et1 = apo - d * DAY;
@@ -189,10 +284,10 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
                 linear_axis_to_velocity_deg: f64::NAN,
                 crosses_perilune: crosses(d, tof),
             };
-            let r = case(&target, apo, d, tof, cfg.hp0_phase).and_then(|c| {
+            let r = case(target, apo, d, tof, cfg.hp0_phase).and_then(|c| {
                 cell.hp0_speed_mps = c.hp0.fixed_rows::<3>(3).norm();
-                let t = solve(&target, &c)?;
-                let (lin, v) = first_order(&target, &c, &t)?;
+                let t = solve(target, &c)?;
+                let (lin, v) = first_order(target, &c, &t)?;
                 Ok((t, angle(&lin, &v)))
             });
             match r {
@@ -235,34 +330,11 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
     }
     w.finish()?;
     // Monte Carlo.
-    let c = case(&target, apo, cfg.nominal_days_before, cfg.nominal_tof, cfg.hp0_phase)?;
-    let nominal = solve(&target, &c)?;
-    let m = target.relative();
-    let arrive = |scale: f64| -> Result<Vector6<f64>, String> {
-        let mut rel = c.hp0;
-        for i in 0..3 {
-            rel[3 + i] += nominal.dv1[i] * scale;
-        }
-        let y = targeting::propagate(&m, c.t0, &targeting::pack(&c.target0, &rel), c.t1).map_err(|e| e.to_string())?;
-        Ok(y.fixed_rows::<6>(6).into_owned())
-    };
-    let nominal_arrival = arrive(1.0)?;
-    let bar = indicatif::ProgressBar::new(cfg.runs as u64);
-    let arrivals: Vec<Vector6<f64>> = (0..cfg.runs)
-        .into_par_iter()
-        .map(|run| {
-            let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
-            rng.set_stream(run as u64);
-            let xi: f64 = StandardNormal.sample(&mut rng);
-            let r = arrive(1.0 + cfg.sigma * xi);
-            bar.inc(1);
-            r
-        })
-        .collect::<Result<_, _>>()?;
-    bar.finish_and_clear();
+    let (c, nominal) = (&nom.c, nom.transfer);
+    let nominal_arrival = nom.arrive(1.0)?;
     // LVLH at the nominal arrival.
     let et1 = c.t1 + target.traj.plant.epoch;
-    let lvlh = lvlh_at(&target, c.t1, &target.traj.state_at(et1)?);
+    let lvlh = lvlh_at(target, c.t1, &target.traj.state_at(et1)?);
     let to_l = |x: &Vector6<f64>| lvlh.to_lvlh(&x.fixed_rows::<3>(0).into_owned(), &x.fixed_rows::<3>(3).into_owned());
     let (x_nom, v_nom) = to_l(&nominal_arrival);
     let devs: Vec<Vector3<f64>> = arrivals.iter().map(|a| to_l(a).0 - x_nom).collect();
@@ -278,7 +350,7 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
     // The same with the inertial relative velocity ẋ (MCI derivative) in LVLH axes.
     let v_inertial = lvlh.c * nominal_arrival.fixed_rows::<3>(3);
     let angle_inertial = angle(&axis, &v_inertial);
-    let (lin_full, _) = first_order(&target, &c, &nominal)?;
+    let (lin_full, _) = first_order(target, c, &nominal)?;
     let angle_linear = angle(&lin_full, &vhat);
     let axis_to_linear = angle(&lin_full, &axis);
     let along: Vec<f64> = devs.iter().map(|d| d.dot(&vhat)).collect();
@@ -344,8 +416,8 @@ pub fn run(cfg: &FarRange, runs_dir: &Path, name: &str) -> Result<FarRangeSummar
         along_track_mean_m: am,
         along_track_std_m: asd,
         linear_along_track_std_m: cfg.sigma * lin_full.dot(&vhat).abs(),
-        wall_time_s: start.elapsed().as_secs_f64(),
+        wall_time_s: shard_wall_s + start.elapsed().as_secs_f64(),
     };
-    write_summary(&dir, &summary)?;
+    write_summary(dir, &summary)?;
     Ok(summary)
 }
