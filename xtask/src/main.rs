@@ -415,25 +415,25 @@ fn html_escape(t: &str) -> String {
 // test / run / bench
 
 fn test() -> Result<ExitCode> {
-    banner("test 1/5: cargo fmt --all --check");
+    banner("test 1/6: cargo fmt --all --check");
     checked("test: cargo fmt --all --check (run `cargo fmt --all`)", &mut cargo(&["fmt", "--all", "--check"]))?;
 
-    banner("test 2/5: cargo clippy --workspace --all-targets -- -D warnings");
+    banner("test 2/6: cargo clippy --workspace --all-targets -- -D warnings");
     checked(
         "test: cargo clippy --workspace --all-targets -- -D warnings",
         &mut cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]),
     )?;
 
-    banner("test 3/5: fmus (checked-in modelDescription/*.xml and readme tables must be current)");
+    banner("test 3/6: fmus (checked-in modelDescription/*.xml and readme tables must be current)");
     fmus(CheckedIn::Verify)?;
 
-    banner("test 4/5: cargo test --release --workspace");
+    banner("test 4/6: cargo test --release --workspace");
     checked("test: cargo test --release --workspace", &mut cargo(&["test", "--release", "--workspace"]))?;
 
     let root = workspace_root();
     let venv_python = root.join("python-check/.venv/bin/python");
     let python = if venv_python.is_file() { venv_python } else { PathBuf::from("python3") };
-    banner(&format!("test 5/5: {} -m pytest -q python-check", python.display()));
+    banner(&format!("test 5/6: {} -m pytest -q python-check", python.display()));
     let step = "test: pytest python-check";
     let mut cmd = Command::new(&python);
     cmd.args(["-m", "pytest", "-q", "python-check"]).current_dir(&root);
@@ -445,7 +445,29 @@ fn test() -> Result<ExitCode> {
         Some(c) => return Err(format!("{step}: failed with exit code {c}")),
         None => return Err(format!("{step}: killed by a signal")),
     }
-    println!("\n[xtask] test: all 5 stages passed (fmt, clippy, fmus, cargo test, pytest)");
+
+    // The Ray driver of the sharded campaigns (harness/ray), in its own venv (created by .ci/run): a one-node
+    // Ray on 127.0.0.1 runs a 40-run approach campaign and must merge to the local run's files.
+    let ray_python = root.join("harness/ray/.venv/bin/python");
+    if ray_python.is_file() {
+        banner(&format!("test 6/6: {} -m pytest -q harness/ray/tests", ray_python.display()));
+        checked(
+            "test: cargo build --release -p harness --bin harness",
+            &mut cargo(&["build", "--release", "-p", "harness", "--bin", "harness"]),
+        )?;
+        let step = "test: pytest harness/ray/tests";
+        let mut cmd = Command::new(&ray_python);
+        cmd.args(["-m", "pytest", "-q", "harness/ray/tests"]).current_dir(&root);
+        cmd.env("HARNESS_BIN", target_dir().join("release/harness")).env("FMU_DIR", target_dir().join("fmu"));
+        match status(step, &mut cmd)? {
+            Some(0) => {}
+            Some(c) => return Err(format!("{step}: failed with exit code {c}")),
+            None => return Err(format!("{step}: killed by a signal")),
+        }
+    } else {
+        println!("[xtask] test 6/6 skipped: no harness/ray/.venv (python3 -m venv harness/ray/.venv && harness/ray/.venv/bin/pip install -r harness/ray/requirements.txt pytest)");
+    }
+    println!("\n[xtask] test: all 6 stages passed (fmt, clippy, fmus, cargo test, pytest, ray pytest)");
     Ok(ExitCode::SUCCESS)
 }
 
