@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import os
 import pathlib
+import shutil
 import signal
 import socket
 import subprocess
@@ -67,7 +68,7 @@ def cmdline(pid: int) -> str:
 class LoopbackHead:
     """``ray start --head --block`` on 127.0.0.1 with `num_cpus` CPUs (worker processes) in its own session and
     temp dir. On exit: SIGTERM to the ``ray start`` process (which stops what it started), then SIGKILL to any
-    process this object saw it start (pid and start time) that is still alive."""
+    process this object saw it start (pid and start time) that is still alive, and removes its temp dir."""
 
     def __init__(self, num_cpus: int = 2, timeout_s: float = 120.0):
         self.num_cpus, self.timeout_s = num_cpus, timeout_s
@@ -129,3 +130,4 @@ class LoopbackHead:
             except ProcessLookupError:
                 pass
         self._log.close()
+        shutil.rmtree(self.tmp, ignore_errors=True)
