@@ -70,13 +70,17 @@ def stage(dest: pathlib.Path, harness: pathlib.Path, fmu_dir: pathlib.Path, syst
     return str(rel)
 
 
+try:
+    _LIBC = ctypes.CDLL(None)  # loaded before any fork: the child below only makes one C call
+except OSError:
+    _LIBC = None
+
+
 def _die_with_parent() -> None:
-    """In the harness child: receive SIGKILL when the worker that started it dies (Linux), so that a killed
-    worker leaves no orphan shard behind."""
-    try:
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
-    except OSError:
-        pass
+    """In the harness child (between fork and exec): receive SIGKILL when the worker that started it dies
+    (Linux `PR_SET_PDEATHSIG`), so that a killed worker leaves no orphan shard behind."""
+    if _LIBC is not None and hasattr(_LIBC, "prctl"):
+        _LIBC.prctl(1, int(signal.SIGKILL))
 
 
 def run_shard(argv: list[str], k: int, m: int, cpus: int) -> dict[str, bytes]:
@@ -105,7 +109,7 @@ def run_campaign(
     address: str,
     *,
     name: str | None = None,
-    runs_dir: pathlib.Path = pathlib.Path("runs"),
+    runs_dir: pathlib.Path = REPO_ROOT / "runs",
     shards: int | None = None,
     runs_per_shard: int | None = None,
     cpus_per_task: int = 1,
@@ -190,7 +194,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--address", default="auto", help="Ray cluster address (auto: the running cluster)")
     ap.add_argument("--name", help="run name of the merged results (default: the campaign)")
-    ap.add_argument("--runs-dir", type=pathlib.Path, default=pathlib.Path("runs"))
+    ap.add_argument("--runs-dir", type=pathlib.Path, default=REPO_ROOT / "runs", help="default: <repo>/runs")
     ap.add_argument("--shards", type=int, help="shard count (default: runs / runs-per-shard)")
     ap.add_argument("--runs-per-shard", type=int, help="default: the campaign's (approach, nav 20)")
     ap.add_argument("--cpus-per-task", type=int, default=1, help="CPUs (rayon threads) per shard task")
