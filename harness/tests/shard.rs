@@ -3,7 +3,7 @@
 //! the same files as the local run, byte for byte — runs.csv, the CSV files, the figures and summary.json, whose
 //! only excluded field is the wall time `wall_time_s` — and `campaign merge` refuses missing, duplicate,
 //! mismatched and corrupt shards with an error naming the shard. Slow (minutes in release: 20 approach runs
-//! twice).
+//! twice, on approach.json cut at 3700 s).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -75,10 +75,26 @@ fn assert_same_files(runs: &Path) -> Vec<String> {
     names
 }
 
+/// approach.json cut at 3700 s (`stop`): the closing on the radiometric estimate, the vision filter's start at
+/// 3600 s and the start of the HP3 hold — every FMU and the campaign's whole output path, at ~4 CPU-s a run
+/// instead of ~22 for the full approach. Written into `dir`.
+fn approach_to_3700_s(dir: &Path) -> PathBuf {
+    let full = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("systems/approach.json");
+    let text = std::fs::read_to_string(full).unwrap();
+    let (stop, cut) = ("\"stop\": 9000.0", "\"stop\": 3700.0");
+    assert!(text.contains(stop), "approach.json no longer has {stop}");
+    let f = dir.join("approach_to_3700_s.json");
+    std::fs::write(&f, text.replace(stop, cut)).unwrap();
+    f
+}
+
 #[test]
 fn approach_20_runs_as_4_shards_merge_to_the_local_run() {
     let tmp = tempfile::tempdir().unwrap();
-    local_and_merged(tmp.path(), &["campaign", "approach", "--runs", "20", "--seed", "1"], 4);
+    let sys_dir = tmp.path().join("system");
+    std::fs::create_dir_all(&sys_dir).unwrap();
+    let sys = approach_to_3700_s(&sys_dir).display().to_string();
+    local_and_merged(tmp.path(), &["campaign", "approach", "--runs", "20", "--seed", "1", "--system", &sys], 4);
     let names = assert_same_files(tmp.path());
     for f in ["runs.csv", "summary.json", "fig11_trajectory_lvlh.png"] {
         assert!(names.iter().any(|n| n == f), "{names:?}");

@@ -5,7 +5,8 @@ once), in its own session and temp dir, and stops it at the end by the process i
 process, then any of its descendants still alive). With its defaults Ray registers the node under the machine's
 external address; `RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0` makes it register 127.0.0.1 (single node only), which
 the test checks in the GCS log and in `ray.nodes()`. Usage stats are off, so nothing is sent to any other
-address. A 40-run approach campaign through the driver (8 shards) is compared with the local run file by file
+address. A 40-run approach campaign (approach.json cut at 3700 s) through the driver (8 shards) is compared with the
+local run file by file
 (summary.json without its wall time), after one worker process running a shard was killed mid-run (Ray reruns
 the task). Skipped, with a message, only where Ray cannot be imported.
 """
@@ -37,7 +38,17 @@ HARNESS = pathlib.Path(
     os.environ.get("HARNESS_BIN", pathlib.Path(os.environ.get("CARGO_TARGET_DIR", REPO_ROOT / "target")) / "release" / "harness")
 )
 RUNS = 40
-SYSTEM = "harness/systems/approach.json"
+# approach.json cut at 3700 s: the closing, the vision filter's start at 3600 s and the start of the HP3 hold,
+# every FMU and the campaign's whole output path at ~4 CPU-s a run (the full approach takes ~22).
+FULL_SYSTEM = REPO_ROOT / "harness" / "systems" / "approach.json"
+SYSTEM = "systems/approach_to_3700_s.json"  # as the driver stages a file outside the repo
+
+
+def _approach_to_3700_s(work: pathlib.Path) -> None:
+    text = FULL_SYSTEM.read_text()
+    assert '"stop": 9000.0' in text, "approach.json changed its stop time"
+    (work / "systems").mkdir(parents=True)
+    (work / SYSTEM).write_text(text.replace('"stop": 9000.0', '"stop": 3700.0'))
 
 
 @pytest.fixture(scope="module")
@@ -81,11 +92,13 @@ def _same_files(local: pathlib.Path, merged: pathlib.Path) -> list[str]:
 
 
 def test_approach_through_ray_is_bit_identical_to_the_local_run_after_a_worker_dies(head, tmp_path):
-    # The local reference, with the system file given as the driver gives it to the shards (repo-relative).
+    # The local reference, with the system file given as the driver gives it to the shards.
+    work = tmp_path / "work"
+    _approach_to_3700_s(work)
     local = subprocess.run(
         [str(HARNESS), "--fmu-dir", str(FMU_DIR), "--runs-dir", str(tmp_path), "campaign", "approach",
          "--runs", str(RUNS), "--seed", "1", "--system", SYSTEM, "--name", "local"],
-        cwd=REPO_ROOT, capture_output=True, text=True,
+        cwd=work, capture_output=True, text=True,
     )
     assert local.returncode == 0, local.stderr
     env = dict(os.environ, **LOOPBACK_ENV)
@@ -93,7 +106,8 @@ def test_approach_through_ray_is_bit_identical_to_the_local_run_after_a_worker_d
     driver = subprocess.Popen(
         [sys.executable, "-m", "cislunar_ray", "approach", "--runs", str(RUNS), "--seed", "1",
          "--address", head.address, "--node-ip-address", "127.0.0.1", "--shards", "8", "--max-retries", "3",
-         "--runs-dir", str(tmp_path), "--name", "ray", "--harness", str(HARNESS), "--fmu-dir", str(FMU_DIR)],
+         "--runs-dir", str(tmp_path), "--name", "ray", "--harness", str(HARNESS), "--fmu-dir", str(FMU_DIR),
+         "--system", str(work / SYSTEM)],
         env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
     )
     killed, most_at_once = None, 0
