@@ -15,6 +15,7 @@ pub mod holding;
 pub mod integrate;
 pub mod periodic;
 pub mod plant;
+pub mod regular_file;
 pub mod relative;
 pub mod spacecraft;
 pub mod targeting;

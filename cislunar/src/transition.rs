@@ -430,7 +430,7 @@ pub fn write_binary(path: &Path, nodes: &[Node], srp: bool) -> std::io::Result<(
 
 /// Reads a file of [`write_binary`]: (patch points, SRP flag).
 pub fn read_binary(path: &Path) -> Result<(Vec<Node>, bool), String> {
-    let b = std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let b = crate::regular_file::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     if b.len() < 16 || &b[..8] != MAGIC {
         return Err(format!("{}: not a CGNCTRJ1 trajectory file", path.display()));
     }

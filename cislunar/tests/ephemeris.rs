@@ -740,3 +740,17 @@ fn timing() {
         }
     }
 }
+
+#[test]
+fn devices_and_directories_are_refused_without_reading() {
+    // Found by the FMI fuzzer (tests/fuzz): ephemeris_file = "/dev/zero" read zeros until the process had 24 GB.
+    for p in ["/dev/zero", "/dev/urandom", "/"] {
+        match Ephemeris::from_file(std::path::Path::new(p)) {
+            Err(EphemerisError::Io { path, reason }) => {
+                assert_eq!(path, p);
+                assert!(reason.contains("not a regular file"), "{reason}");
+            }
+            other => panic!("{p}: expected an Io error, got {:?}", other.map(|_| ())),
+        }
+    }
+}

@@ -156,8 +156,9 @@ fn longest_run(segs: &[Type2Segment]) -> (f64, f64) {
 
 impl Ephemeris {
     /// Load the four needed segments from an SPK kernel file.
+    /// Only a regular file is read ([`crate::regular_file`]).
     pub fn from_file(path: &Path) -> Result<Self, EphemerisError> {
-        let bytes = std::fs::read(path)
+        let bytes = crate::regular_file::read(path)
             .map_err(|e| EphemerisError::Io { path: path.display().to_string(), reason: e.to_string() })?;
         Self::from_bytes(&bytes).map_err(|e| match e {
             EphemerisError::Format(msg) => EphemerisError::Format(format!("{}: {msg}", path.display())),

@@ -275,7 +275,7 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.require(F, &[InitializationMode]) {
             return s;
         }
-        match self.run_initialize() {
+        match self.run_initialize().and_then(|w| self.no_nan_output().map(|()| w)) {
             Ok(warned) => {
                 self.dirty = false;
                 self.mode = StepComplete;
@@ -464,6 +464,10 @@ impl<M: FmuModel> Instance<M> {
             let mut ctx = Context::attached(resources.as_deref(), logger);
             model.do_step(values, tc, h, &mut ctx).map(|()| ctx.warned())
         };
+        // A NaN output is never passed on: the step is discarded and rolled back, as the model's own Discard.
+        let result = result.and_then(|w| {
+            self.no_nan_output().map_err(|e| FmuError::Discard(split_err(e).1)).map(|()| w)
+        });
         match result {
             Ok(warned) => {
                 self.time = end;
@@ -485,6 +489,20 @@ impl<M: FmuModel> Instance<M> {
                 self.last_step = Status::Error;
                 self.enter_error(F, &format!("step from {tc:?} with h = {h:?} failed: {m}"))
             }
+        }
+    }
+
+    /// `Err` naming the first Real output that is NaN (docs/fmi.md §Fuzzing and soak: a huge step size gave
+    /// NaN gyro outputs in AttitudeSensors; the layer now refuses such a result for every model).
+    fn no_nan_output(&self) -> Result<(), FmuError> {
+        let bad = self.vars.iter().enumerate().find(|(i, v)| {
+            v.causality == Causality::Output
+                && v.ty == VarType::Real
+                && self.values.scalar::<f64>(ValueRef(*i as u32)).is_nan()
+        });
+        match bad {
+            Some((i, v)) => Err(FmuError::Error(format!("output \"{}\" (vr {i}) is NaN", v.name))),
+            None => Ok(()),
         }
     }
 

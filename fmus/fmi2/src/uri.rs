@@ -42,8 +42,8 @@ fn bytes_to_path(b: Vec<u8>) -> Option<PathBuf> {
 /// Decode a resource URI (see the module doc); `None` if it is not a usable local directory URI.
 pub fn resource_path(uri: &str) -> Option<PathBuf> {
     let uri = uri.trim();
-    let path = if uri.len() >= 5 && uri[..5].eq_ignore_ascii_case("file:") {
-        let rest = &uri[5..];
+    // `get`, not `[..5]`: the fifth byte may be inside a multi-byte character (found by the FMI fuzzer).
+    let path = if let Some(rest) = uri.get(..5).filter(|s| s.eq_ignore_ascii_case("file:")).map(|_| &uri[5..]) {
         let rest = rest.split(['?', '#']).next().unwrap_or("");
         if let Some(auth) = rest.strip_prefix("//") {
             // authority form: file://host/path, host empty or localhost

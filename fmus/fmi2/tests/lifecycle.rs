@@ -701,3 +701,21 @@ fn an_invalid_table_is_refused_at_instantiate_and_by_check_model() {
     assert!(c.is_null());
     assert!(logs.text().contains("parsec/fortnight"), "{}", logs.text());
 }
+
+#[test]
+fn a_nan_output_discards_the_step_and_rolls_it_back() {
+    // Found by the FMI fuzzer (tests/fuzz): h = 1e300 gave NaN outputs in AttitudeSensors. Here u/k overflows to
+    // inf and (1 - e^{-kh}) rounds to 0, so x = NaN.
+    let f = Fmu::new("toy");
+    let v = vr();
+    assert_eq!(f.set_reals(&[v.k], &[1e-300]), OK);
+    f.init(None);
+    let x0 = f.real(v.x);
+    assert_eq!(f.set_reals(&[v.u], &[1e308]), OK);
+    f.logs.clear();
+    assert_eq!(f.step(0.0, 0.1), DISCARD);
+    assert_eq!(f.mode(), Mode::StepFailed);
+    assert_eq!(f.real(v.x).to_bits(), x0.to_bits(), "rolled back");
+    let text = f.logs.text();
+    assert!(text.contains("output \"x\" (vr") && text.contains("is NaN"), "{text}");
+}

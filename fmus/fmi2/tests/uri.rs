@@ -71,3 +71,13 @@ fn null_uri_gives_no_resources_but_instantiates() {
     // NULL is handled in fmi2Instantiate: the model gets `None`; see lifecycle.rs `instantiate_without_resources`.
     assert_eq!(resource_path(""), None);
 }
+
+#[test]
+fn a_multibyte_character_across_the_scheme_boundary_gives_none_not_a_panic() {
+    // Found by the FMI fuzzer (tests/fuzz): the fifth byte of "ab€…" is inside '€', and slicing `[..5]` panicked,
+    // so fmi2Instantiate returned NULL with "internal panic" for a valid GUID.
+    for bad in ["ab\u{20ac}xyz", "file\u{e9}/tmp", "\u{1f600}\u{1f600}"] {
+        assert_eq!(resource_path(bad), None, "{bad:?}");
+    }
+    assert_eq!(resource_path("FILE:/tmp/\u{e9}"), Some(std::path::PathBuf::from("/tmp/\u{e9}")));
+}

@@ -141,7 +141,7 @@ impl RigVars {
         }
         let file = v.string(self.file);
         if !file.is_empty() {
-            let text = std::fs::read_to_string(file)
+            let text = cislunar::regular_file::read_to_string(std::path::Path::new(file))
                 .map_err(|e| err(format!("markers.file '{file}': cannot be read: {e}")))?;
             let m = parse_markers(&text).map_err(|e| err(format!("markers.file '{file}': {e}")))?;
             if m.len() != n as usize {

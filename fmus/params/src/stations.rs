@@ -95,7 +95,7 @@ impl StationVars {
                 })
                 .collect::<Result<Vec<_>, FmuError>>()?
         } else {
-            let text = std::fs::read_to_string(file)
+            let text = cislunar::regular_file::read_to_string(std::path::Path::new(file))
                 .map_err(|e| err(format!("stations.file '{file}': cannot be read: {e}")))?;
             parse_stations(&text).map_err(|m| err(format!("stations.file '{file}': {m}")))?
         };

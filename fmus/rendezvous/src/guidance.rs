@@ -99,6 +99,13 @@ pub struct Config {
     pub max_iter: usize,
 }
 
+/// Largest `bound_nodes` and `path_nodes` [`Config::validate`] accepts.
+pub const MAX_NODES: usize = 2000;
+/// Largest `starts` (multi-start solves per plan) [`Config::validate`] accepts.
+pub const MAX_STARTS: usize = 300;
+/// Largest `max_iter` (SQP iterations per solve) [`Config::validate`] accepts.
+pub const MAX_ITER: usize = 10_000;
+
 impl Default for Config {
     fn default() -> Self {
         Self {
@@ -167,6 +174,19 @@ impl Config {
         }
         if !(self.cam_dv >= 0.0) {
             return Err(GuidanceError::parameter_in("cam.dv", self.cam_dv, "m/s", "must be ≥ 0"));
+        }
+        // Upper bounds: each node adds rows to the NLP and each start a solve, so an unbounded count allocates or
+        // runs without bound (bound_nodes = 2^31 - 1 aborted the FMU on a failed allocation; found by the FMI
+        // fuzzer, tests/fuzz). The bounds are 100× the defaults or more.
+        for (name, n, max) in [
+            ("bound_nodes", self.bound_nodes, MAX_NODES),
+            ("path_nodes", self.path_nodes, MAX_NODES),
+            ("starts", self.starts, MAX_STARTS),
+            ("max_iter", self.max_iter, MAX_ITER),
+        ] {
+            if n > max {
+                return Err(GuidanceError::parameter(name, n, format!("must be ≤ {max}")));
+            }
         }
         if !(self.docking.axis_t.norm() > 0.0) {
             return Err(GuidanceError::parameter("dock.axis", self.docking.axis_t, "must be non-zero"));

@@ -52,3 +52,20 @@ fn plant_errors_are_wrapped_with_their_source() {
         .unwrap_err();
     assert_eq!(e.to_string(), "t_f = inf s: must be finite and > 0");
 }
+
+#[test]
+fn counts_are_bounded_so_that_a_huge_one_is_refused_not_allocated() {
+    // Found by the FMI fuzzer (tests/fuzz): bound_nodes = i32::MAX aborted the RendezvousGuidance FMU.
+    let e = Config { bound_nodes: i32::MAX as usize, ..Config::default() }.validate().unwrap_err();
+    assert_eq!(e.to_string(), format!("bound_nodes = {}: must be ≤ 2000", i32::MAX));
+    for cfg in [
+        Config { path_nodes: 2001, ..Config::default() },
+        Config { starts: 301, ..Config::default() },
+        Config { max_iter: 10_001, ..Config::default() },
+    ] {
+        assert!(cfg.validate().is_err());
+    }
+    assert!(Config { bound_nodes: 2000, path_nodes: 2000, starts: 300, max_iter: 10_000, ..Config::default() }
+        .validate()
+        .is_ok());
+}
