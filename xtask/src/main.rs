@@ -7,6 +7,7 @@
 //!   `python-check`
 //! - `run`    `fmus`, then `cargo run --release -p harness -- run --name NAME [ARGS...]`
 //! - `bench`  `cargo bench --workspace --exclude xtask [ARGS...]`
+//! - `fuzz`   `fmus`, then the FMI API fuzzer `fmi-fuzz run --minutes N [--fmu ID] [--seed S]` (tests/fuzz)
 //!
 //! Child cargo commands always use the workspace's default target directory `<workspace>/target`
 //! (an inherited `CARGO_TARGET_DIR` is overridden), because the FMUs are packaged from there.
@@ -157,7 +158,10 @@ const USAGE: &str = "usage: cargo xtask <command>
                        + pytest python-check
   run [--name NAME] [ARGS...]
                        fmus + cargo run --release -p harness -- run --name NAME [ARGS...] (NAME: default)
-  bench [ARGS...]      cargo bench --workspace --exclude xtask [ARGS...]";
+  bench [ARGS...]      cargo bench --workspace --exclude xtask [ARGS...]
+  fuzz --minutes N [--fmu ID] [--seed S]
+                       fmus + the FMI API fuzzer (tests/fuzz) for N minutes over every FMU (or ID): call counts per
+                       FMU, failures with their seed, case and shrunk reproducer";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -166,6 +170,7 @@ fn main() -> ExitCode {
         Some("test") if args.len() == 1 => test(),
         Some("run") => run(&args[1..]),
         Some("bench") => bench(&args[1..]),
+        Some("fuzz") => fuzz(&args[1..]),
         Some("help" | "--help" | "-h") => {
             println!("{USAGE}");
             Ok(ExitCode::SUCCESS)
@@ -486,6 +491,36 @@ fn bench(args: &[String]) -> Result<ExitCode> {
     banner("bench: heyoka peer (bench/heyoka_cr3bp.py)");
     forward("bench: heyoka peer", Command::new(python).arg(root.join("bench/heyoka_cr3bp.py")).arg("1e-12"))?;
     Ok(code)
+}
+
+/// The FMUs, then `fmi-fuzz run` (tests/fuzz) with the time budget; only `--minutes`, `--fmu` and `--seed` are
+/// passed on (docs/fmi.md §Fuzzing and soak).
+fn fuzz(args: &[String]) -> Result<ExitCode> {
+    let mut pass: Vec<String> = Vec::new();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--minutes" | "--fmu" | "--seed" => {
+                let v = it.next().ok_or_else(|| format!("fuzz: {a} needs a value"))?;
+                pass.extend([a.clone(), v.clone()]);
+            }
+            _ => return Err(format!("fuzz: unexpected argument {a} (usage: fuzz --minutes N [--fmu ID] [--seed S])")),
+        }
+    }
+    if !pass.iter().any(|a| a == "--minutes") {
+        return Err("fuzz: --minutes N is required".into());
+    }
+    fmus(CheckedIn::Refresh)?;
+    banner("fuzz: cargo build --release -p cislunar-fmi-fuzz --bin fmi-fuzz");
+    checked(
+        "fuzz: cargo build --release -p cislunar-fmi-fuzz --bin fmi-fuzz",
+        &mut cargo(&["build", "--release", "-p", "cislunar-fmi-fuzz", "--bin", "fmi-fuzz"]),
+    )?;
+    let exe = target_dir().join("release").join("fmi-fuzz");
+    banner(&format!("fuzz: {} run {}", exe.display(), pass.join(" ")));
+    let mut cmd = Command::new(&exe);
+    cmd.arg("run").args(&pass).arg("--fmu-dir").arg(target_dir().join("fmu")).current_dir(workspace_root());
+    forward("fuzz: fmi-fuzz run", &mut cmd)
 }
 
 /// Runs `cmd` and returns its exit status as ours.

@@ -142,6 +142,7 @@ pub unsafe fn instantiate<M: FmuModel>(
     _visible: Fmi2Boolean,
     logging_on: Fmi2Boolean,
 ) -> Fmi2Component {
+    crate::pin::pin_library();
     let callbacks = if functions.is_null() { None } else { Some(unsafe { *functions }) };
     let name = unsafe { cstr(instance_name) }.map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
     let boot = Logger::new(callbacks, &name, logging_on != 0);

@@ -465,9 +465,8 @@ impl<M: FmuModel> Instance<M> {
             model.do_step(values, tc, h, &mut ctx).map(|()| ctx.warned())
         };
         // A NaN output is never passed on: the step is discarded and rolled back, as the model's own Discard.
-        let result = result.and_then(|w| {
-            self.no_nan_output().map_err(|e| FmuError::Discard(split_err(e).1)).map(|()| w)
-        });
+        let result =
+            result.and_then(|w| self.no_nan_output().map_err(|e| FmuError::Discard(split_err(e).1)).map(|()| w));
         match result {
             Ok(warned) => {
                 self.time = end;

@@ -25,6 +25,7 @@ pub mod instance;
 pub mod interface;
 pub mod logger;
 mod macros;
+mod pin;
 pub mod state;
 pub mod testing;
 pub mod units;
