@@ -508,6 +508,15 @@ impl FmuModel for RadioNavModel {
         }
         let fresh = self.fresh(v);
         let cfg = self.config.clone().expect("configured");
+        // A step past the ephemeris would integrate to its end first, for ever at h = 1e300 (found by the FMI
+        // fuzzer, tests/fuzz): refused before any work.
+        let (epoch, end) = (cfg.models.epoch, cfg.models.ephemeris.coverage().1);
+        if !(epoch + t + h <= end) {
+            return Err(FmuError::Discard(format!(
+                "step from t = {t} s with h = {h} s ends at {} s TDB past J2000, after the ephemeris coverage (to {end} s)",
+                epoch + t + h
+            )));
+        }
         let mut e = self.est.clone().expect("estimate initialised");
         let predict = |e: &mut Estimate, t1: f64| {
             cfg.dynamics.predict(e, t1, &u_a).map_err(|err| error(format!("RadiometricNavigation: {err}")))

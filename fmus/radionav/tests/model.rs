@@ -415,3 +415,15 @@ fn reference_result() {
         |_, y| 1e-9 + 1e-11 * y.abs(),
     );
 }
+
+#[test]
+fn a_step_past_the_ephemeris_is_discarded_at_once() {
+    // Found by the FMI fuzzer (tests/fuzz): h = 1e300 never returned from fmi2DoStep.
+    let mut s = Sim::default();
+    s.init().unwrap();
+    let e = s.step(1e300).unwrap_err();
+    assert!(matches!(e, fmi2::FmuError::Discard(_)), "{e:?}");
+    assert!(format!("{e:?}").contains("after the ephemeris coverage"), "{e:?}");
+    s.step(60.0).unwrap();
+    assert!(all_outputs_finite(&s));
+}
