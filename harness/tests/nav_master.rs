@@ -67,10 +67,16 @@ fn bad_connections_are_reported_with_file_key_and_reason() {
             .err()
             .map(|e| e.to_string())
     };
+    // The key names the connection by its index in the file.
+    let json: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let index_of = |to: &str| {
+        let c = json["connections"].as_array().unwrap();
+        format!("connections[{}]", c.iter().position(|c| c["to"] == to).unwrap_or_else(|| panic!("no {to}")))
+    };
     let e = plan(&text.replace("\"camera.rel.x\"", "\"camera.rel.y\"")).expect("an error");
-    assert!(e.contains("nav.json") && e.contains("connections[0]") && e.contains("rel.y"), "{e}");
+    assert!(e.contains("nav.json") && e.contains(&index_of("camera.rel.x")) && e.contains("rel.y"), "{e}");
     let e = plan(&text.replace("\"navigation.target.r\"", "\"navigation.target.x\"")).expect("an error");
-    assert!(e.contains("connections[7]") && e.contains("target.x"), "{e}");
+    assert!(e.contains(&index_of("navigation.target.r")) && e.contains("target.x"), "{e}");
     let e = plan(&text.replace(
         "\"sigma_pix\": 1.0, \"rate\": 1.0 } },\n    \"navigation\"",
         "\"sigma_pix\": true, \"rate\": 1.0 } },\n    \"navigation\"",
