@@ -192,7 +192,9 @@ def test_capabilities_and_recorded_interface():
 def test_replay_through_fmpy_reproduces_the_harness_record(recording, tmp_path):
     rec = recording
     n = len(rec.t)
-    assert n == 7201 and np.array_equal(rec.t, np.arange(n, dtype=float)), (n, rec.t[:3], rec.t[-3:])
+    # One row after initialisation and one after each 1 s step up to approach.json's stop time.
+    stop = json.loads((REPO_ROOT / "harness" / "systems" / "approach.json").read_text())["stop"]
+    assert n == int(stop) + 1 and np.array_equal(rec.t, np.arange(n, dtype=float)), (n, rec.t[:3], rec.t[-3:])
     t0 = time.monotonic()
     g = Guidance(tmp_path, "replay", rec)
     got = np.empty_like(rec.out)
