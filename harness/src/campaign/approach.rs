@@ -355,13 +355,7 @@ pub fn approach_shard(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Appr
     let start = std::time::Instant::now();
     let man = manifest(system_file, cfg)?;
     let (context, tasks) = run(system_file, fmu_dir, cfg, &s.tasks(cfg.runs))?;
-    shard::write(out, man, s, start.elapsed().as_secs_f64(), &context, &tasks)?;
-    Ok(format!(
-        "shard {s}: {} of {} runs, wrote {}/{{manifest.json, records.cbor}}",
-        tasks.len(),
-        cfg.runs,
-        out.display()
-    ))
+    Ok(shard::write(out, man, s, start.elapsed().as_secs_f64(), &context, &tasks)?)
 }
 
 /// `harness campaign merge` of approach shards: the local run's outputs from the shards' records.

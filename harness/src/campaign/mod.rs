@@ -596,8 +596,7 @@ pub fn nav_shard(
     });
     let man = Manifest::new(Kind::Nav, cfg.seed, cfg.runs, total, vec![Input::of(system_file)?], parameters);
     let (context, tasks) = nav_tasks(system_file, fmu_dir, cfg, sweep, &s.tasks(total))?;
-    shard::write(out, man, s, start.elapsed().as_secs_f64(), &context, &tasks)?;
-    Ok(format!("shard {s}: {} of {total} runs, wrote {}/{{manifest.json, records.cbor}}", tasks.len(), out.display()))
+    Ok(shard::write(out, man, s, start.elapsed().as_secs_f64(), &context, &tasks)?)
 }
 
 /// `harness campaign merge` of navigation shards: the local run's outputs from the shards' records.

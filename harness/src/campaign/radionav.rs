@@ -379,8 +379,7 @@ pub fn radionav_shard(system_file: &Path, fmu_dir: &Path, out: &Path, cfg: &Radi
     let parameters = serde_json::json!({ "system_file": system_file.display().to_string(), "duration": cfg.duration });
     let man = Manifest::new(Kind::Radionav, cfg.seed, cfg.runs, total, vec![Input::of(system_file)?], parameters);
     let (context, tasks) = run_tasks(system_file, fmu_dir, cfg, &s.tasks(total))?;
-    shard::write(out, man, s, start.elapsed().as_secs_f64(), &context, &tasks)?;
-    Ok(format!("shard {s}: {} of {total} runs, wrote {}/{{manifest.json, records.cbor}}", tasks.len(), out.display()))
+    Ok(shard::write(out, man, s, start.elapsed().as_secs_f64(), &context, &tasks)?)
 }
 
 /// `harness campaign merge` of radionav shards: the local run's outputs from the shards' records.

@@ -215,7 +215,7 @@ struct Records<C, T> {
 }
 
 /// Writes shard `shard` of `manifest`'s campaign into `dir`: its records (task indices of the shard, ascending)
-/// and its manifest.
+/// and its manifest. Returns the line the CLI prints for it.
 pub fn write<C: Serialize, R: Serialize>(
     dir: &Path,
     mut manifest: Manifest,
@@ -223,7 +223,7 @@ pub fn write<C: Serialize, R: Serialize>(
     wall_time_s: f64,
     context: &C,
     tasks: &[(usize, R)],
-) -> Result<(), ShardError> {
+) -> Result<String, ShardError> {
     let io = |path: PathBuf| move |e: std::io::Error| ShardError::Io { path, reason: e.to_string() };
     std::fs::create_dir_all(dir).map_err(io(dir.to_path_buf()))?;
     let mut bytes = Vec::new();
@@ -234,7 +234,13 @@ pub fn write<C: Serialize, R: Serialize>(
     manifest.records_sha256 = sha256(&bytes);
     manifest.wall_time_s = wall_time_s;
     let text = serde_json::to_string_pretty(&manifest).expect("a manifest is JSON");
-    std::fs::write(dir.join(MANIFEST), text).map_err(io(dir.join(MANIFEST)))
+    std::fs::write(dir.join(MANIFEST), text).map_err(io(dir.join(MANIFEST)))?;
+    Ok(format!(
+        "shard {shard}: {} of {} runs, wrote {}/{{{MANIFEST}, {RECORDS}}}",
+        tasks.len(),
+        manifest.total,
+        dir.display()
+    ))
 }
 
 /// The manifest of a shard folder.

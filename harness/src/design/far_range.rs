@@ -233,13 +233,7 @@ pub fn shard(args: &FarRangeArgs, cfg: &FarRange, runs_dir: &Path, name: &str, s
     let man = Manifest::new(Kind::FarRange, cfg.seed, cfg.runs, cfg.runs, Vec::new(), parameters);
     let nom = Nominal::of(cfg)?;
     let tasks = arrivals(cfg, &nom, &s.tasks(cfg.runs))?;
-    shard::write(&dir, man, s, start.elapsed().as_secs_f64(), args, &tasks)?;
-    Ok(format!(
-        "shard {s}: {} of {} runs, wrote {}/{{manifest.json, records.cbor}}",
-        tasks.len(),
-        cfg.runs,
-        dir.display()
-    ))
+    Ok(shard::write(&dir, man, s, start.elapsed().as_secs_f64(), args, &tasks)?)
 }
 
 /// `harness campaign merge` of far-range shards: the ΔV grid and the nominal transfer recomputed from the shards'
