@@ -296,6 +296,20 @@ pub enum Call {
 pub const SLOTS: usize = 3;
 
 impl Call {
+    /// A well-formed co-simulation `fmi2Instantiate` named `name` (valid GUID, resource URI and callbacks), as the
+    /// executor's follow-up and cleanup sequences start an instance.
+    pub fn instantiate_valid(name: &[u8]) -> Self {
+        Call::Instantiate {
+            name: StrArg::Bytes(name.to_vec()),
+            fmu_type: 1,
+            guid: GuidArg::Valid,
+            resource: ResourceArg::Valid,
+            callbacks: Callbacks::Full,
+            visible: 0,
+            logging: 0,
+        }
+    }
+
     /// The C function name.
     pub fn name(&self) -> &'static str {
         match self {

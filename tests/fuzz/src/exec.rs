@@ -178,15 +178,7 @@ impl<'t> Exec<'t> {
         let live = Comp::Live;
         let mut v = Vec::new();
         if self.inst.is_none() {
-            v.push(Call::Instantiate {
-                name: StrArg::Bytes(b"follow-up".to_vec()),
-                fmu_type: 1,
-                guid: GuidArg::Valid,
-                resource: ResourceArg::Valid,
-                callbacks: Callbacks::Full,
-                visible: 0,
-                logging: 0,
-            });
+            v.push(Call::instantiate_valid(b"follow-up"));
         }
         v.extend([
             Call::Reset { comp: live },
@@ -205,15 +197,7 @@ impl<'t> Exec<'t> {
     fn cleanup(&mut self) {
         let api = &self.t.api;
         if self.slots.iter().any(|s| !s.is_null()) && self.inst.is_none() {
-            let _ = self.call(&Call::Instantiate {
-                name: StrArg::Bytes(b"cleanup".to_vec()),
-                fmu_type: 1,
-                guid: GuidArg::Valid,
-                resource: ResourceArg::Valid,
-                callbacks: Callbacks::Full,
-                visible: 0,
-                logging: 0,
-            });
+            let _ = self.call(&Call::instantiate_valid(b"cleanup"));
         }
         if let Some(c) = self.inst.take() {
             for s in &mut self.slots {
