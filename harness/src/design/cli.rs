@@ -106,6 +106,74 @@ impl FarRangeArgs {
     }
 }
 
+/// Options of `design mission`.
+#[derive(Args, Debug, Clone)]
+pub struct MissionArgs {
+    /// Run name: results go to `<runs-dir>/<name>/` (default: mission).
+    #[arg(long)]
+    pub name: Option<String>,
+    /// CR3BP seed orbit: 9:2 (default) or 7d.
+    #[arg(long, default_value = "9:2")]
+    pub orbit: String,
+    /// Revolutions of the ephemeris transition (≥ 6).
+    #[arg(long, default_value_t = 12)]
+    pub revs: usize,
+    /// Epoch of the CR3BP apolune mapped into the ephemeris, TDB seconds past J2000 (default 2027-01-01).
+    #[arg(long, default_value_t = cislunar::constants::DEFAULT_EPOCH)]
+    pub epoch: f64,
+    /// Leave SRP out of the transition (the mission's FMUs model it, so the design includes it by default).
+    #[arg(long)]
+    pub no_srp: bool,
+    /// Revolution of the transition whose aposelene is the HP2 epoch.
+    #[arg(long, default_value_t = 2.0)]
+    pub rev: f64,
+    /// HP1 arrival, days before that aposelene (§5.1.1, Fig. 6).
+    #[arg(long, default_value_t = 1.5)]
+    pub days_before: f64,
+    /// Far-range TOF HP0 → HP1, days.
+    #[arg(long, default_value_t = 2.5)]
+    pub tof_far_days: f64,
+    /// Close-range TOF HP1 → HP2, hours (Table 1: 20 h impulsive).
+    #[arg(long, default_value_t = 20.0)]
+    pub tof_close_h: f64,
+    /// Also write the geometry into this mission system file (e.g. harness/systems/mission.json), keeping its
+    /// connections and other parameters.
+    #[arg(long)]
+    pub write_system: Option<std::path::PathBuf>,
+}
+
+impl MissionArgs {
+    pub fn design(&self) -> Result<super::mission::MissionDesign, Error> {
+        let o = OrbitArgs {
+            name: None,
+            orbit: self.orbit.clone(),
+            revs: self.revs,
+            epoch: self.epoch,
+            srp: !self.no_srp,
+        };
+        for (flag, v) in [("--days-before", self.days_before), ("--tof-far-days", self.tof_far_days), ("--tof-close-h", self.tof_close_h)] {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(format!("{flag} {v}: must be finite and > 0").into());
+            }
+        }
+        if self.days_before * 24.0 <= self.tof_close_h {
+            return Err(format!(
+                "--days-before {} d: HP1 must be reached before the close range starts ({} h before the aposelene)",
+                self.days_before, self.tof_close_h
+            )
+            .into());
+        }
+        Ok(super::mission::MissionDesign {
+            transition: o.config()?,
+            rev: self.rev,
+            days_before: self.days_before,
+            tof_far_days: self.tof_far_days,
+            tof_close_h: self.tof_close_h,
+            hp0_phase: super::far_range::Hp0Phase::Radial,
+        })
+    }
+}
+
 #[derive(Subcommand, Debug)]
 pub enum Design {
     /// CR3BP and FER4BP target orbits (corrector, continuation, ephemeris transition).
@@ -137,6 +205,9 @@ pub enum Design {
         #[arg(long, default_value_t = 20.0)]
         tof_h: f64,
     },
+    /// Paper §5.1: the whole rendezvous geometry (HP0, HP1, HP2, epochs, phase durations) that
+    /// `harness/systems/mission.json` flies.
+    Mission(MissionArgs),
     /// Paper Fig. 8: passive safety from HP2 and along HP1 → HP2 with a missed braking burn.
     Safety {
         #[command(flatten)]
@@ -180,6 +251,14 @@ fn dispatch(d: Design, runs: &Path) -> Result<String, Error> {
         Design::CloseRange { o, tof_h } => {
             let n = name(&o, "close-range");
             (n.clone(), json(&super::close_range::run(&o.config()?, tof_h, runs, &n)?))
+        }
+        Design::Mission(args) => {
+            let n = args.name.clone().unwrap_or_else(|| "mission".to_string());
+            let g = super::mission::run(&args.design()?, runs, &n)?;
+            if let Some(p) = &args.write_system {
+                super::mission::write_system(&g, p)?;
+            }
+            (n.clone(), json(&g))
         }
         Design::Safety { o, tof_h } => {
             let n = name(&o, "safety");

@@ -109,15 +109,17 @@ pub struct FarRangeSummary {
     pub wall_time_s: f64,
 }
 
-struct Case {
-    t0: f64,
-    t1: f64,
-    target0: Vector6<f64>,
-    hp0: Vector6<f64>,
-    hp1: Vector6<f64>,
+/// One far-range transfer problem: FMU times of HP0 and HP1, the target at HP0 and the holding states (MCI).
+pub(crate) struct Case {
+    pub t0: f64,
+    pub t1: f64,
+    pub target0: Vector6<f64>,
+    pub hp0: Vector6<f64>,
+    pub hp1: Vector6<f64>,
 }
 
-fn case(target: &Target, apo: f64, days_before: f64, tof: f64, phase: Hp0Phase) -> Result<Case, Error> {
+/// HP1 `days_before` the aposelene `apo` (TDB) and HP0 `tof` days earlier.
+pub(crate) fn case(target: &Target, apo: f64, days_before: f64, tof: f64, phase: Hp0Phase) -> Result<Case, Error> {
     let et1 = apo - days_before * DAY;
     let et0 = et1 - tof * DAY;
     let ls0 = target.spectrum(et0)?;
@@ -155,7 +157,8 @@ fn angle(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
     (a.dot(b).abs() / (a.norm() * b.norm())).min(1.0).acos().to_degrees()
 }
 
-fn solve(target: &Target, c: &Case) -> Result<Transfer, Error> {
+/// The two-impulse transfer of `c`.
+pub(crate) fn solve(target: &Target, c: &Case) -> Result<Transfer, Error> {
     // Started on the straight line HP0 → HP1: the zero guess (linearised natural drift) lands, on arcs across
     // perilune, on a far branch whose chaser misses the target's perilune passage (e.g. 1385 m/s for HP1 3 d
     // before aposelene, TOF 3.5 d, against 162 m/s on the branch that follows the target).

@@ -7,6 +7,7 @@ pub mod close_range;
 pub mod compare_models;
 pub mod eigen;
 pub mod far_range;
+pub mod mission;
 pub mod nrho;
 pub mod safety;
 
