@@ -9,7 +9,7 @@
 //! - [`metrics`]: navigation-error and docking metrics from the plant's truth and the estimators' outputs.
 //! - [`system_lint`]: the flight-software boundary check of a system file (no plant output into navigation or
 //!   guidance inputs).
-//! - [`orbit_run`]: the main job (default target and chaser over one NRHO period).
+//! - [`mission`]: the main job, `harness run`: the whole rendezvous HP0 → docking in one co-simulation.
 //! - [`plot`], [`results`]: PNG figures and CSV result files.
 
 pub mod campaign;
@@ -18,7 +18,7 @@ pub mod fmi;
 pub mod guidance_nlp;
 pub mod master;
 pub mod metrics;
-pub mod orbit_run;
+pub mod mission;
 pub mod plot;
 pub mod results;
 pub mod system_lint;

@@ -1,7 +1,6 @@
 //! `harness`: the cislunar-gnc command line. `harness run` is the main job (README).
 
 use clap::{Parser, Subcommand};
-use harness::orbit_run::{self, OrbitRun};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -20,18 +19,9 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Main job: propagate the default target and chaser over one NRHO period through the dynamics FMU.
-    Run {
-        /// Run name: results go to `<runs-dir>/<name>/`.
-        #[arg(long, default_value = "default")]
-        name: String,
-        /// Propagated span in 9:2 NRHO periods.
-        #[arg(long, default_value_t = 1.0)]
-        periods: f64,
-        /// Communication step, s.
-        #[arg(long, default_value_t = 600.0)]
-        step: f64,
-    },
+    /// Main job: the whole rendezvous of paper §5.1, HP0 (10 000 km) → docking, in one co-simulation of
+    /// harness/systems/mission.json; writes report.html, summary.json and CSV time series into <runs-dir>/<name>/.
+    Run(RunArgs),
     /// Mission design (paper §2.3–2.4, §5.1.1–5.1.2): NRHO, eigen-structure, model comparison, transfers.
     Design {
         #[command(subcommand)]
@@ -59,37 +49,48 @@ fn main() -> ExitCode {
         Command::Design { what } => harness::design::cli::main(what, &cli.runs_dir),
         Command::Guidance { what } => harness::guidance_nlp::main(what, &cli.runs_dir),
         Command::Campaign { what } => harness::campaign::cli::main(what, &cli.fmu_dir, &cli.runs_dir),
-        Command::Run { name, periods, step } => {
-            if !(periods > 0.0 && step > 0.0) {
-                eprintln!("error: --periods and --step must be > 0 (got {periods}, {step})");
-                return ExitCode::FAILURE;
-            }
-            let fmu = cli.fmu_dir.join("CislunarDynamics.fmu");
-            let out = cli.runs_dir.join(&name);
-            match orbit_run::run(&fmu, &out, &OrbitRun { periods, step }) {
-                Ok(s) => {
-                    println!(
-                        "run '{name}': {} steps over {:.3} d in {:.2} s",
-                        s.steps,
-                        s.duration_s / 86_400.0,
-                        s.wall_time_s
-                    );
-                    println!(
-                        "  target perilune radius {:.1} km, apolune radius {:.1} km",
-                        s.perilune_radius_km, s.apolune_radius_km
-                    );
-                    println!(
-                        "  chaser range {:.1} m -> {:.1} m (max {:.1} m)",
-                        s.initial_range_m, s.final_range_m, s.max_range_m
-                    );
-                    println!("  wrote {}/{{trajectory.csv, trajectory.png, summary.json}}", out.display());
-                    ExitCode::SUCCESS
-                }
-                Err(e) => {
-                    eprintln!("error: run '{name}' ({}): {e}", fmu.display());
-                    ExitCode::FAILURE
-                }
-            }
+        Command::Run(args) => run(args, &cli.fmu_dir, &cli.runs_dir),
+    }
+}
+
+/// Options of `harness run`.
+#[derive(clap::Args)]
+struct RunArgs {
+    /// Run name: results go to `<runs-dir>/<name>/`.
+    #[arg(long, default_value = "mission")]
+    name: String,
+    /// System file to fly (default: the bundled harness/systems/mission.json).
+    #[arg(long, default_value_os_t = harness::mission::default_system_file())]
+    system: PathBuf,
+    /// Monte Carlo runs (run r of seed s: sensor noise, marker positions, initial estimates and burn-execution
+    /// errors drawn from streams r of seed s); 1 flies run 0 alone, with a progress bar of its phases.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    runs: u64,
+    /// Master seed of the dispersions.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Worker threads for the Monte Carlo (default: one per core); results are the same on any number.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    threads: Option<u64>,
+}
+
+fn run(a: RunArgs, fmu_dir: &std::path::Path, runs_dir: &std::path::Path) -> ExitCode {
+    if let Some(n) = a.threads {
+        if let Err(e) = rayon::ThreadPoolBuilder::new().num_threads(n as usize).build_global() {
+            eprintln!("error: run: --threads {n}: {e}");
+            return ExitCode::FAILURE;
+        }
+    }
+    let cfg = harness::mission::MissionRun { system_file: a.system.clone(), runs: a.runs as usize, seed: a.seed };
+    let out = runs_dir.join(&a.name);
+    match harness::mission::command(&cfg, fmu_dir, &out) {
+        Ok(text) => {
+            println!("{text}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: run '{}' ({}): {e}", a.name, a.system.display());
+            ExitCode::FAILURE
         }
     }
 }

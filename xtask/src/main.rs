@@ -571,7 +571,7 @@ fn test() -> Result<ExitCode> {
 }
 
 fn run(args: &[String]) -> Result<ExitCode> {
-    let mut name = "default".to_string();
+    let mut name = "mission".to_string();
     let mut rest: Vec<String> = Vec::new();
     let mut it = args.iter();
     while let Some(a) = it.next() {

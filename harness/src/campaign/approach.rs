@@ -139,7 +139,7 @@ pub struct RunResult {
 }
 
 /// The docking geometry of the guidance in the plan (`dock.port_target`, `dock.port_chaser`, `dock.axis`).
-fn docking(plan: &Plan, gui: usize) -> Res<Docking> {
+pub(crate) fn docking(plan: &Plan, gui: usize) -> Res<Docking> {
     let v = |name: &str| -> Res<Vector3<f64>> {
         let mut c = [0.0; 3];
         for (k, x) in c.iter_mut().enumerate() {

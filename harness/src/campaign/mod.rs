@@ -99,7 +99,7 @@ fn bundled_system_file(name: &str) -> PathBuf {
 }
 
 /// The progress bar of a campaign's `total` runs.
-fn progress_bar(total: u64) -> ProgressBar {
+pub(crate) fn progress_bar(total: u64) -> ProgressBar {
     ProgressBar::new(total).with_style(
         ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left)")
             .expect("template")

@@ -1,0 +1,232 @@
+//! `harness run`: the main job, the whole rendezvous of paper §5.1 (HP0 → HP1 → HP2 → HP3 → docking) in one
+//! co-simulation of `harness/systems/mission.json` (issue 10): the plant, the sensors (GroundStations,
+//! AttitudeSensors, StereoCamera), the estimators (RadiometricNavigation from HP0, VisionNavigation from HP3) and
+//! RendezvousGuidance flying phases 7 (far range), 8 (HP1 hold), 4 (impulsive close range), 2 (closing), 3 (final
+//! translation). The geometry (epoch, initial states, holding points) is `harness design mission`'s.
+//!
+//! Per run r of master seed s, the dispersions are those of the campaigns (module [`crate::campaign`]): sensor
+//! noise and marker positions seeded per run, RadiometricNavigation's initial estimate = truth + N(0, P0) at HP0
+//! (the initial orbit-determination error), VisionNavigation's = truth + an eq. (33) P0 draw when it starts, and the
+//! plant's burn-execution errors (`exec.seed` = s, `exec.stream` = r). Runs are independent and collected in run
+//! order, so results are bit-identical on any number of threads.
+//!
+//! Outputs in `runs/<name>/`: `trace.csv` (run 0, every communication point), `events.csv` (run 0's phase
+//! events), `runs.csv` (one row per run), `summary.json` and the self-contained `report.html`.
+
+pub mod judge;
+pub mod record;
+
+use crate::campaign::{load, progress_bar, start_run, target_attitude};
+use crate::master::Plan;
+use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
+use judge::{End, RunResult};
+use rayon::prelude::*;
+use record::{PhaseEvent, Probe, Sample};
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+type Res<T> = Result<T, Box<dyn std::error::Error + Send + Sync>>;
+
+/// The mission system file.
+pub fn default_system_file() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("systems").join("mission.json")
+}
+
+/// Settings of `harness run`.
+#[derive(Debug, Clone)]
+pub struct MissionRun {
+    pub system_file: PathBuf,
+    pub runs: usize,
+    pub seed: u64,
+}
+
+/// One run's record: its samples (every point for run 0, decimated for the others), events and result.
+#[derive(Debug, Clone)]
+pub struct RunRecord {
+    pub samples: Vec<Sample>,
+    pub events: Vec<PhaseEvent>,
+    pub result: RunResult,
+}
+
+/// A Monte Carlo run other than run 0 keeps the samples at multiples of this many of its communication steps (600 s
+/// while the step is 60 s, 10 s at 1 s): the same times in every run, so that run statistics (the mean NEES) line
+/// up, and ~2000 samples a run for the report's thin lines.
+const KEEP_EVERY: f64 = 10.0;
+
+/// Flies run `run`; `bar` (a single run) shows the simulated time and the current phase.
+pub fn run_one(plan: &Plan, q_t0: [f64; 4], seed: u64, run: usize, bar: Option<&ProgressBar>) -> Res<RunRecord> {
+    let wall = std::time::Instant::now();
+    let mut sys = start_run(plan, q_t0, seed, run)?;
+    let gui = plan.index("guidance")?;
+    let probe = Probe::new(&sys, crate::campaign::approach::docking(plan, gui)?)?;
+    let burns_vrs = plan.fmus[probe.dynamics].vrs(&["chaser.burns"])?;
+    let applied_vrs = plan.fmus[probe.dynamics].vrs(&["chaser.dv_applied[1]", "chaser.dv_applied[2]", "chaser.dv_applied[3]"])?;
+    let fail_vrs = plan.fmus[gui].vrs(&["solver.failures"])?;
+    let mut samples = Vec::new();
+    let mut burns = Vec::new();
+    let mut events = Vec::new();
+    let mut seen_events = 0;
+    let mut contact = None;
+    let steps = vec![plan.spec.step; (plan.spec.stop / plan.spec.step).round() as usize]; // TODO(master schedule)
+    for k in 0..=steps.len() {
+        if k > 0 {
+            sys.step(steps[k - 1])?;
+        }
+        let (s, n_events) = probe.sample(&mut sys)?;
+        let d = &mut sys.members[probe.dynamics].inst;
+        let b = d.get_integer(&burns_vrs)?[0];
+        let a = d.get_real(&applied_vrs)?;
+        burns.push((b, nalgebra::Vector3::new(a[0], a[1], a[2]).norm()));
+        if n_events != seen_events {
+            events.push(probe.event(&mut sys)?);
+            seen_events = n_events;
+        }
+        if let Some(bar) = bar {
+            bar.set_position(s.t as u64);
+            bar.set_message(judge::phase_name(s.phase));
+        }
+        let done = s.status == 3;
+        samples.push(s);
+        if done {
+            contact = Some(samples.len() - 1);
+            break;
+        }
+    }
+    let failures = sys.members[gui].inst.get_integer(&fail_vrs)?[0];
+    sys.terminate()?;
+    let result = judge::judge(run, &samples, &burns, contact, failures, wall.elapsed().as_secs_f64());
+    if run != 0 {
+        let last = *samples.last().expect("samples");
+        let mut k = 0;
+        samples.retain(|s| {
+            let h = if k == 0 { steps.first().copied().unwrap_or(1.0) } else { steps[k - 1] };
+            k += 1;
+            s.t % (KEEP_EVERY * h) == 0.0
+        });
+        if samples.last() != Some(&last) {
+            samples.push(last);
+        }
+    }
+    Ok(RunRecord { samples, events, result })
+}
+
+/// Distribution of a criterion over the runs.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Distribution {
+    pub mean: f64,
+    pub p50: f64,
+    pub p95: f64,
+    pub max: f64,
+}
+
+impl Distribution {
+    fn of(mut v: Vec<f64>) -> Distribution {
+        v.retain(|x| x.is_finite());
+        if v.is_empty() {
+            return Distribution { mean: f64::NAN, p50: f64::NAN, p95: f64::NAN, max: f64::NAN };
+        }
+        v.sort_by(f64::total_cmp);
+        let q = |f: f64| v[((v.len() - 1) as f64 * f).round() as usize];
+        Distribution { mean: v.iter().sum::<f64>() / v.len() as f64, p50: q(0.5), p95: q(0.95), max: v[v.len() - 1] }
+    }
+}
+
+/// `summary.json`.
+#[derive(Debug, Clone, Serialize)]
+pub struct MissionSummary {
+    pub system_file: String,
+    pub runs: usize,
+    pub seed: u64,
+    pub threads: usize,
+    pub docked: usize,
+    pub docked_out_of_tolerance: usize,
+    pub aborted: usize,
+    pub success_rate: f64,
+    pub criteria: Vec<(String, f64, Distribution)>,
+    pub phases: Vec<(String, Distribution, Distribution)>,
+    pub simulated_s: f64,
+    pub wall_s: f64,
+    pub run_wall_s: Distribution,
+    pub speed_up_over_real_time: f64,
+    pub not_docked: Vec<(usize, String)>,
+    pub paper: &'static str,
+}
+
+const PAPER: &str = "§5.1: far range HP0 (10 000 km) → HP1 (100 km), Fig. 6; close range Table 1 impulsive 2.78 m/s, \
+                     20 h; final approach Table 2 closing 0.81 m/s, 1 h, final translation 0.16 m/s, 1 h; docking < 5 cm, \
+                     < 1 cm/s, < 0.5 deg; |v| ≤ 10 cm/s inside the FAS; exchanged angular momentum < 100 N m s";
+
+fn summarise(cfg: &MissionRun, records: &[RunRecord], wall_s: f64) -> MissionSummary {
+    let res: Vec<&RunResult> = records.iter().map(|r| &r.result).collect();
+    let count = |e: End| res.iter().filter(|r| r.end == e).count();
+    let dist = |f: &dyn Fn(&RunResult) -> f64| Distribution::of(res.iter().map(|r| f(r)).collect());
+    let criteria = vec![
+        ("docking position error, m".to_string(), judge::DOCK_POS_M, dist(&|r| r.dock_pos_m)),
+        ("docking velocity error, m/s".into(), judge::DOCK_VEL_MPS, dist(&|r| r.dock_vel_mps)),
+        ("docking attitude error, deg".into(), judge::DOCK_ATT_DEG, dist(&|r| r.dock_att_deg)),
+        ("max |v| inside the FAS, m/s".into(), judge::V_MAX_FAS_MPS, dist(&|r| r.max_speed_in_fas_mps)),
+        ("exchanged angular momentum, N m s".into(), judge::H_MAX_NMS, dist(&|r| r.h_exchanged_nms)),
+        ("closest approach before the final approach, m (≥)".into(), cislunar::holding::KOS, dist(&|r| r.min_range_before_final_m)),
+    ];
+    let phases = judge::PHASES
+        .iter()
+        .filter(|(p, _)| res.iter().any(|r| r.phases.iter().any(|u| u.phase == *p)))
+        .map(|&(p, name)| {
+            let of = |f: &dyn Fn(&judge::PhaseUse) -> f64| {
+                Distribution::of(res.iter().filter_map(|r| r.phases.iter().find(|u| u.phase == p).map(f)).collect())
+            };
+            (name.to_string(), of(&|u| u.dv_mps), of(&|u| u.tof_s))
+        })
+        .collect();
+    let simulated_s = res.iter().map(|r| r.t_end_s).sum::<f64>();
+    MissionSummary {
+        system_file: cfg.system_file.display().to_string(),
+        runs: cfg.runs,
+        seed: cfg.seed,
+        threads: rayon::current_num_threads(),
+        docked: count(End::Docked),
+        docked_out_of_tolerance: count(End::DockedOutOfTolerance),
+        aborted: count(End::Aborted),
+        success_rate: count(End::Docked) as f64 / res.len() as f64,
+        criteria,
+        phases,
+        simulated_s,
+        wall_s,
+        run_wall_s: dist(&|r| r.wall_s),
+        speed_up_over_real_time: simulated_s / res.iter().map(|r| r.wall_s).sum::<f64>(),
+        not_docked: res.iter().filter(|r| r.end != End::Docked).map(|r| (r.run, r.reasons.clone())).collect(),
+        paper: PAPER,
+    }
+}
+
+/// `harness run`: flies the runs and writes the outputs into `out`; returns the printed summary.
+pub fn command(cfg: &MissionRun, fmu_dir: &Path, out: &Path) -> Res<String> {
+    let start = std::time::Instant::now();
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let (plan, _) = load(&cfg.system_file, fmu_dir, None)?;
+    let q_t0 = target_attitude(&plan)?;
+    let records: Vec<RunRecord> = if cfg.runs == 1 {
+        let bar = ProgressBar::new(plan.spec.stop as u64).with_style(
+            ProgressStyle::with_template("{elapsed_precise} [{bar:40}] t = {pos}/{len} s  {msg}")
+                .expect("template")
+                .progress_chars("=> "),
+        );
+        let r = run_one(&plan, q_t0, cfg.seed, 0, Some(&bar)).map_err(|e| format!("run 0: {e}"))?;
+        bar.finish_and_clear();
+        vec![r]
+    } else {
+        let pb = progress_bar(cfg.runs as u64);
+        let r = (0..cfg.runs)
+            .into_par_iter()
+            .progress_with(pb.clone())
+            .map(|r| run_one(&plan, q_t0, cfg.seed, r, None).map_err(|e| format!("run {r}: {e}")))
+            .collect::<Result<Vec<_>, String>>()?;
+        pb.finish_and_clear();
+        r
+    };
+    let summary = summarise(cfg, &records, start.elapsed().as_secs_f64());
+    outputs::write(out, &plan, &records, &summary)?;
+    Ok(outputs::text(out, &records[0].result, &summary))
+}
+
+pub mod outputs;
