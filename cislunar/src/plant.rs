@@ -11,7 +11,7 @@ use crate::constants::{GM_EARTH, GM_MOON, GM_SUN, R_EARTH, R_MOON};
 use crate::cr3bp::{SynodicMap, ER3BP_ECCENTRICITY, GM_TOTAL, MU};
 use crate::ephemeris::{Ephemeris, EphemerisError};
 use crate::forces::{point_mass, shadow_boundaries, srp, sunlit_fraction};
-use crate::frames::{synodic_axes, Lvlh};
+use crate::frames::{body_to_lvlh, lvlh_flipped, synodic_axes, Lvlh};
 use crate::integrate::{Control as Step, Dop853, IntegrationError, StepView, Tolerances};
 use crate::relative::{delta_omega, delta_q};
 use nalgebra::{Matrix3, SVector, UnitQuaternion, Vector3, Vector4};
@@ -111,6 +111,60 @@ pub struct Control {
     pub alpha: Vector3<f64>,
 }
 
+/// The target's own attitude control (a cooperative station's ACS on the plant side, not the flight software):
+/// it holds the LVLH frame turned 180° about V-bar ([`lvlh_flipped`], frame R) with a PD law on the true state,
+/// the reference motion and the gyroscopic term fed forward (fmus/dynamics/readme.md §Target attitude control):
+///
+/// `α = J⁻¹(ω × Jω) + δqᵀ ω̇_R − δω × ω_R^B − ω_n² e − 2 ζ ω_n δω`,
+///
+/// with δq = q_R⁻¹ ⊗ q (body → R), e = 2 sgn(δq_w) δq_xyz (the small-angle rotation vector), ω_R^B = δqᵀ ω_R,
+/// δω = ω − ω_R^B. With eq. (3) this leaves the error dynamics `δω̇ = J⁻¹τ − ω_n² e − 2 ζ ω_n δω` (linearised
+/// `ë + 2ζω_n ė + ω_n² e = J⁻¹τ`): the environmental torque τ is the disturbance, rejected to |J⁻¹τ|/ω_n².
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AttitudeHold {
+    /// Closed-loop natural frequency ω_n, rad/s.
+    pub omega: f64,
+    /// Closed-loop damping ratio ζ.
+    pub zeta: f64,
+}
+
+impl AttitudeHold {
+    /// Control angular acceleration (body axes) of a body with inertia `j` (inverse `j_inv`), attitude `q` and
+    /// body rate `w`, whose reference is the LVLH frame `l` turned 180° about V-bar, `dw_l` the time derivative of
+    /// `l.omega` ([`lvlh_rate_derivative`]).
+    pub fn alpha(
+        &self,
+        j: &Matrix3<f64>,
+        j_inv: &Matrix3<f64>,
+        q: &UnitQuaternion<f64>,
+        w: &Vector3<f64>,
+        l: &Lvlh,
+        dw_l: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        // R's axes are LVLH's with y and z reversed, so [`body_to_lvlh`] also maps LVLH components to R's.
+        let w_ref = body_to_lvlh(&l.omega);
+        let dw_ref = body_to_lvlh(dw_l);
+        let dq = lvlh_flipped(l).inverse() * q;
+        let sign = if dq.w < 0.0 { -1.0 } else { 1.0 };
+        let e = dq.as_ref().coords.xyz() * (2.0 * sign);
+        let w_ref_b = dq.inverse() * w_ref;
+        let dw = w - w_ref_b;
+        j_inv * w.cross(&(j * w)) + dq.inverse() * dw_ref
+            - dw.cross(&w_ref_b)
+            - e * (self.omega * self.omega)
+            - dw * (2.0 * self.zeta * self.omega)
+    }
+}
+
+/// Time derivative of the LVLH angular velocity's H-bar component `−|h|/|r|²` (LVLH components; [`Lvlh::new`]),
+/// from `ḣ = r × a`: `d/dt(−|h|/r²) = −ĥ·(r × a)/r² + 2|h|(r·v)/r⁴`. The R-bar component's derivative needs the
+/// jerk; it is left to the feedback of [`AttitudeHold`] (it is ~|a_pert|/|v| smaller).
+pub fn lvlh_rate_derivative(r: &Vector3<f64>, v: &Vector3<f64>, a: &Vector3<f64>) -> Vector3<f64> {
+    let h = r.cross(v);
+    let (r2, hn) = (r.norm_squared(), h.norm());
+    Vector3::new(0.0, -h.dot(&r.cross(a)) / (hn * r2) + 2.0 * hn * r.dot(v) / (r2 * r2), 0.0)
+}
+
 /// Positions relative to the Moon (MCI, m) of the bodies the model uses at one time.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bodies {
@@ -169,6 +223,8 @@ pub struct Plant {
     pub target: Spacecraft,
     pub chaser: Spacecraft,
     pub switches: Switches,
+    /// The target's own attitude control, evaluated inside the integration (None: the target is free).
+    pub target_acs: Option<AttitudeHold>,
     j_inv: [Matrix3<f64>; 2],
 }
 
@@ -186,7 +242,7 @@ impl Plant {
         let synodic = SynodicMap { c0: synodic_axes(&b.earth_r, &b.earth_v) };
         let inv = |s: &Spacecraft| s.inertia.try_inverse().unwrap_or_else(Matrix3::zeros);
         let j_inv = [inv(&target), inv(&chaser)];
-        Ok(Self { model, epoch, ephemeris, synodic, target, chaser, switches, j_inv })
+        Ok(Self { model, epoch, ephemeris, synodic, target, chaser, switches, target_acs: None, j_inv })
     }
 
     /// (GM_Earth, GM_Moon): DE421 values in FER4BP, the CR3BP-consistent split of LU³/TU² otherwise.
@@ -315,7 +371,30 @@ impl Plant {
             d.fixed_rows_mut::<4>(qi).copy_from(&quaternion_rate(&q4, &w));
             d.fixed_rows_mut::<3>(wi).copy_from(&(euler_rate(&sc.inertia, j_inv, &w, &tau) + u.alpha));
         }
+        if let Some(alpha) = self.acs_alpha(s, &a_t) {
+            let w_dot = d.fixed_rows::<3>(idx::W_T) + alpha;
+            d.fixed_rows_mut::<3>(idx::W_T).copy_from(&w_dot);
+        }
         d
+    }
+
+    /// The target ACS's angular acceleration (body axes) in state `s` with total target acceleration `a_t`.
+    fn acs_alpha(&self, s: &State, a_t: &Vector3<f64>) -> Option<Vector3<f64>> {
+        self.target_acs.map(|acs| {
+            let q = from_xyzw(&s.fixed_rows::<4>(idx::Q_T).into_owned());
+            let r = s.fixed_rows::<3>(idx::R_T).into_owned();
+            let v = s.fixed_rows::<3>(idx::V_T).into_owned();
+            let w = s.fixed_rows::<3>(idx::W_T).into_owned();
+            let l = Lvlh::new(&r, &v, a_t);
+            acs.alpha(&self.target.inertia, &self.j_inv[0], &q, &w, &l, &lvlh_rate_derivative(&r, &v, a_t))
+        })
+    }
+
+    /// The target ACS's angular acceleration (body axes) at time `t` in state `s` (None when the target is free).
+    pub fn target_acs_alpha(&self, t: f64, s: &State, u_t: &Control) -> Option<Vector3<f64>> {
+        let b = self.bodies(t);
+        let r = s.fixed_rows::<3>(idx::R_T).into_owned();
+        self.acs_alpha(s, &(self.acceleration(&r, &self.target, &b) + u_t.a))
     }
 
     /// Integrates the plant from `t0` to `t1` with constant controls; checks the ephemeris span first and

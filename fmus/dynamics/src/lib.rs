@@ -6,8 +6,9 @@ use cislunar::attitude::{from_xyzw, to_xyzw};
 use cislunar::constants::DEFAULT_EPOCH;
 use cislunar::cr3bp::{NRHO_7D, NRHO_9_2};
 use cislunar::ephemeris::Ephemeris;
+use cislunar::frames::{body_to_lvlh, lvlh_flipped};
 use cislunar::integrate::Dop853;
-use cislunar::plant::{idx, tolerances, Control, Model, Plant, State, Switches, N};
+use cislunar::plant::{idx, tolerances, AttitudeHold, Control, Model, Plant, State, Switches, N};
 use cislunar::transition::{read_binary, NodeTrajectory};
 use cislunar_fmu_params::craft::CraftParams;
 use cislunar_fmu_params::ephemeris_path;
@@ -17,8 +18,11 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+pub mod execution;
 #[cfg(feature = "export")]
 mod fmu;
+
+use execution::Execution;
 
 /// Value references of one spacecraft's parameters, inputs and outputs.
 #[derive(Debug, Clone, Copy)]
@@ -51,6 +55,10 @@ struct Layout {
     target_v0: [Real; 3],
     target_q0: [Real; 4],
     target_w0: [Real; 3],
+    target_att_init: Int,
+    acs_mode: Int,
+    acs_omega: Real,
+    acs_zeta: Real,
     chaser_init_frame: Int,
     chaser_x0_lvlh: [Real; 3],
     chaser_v0_lvlh: [Real; 3],
@@ -59,6 +67,10 @@ struct Layout {
     chaser_att_init: Int,
     chaser_q0: [Real; 4],
     chaser_w0: [Real; 3],
+    exec_sigma_mag: Real,
+    exec_sigma_point: Real,
+    exec_seed: Int,
+    exec_stream: Int,
     crafts: [CraftVars; 2],
     rel_x: [Real; 3],
     rel_xdot: [Real; 3],
@@ -70,6 +82,10 @@ struct Layout {
     rel_range_rate: Real,
     h_ctrl: [Real; 3],
     h_ctrl_total: Real,
+    dv_applied: [Real; 3],
+    burns: Int,
+    acs_torque: [Real; 3],
+    acs_h_total: Real,
     earth_r: [Real; 3],
     sun_r: [Real; 3],
 }
@@ -113,7 +129,7 @@ fn craft_outputs(t: &mut TableBuilder, name: &str) -> ([Real; 3], [Real; 3], [Re
         t.output_real(
             &format!("{name}.dv_total"),
             Some("m/s"),
-            "accumulated delta-v: integral of |u.a| plus sum of |u.dv|",
+            "accumulated delta-v: integral of |u.a| plus the sum of the applied impulses' magnitudes",
         ),
         t.output_real(&format!("{name}.shadow"), None, "sunlit fraction (1 = full Sun, 0 = umbra)"),
     )
@@ -154,8 +170,24 @@ fn build_table() -> (Layout, Vec<Variable>) {
     let target_r0 = t.param_reals("target.r0", [0.0; 3], Some("m"), "initial target position, MCI (target.orbit = 0)");
     let target_v0 =
         t.param_reals("target.v0", [0.0; 3], Some("m/s"), "initial target velocity, MCI (target.orbit = 0)");
-    let target_q0 = t.param_reals("target.q0", [0.0, 0.0, 0.0, 1.0], None, "initial target q_IB, scalar last");
-    let target_w0 = t.param_reals("target.w0", [0.0; 3], Some("rad/s"), "initial target body rate");
+    let target_q0 =
+        t.param_reals("target.q0", [0.0, 0.0, 0.0, 1.0], None, "initial target q_IB, scalar last (att_init = 0)");
+    let target_w0 = t.param_reals("target.w0", [0.0; 3], Some("rad/s"), "initial target body rate (att_init = 0)");
+    let target_att_init = t.param_integer(
+        "target.att_init",
+        0,
+        "initial target attitude: 0 = target.q0/target.w0, 1 = LVLH turned 180 deg about V-bar, with the LVLH angular velocity",
+    );
+    t.with_min_max(target_att_init, 0.0, 1.0);
+    let acs_mode = t.param_integer(
+        "target.acs.mode",
+        0,
+        "target attitude control: 0 = free, 1 = PD hold of LVLH turned 180 deg about V-bar",
+    );
+    t.with_min_max(acs_mode, 0.0, 1.0);
+    let acs_omega =
+        t.param_real("target.acs.omega", 0.01, Some("rad/s"), "target attitude control closed-loop natural frequency");
+    let acs_zeta = t.param_real("target.acs.zeta", 0.7, None, "target attitude control closed-loop damping ratio");
     let tp = CraftParams::declare(&mut t, TARGET);
     let chaser_init_frame =
         t.param_integer("chaser.init_frame", 0, "chaser initial state: 0 = relative in LVLH, 1 = MCI");
@@ -186,6 +218,21 @@ fn build_table() -> (Layout, Vec<Variable>) {
         t.param_reals("chaser.q0", [0.0, 0.0, 0.0, 1.0], None, "initial chaser q_IB, scalar last (att_init = 1)");
     let chaser_w0 = t.param_reals("chaser.w0", [0.0; 3], Some("rad/s"), "initial chaser body rate (att_init = 1)");
     let cp = CraftParams::declare(&mut t, CHASER);
+    let exec_sigma_mag = t.param_real(
+        "exec.sigma_mag",
+        0.005,
+        None,
+        "chaser impulse magnitude error, relative, 1 sigma (paper section 5.1.1: 0.5 %)",
+    );
+    let exec_sigma_point = t.param_real(
+        "exec.sigma_point",
+        0.0,
+        Some("rad"),
+        "chaser impulse pointing error per axis perpendicular to the impulse, 1 sigma",
+    );
+    let exec_seed = t.param_integer("exec.seed", 1, "seed of the ChaCha8 generator of the impulse execution errors");
+    let exec_stream =
+        t.param_integer("exec.stream", 0, "ChaCha8 stream of the impulse execution errors (one per Monte Carlo run)");
     let tio = craft_io(&mut t, "target");
     let cio = craft_io(&mut t, "chaser");
     let to = craft_outputs(&mut t, "target");
@@ -218,6 +265,10 @@ fn build_table() -> (Layout, Vec<Variable>) {
         target_v0,
         target_q0,
         target_w0,
+        target_att_init,
+        acs_mode,
+        acs_omega,
+        acs_zeta,
         chaser_init_frame,
         chaser_x0_lvlh,
         chaser_v0_lvlh,
@@ -226,6 +277,10 @@ fn build_table() -> (Layout, Vec<Variable>) {
         chaser_att_init,
         chaser_q0,
         chaser_w0,
+        exec_sigma_mag,
+        exec_sigma_point,
+        exec_seed,
+        exec_stream,
         crafts: [craft(tp, tio, to), craft(cp, cio, co)],
         rel_x: t.output_reals("rel.x", Some("m"), "relative position chaser - target, MCI axes (eq. 5)"),
         rel_xdot: t.output_reals("rel.xdot", Some("m/s"), "relative velocity, MCI axes and derivative"),
@@ -240,6 +295,22 @@ fn build_table() -> (Layout, Vec<Variable>) {
             "chaser.h_ctrl_total",
             Some("N.m.s"),
             "angular momentum exchanged by attitude control: integral of |J u.alpha|",
+        ),
+        dv_applied: t.output_reals(
+            "chaser.dv_applied",
+            Some("m/s"),
+            "last impulse applied, with its execution errors, MCI axes",
+        ),
+        burns: t.output_integer("chaser.burns", "number of chaser impulses applied"),
+        acs_torque: t.output_reals(
+            "target.acs.torque",
+            Some("N.m"),
+            "target attitude control torque J alpha_acs, body axes (0 when target.acs.mode = 0)",
+        ),
+        acs_h_total: t.output_real(
+            "target.acs.h_total",
+            Some("N.m.s"),
+            "angular momentum used by the target attitude control: integral of |J alpha_acs| (trapezoidal over steps)",
         ),
         earth_r: t.output_reals("earth.r", Some("m"), "Earth position relative to the Moon, MCI, as used by the model"),
         sun_r: t.output_reals("sun.r", Some("m"), "Sun position relative to the Moon, MCI (from the ephemeris)"),
@@ -265,6 +336,11 @@ pub struct DynamicsModel {
     dv_total: [f64; 2],
     h_ctrl: Vector3<f64>,
     h_ctrl_total: f64,
+    /// Execution errors of the chaser impulses, with the generator's position.
+    exec: Execution,
+    burns: i32,
+    dv_applied: Vector3<f64>,
+    acs_h_total: f64,
 }
 
 fn vec3(v: &Values, vrs: &[Real; 3]) -> Vector3<f64> {
@@ -290,8 +366,42 @@ impl DynamicsModel {
         let target = l.crafts[TARGET].params.read(v, "target")?;
         let chaser = l.crafts[CHASER].params.read(v, "chaser")?;
         let epoch = v.real(l.epoch);
-        Plant::new(model, epoch, Arc::new(eph), target, chaser, switches)
-            .map_err(|e| err(format!("epoch = {epoch} s TDB: {e} (ephemeris_file '{}')", path.display())))
+        let mut plant = Plant::new(model, epoch, Arc::new(eph), target, chaser, switches)
+            .map_err(|e| err(format!("epoch = {epoch} s TDB: {e} (ephemeris_file '{}')", path.display())))?;
+        plant.target_acs = Self::target_acs(v, l)?;
+        Ok(plant)
+    }
+
+    /// The target's attitude control from `target.acs.*` (readme §Target attitude control).
+    fn target_acs(v: &Values, l: &Layout) -> Result<Option<AttitudeHold>, FmuError> {
+        let (omega, zeta) = (v.real(l.acs_omega), v.real(l.acs_zeta));
+        if !(omega > 0.0 && omega.is_finite()) {
+            return Err(err(format!("target.acs.omega = {omega} rad/s: must be finite and > 0")));
+        }
+        if !(zeta > 0.0 && zeta.is_finite()) {
+            return Err(err(format!("target.acs.zeta = {zeta}: must be finite and > 0")));
+        }
+        match v.integer(l.acs_mode) {
+            0 => Ok(None),
+            1 => Ok(Some(AttitudeHold { omega, zeta })),
+            m => Err(err(format!("target.acs.mode = {m}: must be 0 (free) or 1 (hold LVLH turned about V-bar)"))),
+        }
+    }
+
+    /// The impulse execution-error model from `exec.*` (readme §Burn execution errors).
+    fn execution(v: &Values, l: &Layout) -> Result<Execution, FmuError> {
+        let (mag, point) = (v.real(l.exec_sigma_mag), v.real(l.exec_sigma_point));
+        if !(mag >= 0.0 && mag < 1.0) {
+            return Err(err(format!("exec.sigma_mag = {mag}: must be in [0, 1) (relative 1-sigma error)")));
+        }
+        if !(point >= 0.0 && point < std::f64::consts::FRAC_PI_2) {
+            return Err(err(format!("exec.sigma_point = {point} rad: must be in [0, pi/2)")));
+        }
+        let (seed, stream) = (v.integer(l.exec_seed), v.integer(l.exec_stream));
+        if seed < 0 || stream < 0 {
+            return Err(err(format!("exec.seed = {seed}, exec.stream = {stream}: must be >= 0")));
+        }
+        Ok(Execution::new(mag, point, seed as u64, stream as u64))
     }
 
     fn integrator(v: &Values, l: &Layout) -> Result<Dop853<N>, FmuError> {
@@ -335,15 +445,20 @@ impl DynamicsModel {
         let mut s = State::zeros();
         s.fixed_rows_mut::<3>(idx::R_T).copy_from(&r_t);
         s.fixed_rows_mut::<3>(idx::V_T).copy_from(&v_t);
-        let q_t = Self::unit_quaternion(v, &l.target_q0, "target.q0")?;
-        let w_t = vec3(v, &l.target_w0);
+        let u_t = Control { a: vec3(v, &l.crafts[TARGET].u_a), alpha: Vector3::zeros() };
+        let (q_t, w_t) = match v.integer(l.target_att_init) {
+            0 => (Self::unit_quaternion(v, &l.target_q0, "target.q0")?, vec3(v, &l.target_w0)),
+            1 => {
+                // The body axes are LVLH's with y and z reversed, so body_to_lvlh maps the LVLH rate to body axes.
+                let lvlh = p.lvlh(0.0, &s, &u_t);
+                (to_xyzw(&lvlh_flipped(&lvlh)), body_to_lvlh(&lvlh.omega))
+            }
+            a => return Err(err(format!("target.att_init = {a}: must be 0 (target.q0/w0) or 1 (LVLH flipped)"))),
+        };
         s.fixed_rows_mut::<4>(idx::Q_T).copy_from(&q_t);
         s.fixed_rows_mut::<3>(idx::W_T).copy_from(&w_t);
         let (x, xdot) = match v.integer(l.chaser_init_frame) {
-            0 => {
-                let u_t = Control { a: vec3(v, &l.crafts[TARGET].u_a), alpha: Vector3::zeros() };
-                p.lvlh(0.0, &s, &u_t).from_lvlh(&vec3(v, &l.chaser_x0_lvlh), &vec3(v, &l.chaser_v0_lvlh))
-            }
+            0 => p.lvlh(0.0, &s, &u_t).from_lvlh(&vec3(v, &l.chaser_x0_lvlh), &vec3(v, &l.chaser_v0_lvlh)),
             1 => (vec3(v, &l.chaser_r0) - r_t, vec3(v, &l.chaser_v0) - v_t),
             f => return Err(err(format!("chaser.init_frame = {f}: must be 0 (LVLH) or 1 (MCI)"))),
         };
@@ -374,6 +489,12 @@ impl DynamicsModel {
 
     fn controls(&self, v: &Values) -> [Control; 2] {
         self.layout.crafts.map(|c| Control { a: vec3(v, &c.u_a), alpha: vec3(v, &c.u_alpha) })
+    }
+
+    /// The target ACS torque J α_acs (body axes) in the current state at time `t` (zero when the target is free).
+    fn acs_torque(&self, t: f64, u_t: &Control) -> Vector3<f64> {
+        let p = self.plant.as_ref().expect("plant built at initialisation");
+        p.target_acs_alpha(t, &self.state, u_t).map_or_else(Vector3::zeros, |a| p.target.inertia * a)
     }
 
     fn write_outputs(&self, v: &mut Values, t: f64) {
@@ -416,6 +537,10 @@ impl DynamicsModel {
         v.set_real(l.rel_range_rate, rel.range_rate);
         v.set_reals(&l.h_ctrl, self.h_ctrl.into());
         v.set_real(l.h_ctrl_total, self.h_ctrl_total);
+        v.set_reals(&l.dv_applied, self.dv_applied.into());
+        v.set_integer(l.burns, self.burns);
+        v.set_reals(&l.acs_torque, self.acs_torque(t, &u_t).into());
+        v.set_real(l.acs_h_total, self.acs_h_total);
         v.set_reals(&l.earth_r, b.earth.into());
         v.set_reals(&l.sun_r, b.sun.into());
     }
@@ -442,6 +567,10 @@ impl FmuModel for DynamicsModel {
             dv_total: [0.0; 2],
             h_ctrl: Vector3::zeros(),
             h_ctrl_total: 0.0,
+            exec: Execution::new(0.0, 0.0, 0, 0),
+            burns: 0,
+            dv_applied: Vector3::zeros(),
+            acs_h_total: 0.0,
         }
     }
 
@@ -449,11 +578,15 @@ impl FmuModel for DynamicsModel {
         let l = &self.layout;
         let plant = Self::build_plant(v, l, ctx.resources())?;
         self.ode = Some(Self::integrator(v, l)?);
+        self.exec = Self::execution(v, l)?;
         self.state = Self::initial_state(v, l, &plant)?;
         self.dv_count = l.crafts.map(|c| v.integer(c.u_dv_count));
         self.dv_total = [0.0; 2];
         self.h_ctrl = Vector3::zeros();
         self.h_ctrl_total = 0.0;
+        self.burns = 0;
+        self.dv_applied = Vector3::zeros();
+        self.acs_h_total = 0.0;
         self.plant = Some(plant);
         self.write_outputs(v, 0.0);
         Ok(())
@@ -464,23 +597,29 @@ impl FmuModel for DynamicsModel {
         for (k, c) in l.crafts.iter().enumerate() {
             let count = v.integer(c.u_dv_count);
             if count != self.dv_count[k] {
-                let dv = vec3(v, &c.u_dv);
+                let commanded = vec3(v, &c.u_dv);
                 // x = r_C − r_T: a target impulse changes the target velocity and the relative velocity.
                 let mut add = |i: usize, d: Vector3<f64>| {
                     let new = self.state.fixed_rows::<3>(i) + d;
                     self.state.fixed_rows_mut::<3>(i).copy_from(&new);
                 };
-                if k == TARGET {
-                    add(idx::V_T, dv);
-                    add(idx::XDOT, -dv);
+                let dv = if k == TARGET {
+                    add(idx::V_T, commanded);
+                    add(idx::XDOT, -commanded);
+                    commanded
                 } else {
+                    let dv = self.exec.apply(&commanded);
                     add(idx::XDOT, dv);
-                }
+                    self.burns += 1;
+                    self.dv_applied = dv;
+                    dv
+                };
                 self.dv_total[k] += dv.norm();
                 self.dv_count[k] = count;
             }
         }
         let [u_t, u_c] = self.controls(v);
+        let torque0 = self.acs_torque(t, &u_t).norm();
         let plant = self.plant.as_ref().expect("plant built at initialisation");
         let ode = self.ode.as_mut().expect("integrator built at initialisation");
         self.state = plant
@@ -491,6 +630,7 @@ impl FmuModel for DynamicsModel {
         let dh = plant.chaser.inertia * u_c.alpha * h;
         self.h_ctrl += dh;
         self.h_ctrl_total += dh.norm();
+        self.acs_h_total += 0.5 * (torque0 + self.acs_torque(t + h, &u_t).norm()) * h;
         self.write_outputs(v, t + h);
         Ok(())
     }
