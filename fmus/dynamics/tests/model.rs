@@ -71,7 +71,8 @@ fn relative_attitude_outputs_compose_absolute_attitudes() {
 #[test]
 fn impulse_is_applied_once_per_counter_change() {
     let mut s = Sim::default();
-    s.set_int("model", 3);
+    // Without execution errors (exec.sigma_mag = 0); the errors are tested in tests/execution.rs.
+    s.set_int("model", 3).set("exec.sigma_mag", 0.0);
     s.init().unwrap();
     s.step(1.0).unwrap();
     let v0 = s.get_vec::<3>("rel.xdot");
@@ -98,7 +99,7 @@ fn outputs(s: &Sim) -> Vec<(String, u64)> {
 fn impulse_vector_is_latched_by_the_counter() {
     let (mut a, mut b) = (Sim::default(), Sim::default());
     for s in [&mut a, &mut b] {
-        s.set_int("model", 3);
+        s.set_int("model", 3).set("exec.sigma_mag", 0.0);
         s.init().unwrap();
         s.step(1.0).unwrap();
     }
