@@ -391,10 +391,10 @@ impl DynamicsModel {
     /// The impulse execution-error model from `exec.*` (readme §Burn execution errors).
     fn execution(v: &Values, l: &Layout) -> Result<Execution, FmuError> {
         let (mag, point) = (v.real(l.exec_sigma_mag), v.real(l.exec_sigma_point));
-        if !(mag >= 0.0 && mag < 1.0) {
+        if !(0.0..1.0).contains(&mag) {
             return Err(err(format!("exec.sigma_mag = {mag}: must be in [0, 1) (relative 1-sigma error)")));
         }
-        if !(point >= 0.0 && point < std::f64::consts::FRAC_PI_2) {
+        if !(0.0..std::f64::consts::FRAC_PI_2).contains(&point) {
             return Err(err(format!("exec.sigma_point = {point} rad: must be in [0, pi/2)")));
         }
         let (seed, stream) = (v.integer(l.exec_seed), v.integer(l.exec_stream));

@@ -125,10 +125,7 @@ fn restored_state_replays_the_draws_bit_identically() {
     s.init().unwrap();
     fly(&mut s, 0, 7, 2);
     let bytes = postcard::to_allocvec(&s.m).unwrap();
-    let mut copy = Sim::default();
-    copy.v = s.v.clone();
-    copy.t = s.t;
-    copy.m = postcard::from_bytes(&bytes).unwrap();
+    let mut copy = Sim { v: s.v.clone(), t: s.t, m: postcard::from_bytes(&bytes).unwrap(), ..Sim::default() };
     copy.m.restored(&copy.v, &mut Context::new(None)).unwrap();
     fly(&mut s, 7, 12, 2);
     fly(&mut copy, 7, 12, 2);
