@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="CislunarDynamics"
-  guid="{73ce67ce-777a-871d-93b5-31979070d87d}"
+  guid="{502c4066-d36c-868b-bf2a-360cc09a17a4}"
   description="6-DOF coupled orbit-attitude dynamics of a target on a lunar NRHO and a chaser (CR3BP, ER3BP, FER4BP with SRP and gravity gradient), Colagrossi et al. 2021 section 2"
   generationTool="cislunar-gnc fmi2 export layer 0.1.0"
   variableNamingConvention="structured">
@@ -691,19 +691,19 @@
       <Real unit="N.m.s"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="chaser.dv_applied[1]" valueReference="156" description="last impulse applied, with its execution errors, MCI axes" causality="output" variability="continuous">
+    <ScalarVariable name="chaser.dv_applied[1]" valueReference="156" description="last nonzero impulse applied, with its execution errors, MCI axes" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="chaser.dv_applied[2]" valueReference="157" description="last impulse applied, with its execution errors, MCI axes" causality="output" variability="continuous">
+    <ScalarVariable name="chaser.dv_applied[2]" valueReference="157" description="last nonzero impulse applied, with its execution errors, MCI axes" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="chaser.dv_applied[3]" valueReference="158" description="last impulse applied, with its execution errors, MCI axes" causality="output" variability="continuous">
+    <ScalarVariable name="chaser.dv_applied[3]" valueReference="158" description="last nonzero impulse applied, with its execution errors, MCI axes" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="chaser.burns" valueReference="159" description="number of chaser impulses applied" causality="output" variability="discrete">
+    <ScalarVariable name="chaser.burns" valueReference="159" description="number of chaser impulses applied (counter changes with a nonzero u.dv)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
     <!-- index 161 -->

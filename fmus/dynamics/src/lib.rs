@@ -299,9 +299,10 @@ fn build_table() -> (Layout, Vec<Variable>) {
         dv_applied: t.output_reals(
             "chaser.dv_applied",
             Some("m/s"),
-            "last impulse applied, with its execution errors, MCI axes",
+            "last nonzero impulse applied, with its execution errors, MCI axes",
         ),
-        burns: t.output_integer("chaser.burns", "number of chaser impulses applied"),
+        burns: t
+            .output_integer("chaser.burns", "number of chaser impulses applied (counter changes with a nonzero u.dv)"),
         acs_torque: t.output_reals(
             "target.acs.torque",
             Some("N.m"),
@@ -610,8 +611,10 @@ impl FmuModel for DynamicsModel {
                 } else {
                     let dv = self.exec.apply(&commanded);
                     add(idx::XDOT, dv);
-                    self.burns += 1;
-                    self.dv_applied = dv;
+                    if commanded != Vector3::zeros() {
+                        self.burns += 1;
+                        self.dv_applied = dv;
+                    }
                     dv
                 };
                 self.dv_total[k] += dv.norm();

@@ -155,3 +155,25 @@ fn bad_execution_parameters_are_rejected_with_the_variable_named() {
         assert!(m.contains(name), "{name}: {m}");
     }
 }
+
+/// A counter change with a zero `u.dv` (a burn missed upstream) applies nothing and is not counted as a burn,
+/// but it takes its draws: the next impulse gets the errors of the third counter change.
+#[test]
+fn zero_impulse_is_not_a_burn_but_keeps_the_draws_aligned() {
+    let mut s = Sim::default();
+    s.set("exec.sigma_point", 0.01);
+    s.init().unwrap();
+    let mut reference = Execution::new(0.005, 0.01, 1, 0);
+    let mut total = 0.0;
+    for (k, dv, burns) in [(1, commanded(1), 1), (2, Vector3::zeros(), 1), (3, commanded(3), 2)] {
+        s.set_vec("chaser.u.dv", dv.as_slice()).set_int("chaser.u.dv_count", k);
+        s.step(10.0).unwrap();
+        let applied = reference.apply(&dv);
+        total += applied.norm();
+        assert_eq!(s.int("chaser.burns"), burns, "counter {k}");
+        assert!((s.get("chaser.dv_total") - total).abs() < 1e-15, "counter {k}");
+        if k != 2 {
+            assert_eq!(s.get_vec::<3>("chaser.dv_applied").map(f64::to_bits), bits(applied), "counter {k}");
+        }
+    }
+}
