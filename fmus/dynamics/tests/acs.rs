@@ -72,6 +72,48 @@ fn pd_hold_step_response_matches_the_linear_closed_loop() {
     assert!(s.get("target.acs.h_total") > 0.0);
 }
 
+/// `target.u.alpha` adds to the ACS's angular acceleration and acts on the loop as a disturbance d: the settled
+/// error is d/ω_n² (the static gain of `ë + 2ζω_n ė + ω_n² e = d`), here 1e-7 / 1e-4 = 1e-3 rad about x, after
+/// 20 min ≫ 1/(ζω_n) = 143 s; the environmental torques add < 1e-5 rad (see the NRHO-period test).
+#[test]
+fn target_control_input_adds_and_is_rejected_to_the_static_gain() {
+    let mut s = Sim::default();
+    s.set_int("target.att_init", 1).set_int("target.acs.mode", 1);
+    s.init().unwrap();
+    s.set("target.u.alpha[1]", 1e-7);
+    for _ in 0..20 {
+        s.step(60.0).unwrap();
+    }
+    let e = error_to_reference(&s).scaled_axis();
+    assert!((e[0] - 1e-3).abs() < 1e-5, "{e:?}");
+    assert!(e[1].abs() < 1e-5 && e[2].abs() < 1e-5, "{e:?}");
+}
+
+/// The law is evaluated inside the integration, so the communication step does not enter the loop: 1 h of the
+/// 1° step response at 60 s steps and at 1 s steps agree to the integrator's tolerance.
+#[test]
+fn pd_hold_does_not_depend_on_the_communication_step() {
+    let mut probe = Sim::default();
+    probe.set_int("target.att_init", 1);
+    probe.init().unwrap();
+    let (q_ref, w_ref) = (quat(&probe, "target.q"), Vector3::from(probe.get_vec::<3>("target.w")));
+    let tilt = UnitQuaternion::from_scaled_axis(Vector3::new(1.0, -0.5, 0.3).normalize() * 1f64.to_radians());
+    let run = |h: f64| {
+        let mut s = Sim::default();
+        s.set_int("target.acs.mode", 1);
+        s.set_vec("target.q0", (q_ref * tilt).as_ref().coords.as_slice());
+        s.set_vec("target.w0", (tilt.inverse() * w_ref).as_slice());
+        s.init().unwrap();
+        for _ in 0..(3600.0 / h) as usize {
+            s.step(h).unwrap();
+        }
+        (quat(&s, "target.q"), Vector3::from(s.get_vec::<3>("target.w")))
+    };
+    let ((q60, w60), (q1, w1)) = (run(60.0), run(1.0));
+    assert!(q60.angle_to(&q1) < 1e-12, "{}", q60.angle_to(&q1));
+    assert!((w60 - w1).amax() < 1e-14, "{}", (w60 - w1).amax());
+}
+
 /// Over a full 9:2 NRHO period (6.56 d, perilune included) at 60 s steps, mode 1 from `att_init = 1` holds the
 /// reference within the disturbance bound |J⁻¹τ|/ω_n²: the torques left to the feedback are the SRP torque
 /// (|F| ≤ P₀ C_R A = 2.4e-3 N at 0.1 m: 1.7e-10 rad/s²), the Earth's and the Sun's gravity gradient (≤ 3e-11
