@@ -201,7 +201,8 @@ PLANT_OUT = [f"chaser.{n}[{i}]" for n in ("r", "v") for i in (1, 2, 3)] + ["chas
 def fly(dynamics_dir, dynamics_md, faults_dir, md, impulses, faults=None, steps=12, h=10.0):
     """Steps the plant with the scripted impulses, through a FaultInjection instance when `faults` is given (its
     parameters), else connected directly; returns the plant outputs after each step."""
-    plant = Instance(str(dynamics_dir), dynamics_md, "plant")
+    # without the plant's own execution errors (exec.sigma_mag = 0): only the faults change the impulses
+    plant = Instance(str(dynamics_dir), dynamics_md, "plant", {"exec.sigma_mag": 0.0})
     fi = Instance(faults_dir, md, "faults", faults) if faults is not None else None
     rows = []
     try:

@@ -196,8 +196,9 @@ def test_impulsive_dv(inst_factory):
     reference.dynamics."""
     from reference import dynamics as D
 
-    a = inst_factory("dv", params={})
-    b = inst_factory("nodv", params={})
+    # without execution errors (exec.sigma_mag = 0): the impulse applied is the commanded one
+    a = inst_factory("dv", params={"exec.sigma_mag": 0.0})
+    b = inst_factory("nodv", params={"exec.sigma_mag": 0.0})
     a.run(0, 2, {})
     b.run(0, 2, {})
     get = lambda n: np.array(a.fmu.getReal([a.vars[f"{n}[{i}]"].valueReference for i in (1, 2, 3)]))  # noqa: E731

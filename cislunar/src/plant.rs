@@ -392,6 +392,7 @@ impl Plant {
 
     /// The target ACS's angular acceleration (body axes) at time `t` in state `s` (None when the target is free).
     pub fn target_acs_alpha(&self, t: f64, s: &State, u_t: &Control) -> Option<Vector3<f64>> {
+        self.target_acs?;
         let b = self.bodies(t);
         let r = s.fixed_rows::<3>(idx::R_T).into_owned();
         self.acs_alpha(s, &(self.acceleration(&r, &self.target, &b) + u_t.a))
