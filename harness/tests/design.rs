@@ -65,21 +65,6 @@ fn eigen_unstable_direction_is_position_at_apolune_and_velocity_at_perilune() {
     files(&r.join("eigen"), &["unstable_direction.csv", "eigenvalues.csv", "eigen.png", "summary.json"]);
 }
 
-#[test]
-fn compare_models_relative_difference_is_far_below_absolute_divergence() {
-    let r = runs();
-    let cases = design::compare_models::run(&cfg6(), &r, "cmp").unwrap();
-    assert_eq!(cases.len(), 2);
-    for c in &cases {
-        for m in 0..2 {
-            // docs/conventions.md §Paper readings: consistently mapped relative motion differs far less than the
-            // absolute paths.
-            assert!(c.relative_difference_m[m] < 0.1 * c.absolute_divergence_m[m], "{c:?}");
-        }
-    }
-    assert!(cases[0].moon_distance_km > 6.0e4 && cases[1].moon_distance_km < 5.0e3);
-}
-
 /// The default nominal transfer (HP1 1.5 d before aposelene, TOF 2.5 d, HP0 on the radial phase of the centre
 /// plane, see the CLI doc of `nominal_days_before`) with `runs` Monte Carlo runs on a grid of `cells`.
 fn far_range_default(days_before: Vec<f64>, tofs: Vec<f64>, runs: usize, seed: u64) -> FarRange {

@@ -123,7 +123,9 @@ pub enum Design {
         #[arg(long, default_value_t = 36)]
         samples: usize,
     },
-    /// Paper Fig. 3: CR3BP / ER3BP / FER4BP relative and absolute differences over 1 h.
+    /// Paper Fig. 3: CR3BP / ER3BP / FER4BP relative and absolute differences over 1 h, the gravity models with
+    /// SRP off in every leg and SRP's share (FER4BP with − without SRP) as its own line; the summary states how
+    /// the one initial MCI state enters each model. `--srp` designs the target orbit with SRP.
     CompareModels {
         #[command(flatten)]
         o: OrbitArgs,
