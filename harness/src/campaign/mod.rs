@@ -22,6 +22,8 @@
 //! RadiometricNavigation's initial estimate = the plant's target and chaser states + N(0, P0) from ChaCha8
 //! `seed_from_u64(s ^ RADIONAV_SALT)` stream r.
 //!
+//! CislunarDynamics' burn-execution errors are drawn from `exec.seed` = s, `exec.stream` = r.
+//!
 //! The system file rules: the campaign sets only what it draws per run (the seeds above, the target attitude
 //! `target.q0`, the filters' `init.*`), and a file that sets one of those is an error. σ_pix, the marker count
 //! and every other parameter are the file's; the `--sweep` points and `--duration` replace the file's value
@@ -323,7 +325,8 @@ impl Recorder {
 }
 
 /// Instantiates and initialises run `run` of a system holding `dynamics`, `camera` and `navigation`: the target
-/// attitude `q_t0`, the seeds of the module doc, the navigation's `epoch` (the dynamics' epoch plus the
+/// attitude `q_t0` (unless the file sets `target.att_init = 1`), the plant's burn-execution errors `exec.seed` = `seed`,
+/// `exec.stream` = `run`, the seeds of the module doc, the navigation's `epoch` (the dynamics' epoch plus the
 /// navigation's start time, so that its own ephemeris is read at the plant's time) and its initial estimate =
 /// truth + a draw from its P0 when it starts. Everything else (σ_pix, markers, P0, …) is the plan's: system file, overrides, FMU defaults.
 pub(crate) fn start_run<'p>(
@@ -338,13 +341,19 @@ pub(crate) fn start_run<'p>(
     let (gs_i, att_i, rad_i) = (plan.index("ground").ok(), plan.index("attitude").ok(), plan.index("radionav").ok());
     let rad_sd = rad_i.map(|i| radionav_sigmas(plan, i)).transpose()?;
     let markers_seed = run_seed(seed, run);
+    // A system file whose plant starts the target in its LVLH-flipped attitude itself (`target.att_init = 1`).
+    let target_lvlh = plan.integer(dyn_i, "target.att_init")? == 1;
     let s = p0_sigmas(plan, nav_i)?;
     // The navigation reads its own ephemeris on its own time axis, which starts at its `start` time.
     let nav_epoch = plan.real(dyn_i, "epoch")? + plan.spec.fmus[&plan.names[nav_i]].start;
     sys.initialize(move |d, done| {
         let mut p: Vec<(String, Value)> = Vec::new();
         if d == dyn_i {
-            p.extend(vec_params("target.q0", &q_t0));
+            if !target_lvlh {
+                p.extend(vec_params("target.q0", &q_t0));
+            }
+            p.push(("exec.seed".into(), Value::Integer(seed as i32)));
+            p.push(("exec.stream".into(), Value::Integer(run as i32)));
         }
         if d == cam_i || d == nav_i {
             p.push(("markers.seed".into(), markers_seed.clone()));

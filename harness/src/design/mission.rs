@@ -169,6 +169,10 @@ pub fn apply(g: &Geometry, system: &mut serde_json::Value) -> Result<(), Error> 
     set("dynamics", "target.orbit", json!(0))?;
     set("dynamics", "target.r0", json!(g.target_r0))?;
     set("dynamics", "target.v0", json!(g.target_v0))?;
+    // The target holds LVLH turned 180° about V-bar with its own attitude control (CislunarDynamics §Target
+    // attitude control): over the days of the mission, gravity gradient near perilune would tumble it.
+    set("dynamics", "target.att_init", json!(1))?;
+    set("dynamics", "target.acs.mode", json!(1))?;
     set("dynamics", "chaser.init_frame", json!(1))?;
     set("dynamics", "chaser.r0", json!(g.chaser_r0))?;
     set("dynamics", "chaser.v0", json!(g.chaser_v0))?;
