@@ -30,7 +30,7 @@ fn run(plan: &Plan, steps: usize) -> (i32, i32, Option<MasterError>) {
         sys.members[i].inst.get_integer(&[vr]).unwrap()[0]
     };
     let (c, n) = (get(&mut sys, cam, "markers.checksum"), get(&mut sys, nav, "markers.checksum_map"));
-    let err = (0..steps).find_map(|_| sys.step(1.0).err());
+    let err = (0..steps).find_map(|_| sys.advance().err());
     (c, n, err)
 }
 

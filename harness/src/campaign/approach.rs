@@ -160,7 +160,7 @@ fn run_one(
 ) -> Res<(ApproachSeries, RunResult)> {
     let (dyn_i, nav_i, gui_i) = (plan.index("dynamics")?, plan.index("navigation")?, plan.index("guidance")?);
     let mut sys = start_run(plan, q_t0, seed, run)?;
-    let (steps, h) = (sys.steps(), plan.spec.step);
+    let (steps, h) = (sys.steps(), plan.fixed_step()?);
     let mut rec = record.map(|_| Recorder::new(&plan.fmus[gui_i], "guidance", &GUIDANCE_RECORDED_OUTPUTS));
     let mut s = ApproachSeries::default();
     let dyn_vrs = plan.fmus[dyn_i].vrs(&[
@@ -183,7 +183,7 @@ fn run_one(
     let mut max_speed_fas: f64 = 0.0;
     for k in 0..=steps {
         if k > 0 {
-            sys.step(h)?;
+            sys.advance()?;
         }
         let t = sys.t;
         let d = sys.members[dyn_i].inst.get_real(&dyn_vrs)?;
@@ -338,7 +338,7 @@ pub fn run(
     pb.finish_and_clear();
     let context = ApproachContext {
         system_file: system_file.display().to_string(),
-        step: plan.spec.step,
+        step: plan.fixed_step()?,
         vision: vision_parameters(&plan)?,
     };
     Ok((context, runs))

@@ -410,8 +410,6 @@ fn run_one(
 ) -> Result<RunSeries, Box<dyn std::error::Error + Send + Sync>> {
     let (dyn_i, nav_i) = (plan.index("dynamics")?, plan.index("navigation")?);
     let mut sys = start_run(plan, q_t0, seed, run)?;
-    let steps = sys.steps();
-    let h = plan.spec.step;
     let mut rec = record.map(|_| Recorder::new(&plan.fmus[nav_i], "navigation", &NAV_RECORDED_OUTPUTS));
     let mut out = RunSeries::default();
     let cnt_vrs = plan.fmus[nav_i].vrs(&["markers.used", "markers.gated"])?;
@@ -438,8 +436,7 @@ fn run_one(
         Ok(())
     };
     sample(&mut sys, &mut out, &mut rec)?;
-    for _ in 0..steps {
-        sys.step(h)?;
+    while sys.advance()? {
         sample(&mut sys, &mut out, &mut rec)?;
     }
     sys.terminate()?;
@@ -496,7 +493,7 @@ pub fn run_tasks(
     pb.finish_and_clear();
     let context = NavContext {
         system_file: system_file.display().to_string(),
-        step: file_plan.spec.step,
+        step: file_plan.fixed_step()?,
         sweep: None,
         points: settings,
     };

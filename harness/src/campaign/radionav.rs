@@ -202,8 +202,7 @@ fn run_one(plan: &Plan, g: &Geometry, seed: u64, run: usize) -> Res<Series> {
         Ok(())
     };
     sample(&mut sys)?;
-    for _ in 0..sys.steps() {
-        sys.step(plan.spec.step)?;
+    while sys.advance()? {
         sample(&mut sys)?;
     }
     sys.terminate()?;
@@ -355,7 +354,7 @@ fn run_tasks(
     pb.finish_and_clear();
     let context = RadionavContext {
         system_file: system_file.display().to_string(),
-        step: plan.spec.step,
+        step: plan.fixed_step()?,
         stop: plan.spec.stop,
         overrides: stop.into_iter().collect(),
     };

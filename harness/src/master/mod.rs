@@ -1,4 +1,5 @@
-//! Fixed-step Gauss-Seidel co-simulation master over FMI 2.0 CS FMUs, configured by a JSON system file.
+//! Gauss-Seidel co-simulation master over FMI 2.0 CS FMUs, configured by a JSON system file, with a fixed
+//! communication step or a schedule of steps, and per-FMU step multiples (docs/fmi.md §Communication-step schedule).
 //!
 //! System file (paths relative to the file's folder, or to `--fmu-dir` for bare file names):
 //! ```json
@@ -13,15 +14,27 @@
 //! `camera.rel.x` wires `rel.x[1..3]`). Every matched output needs its destination input, of the same type.
 //! Parameter arrays `[a, b, c]` set `name[1]`, `name[2]`, `name[3]`.
 //!
+//! Communication points: `"step": h` gives 0, h, 2h, …, stop; instead of it, `"schedule": [{"from": 0, "step":
+//! 60}, {"from": 345600, "step": 1}, …]` gives windows of steps ([`Grid`]; giving both is an error). Every window
+//! and the stop time must be a whole number of its steps, and every point is computed as from + k·step, so the
+//! boundaries and stop are hit exactly. An FMU with `"every": n` is stepped at every n-th point from its start
+//! (and at stop), from its last point, with the step to the current one; its outputs hold in between.
+//!
 //! Gauss-Seidel: in each step t → t + h, the FMUs are stepped in `order`; before its step an FMU's inputs are set
 //! from the current outputs of their sources, so an FMU earlier in the order supplies values at t + h and a later
 //! one values at t. A connection from a later FMU to an earlier one (feedback, e.g. guidance → dynamics commands)
 //! therefore delivers the value of the previous step. At initialisation the FMUs are initialised in order, each
 //! after its inputs were set from the already initialised (earlier) sources; feedback inputs keep their start
-//! values until the first step. An FMU with `"start": t_s` is initialised at the step that reaches t_s instead
-//! (e.g. a filter started when its sensor sees the target), the same way, on its own time axis from 0.
+//! values until the first step. An FMU with `"start": t_s` (a communication point) is initialised at the step
+//! that starts at t_s instead (e.g. a filter started when its sensor sees the target), the same way, on its own
+//! time axis from 0. A step an FMU answers with fmi2Discard (or fmi2Pending) stops the run with
+//! [`MasterError::Step`]: the master does not roll back.
 
-use crate::fmi::{Causality, FmiError, Fmu, Instance, VarType};
+mod schedule;
+
+pub use schedule::{Grid, GridError, Window};
+
+use crate::fmi::{Causality, FmiError, Fmu, Instance, Status, VarType};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -41,6 +54,9 @@ pub enum MasterError {
     NoFmu { file: String, name: String },
     /// An FMI call of FMU `fmu` failed (at system time `t`, once the system runs).
     Fmu { fmu: String, t: Option<f64>, source: FmiError },
+    /// FMU `fmu` did not complete its step from system time `t` by `h` (fmi2Discard or fmi2Pending); `log` holds
+    /// its last log lines (the reason it gave).
+    Step { fmu: String, t: f64, h: f64, status: Status, log: Vec<String> },
 }
 
 impl std::fmt::Display for MasterError {
@@ -55,6 +71,14 @@ impl std::fmt::Display for MasterError {
             MasterError::NoFmu { file, name } => write!(f, "system file {file}: no FMU '{name}'"),
             MasterError::Fmu { fmu, t: Some(t), source } => write!(f, "FMU '{fmu}' at t = {t} s: {source}"),
             MasterError::Fmu { fmu, t: None, source } => write!(f, "FMU '{fmu}': {source}"),
+            MasterError::Step { fmu, t, h, status, log } => {
+                write!(f, "FMU '{fmu}' returned {status} from fmi2DoStep at t = {t} s with h = {h} s")?;
+                write!(f, " (the master does not roll back a step; the run stops here)")?;
+                match log.is_empty() {
+                    true => write!(f, "; the FMU logged nothing"),
+                    false => write!(f, ". FMU log:\n  {}", log.join("\n  ")),
+                }
+            }
         }
     }
 }
@@ -74,14 +98,22 @@ impl std::error::Error for MasterError {
 pub struct FmuSpec {
     /// The `.fmu` file: absolute, relative to the system file's folder, or a bare name in `--fmu-dir`.
     pub path: String,
-    /// System time (s) at which the FMU is initialised (default 0). Its own time then starts at 0 (local time =
-    /// t − start); before it, it is not stepped and its outputs are not read (their destinations keep their
-    /// values).
+    /// System time (s) at which the FMU is initialised (default 0), a communication point. Its own time then
+    /// starts at 0 (local time = t − start); before it, it is not stepped and its outputs are not read (their
+    /// destinations keep their values).
     #[serde(default)]
     pub start: f64,
+    /// Step multiple (default 1): the FMU is stepped at every `every`-th communication point from its start, and
+    /// at stop; its outputs hold in between.
+    #[serde(default = "one")]
+    pub every: usize,
     /// Parameter settings by variable name (an array sets `name[1]`, `name[2]`, …).
     #[serde(default)]
     pub parameters: BTreeMap<String, serde_json::Value>,
+}
+
+fn one() -> usize {
+    1
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -97,8 +129,10 @@ pub struct ConnectionSpec {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SystemSpec {
-    /// Communication step, s.
-    pub step: f64,
+    /// Fixed communication step, s (or `schedule`).
+    pub step: Option<f64>,
+    /// Communication-step schedule (or `step`).
+    pub schedule: Option<Vec<Window>>,
     /// Stop time, s.
     pub stop: f64,
     /// The FMUs by name.
@@ -119,7 +153,8 @@ pub enum Value {
 }
 
 impl SystemSpec {
-    /// Reads and checks a system file (every FMU named in `order` exactly once, positive step and stop).
+    /// Reads and checks a system file (every FMU named in `order` exactly once; `step` or `schedule` with a
+    /// [`Grid`] up to `stop`; FMU starts on communication points, step multiples ≥ 1).
     pub fn load(path: &Path) -> Result<SystemSpec, MasterError> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| MasterError::Read { file: path.display().to_string(), reason: e.to_string() })?;
@@ -131,12 +166,13 @@ impl SystemSpec {
         let spec: SystemSpec = serde_json::from_str(text)
             .map_err(|e| MasterError::Json { file: origin.to_string(), reason: e.to_string() })?;
         let bad = |key: &str, why: String| MasterError::Key { file: origin.to_string(), key: key.into(), reason: why };
-        if !(spec.step > 0.0 && spec.step.is_finite()) {
-            return Err(bad("step", format!("{} must be finite and > 0", spec.step)));
-        }
         if !(spec.stop > 0.0 && spec.stop.is_finite()) {
             return Err(bad("stop", format!("{} must be finite and > 0", spec.stop)));
         }
+        if let Some((i, w)) = spec.schedule.iter().flatten().enumerate().find(|(_, w)| w.from >= spec.stop) {
+            return Err(bad(&format!("schedule[{i}].from"), format!("{} must be < stop ({})", w.from, spec.stop)));
+        }
+        let grid = spec.grid(origin)?;
         for (i, name) in spec.order.iter().enumerate() {
             if !spec.fmus.contains_key(name) {
                 return Err(bad(&format!("order[{i}]"), format!("'{name}' is not a key of \"fmus\"")));
@@ -147,6 +183,12 @@ impl SystemSpec {
         }
         if let Some((name, f)) = spec.fmus.iter().find(|(_, f)| !(f.start >= 0.0 && f.start < spec.stop)) {
             return Err(bad(&format!("fmus.{name}.start"), format!("{} must be >= 0 and < stop", f.start)));
+        }
+        for name in spec.fmus.keys() {
+            spec.start_point(name, &grid, origin)?;
+        }
+        if let Some((name, _)) = spec.fmus.iter().find(|(_, f)| f.every == 0) {
+            return Err(bad(&format!("fmus.{name}.every"), "0 must be >= 1".into()));
         }
         if let Some(name) = spec.fmus.keys().find(|n| !spec.order.contains(n)) {
             return Err(bad("order", format!("FMU '{name}' is missing")));
@@ -165,6 +207,41 @@ impl SystemSpec {
             }
         }
         Ok(spec)
+    }
+
+    /// The communication points up to `stop`: the `schedule`'s windows, or one window of `step`; `origin` names
+    /// the file in errors.
+    pub fn grid(&self, origin: &str) -> Result<Grid, MasterError> {
+        let grid = match (self.step, &self.schedule) {
+            (Some(step), None) => Grid::new(&[Window { from: 0.0, step }], self.stop, |_| "step".into()),
+            (None, Some(windows)) => Grid::new(windows, self.stop, |i| format!("schedule[{i}]")),
+            (Some(_), Some(_)) => {
+                Err(GridError { key: "step".into(), reason: "give either \"step\" or \"schedule\", not both".into() })
+            }
+            (None, None) => {
+                Err(GridError { key: "step".into(), reason: "missing: give \"step\" or \"schedule\"".into() })
+            }
+        };
+        // A fixed step's window is keyed `step`: its `.step` suffix is the key itself.
+        grid.map_err(|GridError { key, reason }| MasterError::Key {
+            file: origin.to_string(),
+            key: if self.step.is_some() { "step".into() } else { key },
+            reason,
+        })
+    }
+
+    /// The index on `grid` of the point at which FMU `name` starts, `None` if it starts at or after stop (a stop
+    /// time a campaign shortened); an error if its start is not a communication point.
+    fn start_point(&self, name: &str, grid: &Grid, origin: &str) -> Result<Option<usize>, MasterError> {
+        let start = self.fmus[name].start;
+        if start >= self.stop {
+            return Ok(None);
+        }
+        grid.index(start).map(Some).ok_or_else(|| MasterError::Key {
+            file: origin.to_string(),
+            key: format!("fmus.{name}.start"),
+            reason: format!("{start} is not a communication point of the step or schedule"),
+        })
     }
 
     /// The `.fmu` file FMU `name` loads: its `path` if absolute, else relative to `base_dir` (the system file's
@@ -230,6 +307,10 @@ struct Link {
 pub struct Plan {
     /// The system file as read (with the stop time a campaign may replace).
     pub spec: SystemSpec,
+    /// The communication points up to the spec's stop.
+    pub grid: Grid,
+    /// Per FMU: the point at which it is initialised (`None`: after stop).
+    starts: Vec<Option<usize>>,
     /// The system file's name in errors.
     pub origin: String,
     /// FMU names in Gauss-Seidel order.
@@ -257,6 +338,8 @@ impl Plan {
     /// Loads the FMUs (bare file names are looked up in `fmu_dir`) and resolves parameters and connections.
     pub fn new(spec: SystemSpec, origin: &str, base_dir: &Path, fmu_dir: &Path) -> Result<Plan, MasterError> {
         let names = spec.order.clone();
+        let grid = spec.grid(origin)?;
+        let starts = names.iter().map(|n| spec.start_point(n, &grid, origin)).collect::<Result<_, _>>()?;
         let mut fmus = Vec::new();
         for n in &names {
             let path = spec.fmu_path(n, base_dir, fmu_dir);
@@ -355,7 +438,17 @@ impl Plan {
                 slot.1.push(vb.value_reference);
             }
         }
-        Ok(Plan { spec, origin: origin.to_string(), names, fmus, params, links })
+        Ok(Plan { spec, grid, starts, origin: origin.to_string(), names, fmus, params, links })
+    }
+
+    /// The fixed communication step, for a runner whose series are sampled at one step; an error naming
+    /// `schedule` if the system file has a schedule instead.
+    pub fn fixed_step(&self) -> Result<f64, MasterError> {
+        self.spec.step.ok_or_else(|| MasterError::Key {
+            file: self.origin.clone(),
+            key: "schedule".into(),
+            reason: "this runner samples its series at one fixed communication step: give \"step\"".into(),
+        })
     }
 
     /// The parameter settings of FMU `i`: the system file's (arrays expanded) with any [`Plan::set_parameter`].
@@ -451,8 +544,12 @@ pub struct System<'p> {
     pub plan: &'p Plan,
     /// One instance per FMU, in order.
     pub members: Vec<Member>,
-    /// System time, s.
+    /// System time, s: the communication point `k` of the plan's grid.
     pub t: f64,
+    /// The index of the current communication point.
+    k: usize,
+    /// Per FMU: the point its own time is at (its start, then its last step's end).
+    since: Vec<usize>,
     /// Per FMU: the parameters set at its initialisation (system file and hook), empty until it is started.
     pub parameters: Vec<Vec<(String, Value)>>,
     /// Per FMU: initialised.
@@ -480,6 +577,8 @@ impl<'p> System<'p> {
             plan,
             members,
             t: 0.0,
+            k: 0,
+            since: vec![0; plan.names.len()],
             parameters: vec![Vec::new(); plan.names.len()],
             live: vec![false; plan.names.len()],
             hook: Box::new(|_, _| Ok(Vec::new())),
@@ -537,6 +636,7 @@ impl<'p> System<'p> {
         set.extend(extra);
         self.parameters[d] = set;
         self.live[d] = true;
+        self.since[d] = self.k;
         Ok(())
     }
 
@@ -546,38 +646,55 @@ impl<'p> System<'p> {
         hook: impl FnMut(usize, &mut [Member]) -> Result<Vec<(String, Value)>, FmiError> + 'p,
     ) -> Result<(), MasterError> {
         self.hook = Box::new(hook);
-        self.t = 0.0;
+        (self.t, self.k) = (0.0, 0);
         for d in 0..self.members.len() {
-            if self.start_of(d) <= 0.0 {
+            if self.plan.starts[d] == Some(0) {
                 self.start(d)?;
             }
         }
         Ok(())
     }
 
-    /// One Gauss-Seidel step t → t + h; an FMU whose start time is reached is initialised first.
-    pub fn step(&mut self, h: f64) -> Result<(), MasterError> {
+    /// One Gauss-Seidel communication step t_k → t_k+1 of the plan's grid; `false`, doing nothing, at stop. An
+    /// FMU whose start point is t_k is initialised first; an FMU with `"every": n` steps only when n points have
+    /// passed since its last step (or at stop), from that point to t_k+1 ([`Grid::span`]).
+    pub fn advance(&mut self) -> Result<bool, MasterError> {
+        let (plan, k) = (self.plan, self.k);
+        let last = plan.grid.steps();
+        if k == last {
+            return Ok(false);
+        }
         for d in 0..self.members.len() {
-            let t = self.t;
             if !self.live[d] {
-                if self.start_of(d) > t + 1e-9 * h {
+                if plan.starts[d] != Some(k) {
                     continue;
                 }
                 self.start(d)?;
             }
-            let plan = self.plan;
+            let since = self.since[d];
+            if k + 1 - since < plan.spec.fmus[&plan.names[d]].every && k + 1 < last {
+                continue;
+            }
+            let (t, h) = (plan.grid.t(since), plan.grid.span(since, k + 1));
             let ctx = |source: FmiError| MasterError::Fmu { fmu: plan.names[d].clone(), t: Some(t), source };
             self.pull(d).map_err(ctx)?;
             let local = t - self.start_of(d);
-            self.members[d].inst.do_step(local, h, true).map_err(ctx)?;
+            let inst = &mut self.members[d].inst;
+            let status = inst.do_step(local, h, true).map_err(ctx)?;
+            if matches!(status, Status::Discard | Status::Pending) {
+                let log = inst.take_log().iter().rev().take(5).rev().map(|r| r.to_string()).collect();
+                return Err(MasterError::Step { fmu: plan.names[d].clone(), t, h, status, log });
+            }
+            self.since[d] = k + 1;
         }
-        self.t += h;
-        Ok(())
+        self.k = k + 1;
+        self.t = plan.grid.t(self.k);
+        Ok(true)
     }
 
     /// Number of communication steps from 0 to `stop`.
     pub fn steps(&self) -> usize {
-        (self.plan.spec.stop / self.plan.spec.step).round() as usize
+        self.plan.grid.steps()
     }
 
     /// Terminates the started FMUs.
@@ -622,5 +739,60 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("t.json") && e.contains("extra"), "{e}");
+    }
+
+    /// `OK` with its `"step"` replaced by `schedule` and FMU `b` given `b_keys` (e.g. `, "start": 3`).
+    fn scheduled(schedule: &str, b_keys: &str) -> String {
+        OK.replace(r#""step": 1"#, &format!(r#""schedule": {schedule}"#))
+            .replace(r#""B.fmu" }"#, &format!(r#""B.fmu"{b_keys} }}"#))
+    }
+
+    fn err(text: &str) -> String {
+        SystemSpec::parse(text, "t.json").unwrap_err().to_string()
+    }
+
+    #[test]
+    fn a_schedule_replaces_the_step() {
+        let s = SystemSpec::parse(&scheduled(r#"[{"from": 0, "step": 2}, {"from": 4, "step": 0.5}]"#, ""), "t.json")
+            .unwrap();
+        let g = s.grid("t.json").unwrap();
+        assert_eq!(
+            g.points().collect::<Vec<_>>(),
+            [0.0, 2.0, 4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0, 7.5, 8.0, 8.5, 9.0, 9.5, 10.0]
+        );
+        let s = SystemSpec::parse(&scheduled(r#"[{"from": 0, "step": 2}]"#, r#", "start": 4, "every": 3"#), "t.json")
+            .unwrap();
+        assert_eq!((s.fmus["b"].start, s.fmus["b"].every, s.fmus["a"].every), (4.0, 3, 1));
+    }
+
+    #[test]
+    fn bad_schedules_name_the_file_the_key_and_the_reason() {
+        let e = err(&scheduled(r#"[{"from": 1, "step": 1}]"#, ""));
+        assert!(e.contains("t.json: schedule[0].from: 1 must be 0"), "{e}");
+        let e = err(&scheduled(r#"[{"from": 0, "step": 1}, {"from": 4, "step": -1}]"#, ""));
+        assert!(e.contains("t.json: schedule[1].step: -1 must be finite and > 0"), "{e}");
+        let e = err(&scheduled(r#"[{"from": 0, "step": 1}, {"from": 6, "step": 1}, {"from": 4, "step": 1}]"#, ""));
+        assert!(
+            e.contains("t.json: schedule[2].from: 4 must be finite and after the previous window's from (6)"),
+            "{e}"
+        );
+        let e = err(&scheduled(r#"[{"from": 0, "step": 1}, {"from": 4, "step": 4}]"#, ""));
+        assert!(e.contains("t.json: schedule[1].step: the window from 4 to stop (10) is 6 s long"), "{e}");
+        let e = err(&scheduled(r#"[{"from": 0, "step": 1}, {"from": 12, "step": 1}]"#, ""));
+        assert!(e.contains("t.json: schedule[1].from: 12 must be < stop (10)"), "{e}");
+        let e = err(&scheduled(r#"[{"from": 0, "step": 1, "to": 3}]"#, ""));
+        assert!(e.contains("t.json") && e.contains("unknown field `to`"), "{e}");
+        let e = err(&scheduled(r#"[{"from": 0, "step": 2}]"#, r#", "start": 3"#));
+        assert!(e.contains("t.json: fmus.b.start: 3 is not a communication point"), "{e}");
+        let e = err(&scheduled(r#"[{"from": 0, "step": 1}]"#, r#", "every": 0"#));
+        assert!(e.contains("t.json: fmus.b.every: 0 must be >= 1"), "{e}");
+        let e = err(&OK.replace(r#""step": 1"#, r#""step": 1, "schedule": [{"from": 0, "step": 1}]"#));
+        assert!(e.contains("t.json: step: give either \"step\" or \"schedule\", not both"), "{e}");
+        let e = err(&OK.replace(r#""step": 1,"#, ""));
+        assert!(e.contains("t.json: step: missing"), "{e}");
+        let e = err(&OK.replace(r#""step": 1"#, r#""step": 3"#));
+        assert!(e.contains("t.json: step: the window from 0 to stop (10) is 10 s long, not a whole number"), "{e}");
+        let e = err(&OK.replace(r#""B.fmu" }"#, r#""B.fmu", "start": 2.5 }"#));
+        assert!(e.contains("t.json: fmus.b.start: 2.5 is not a communication point"), "{e}");
     }
 }
