@@ -229,6 +229,8 @@ fn json_of(v: &Value) -> serde_json::Value {
 }
 
 /// Loads a system file into a plan; `stop` (`--duration`) replaces the file's stop time, returned as an override.
+/// The campaigns sample their series at one communication step: a file with a schedule is refused here, before
+/// any run.
 pub(crate) fn load(
     system_file: &Path,
     fmu_dir: &Path,
@@ -245,7 +247,9 @@ pub(crate) fn load(
         spec.stop = d;
     }
     let base = system_file.parent().unwrap_or(Path::new("."));
-    Ok((Plan::new(spec, &system_file.display().to_string(), base, fmu_dir)?, overrides))
+    let plan = Plan::new(spec, &system_file.display().to_string(), base, fmu_dir)?;
+    plan.fixed_step()?;
+    Ok((plan, overrides))
 }
 
 /// Navigation outputs recorded for the python-check replay (with every navigation input).

@@ -311,6 +311,8 @@ pub struct Plan {
     pub grid: Grid,
     /// Per FMU: the point at which it is initialised (`None`: after stop).
     starts: Vec<Option<usize>>,
+    /// Per FMU: its step multiple (`"every"`).
+    every: Vec<usize>,
     /// The system file's name in errors.
     pub origin: String,
     /// FMU names in Gauss-Seidel order.
@@ -340,6 +342,7 @@ impl Plan {
         let names = spec.order.clone();
         let grid = spec.grid(origin)?;
         let starts = names.iter().map(|n| spec.start_point(n, &grid, origin)).collect::<Result<_, _>>()?;
+        let every = names.iter().map(|n| spec.fmus[n].every).collect();
         let mut fmus = Vec::new();
         for n in &names {
             let path = spec.fmu_path(n, base_dir, fmu_dir);
@@ -438,7 +441,7 @@ impl Plan {
                 slot.1.push(vb.value_reference);
             }
         }
-        Ok(Plan { spec, grid, starts, origin: origin.to_string(), names, fmus, params, links })
+        Ok(Plan { spec, grid, starts, every, origin: origin.to_string(), names, fmus, params, links })
     }
 
     /// The fixed communication step, for a runner whose series are sampled at one step; an error naming
@@ -672,7 +675,7 @@ impl<'p> System<'p> {
                 self.start(d)?;
             }
             let since = self.since[d];
-            if k + 1 - since < plan.spec.fmus[&plan.names[d]].every && k + 1 < last {
+            if k + 1 - since < plan.every[d] && k + 1 < last {
                 continue;
             }
             let (t, h) = (plan.grid.t(since), plan.grid.span(since, k + 1));
