@@ -231,6 +231,8 @@ fn json_of(v: &Value) -> serde_json::Value {
 }
 
 /// Loads a system file into a plan; `stop` (`--duration`) replaces the file's stop time, returned as an override.
+/// The campaigns sample their series at one communication step: a file with a schedule is refused here, before
+/// any run.
 pub(crate) fn load(
     system_file: &Path,
     fmu_dir: &Path,
@@ -247,7 +249,9 @@ pub(crate) fn load(
         spec.stop = d;
     }
     let base = system_file.parent().unwrap_or(Path::new("."));
-    Ok((Plan::new(spec, &system_file.display().to_string(), base, fmu_dir)?, overrides))
+    let plan = Plan::new(spec, &system_file.display().to_string(), base, fmu_dir)?;
+    plan.fixed_step()?;
+    Ok((plan, overrides))
 }
 
 /// Navigation outputs recorded for the python-check replay (with every navigation input).
@@ -419,8 +423,6 @@ fn run_one(
 ) -> Result<RunSeries, Box<dyn std::error::Error + Send + Sync>> {
     let (dyn_i, nav_i) = (plan.index("dynamics")?, plan.index("navigation")?);
     let mut sys = start_run(plan, q_t0, seed, run)?;
-    let steps = sys.steps();
-    let h = plan.spec.step;
     let mut rec = record.map(|_| Recorder::new(&plan.fmus[nav_i], "navigation", &NAV_RECORDED_OUTPUTS));
     let mut out = RunSeries::default();
     let cnt_vrs = plan.fmus[nav_i].vrs(&["markers.used", "markers.gated"])?;
@@ -447,8 +449,7 @@ fn run_one(
         Ok(())
     };
     sample(&mut sys, &mut out, &mut rec)?;
-    for _ in 0..steps {
-        sys.step(h)?;
+    while sys.advance()? {
         sample(&mut sys, &mut out, &mut rec)?;
     }
     sys.terminate()?;
@@ -505,7 +506,7 @@ pub fn run_tasks(
     pb.finish_and_clear();
     let context = NavContext {
         system_file: system_file.display().to_string(),
-        step: file_plan.spec.step,
+        step: file_plan.fixed_step()?,
         sweep: None,
         points: settings,
     };
