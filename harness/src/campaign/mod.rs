@@ -248,10 +248,15 @@ pub(crate) fn load(
         });
         spec.stop = d;
     }
-    let base = system_file.parent().unwrap_or(Path::new("."));
-    let plan = Plan::new(spec, &system_file.display().to_string(), base, fmu_dir)?;
+    let plan = load_plan(system_file, fmu_dir, spec)?;
     plan.fixed_step()?;
     Ok((plan, overrides))
+}
+
+/// The plan of the system file's `spec` (any communication grid), FMU paths relative to the file's folder.
+pub(crate) fn load_plan(system_file: &Path, fmu_dir: &Path, spec: SystemSpec) -> Result<Plan, MasterError> {
+    let base = system_file.parent().unwrap_or(Path::new("."));
+    Plan::new(spec, &system_file.display().to_string(), base, fmu_dir)
 }
 
 /// Navigation outputs recorded for the python-check replay (with every navigation input).

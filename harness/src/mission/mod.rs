@@ -16,7 +16,8 @@
 pub mod judge;
 pub mod record;
 
-use crate::campaign::{load, progress_bar, start_run, target_attitude};
+use crate::campaign::{load_plan, progress_bar, start_run, target_attitude};
+use crate::master::SystemSpec;
 use crate::master::Plan;
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
 use judge::{End, RunResult};
@@ -67,11 +68,7 @@ pub fn run_one(plan: &Plan, q_t0: [f64; 4], seed: u64, run: usize, bar: Option<&
     let mut events = Vec::new();
     let mut seen_events = 0;
     let mut contact = None;
-    let steps = vec![plan.spec.step; (plan.spec.stop / plan.spec.step).round() as usize]; // TODO(master schedule)
-    for k in 0..=steps.len() {
-        if k > 0 {
-            sys.step(steps[k - 1])?;
-        }
+    loop {
         let (s, n_events) = probe.sample(&mut sys)?;
         let d = &mut sys.members[probe.dynamics].inst;
         let b = d.get_integer(&burns_vrs)?[0];
@@ -91,15 +88,19 @@ pub fn run_one(plan: &Plan, q_t0: [f64; 4], seed: u64, run: usize, bar: Option<&
             contact = Some(samples.len() - 1);
             break;
         }
+        if !sys.advance()? {
+            break;
+        }
     }
     let failures = sys.members[gui].inst.get_integer(&fail_vrs)?[0];
     sys.terminate()?;
     let result = judge::judge(run, &samples, &burns, contact, failures, wall.elapsed().as_secs_f64());
     if run != 0 {
         let last = *samples.last().expect("samples");
+        let grid = &plan.grid;
         let mut k = 0;
         samples.retain(|s| {
-            let h = if k == 0 { steps.first().copied().unwrap_or(1.0) } else { steps[k - 1] };
+            let h = grid.t(k.max(1)) - grid.t(k.max(1) - 1);
             k += 1;
             s.t % (KEEP_EVERY * h) == 0.0
         });
@@ -203,7 +204,7 @@ fn summarise(cfg: &MissionRun, records: &[RunRecord], wall_s: f64) -> MissionSum
 pub fn command(cfg: &MissionRun, fmu_dir: &Path, out: &Path) -> Res<String> {
     let start = std::time::Instant::now();
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let (plan, _) = load(&cfg.system_file, fmu_dir, None)?;
+    let plan = load_plan(&cfg.system_file, fmu_dir, SystemSpec::load(&cfg.system_file)?)?;
     let q_t0 = target_attitude(&plan)?;
     let records: Vec<RunRecord> = if cfg.runs == 1 {
         let bar = ProgressBar::new(plan.spec.stop as u64).with_style(
