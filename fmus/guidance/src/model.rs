@@ -19,8 +19,10 @@ use cislunar::plant::{idx, Model, Plant, State};
 use cislunar::relative::{delta_omega, delta_q};
 use cislunar_fmu_params::craft::CraftParams;
 use cislunar_fmu_params::ephemeris_path;
-use cislunar_rendezvous::guidance::{estimated_state, Config, Guidance, Phase, Status};
+use cislunar_rendezvous::attitude_hold::AttitudeHold;
+use cislunar_rendezvous::guidance::{estimated_state, Config, Guidance, Phase};
 use cislunar_rendezvous::nlp::AttitudeForm;
+use cislunar_rendezvous::transfer::parse_fractions;
 use cislunar_rendezvous::GuidanceError;
 use fmi2::{Bool, Context, FmuError, FmuModel, Int, Real, Str, TableBuilder, Values, Variable};
 use nalgebra::{Vector3, Vector4};
@@ -33,9 +35,14 @@ struct Layout {
     ephemeris_file: Str,
     crafts: [CraftParams; 2],
     sequence: Str,
-    tof: [Real; 4],
+    tof: [Real; 6],
     hp2_x: [Real; 3],
     hp2_v: [Real; 3],
+    hp1_x: [Real; 3],
+    hp1_v: [Real; 3],
+    tcm_far: Str,
+    tcm_close: Str,
+    att_hold: [Real; 2],
     port_t: [Real; 3],
     port_c: [Real; 3],
     axis_t: [Real; 3],
@@ -77,6 +84,13 @@ struct Layout {
     pred_xdot: [Real; 3],
     pred_dq: [Real; 4],
     dock_err: [Real; 3],
+    event_count: Int,
+    event_t: Real,
+    event_ids: [Int; 3],
+    event_x: [Real; 3],
+    event_xdot: [Real; 3],
+    tcm_count: Int,
+    dv_commanded: Real,
 }
 
 /// A struct of named fields of one type, built from and read as an array in field order.
@@ -153,15 +167,38 @@ fn build_table() -> (Layout, Vec<Variable>) {
     let sequence = t.param_string(
         "phase.sequence",
         "2,3",
-        "phases in order: 1 close range continuous, 2 closing, 3 final translation, 4 impulsive close range",
+        "phases in order: 1 close range continuous, 2 closing, 3 final translation, 4 impulsive close range, \
+         7 far range (HP0 to HP1), 8 HP1 hold",
     );
-    let tof_default = Config::default().tof;
-    let tof = std::array::from_fn(|k| {
-        t.param_real(&format!("tof.phase{}", k + 1), tof_default[k], Some("s"), "time of flight of the phase")
+    let defaults = Config::default();
+    let tof = Phase::ALL.map(|p| {
+        let id = p as i32;
+        t.param_real(&format!("tof.phase{id}"), defaults.tof(p), Some("s"), "time of flight of the phase")
     });
     let hp2_x =
         t.param_reals("hp2.x_lvlh", [-1000.0, 0.0, 0.0], Some("m"), "HP2 (end of phases 1 and 4), LVLH position");
     let hp2_v = t.param_reals("hp2.v_lvlh", [0.0; 3], Some("m/s"), "HP2 velocity seen in LVLH");
+    let hp1_x = t.param_reals("hp1.x_lvlh", defaults.hp1_x.into(), Some("m"), "HP1 (end of phase 7), LVLH position");
+    let hp1_v = t.param_reals("hp1.v_lvlh", defaults.hp1_v.into(), Some("m/s"), "HP1 velocity seen in LVLH");
+    let tcm_far = t.param_string(
+        "tcm.far",
+        "0.5,0.8",
+        "phase 7 TCM times, fractions of tof.phase7 in (0,1), ascending, comma-separated; empty = none",
+    );
+    let tcm_close = t.param_string(
+        "tcm.close",
+        "0.5",
+        "phase 4 TCM times, fractions of tof.phase4 in (0,1), ascending, comma-separated; empty = none",
+    );
+    let att_hold = [
+        t.param_real(
+            "att.hold.omega",
+            defaults.att_hold.omega,
+            Some("rad/s"),
+            "natural frequency of the attitude hold of phases 7, 8, 4 (aligned with the target)",
+        ),
+        t.param_real("att.hold.zeta", defaults.att_hold.zeta, None, "damping ratio of the attitude hold"),
+    ];
     let d = Config::default().docking;
     let port_t =
         t.param_reals("dock.port_target", d.port_t.into(), Some("m"), "docking port on the target, target body axes");
@@ -280,6 +317,11 @@ fn build_table() -> (Layout, Vec<Variable>) {
         tof,
         hp2_x,
         hp2_v,
+        hp1_x,
+        hp1_v,
+        tcm_far,
+        tcm_close,
+        att_hold,
         port_t,
         port_c,
         axis_t,
@@ -307,7 +349,8 @@ fn build_table() -> (Layout, Vec<Variable>) {
         u_dv_count: t.output_integer("u.dv_count", "impulse counter (the plant applies u.dv when it changes)"),
         phase: t.output_integer(
             "phase",
-            "current phase: 1..4 as phase.sequence, 0 sequence done, 5 after a CAM, 6 holding HP3 for a precise estimate",
+            "current phase: 1..4, 7, 8 as phase.sequence, 0 sequence done, 5 after a CAM, 6 holding HP3 for a precise \
+             estimate",
         ),
         status: t.output_integer("status", "0 ok, 1 last solve failed (last good plan kept), 2 CAM commanded, 3 done"),
         iterations: t.output_integer("solver.iterations", "SQP iterations of the last solve"),
@@ -320,6 +363,25 @@ fn build_table() -> (Layout, Vec<Variable>) {
         ),
         plan_dv: t.output_real("plan.dv", Some("m/s"), "delta-v int |a| dt of the current plan"),
         dv_used: t.output_real("dv.impulses", Some("m/s"), "sum of the commanded impulse magnitudes"),
+        dv_commanded: t.output_real(
+            "dv.commanded",
+            Some("m/s"),
+            "sum of the commanded impulse magnitudes plus int |u.a| dt of the commanded acceleration",
+        ),
+        tcm_count: t.output_integer("tcm.count", "trajectory-correction manoeuvres fired so far (phases 7 and 4)"),
+        event_count: t.output_integer("event.count", "phase changes so far (incl. HP3 hold, CAM, done; each logged)"),
+        event_t: t.output_real("event.t", Some("s"), "time of the last phase change (-1 before the first)"),
+        event_ids: [
+            t.output_integer("event.from", "phase id before the last phase change (0 before the first)"),
+            t.output_integer("event.to", "phase id after the last phase change (0 before the first)"),
+            t.output_integer(
+                "event.reason",
+                "reason of the last phase change: 1 TOF elapsed, 2 precise estimate, 3 CAM, 4 hold timeout, \
+                 5 sequence done (0 before the first)",
+            ),
+        ],
+        event_x: t.output_reals("event.x", Some("m"), "estimate of x = r_C - r_T used at the last phase change, MCI"),
+        event_xdot: t.output_reals("event.xdot", Some("m/s"), "estimate of xdot used at the last phase change, MCI"),
         nav_used: t.output_integer("nav.used", "navigation source the last step planned from: 1 vision, 2 radiometric"),
         handovers: t.output_integer("nav.handovers", "handovers between the navigation sources so far (each logged)"),
         handover_t: t.output_real("nav.handover_t", Some("s"), "time of the last handover (-1 before the first)"),
@@ -541,6 +603,11 @@ impl GuidanceModel {
             tof: l.tof.map(|vr| v.real(vr)),
             hp2_x: v3(&l.hp2_x),
             hp2_v: v3(&l.hp2_v),
+            hp1_x: v3(&l.hp1_x),
+            hp1_v: v3(&l.hp1_v),
+            tcm_far: parse_fractions("tcm.far", v.string(l.tcm_far)).map_err(guidance_err)?,
+            tcm_close: parse_fractions("tcm.close", v.string(l.tcm_close)).map_err(guidance_err)?,
+            att_hold: AttitudeHold { omega: v.real(l.att_hold[0]), zeta: v.real(l.att_hold[1]) },
             docking: Docking { port_t: v3(&l.port_t), port_c: v3(&l.port_c), axis_t: v3(&l.axis_t) },
             fas: r.fas,
             v_max: r.v_max,
@@ -689,6 +756,17 @@ impl GuidanceModel {
         v.set_integer(l.solves, g.solves as i32);
         v.set_integer(l.failures, g.failures as i32);
         v.set_real(l.dv_used, g.dv_used);
+        v.set_real(l.dv_commanded, g.dv_commanded());
+        v.set_integer(l.tcm_count, g.tcms as i32);
+        v.set_integer(l.event_count, g.events.len() as i32);
+        v.set_real(l.event_t, g.events.last().map_or(-1.0, |e| e.t));
+        if let Some(e) = g.events.last() {
+            v.set_integer(l.event_ids[0], e.from);
+            v.set_integer(l.event_ids[1], e.to);
+            v.set_integer(l.event_ids[2], e.reason as i32);
+            v.set_reals(&l.event_x, e.x.into());
+            v.set_reals(&l.event_xdot, e.xdot.into());
+        }
         v.set_integer(l.nav_used, self.nav.used as i32);
         v.set_integer(l.handovers, self.nav.handovers);
         v.set_real(l.handover_t, self.nav.handover_t);
@@ -718,11 +796,11 @@ impl GuidanceModel {
         let plant = self.plant.as_ref().expect("plant built at initialisation");
         let g = self.guidance.as_mut().expect("guidance built at initialisation");
         g.step(plant, t, &s, precise);
-        if let Some(m) = &g.message {
-            if g.status == Status::Ok || g.status == Status::Done {
-                ctx.log_info(m);
+        for note in &g.log {
+            if note.warning {
+                ctx.log_warning(&note.text);
             } else {
-                ctx.log_warning(m);
+                ctx.log_info(&note.text);
             }
         }
         self.write(v, &s);

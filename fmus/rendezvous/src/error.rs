@@ -70,7 +70,7 @@ pub enum GuidanceError {
     InvalidParameter { name: String, value: Value, unit: Option<String>, reason: String },
     /// Problem data that are not a user setting (sizes, states, the plant model, a shot's t_f) are inconsistent.
     InvalidProblem { name: String, value: Value, unit: Option<String>, reason: String },
-    /// A phase id outside 1..=4.
+    /// A phase id that is not one of [`crate::guidance::Phase::ALL`].
     UnknownPhase { id: i64 },
     /// The plant could not be built or used (its ephemeris span, its spacecraft).
     Plant(#[serde(with = "PlantErrorDef")] PlantError),
@@ -126,7 +126,10 @@ impl fmt::Display for GuidanceError {
                 write!(f, ": {reason}")
             }
             Self::UnknownPhase { id } => {
-                write!(f, "phase id {id}: must be 1 (close range), 2 (closing), 3 (final), 4 (impulsive)")
+                write!(
+                    f,
+                    "phase id {id}: must be 1 (close range), 2 (closing), 3 (final), 4 (impulsive), 7 (far range), 8 (HP1 hold)"
+                )
             }
             Self::Plant(e) => write!(f, "{e}"),
             Self::Ephemeris(e) => write!(f, "{e}"),

@@ -7,8 +7,15 @@
 //!    synchronised with the target (Table 2: 0.81 m/s, 1 h);
 //! 3. final translation: HP3 → docking (ports coincide, aligned), straight corridor along the docking axis and
 //!    |v| ≤ `v_max` (Table 2: 0.16 m/s, 1 h);
-//! 4. impulsive close range: two-impulse FER4BP transfer to HP2 (`cislunar::targeting`), executed open loop as
-//!    `u.dv` impulses at the start and the end of the arc.
+//! 4. impulsive close range: two-impulse FER4BP transfer to HP2 (`cislunar::targeting`), executed as `u.dv`
+//!    impulses at the start and the end of the arc, with TCMs at the fractions `tcm_close` of the TOF
+//!    ([`crate::transfer`]; Table 1: 2.78 m/s, 20 h);
+//! 7. far range: the same two-impulse transfer from HP0 to HP1 (`hp1`), TCMs at `tcm_far` (§5.1.1, 2.5 d);
+//! 8. HP1 hold: coast on the centre manifold for the TOF (no translational command; readme §HP1 hold on why no
+//!    station keeping is flown).
+//!
+//! In phases 7, 8 and 4 the attitude is held aligned and synchronised with the target ([`AttitudeHold`]).
+//! Every phase change is an [`Event`] (time, reason, the estimate at the switch) and a log note.
 //!
 //! Closed loop: each continuous phase is solved at its start and again every `replan` seconds from the current
 //! estimate over the remaining time (shrinking horizon), warm-started from the previous plan re-expanded on
@@ -30,16 +37,18 @@
 //! then the guidance holds (phase 5, zero commands). Passive safety then rests on the drift of the natural
 //! motion, which the mission design keeps outside the KOS (issue 3's safety analysis).
 
+use crate::attitude_hold::AttitudeHold;
 use crate::control::Parametrisation;
 use crate::error::{GuidanceError, Value};
+use crate::events::{Event, Reason};
 use crate::nlp::{
     self, AttitudeForm, Corridor, Frame, PathConstraints, PhaseProblem, Solution, SolveOptions, Terminal,
 };
+use crate::transfer::{self, Guess, Leg};
 use cislunar::attitude::from_xyzw;
 use cislunar::docking::{Docking, FAS_RADIUS};
 use cislunar::plant::{idx, Plant, State};
-use cislunar::targeting::{self, two_impulse};
-use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3, Vector4, Vector6};
+use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
 /// Phase ids.
@@ -49,17 +58,27 @@ pub enum Phase {
     Closing = 2,
     Final = 3,
     Impulsive = 4,
+    FarRange = 7,
+    Hp1Hold = 8,
 }
 
 impl Phase {
+    /// The sequence phases, in the order of [`Config::tof`].
+    pub const ALL: [Phase; 6] =
+        [Self::CloseRange, Self::Closing, Self::Final, Self::Impulsive, Self::FarRange, Self::Hp1Hold];
+
     pub fn from_id(id: i64) -> Result<Self, GuidanceError> {
-        Ok(match id {
-            1 => Self::CloseRange,
-            2 => Self::Closing,
-            3 => Self::Final,
-            4 => Self::Impulsive,
-            _ => return Err(GuidanceError::UnknownPhase { id }),
-        })
+        Self::ALL.into_iter().find(|p| *p as i64 == id).ok_or(GuidanceError::UnknownPhase { id })
+    }
+
+    /// Index into [`Config::tof`].
+    pub fn slot(self) -> usize {
+        Self::ALL.iter().position(|p| *p == self).expect("every phase is in ALL")
+    }
+
+    /// The phases with the attitude hold ([`AttitudeHold`]).
+    pub fn holds_attitude(self) -> bool {
+        matches!(self, Self::FarRange | Self::Hp1Hold | Self::Impulsive)
     }
 }
 
@@ -86,11 +105,19 @@ pub enum Status {
 pub struct Config {
     pub par: Parametrisation,
     pub sequence: Vec<Phase>,
-    /// TOF per phase id 1..=4, s.
-    pub tof: [f64; 4],
+    /// TOF per phase, in the order of [`Phase::ALL`] (ids 1, 2, 3, 4, 7, 8), s.
+    pub tof: [f64; 6],
     /// HP2 for phases 1 and 4: LVLH position and velocity seen in LVLH.
     pub hp2_x: Vector3<f64>,
     pub hp2_v: Vector3<f64>,
+    /// HP1 for phase 7: LVLH position and velocity seen in LVLH.
+    pub hp1_x: Vector3<f64>,
+    pub hp1_v: Vector3<f64>,
+    /// TCM times of phases 7 and 4 as fractions of the phase TOF ([`crate::transfer::check_fractions`]).
+    pub tcm_far: Vec<f64>,
+    pub tcm_close: Vec<f64>,
+    /// Attitude hold of phases 7, 8 and 4.
+    pub att_hold: AttitudeHold,
     pub docking: Docking,
     pub fas: f64,
     pub v_max: f64,
@@ -123,9 +150,14 @@ impl Default for Config {
         Self {
             par: Parametrisation::default(),
             sequence: vec![Phase::Closing, Phase::Final],
-            tof: [36_000.0, 3_600.0, 3_600.0, 72_000.0],
+            tof: [36_000.0, 3_600.0, 3_600.0, 72_000.0, 216_000.0, 57_600.0],
             hp2_x: Vector3::new(-1000.0, 0.0, 0.0),
             hp2_v: Vector3::zeros(),
+            hp1_x: Vector3::new(-100_000.0, 0.0, 0.0),
+            hp1_v: Vector3::zeros(),
+            tcm_far: vec![0.5, 0.8],
+            tcm_close: vec![0.5],
+            att_hold: AttitudeHold::default(),
             docking: Docking::default(),
             fas: FAS_RADIUS,
             v_max: 0.1,
@@ -158,10 +190,10 @@ impl Config {
                 "must list at least one phase",
             ));
         }
-        for (k, t) in self.tof.iter().enumerate() {
+        for (p, t) in Phase::ALL.iter().zip(&self.tof) {
             if !(*t > 0.0 && t.is_finite()) {
                 return Err(GuidanceError::parameter_in(
-                    format!("tof.phase{}", k + 1),
+                    format!("tof.phase{}", *p as i32),
                     *t,
                     "s",
                     "must be finite and > 0",
@@ -214,12 +246,24 @@ impl Config {
                 return Err(GuidanceError::parameter_in(name, v, "m", "must be finite"));
             }
         }
-        for (name, v, unit) in [("hp2.x_lvlh", self.hp2_x, "m"), ("hp2.v_lvlh", self.hp2_v, "m/s")] {
+        for (name, v, unit) in [
+            ("hp2.x_lvlh", self.hp2_x, "m"),
+            ("hp2.v_lvlh", self.hp2_v, "m/s"),
+            ("hp1.x_lvlh", self.hp1_x, "m"),
+            ("hp1.v_lvlh", self.hp1_v, "m/s"),
+        ] {
             if !v.iter().all(|c| c.is_finite()) {
                 return Err(GuidanceError::parameter_in(name, v, unit, "must be finite"));
             }
         }
-        Ok(())
+        transfer::check_fractions("tcm.far", &self.tcm_far)?;
+        transfer::check_fractions("tcm.close", &self.tcm_close)?;
+        self.att_hold.validate()
+    }
+
+    /// The TOF of `phase`, s.
+    pub fn tof(&self, phase: Phase) -> f64 {
+        self.tof[phase.slot()]
     }
 
     /// Terminal conditions and path constraints of a continuous phase.
@@ -230,6 +274,9 @@ impl Config {
         let (terminal, path) = match phase {
             Phase::CloseRange | Phase::Impulsive => {
                 (Terminal { frame: Frame::Lvlh, x: self.hp2_x, v: self.hp2_v, attitude: None, form: self.form }, none)
+            }
+            Phase::FarRange | Phase::Hp1Hold => {
+                (Terminal { frame: Frame::Lvlh, x: self.hp1_x, v: self.hp1_v, attitude: None, form: self.form }, none)
             }
             Phase::Closing => (
                 Terminal {
@@ -320,6 +367,14 @@ pub struct Command {
     pub dv_count: i32,
 }
 
+/// A log note of one step.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Note {
+    /// Something went wrong (a failed solve, a CAM): logged as a warning.
+    pub warning: bool,
+    pub text: String,
+}
+
 /// Guidance state (what FMU state get/set saves).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Guidance {
@@ -332,14 +387,23 @@ pub struct Guidance {
     pub status: Status,
     pub cam: bool,
     pub cmd: Command,
-    /// Pending second impulse of the impulsive phase: (time, Δv).
-    pub pending: Option<(f64, Vector3<f64>)>,
+    /// The impulsive transfer in flight (phases 7 and 4).
+    pub leg: Option<Leg>,
     /// Start of the HP3 hold, while holding.
     pub hold_since: Option<f64>,
     pub solves: usize,
     pub failures: usize,
+    /// Σ|Δv| of the commanded impulses (transfers, TCMs, CAM), m/s.
     pub dv_used: f64,
-    pub message: Option<String>,
+    /// ∫|a| dt of the commanded acceleration as held between steps, m/s.
+    pub dv_continuous: f64,
+    /// Time of the last step.
+    pub last_t: Option<f64>,
+    pub tcms: usize,
+    /// Every phase change so far.
+    pub events: Vec<Event>,
+    /// What happened in the last step (phase events, plans, TCMs, failed solves, CAM), in order.
+    pub log: Vec<Note>,
 }
 
 impl Guidance {
@@ -354,12 +418,16 @@ impl Guidance {
             status: Status::Ok,
             cam: false,
             cmd: Command::default(),
-            pending: None,
+            leg: None,
             hold_since: None,
             solves: 0,
             failures: 0,
             dv_used: 0.0,
-            message: None,
+            dv_continuous: 0.0,
+            last_t: None,
+            tcms: 0,
+            events: Vec::new(),
+            log: Vec::new(),
         })
     }
 
@@ -374,54 +442,109 @@ impl Guidance {
         }
     }
 
+    /// Σ|Δv| commanded: the impulses and ∫|a| dt of the continuous commands, m/s.
+    pub fn dv_commanded(&self) -> f64 {
+        self.dv_used + self.dv_continuous
+    }
+
     fn phase_end(&self) -> Option<f64> {
-        self.cfg.sequence.get(self.stage).map(|p| self.phase_start + self.cfg.tof[*p as usize - 1])
+        self.cfg.sequence.get(self.stage).map(|p| self.phase_start + self.cfg.tof(*p))
+    }
+
+    fn info(&mut self, text: String) {
+        self.log.push(Note { warning: false, text });
+    }
+
+    fn warn(&mut self, text: String) {
+        self.log.push(Note { warning: true, text });
+    }
+
+    /// Records the change from phase `from` to the current phase at `t`, with the estimate `s` and a detail for
+    /// the log.
+    fn event(&mut self, t: f64, from: i32, reason: Reason, s: &State, detail: &str) {
+        let e = Event {
+            t,
+            from,
+            to: self.phase_id(),
+            reason,
+            x: s.fixed_rows::<3>(idx::X).into_owned(),
+            xdot: s.fixed_rows::<3>(idx::XDOT).into_owned(),
+        };
+        self.events.push(e);
+        let detail = if detail.is_empty() { String::new() } else { format!(": {detail}") };
+        let text = format!(
+            "t = {t} s: event {}: phase {from} -> {} ({}{detail}); estimate x = [{:.3}, {:.3}, {:.3}] m, \
+             xdot = [{:.5}, {:.5}, {:.5}] m/s (MCI)",
+            self.events.len(),
+            e.to,
+            reason.describe(),
+            e.x[0],
+            e.x[1],
+            e.x[2],
+            e.xdot[0],
+            e.xdot[1],
+            e.xdot[2]
+        );
+        if matches!(reason, Reason::Cam | Reason::HoldTimeout) {
+            self.warn(text);
+        } else {
+            self.info(text);
+        }
     }
 
     /// One guidance step at FMU time `t` with the estimated 26-state `s` (target from its own knowledge, chaser
     /// relative state from navigation); `precise` says whether that relative estimate is good enough to start the
     /// final translation (see the HP3 hold in the module docs). Returns the commands to hold until the next step.
-    /// `message` is set when something noteworthy happened (phase change, hold, failed solve, CAM).
+    /// `log` lists what happened (phase events, plans, TCMs, failed solves, CAM).
     pub fn step(&mut self, plant: &Plant, t: f64, s: &State, precise: bool) -> Command {
-        self.message = None;
+        self.log.clear();
+        if let Some(t0) = self.last_t {
+            self.dv_continuous += self.cmd.a.norm() * (t - t0).max(0.0);
+        }
+        self.last_t = Some(t);
         self.cmd.a = Vector3::zeros();
         self.cmd.alpha = Vector3::zeros();
         if self.cam || self.stage >= self.cfg.sequence.len() {
             return self.cmd;
         }
-        // Phase change at the end of the arc (the second impulse of an impulsive phase fires first).
-        if let Some((tp, dv)) = self.pending {
-            if t >= tp - 1e-9 {
-                self.impulse(dv);
-                self.pending = None;
-            }
+        // Phase change at the end of the arc (the arrival impulse of an impulsive phase fires first).
+        if let Some(leg) = self.leg.take_if(|l| t >= l.t1 - 1e-9) {
+            self.impulse(leg.dv2);
+            self.info(format!("t = {t} s: arrival impulse |Δv| {:.4} m/s", leg.dv2.norm()));
         }
         if self.phase_end().is_some_and(|e| t >= e - 1e-9) {
             if self.cfg.sequence.get(self.stage + 1) == Some(&Phase::Final) && !precise {
                 return self.hold(plant, t, s);
             }
-            if let Some(t0) = self.hold_since.take() {
-                self.message = Some(format!("t = {t} s: precise estimate after {} s holding HP3", t - t0));
-            }
+            let from = self.phase_id();
+            let (reason, detail) = match self.hold_since.take() {
+                Some(t0) => (Reason::PreciseEstimate, format!("precise estimate after {} s holding HP3", t - t0)),
+                None => (Reason::TofElapsed, String::new()),
+            };
             self.stage += 1;
             self.phase_start = t;
             self.plan = None;
             self.last_solve = None;
-            let held = self.message.take().map_or(String::new(), |m| format!(" ({m})"));
-            self.message = Some(format!("t = {t} s: phase {}{held}", self.phase_id()));
             if self.stage >= self.cfg.sequence.len() {
                 self.status = Status::Done;
+                self.event(t, from, Reason::SequenceDone, s, &detail);
                 return self.cmd;
             }
+            self.event(t, from, reason, s, &detail);
         }
         let phase = self.cfg.sequence[self.stage];
-        if phase == Phase::Impulsive {
-            if self.last_solve.is_none() {
-                self.impulsive(plant, t, s);
-            }
-            return self.cmd;
+        if phase.holds_attitude() {
+            self.cmd.alpha = self.cfg.att_hold.command(s, self.cfg.par.alpha_max);
         }
-        if self.safety(s, phase) {
+        match phase {
+            Phase::Impulsive | Phase::FarRange => {
+                self.transfer(plant, t, s, phase);
+                return self.cmd;
+            }
+            Phase::Hp1Hold => return self.cmd,
+            _ => {}
+        }
+        if self.safety(t, s, phase) {
             return self.cmd;
         }
         let end = self.phase_end().unwrap_or(t);
@@ -438,22 +561,24 @@ impl Guidance {
     /// One step of the HP3 hold: the closing problem over the rolling `hold_horizon`, re-solved every `replan`
     /// s; a CAM after `hold_max` s.
     fn hold(&mut self, plant: &Plant, t: f64, s: &State) -> Command {
-        let since = *self.hold_since.get_or_insert_with(|| {
-            self.message = Some(format!(
-                "t = {t} s: holding HP3: the final translation waits for a precise relative estimate (at most {} s)",
-                self.cfg.hold_max
-            ));
+        if self.hold_since.is_none() {
+            let from = self.phase_id();
+            self.hold_since = Some(t);
             // A fresh plan on the hold horizon.
             self.last_solve = None;
-            t
-        });
+            let detail = format!(
+                "holding HP3: the final translation waits for a precise relative estimate (at most {} s)",
+                self.cfg.hold_max
+            );
+            self.event(t, from, Reason::TofElapsed, s, &detail);
+        }
+        let since = self.hold_since.unwrap_or(t);
         if t - since > self.cfg.hold_max {
-            self.hold_since = None;
-            self.collision_avoidance(s, format!("no precise relative estimate after {} s holding HP3", t - since));
+            let why = format!("no precise relative estimate after {} s holding HP3", t - since);
+            self.collision_avoidance(t, s, Reason::HoldTimeout, why);
             return self.cmd;
         }
-        if self.safety(s, Phase::Closing) {
-            self.hold_since = None;
+        if self.safety(t, s, Phase::Closing) {
             return self.cmd;
         }
         if self.last_solve.is_none_or(|l| t - l >= self.cfg.replan - 1e-9) {
@@ -504,7 +629,7 @@ impl Guidance {
     fn solve_failed(&mut self, plant: &Plant, phase: Phase, t: f64, s: &State, why: String) {
         self.failures += 1;
         self.status = Status::SolverFailed;
-        self.message = Some(format!("t = {t} s: phase {} solve failed ({why}); keeping the last plan", phase as i32));
+        self.warn(format!("t = {t} s: phase {} solve failed ({why}); keeping the last plan", phase as i32));
         if phase != Phase::Final {
             return;
         }
@@ -520,14 +645,16 @@ impl Guidance {
         });
         if miss.is_none_or(|m| m > self.cfg.cam_miss) {
             self.collision_avoidance(
+                t,
                 s,
+                Reason::Cam,
                 format!("final-translation replan failed and the last plan misses the port by {miss:?} m"),
             );
         }
     }
 
     /// CAM triggers inside the FAS; returns true when a CAM was commanded.
-    fn safety(&mut self, s: &State, phase: Phase) -> bool {
+    fn safety(&mut self, t: f64, s: &State, phase: Phase) -> bool {
         let x: Vector3<f64> = s.fixed_rows::<3>(idx::X).into_owned();
         if x.norm() > self.cfg.fas && phase != Phase::Final {
             return false;
@@ -538,10 +665,8 @@ impl Guidance {
         let vb = q_t.inverse() * (s.fixed_rows::<3>(idx::XDOT) - w_i.cross(&x));
         let limit = self.cfg.cam_factor * self.cfg.v_max;
         if vb.norm() > limit {
-            self.collision_avoidance(
-                s,
-                format!("relative speed {:.4} m/s inside the FAS exceeds {limit} m/s", vb.norm()),
-            );
+            let why = format!("relative speed {:.4} m/s inside the FAS exceeds {limit} m/s", vb.norm());
+            self.collision_avoidance(t, s, Reason::Cam, why);
             return true;
         }
         if phase == Phase::Final {
@@ -549,30 +674,30 @@ impl Guidance {
             let e = xb - self.cfg.docking.on_axis(0.0);
             let lateral = (e - a * a.dot(&e)).norm();
             if lateral > self.cfg.cam_factor * self.cfg.corridor {
-                self.collision_avoidance(
-                    s,
-                    format!(
-                        "lateral distance {lateral:.3} m from the docking axis exceeds {} m",
-                        self.cfg.cam_factor * self.cfg.corridor
-                    ),
+                let why = format!(
+                    "lateral distance {lateral:.3} m from the docking axis exceeds {} m",
+                    self.cfg.cam_factor * self.cfg.corridor
                 );
+                self.collision_avoidance(t, s, Reason::Cam, why);
                 return true;
             }
         }
         false
     }
 
-    fn collision_avoidance(&mut self, s: &State, why: String) {
+    fn collision_avoidance(&mut self, t: f64, s: &State, reason: Reason, why: String) {
         let x: Vector3<f64> = s.fixed_rows::<3>(idx::X).into_owned();
         let v: Vector3<f64> = s.fixed_rows::<3>(idx::XDOT).into_owned();
         let away = if x.norm() > 0.0 { x.normalize() } else { Vector3::z() };
+        let from = self.phase_id();
         self.impulse(-v + away * self.cfg.cam_dv);
         self.cam = true;
+        self.hold_since = None;
         self.status = Status::Cam;
         self.plan = None;
-        self.message = Some(format!("collision-avoidance manoeuvre: {why}"));
         self.cmd.a = Vector3::zeros();
         self.cmd.alpha = Vector3::zeros();
+        self.event(t, from, reason, s, &format!("collision-avoidance manoeuvre: {why}"));
     }
 
     fn impulse(&mut self, dv: Vector3<f64>) {
@@ -581,49 +706,76 @@ impl Guidance {
         self.dv_used += dv.norm();
     }
 
-    fn impulsive(&mut self, plant: &Plant, t: f64, s: &State) {
-        self.last_solve = Some(t);
+    /// One step of an impulsive phase ([`crate::transfer`]): the transfer at the phase start, then the TCMs.
+    fn transfer(&mut self, plant: &Plant, t: f64, s: &State, phase: Phase) {
+        if self.last_solve.is_none() {
+            return self.plan_transfer(plant, t, s, phase);
+        }
+        let Some(leg) = self.leg.as_mut() else { return };
+        if !leg.tcm.first().is_some_and(|tc| t >= tc - 1e-9) {
+            return;
+        }
+        leg.tcm.remove(0);
+        let (t1, aim) = (leg.t1, leg.aim);
         self.solves += 1;
-        let tof = self.cfg.tof[Phase::Impulsive as usize - 1];
-        let chaser = match Plant::new(
-            plant.model,
-            plant.epoch,
-            plant.ephemeris.clone(),
-            plant.chaser,
-            plant.chaser,
-            plant.switches,
-        ) {
-            Ok(c) => c,
-            Err(e) => return self.impulsive_failed(t, e.to_string()),
-        };
-        let m = targeting::Relative { target: plant, chaser: &chaser };
-        let target0 = Vector6::from_iterator(s.rows(idx::R_T, 6).iter().copied());
-        let rel0 = Vector6::from_iterator(s.rows(idx::X, 6).iter().copied());
-        // HP2 in MCI at arrival, from the target propagated to t + tof.
-        let end = match targeting::propagate(&m, t, &targeting::pack(&target0, &Vector6::zeros()), t + tof) {
-            Ok(y) => y,
-            Err(e) => return self.impulsive_failed(t, e.to_string()),
-        };
-        let mut s_end = *s;
-        s_end.rows_mut(idx::R_T, 6).copy_from(&end.fixed_rows::<6>(0));
-        let l = plant.lvlh(t + tof, &s_end, &cislunar::plant::Control::default());
-        let (x1, v1) = l.from_lvlh(&self.cfg.hp2_x, &self.cfg.hp2_v);
-        let rel1 = Vector6::new(x1[0], x1[1], x1[2], v1[0], v1[1], v1[2]);
-        match two_impulse(&m, t, &target0, &rel0, t + tof, &rel1, 1.0) {
+        match transfer::solve(plant, t, s, t1, &aim, Guess::Zero) {
             Ok(tr) => {
-                self.impulse(Vector3::from(tr.dv1));
-                self.pending = Some((t + tof, Vector3::from(tr.dv2)));
+                let (dv1, dv2) = (Vector3::from(tr.dv1), Vector3::from(tr.dv2));
+                self.impulse(dv1);
+                if let Some(leg) = self.leg.as_mut() {
+                    leg.dv2 = dv2;
+                }
+                self.tcms += 1;
                 self.status = Status::Ok;
-                self.message = Some(format!("t = {t} s: two-impulse transfer, ΔV {:.4} m/s", tr.dv_total));
+                self.info(format!(
+                    "t = {t} s: phase {} TCM {}: |Δv| {:.4e} m/s; arrival impulse now |Δv| {:.4} m/s at t = {t1} s",
+                    phase as i32,
+                    self.tcms,
+                    dv1.norm(),
+                    dv2.norm()
+                ));
             }
-            Err(e) => self.impulsive_failed(t, e.to_string()),
+            Err(why) => {
+                self.failures += 1;
+                self.status = Status::SolverFailed;
+                self.warn(format!("t = {t} s: TCM failed ({why}); keeping the planned arrival impulse"));
+            }
         }
     }
 
-    fn impulsive_failed(&mut self, t: f64, why: String) {
-        self.failures += 1;
-        self.status = Status::SolverFailed;
-        self.message = Some(format!("t = {t} s: impulsive transfer failed ({why}); no impulse commanded"));
+    /// The transfer of an impulsive phase from the estimate `s` at its start `t` to its aim point at t + TOF.
+    fn plan_transfer(&mut self, plant: &Plant, t: f64, s: &State, phase: Phase) {
+        self.last_solve = Some(t);
+        self.solves += 1;
+        let tof = self.cfg.tof(phase);
+        let (x_l, v_l, fractions, guess) = match phase {
+            Phase::FarRange => (self.cfg.hp1_x, self.cfg.hp1_v, &self.cfg.tcm_far, Guess::StraightLine),
+            _ => (self.cfg.hp2_x, self.cfg.hp2_v, &self.cfg.tcm_close, Guess::Zero),
+        };
+        let tcm: Vec<f64> = fractions.iter().map(|f| t + f * tof).collect();
+        let planned = transfer::aim(plant, t, s, t + tof, &x_l, &v_l)
+            .and_then(|aim| transfer::solve(plant, t, s, t + tof, &aim, guess).map(|tr| (aim, tr)));
+        match planned {
+            Ok((aim, tr)) => {
+                self.impulse(Vector3::from(tr.dv1));
+                self.info(format!(
+                    "t = {t} s: phase {} two-impulse transfer, ΔV {:.4} m/s (|Δv1| {:.4}, |Δv2| {:.4} m/s), \
+                     arrival at t = {} s, TCMs at t = {tcm:?} s",
+                    phase as i32,
+                    tr.dv_total,
+                    Vector3::from(tr.dv1).norm(),
+                    Vector3::from(tr.dv2).norm(),
+                    t + tof
+                ));
+                self.leg = Some(Leg { t1: t + tof, aim, dv2: Vector3::from(tr.dv2), tcm });
+                self.status = Status::Ok;
+            }
+            Err(why) => {
+                self.failures += 1;
+                self.status = Status::SolverFailed;
+                self.warn(format!("t = {t} s: impulsive transfer failed ({why}); no impulse commanded"));
+            }
+        }
     }
 }
 

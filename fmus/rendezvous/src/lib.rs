@@ -8,14 +8,20 @@
 //! - [`sqp`]: a dense SQP (BFGS, L1 merit, QP subproblems by clarabel).
 //! - [`nlp`]: one phase's NLP (eqs. 17–24) on top of the three.
 //! - [`guidance`]: the phase sequencer, shrinking-horizon replanning, impulses and the CAM.
+//! - [`transfer`]: the impulsive transfers (far range, impulsive close range) with their TCMs.
+//! - [`attitude_hold`]: the PD attitude hold of the impulsive and hold phases.
+//! - [`events`]: the phase events.
 //! - [`scenario`]: the default scenario (spacecraft, target orbit and attitude) for tests and tools.
 
+pub mod attitude_hold;
 pub mod control;
 pub mod error;
+pub mod events;
 pub mod guidance;
 pub mod nlp;
 pub mod scenario;
 pub mod shooting;
 pub mod sqp;
+pub mod transfer;
 
 pub use error::GuidanceError;

@@ -8,7 +8,8 @@ use std::error::Error;
 
 #[test]
 fn settings_are_refused_by_name_value_and_reason() {
-    let cfg = Config { tof: [36_000.0, -1.0, 3_600.0, 72_000.0], ..Config::default() };
+    let mut cfg = Config::default();
+    cfg.tof[Phase::Closing.slot()] = -1.0;
     let e = cfg.validate().unwrap_err();
     assert_eq!(
         e,
@@ -23,9 +24,13 @@ fn settings_are_refused_by_name_value_and_reason() {
     assert!(e.source().is_none());
     let e = Config { cam_dv: -0.5, ..Config::default() }.validate().unwrap_err();
     assert_eq!(e.to_string(), "cam.dv = -0.5 m/s: must be ≥ 0");
-    let e = Phase::from_id(7).unwrap_err();
-    assert_eq!(e, GuidanceError::UnknownPhase { id: 7 });
-    assert!(e.to_string().starts_with("phase id 7: must be 1 (close range)"), "{e}");
+    let e = Phase::from_id(9).unwrap_err();
+    assert_eq!(e, GuidanceError::UnknownPhase { id: 9 });
+    assert!(e.to_string().starts_with("phase id 9: must be 1 (close range)"), "{e}");
+    assert!(e.to_string().ends_with("7 (far range), 8 (HP1 hold)"), "{e}");
+    let mut cfg = Config::default();
+    cfg.tof[Phase::FarRange.slot()] = f64::NAN;
+    assert_eq!(cfg.validate().unwrap_err().to_string(), "tof.phase7 = NaN s: must be finite and > 0");
 }
 
 #[test]

@@ -6,6 +6,7 @@
 mod common;
 
 use cislunar::plant::{Plant, State};
+use cislunar_rendezvous::events::Reason;
 use cislunar_rendezvous::guidance::{Config, Guidance, Phase, Status, PHASE_CAM, PHASE_HOLD};
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -17,10 +18,21 @@ fn at_hp3(p: &Plant, cfg: &Config) -> State {
 
 /// A guidance whose closing (the default sequence closing → final translation) ends at t = 0.
 fn closing_ended(cfg: Config) -> Guidance {
-    let tof = cfg.tof[Phase::Closing as usize - 1];
+    let tof = cfg.tof(Phase::Closing);
     let mut g = Guidance::new(cfg, 0.0).unwrap();
     g.phase_start = -tof;
     g
+}
+
+/// The last step's log has a note containing `needle`.
+fn logged(g: &Guidance, needle: &str) -> bool {
+    g.log.iter().any(|n| n.text.contains(needle))
+}
+
+/// (event count, and the last event's time, from, to, reason).
+fn last_event(g: &Guidance) -> (usize, f64, i32, i32, Reason) {
+    let e = g.events.last().expect("an event");
+    (g.events.len(), e.t, e.from, e.to, e.reason)
 }
 
 #[test]
@@ -31,7 +43,8 @@ fn the_final_translation_waits_at_hp3_for_a_precise_estimate() {
     let mut g = closing_ended(cfg.clone());
     let cmd = g.step(&p, 0.0, &s, false);
     assert_eq!(g.phase_id(), PHASE_HOLD);
-    assert!(g.message.as_deref().is_some_and(|m| m.contains("holding HP3")), "{:?}", g.message);
+    assert!(logged(&g, "holding HP3"), "{:?}", g.log);
+    assert_eq!(last_event(&g), (1, 0.0, Phase::Closing as i32, PHASE_HOLD, Reason::TofElapsed));
     assert_eq!((g.solves, g.status), (1, Status::Ok));
     assert!(cmd.a.iter().chain(cmd.alpha.iter()).all(|c| c.is_finite()));
     // Keeping HP3 for the hold horizon costs next to nothing against the closing's 0.81 m/s (Table 2): below
@@ -47,7 +60,8 @@ fn the_final_translation_waits_at_hp3_for_a_precise_estimate() {
     // Precise: the final translation starts now, and the hold's length is logged.
     g.step(&p, 2.0, &s, true);
     assert_eq!(g.phase_id(), Phase::Final as i32);
-    assert!(g.message.as_deref().is_some_and(|m| m.contains("after 2 s holding HP3")), "{:?}", g.message);
+    assert!(logged(&g, "after 2 s holding HP3"), "{:?}", g.log);
+    assert_eq!(last_event(&g), (2, 2.0, PHASE_HOLD, Phase::Final as i32, Reason::PreciseEstimate));
     assert_eq!((g.phase_start, g.hold_since), (2.0, None));
 }
 
@@ -62,7 +76,9 @@ fn a_hold_longer_than_hold_max_backs_off_with_a_cam() {
     assert_eq!(g.phase_id(), PHASE_HOLD, "hold_max itself is still a hold");
     let cmd = g.step(&p, 11.0, &s, false);
     assert_eq!((g.phase_id(), g.status), (PHASE_CAM, Status::Cam));
-    assert!(g.message.as_deref().is_some_and(|m| m.contains("no precise relative estimate")), "{:?}", g.message);
+    assert!(logged(&g, "no precise relative estimate"), "{:?}", g.log);
+    assert_eq!(last_event(&g), (2, 11.0, PHASE_HOLD, PHASE_CAM, Reason::HoldTimeout));
+    assert!(g.log.iter().any(|n| n.warning && n.text.contains("event 2: phase 6 -> 5 (hold timeout")), "{:?}", g.log);
     // The CAM cancels the relative velocity (MCI) and adds `cam_dv` radially away from the target.
     let x = s.fixed_rows::<3>(cislunar::plant::idx::X).into_owned();
     let v = s.fixed_rows::<3>(cislunar::plant::idx::XDOT).into_owned();
