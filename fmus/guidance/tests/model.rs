@@ -40,8 +40,22 @@ fn bad_parameters_are_refused_by_name() {
     g.set("tof.phase2", 0.0);
     assert!(init_error(&mut g).contains("tof.phase2"));
     let mut g = guidance();
-    g.set_str("phase.sequence", "2,7");
-    assert!(init_error(&mut g).contains("phase id 7"));
+    g.set_str("phase.sequence", "2,9");
+    assert!(init_error(&mut g).contains("phase id 9"));
+    let mut g = guidance();
+    g.set_str("tcm.far", "0.5,abc");
+    let m = init_error(&mut g);
+    assert!(m.starts_with("tcm.far = '0.5,abc': entry 2 'abc'"), "{m}");
+    let mut g = guidance();
+    g.set_str("tcm.close", "0.7,0.3");
+    let m = init_error(&mut g);
+    assert!(m.starts_with("tcm.close = [0.7, 0.3]: entry 2 = 0.3 after 0.7"), "{m}");
+    let mut g = guidance();
+    g.set("att.hold.zeta", -1.0);
+    assert!(init_error(&mut g).starts_with("att.hold.zeta = -1"));
+    let mut g = guidance();
+    g.set("tof.phase8", 0.0);
+    assert!(init_error(&mut g).contains("tof.phase8"));
     let mut g = guidance();
     g.set_int("poly_degree", 5);
     assert!(init_error(&mut g).contains("poly_degree"));
@@ -58,4 +72,27 @@ fn bad_parameters_are_refused_by_name() {
     g.set("nav.range_in", 400.0);
     let m = init_error(&mut g);
     assert!(m.contains("nav.range_out = 300") && m.contains("nav.range_in = 400"), "{m}");
+}
+
+/// The phase events through the outputs: a HP1 hold (phase 8) of 120 s stepped at 60 s ends the sequence at
+/// t = 120 s (event.* before it: count 0, t = -1); the attitude hold commands u.alpha towards the target's
+/// attitude from a chaser turned about its z axis, and no translational command.
+#[test]
+fn events_and_the_attitude_hold_through_the_outputs() {
+    let mut g = guidance();
+    g.set_str("phase.sequence", "8").set("tof.phase8", 120.0);
+    let z = 0.5 * 10f64.to_radians();
+    g.set_vec("chaser.q", &[0.0, 0.0, z.sin(), z.cos()]);
+    g.init().unwrap();
+    assert_eq!((g.int("phase"), g.int("event.count"), g.get("event.t")), (8, 0, -1.0));
+    let alpha = g.get_vec::<3>("u.alpha");
+    assert!(alpha[2] < 0.0 && alpha[0] == 0.0 && alpha[1] == 0.0, "u.alpha {alpha:?}");
+    assert_eq!(g.get_vec::<3>("u.a"), [0.0; 3]);
+    g.step(60.0).unwrap();
+    assert_eq!(g.int("event.count"), 0);
+    g.step(60.0).unwrap();
+    let ids = (g.int("event.count"), g.get("event.t"), g.int("event.from"), g.int("event.to"), g.int("event.reason"));
+    assert_eq!(ids, (1, 120.0, 8, 0, 5));
+    assert_eq!(g.get_vec::<3>("event.x"), g.get_vec::<3>("rad.x"));
+    assert_eq!((g.int("phase"), g.int("tcm.count"), g.get("dv.commanded")), (0, 0, 0.0));
 }
