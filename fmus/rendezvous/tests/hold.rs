@@ -54,9 +54,13 @@ fn the_final_translation_waits_at_hp3_for_a_precise_estimate() {
     assert!((plan.p[cfg.par.tf_index()] - cfg.hold_horizon).abs() < 1e-9);
     eprintln!("hold plan over {} s: ΔV {:.3e} m/s", cfg.hold_horizon, plan.dv);
     assert!(plan.dv < 1e-3, "hold ΔV {} m/s", plan.dv);
-    // Still imprecise: no new solve before `replan`, still holding.
+    // Still imprecise: no new solve before `replan`, still holding. The commanded ΔV counts the acceleration held
+    // over the step (1 s).
+    let a0 = cmd.a.norm();
+    assert!(a0 > 0.0);
     g.step(&p, 1.0, &s, false);
     assert_eq!((g.phase_id(), g.solves), (PHASE_HOLD, 1));
+    assert_eq!((g.dv_used, g.dv_commanded()), (0.0, a0));
     // Precise: the final translation starts now, and the hold's length is logged.
     g.step(&p, 2.0, &s, true);
     assert_eq!(g.phase_id(), Phase::Final as i32);
