@@ -6,7 +6,7 @@
 use cislunar::integrate::{IntegrationError, Tolerances};
 use cislunar::plant::Plant;
 use cislunar::variational::{propagate_stm, tolerances, Augmented, Fer4bp};
-use nalgebra::{Matrix6, SMatrix, SVector, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 
 /// Filter state vector `[r_T, v_T, r_C, v_C]`.
@@ -175,6 +175,22 @@ fn symmetric(p: &Mat12) -> Mat12 {
     (p + p.transpose()) * 0.5
 }
 
+/// A known chaser impulse `dv` applied to the estimate: `v̂_C ← v̂_C + Δv`, and its execution error added to the
+/// chaser velocity covariance, `P_vv ← P_vv + σ_m² Δv Δvᵀ + σ_p² (|Δv|² I − Δv Δvᵀ)`: a relative magnitude error
+/// of 1σ `sigma[0]` along Δv and a pointing error of 1σ `sigma[1]` rad about each perpendicular axis (to first
+/// order a velocity error of |Δv| σ_p across Δv), the model CislunarDynamics executes (its readme, §Burn execution
+/// errors). Without it a 0.5 % error of a 66 m/s far-range burn (0.33 m/s) is outside a covariance of ~1 mm/s,
+/// and the tracking cannot pull the estimate back.
+pub fn impulse(e: &mut Estimate, dv: &Vector3<f64>, sigma: [f64; 2]) {
+    for a in 0..3 {
+        e.x[IVC + a] += dv[a];
+    }
+    let outer = dv * dv.transpose();
+    let q = outer * sigma[0].powi(2) + (Matrix3::identity() * dv.norm_squared() - outer) * sigma[1].powi(2);
+    let mut block = e.p.fixed_view_mut::<3, 3>(IVC, IVC);
+    block += q;
+}
+
 /// A measurement function expanded about the estimate: its value `h(x̂)`, gradient `H` (row over the 12 states),
 /// and the second-order terms of the Gaussian second-order filter (Jazwinski, *Stochastic Processes and
 /// Filtering Theory*, 1970, §9.3; Gelb, *Applied Optimal Estimation*, 1974, §6.1): the mean shift
@@ -232,6 +248,25 @@ pub fn update(e: &mut Estimate, m: &Scalar, l: &Linearized, gate: f64) -> Outcom
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A known impulse moves v̂_C by Δv and adds σ_m²|Δv|² along Δv and σ_p²|Δv|² across it, nothing elsewhere.
+    #[test]
+    fn an_impulse_adds_its_execution_error_to_the_chaser_velocity_covariance() {
+        let mut e = Estimate { t: 0.0, x: Vec12::zeros(), p: Mat12::identity() * 1e-6 };
+        let dv = Vector3::new(0.0, 30.0, 40.0);
+        impulse(&mut e, &dv, [0.005, 0.002]);
+        assert_eq!(e.x.fixed_rows::<3>(IVC).into_owned(), dv);
+        let b = e.p.fixed_view::<3, 3>(IVC, IVC).into_owned();
+        let along = dv.normalize();
+        let across = Vector3::new(1.0, 0.0, 0.0);
+        let var = |u: &Vector3<f64>| (u.transpose() * b * u)[0] - 1e-6;
+        assert!((var(&along) - (0.005f64 * 50.0).powi(2)).abs() < 1e-15);
+        assert!((var(&across) - (0.002f64 * 50.0).powi(2)).abs() < 1e-15);
+        assert!((along.transpose() * b * across)[0].abs() < 1e-15);
+        let mut rest = e.p;
+        rest.fixed_view_mut::<3, 3>(IVC, IVC).fill(0.0);
+        assert_eq!(rest, Mat12::identity() * 1e-6 - Mat12::from_fn(|i, j| if i == j && (IVC..IVC + 3).contains(&i) { 1e-6 } else { 0.0 }));
+    }
 
     /// The Joseph update of a linear measurement of one component equals the scalar Kalman formulae.
     #[test]

@@ -61,6 +61,7 @@ struct Layout {
     linearity: Real,
     init: [[[Real; 3]; 2]; 2],
     var: [Real; 2],
+    dv_sigma: [Real; 2],
     ground: [[Slot; SLOTS]; 2],
     xlink: Slot,
     u_a: [Real; 3],
@@ -148,6 +149,20 @@ fn build_table() -> (Layout, Vec<Variable>) {
         t.param_real("P0.var_r", 1e4, Some("m2"), "initial variance of each position component of both spacecraft"),
         t.param_real("P0.var_v", 1e-6, Some("m2/s2"), "initial variance of each velocity component of both spacecraft"),
     ];
+    let dv_sigma = [
+        t.param_real(
+            "dv.sigma_mag",
+            0.005,
+            None,
+            "1-sigma relative magnitude error of an executed impulse (CislunarDynamics exec.sigma_mag; readme: Impulses)",
+        ),
+        t.param_real(
+            "dv.sigma_point",
+            0.0,
+            Some("rad"),
+            "1-sigma pointing error of an executed impulse per perpendicular axis (CislunarDynamics exec.sigma_point)",
+        ),
+    ];
     let slot = |t: &mut TableBuilder, p: &str, station: bool| Slot {
         t: t.input_real(&format!("{p}.t"), -1.0, Some("s"), "time tag (reception time, FMU time; -1 = none yet)"),
         station: station.then(|| t.input_integer(&format!("{p}.station"), 0, "station id of the measurement")),
@@ -217,6 +232,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
             linearity,
             init,
             var,
+            dv_sigma,
             ground,
             xlink,
             u_a,
@@ -263,6 +279,8 @@ struct Config {
     gate: f64,
     valid_sigma: f64,
     linearity: f64,
+    /// Execution error of an impulse: 1σ relative magnitude and 1σ pointing per perpendicular axis (rad).
+    dv_sigma: [f64; 2],
 }
 
 /// The radiometric navigation model.
@@ -321,6 +339,7 @@ impl RadioNavModel {
         let gate = positive(l.gate, "gate.chi2")?;
         let valid_sigma = positive(l.valid_sigma, "valid.sigma_x")?;
         let linearity = nonneg(l.linearity, "xlink.linearity")?;
+        let dv_sigma = [nonneg(l.dv_sigma[0], "dv.sigma_mag")?, nonneg(l.dv_sigma[1], "dv.sigma_point")?];
         let stations = l.stations.read(v)?;
         let sigmas = l.stations.sigmas(v)?;
         for (name, x) in [
@@ -339,6 +358,7 @@ impl RadioNavModel {
             gate,
             valid_sigma,
             linearity,
+            dv_sigma,
         })
     }
 
@@ -524,9 +544,7 @@ impl FmuModel for RadioNavModel {
         // The filter clock follows the master's; the plant applies an impulse at the start of the step.
         predict(&mut e, t)?;
         if count != self.dv_count {
-            for a in 0..3 {
-                e.x[filter::IVC + a] += dv[a];
-            }
+            filter::impulse(&mut e, &dv, cfg.dv_sigma);
             self.dv_count = count;
         }
         let t1 = t + h;
