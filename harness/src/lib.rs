@@ -11,6 +11,7 @@
 //!   guidance inputs).
 //! - [`orbit_run`]: the main job (default target and chaser over one NRHO period).
 //! - [`plot`], [`results`]: PNG figures and CSV result files.
+//! - [`report`]: the self-contained mission report, `report.html`.
 
 pub mod campaign;
 pub mod design;
@@ -20,5 +21,6 @@ pub mod master;
 pub mod metrics;
 pub mod orbit_run;
 pub mod plot;
+pub mod report;
 pub mod results;
 pub mod system_lint;

@@ -1,7 +1,9 @@
 //! PNG figures with plotters: the one palette, chart style, axis-bounds helper and line drawing of every harness
 //! figure. Multi-panel charts of named lines are [`panels`] (mission design); the main job's orbit figure is
-//! [`orbit`]; the campaign figures (`campaign::figures`) build on [`chart`], [`draw`] and [`legend`].
+//! [`orbit`]; the campaign figures (`campaign::figures`) build on [`chart`], [`draw`] and [`legend`]; the mission
+//! report's figures are drawn in memory ([`memory`]).
 
+pub mod memory;
 pub mod orbit;
 pub mod panels;
 
@@ -92,6 +94,16 @@ impl Line {
 pub type Chart<'a, DB, X, Y> =
     ChartContext<'a, DB, Cartesian2d<<X as AsRangedCoord>::CoordDescType, <Y as AsRangedCoord>::CoordDescType>>;
 
+/// The harness chart layout on `area`: 12 px margin, the x-label area, `y_label_area` px for the y tick labels.
+fn builder<'a, 'b, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    y_label_area: u32,
+) -> ChartBuilder<'a, 'b, DB> {
+    let mut b = ChartBuilder::on(area);
+    b.margin(12).x_label_area_size(X_LABEL_AREA).y_label_area_size(y_label_area);
+    b
+}
+
 /// A chart with the harness style (sans-serif caption of `caption_px`, 12 px margin) on `area`, axes `x` × `y`,
 /// `y_label_area` px for the y tick labels.
 pub fn chart<'a, DB, X, Y>(
@@ -107,13 +119,26 @@ where
     X: AsRangedCoord,
     Y: AsRangedCoord,
 {
-    ChartBuilder::on(area)
+    builder(area, y_label_area)
         .caption(caption, ("sans-serif", caption_px))
-        .margin(12)
-        .x_label_area_size(X_LABEL_AREA)
-        .y_label_area_size(y_label_area)
         .build_cartesian_2d(x, y)
         .map_err(|e| e.to_string())
+}
+
+/// [`chart`] without a caption: its plot area depends only on `area` and `y_label_area`, so a first chart can
+/// measure it before the axis ranges are chosen (equal scales on the real one).
+pub fn plain_chart<'a, DB, X, Y>(
+    area: &'a DrawingArea<DB, Shift>,
+    y_label_area: u32,
+    x: X,
+    y: Y,
+) -> Result<Chart<'a, DB, X, Y>, String>
+where
+    DB: DrawingBackend + 'a,
+    X: AsRangedCoord,
+    Y: AsRangedCoord,
+{
+    builder(area, y_label_area).build_cartesian_2d(x, y).map_err(|e| e.to_string())
 }
 
 /// Draws `lines` on `chart`: background lines first, then the others in palette order (2 px).
@@ -166,6 +191,24 @@ where
         .background_style(WHITE.mix(0.8))
         .draw()
         .map_err(|e| e.to_string())
+}
+
+/// A legend entry, a thin grey line, for the unlabelled background lines (e.g. "12 Monte Carlo runs").
+pub fn background_label<DB, X, Y>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    label: &str,
+) -> Result<(), String>
+where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    chart
+        .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
+        .map_err(|e| e.to_string())?
+        .label(label)
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], GREY.stroke_width(1)));
+    Ok(())
 }
 
 /// The x and y [`bounds`] of every point of `lines`.
