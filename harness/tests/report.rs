@@ -234,7 +234,7 @@ fn ihdr(bytes: &[u8]) -> (u32, u32) {
 fn every_embedded_png_decodes_to_its_stated_size_and_is_not_blank() {
     let html = page(&mission(3));
     let imgs: Vec<&str> = html.split("<img ").skip(1).map(|s| &s[..s.find('>').expect("closed img")]).collect();
-    assert!(imgs.len() >= FIGURES.len() + 1, "{} images", imgs.len());
+    assert_eq!(imgs.len(), FIGURES.len() + 1, "one image per figure");
     for tag in imgs {
         let b64 = attr(tag, "src").strip_prefix("data:image/png;base64,").expect("embedded PNG");
         let bytes = base64::engine::general_purpose::STANDARD.decode(b64).expect("base64");

@@ -63,7 +63,7 @@ pub fn decimate_stride<T: Copy>(points: &[T], max: usize) -> Vec<T> {
     }
     let k = points.len().div_ceil(max.max(1)).max(1);
     let mut out: Vec<T> = points.iter().step_by(k).copied().collect();
-    if (points.len() - 1) % k != 0 {
+    if !(points.len() - 1).is_multiple_of(k) {
         out.extend(points.last().copied());
     }
     out

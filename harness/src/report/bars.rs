@@ -57,7 +57,15 @@ pub fn timeline(r: &MissionReport) -> Result<Figure, ReportError> {
         c.configure_mesh()
             .x_desc(format!("time since the scenario epoch, {unit}"))
             .y_desc("run (0 = nominal)")
-            .y_label_formatter(&|v| format!("{v:.0}"))
+            .y_labels(rows.len() + 2)
+            .y_label_formatter(&|v| {
+                let k = v.round();
+                if (v - k).abs() < 1e-6 && k >= 0.0 && k < n {
+                    format!("{k:.0}")
+                } else {
+                    String::new()
+                }
+            })
             .draw()
             .map_err(e)?;
         for (k, tr) in rows.iter().enumerate() {
@@ -107,8 +115,9 @@ pub fn docking(r: &MissionReport) -> Result<Figure, ReportError> {
                 c.draw_series(std::iter::once(Rectangle::new([(0.0, y - 0.3), (share, y + 0.3)], color.filled())))
                     .map_err(e)?;
             }
-            let text = if share.is_finite() { label } else { format!("{label} (no data)") };
-            c.draw_series(std::iter::once(Text::new(text, (top * 0.01, y - 0.32), ("sans-serif", 16)))).map_err(e)?;
+            let (text, at) = if share.is_finite() { (label, share) } else { (format!("{label} (no data)"), 0.0) };
+            let at = (at + top * 0.01, y - 0.1);
+            c.draw_series(std::iter::once(Text::new(text, at, ("sans-serif", 16)))).map_err(e)?;
         }
         c.draw_series(LineSeries::new([(1.0, n - 0.5), (1.0, -0.5)], BLACK.stroke_width(2))).map_err(e)?;
         Ok(Vec::new())

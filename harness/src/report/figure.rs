@@ -129,6 +129,21 @@ pub fn samples(trace: &Trace, phases: &[i32]) -> Vec<usize> {
     (0..trace.t.len()).filter(|&i| phases.is_empty() || phases.contains(&trace.phase[i])).collect()
 }
 
+/// A tick label: scientific beyond 1e5 and below 1e-3, whole numbers from 100, else up to three decimals.
+pub fn tick(v: &f64) -> String {
+    let a = v.abs();
+    if a == 0.0 {
+        "0".into()
+    } else if !(1e-3..1e5).contains(&a) {
+        format!("{v:.0e}")
+    } else if a >= 100.0 {
+        format!("{v:.0}")
+    } else {
+        let s = format!("{v:.3}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
+}
+
 /// Whether `points` holds a finite point.
 pub fn any_finite(points: &[(f64, f64)]) -> bool {
     points.iter().any(|p| p.0.is_finite() && p.1.is_finite())

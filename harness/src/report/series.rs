@@ -3,7 +3,9 @@
 //! momentum against the 100 N m s of §5.1.3.
 
 use super::data::{MissionReport, NavTrace, Trace};
-use super::figure::{any_finite, runs_text, samples, time_unit, Figure, FINAL_APPROACH, NOMINAL_POINTS, RUN_POINTS};
+use super::figure::{
+    any_finite, runs_text, samples, tick, time_unit, Figure, FINAL_APPROACH, NOMINAL_POINTS, RUN_POINTS,
+};
 use super::ReportError;
 use crate::plot::memory::{decimate_minmax, Area};
 use crate::plot::{self, Line};
@@ -113,11 +115,11 @@ fn draw_panel(area: &Area, p: &Panel) -> Result<(), String> {
         let (min, max) = pos.fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
         (lo, hi) = (min * 0.7, max * 1.4);
         let mut c = plot::chart(area, &p.caption, 18, 80, x0..x1, (lo..hi).log_scale())?;
-        c.configure_mesh().x_desc(xl).y_desc(&p.ylabel).draw().map_err(|e| e.to_string())?;
+        c.configure_mesh().x_desc(xl).y_desc(&p.ylabel).y_label_formatter(&tick).draw().map_err(|e| e.to_string())?;
         finish(&mut c, &lines, p.runs)
     } else {
         let mut c = plot::chart(area, &p.caption, 18, 80, x0..x1, lo..hi)?;
-        c.configure_mesh().x_desc(xl).y_desc(&p.ylabel).draw().map_err(|e| e.to_string())?;
+        c.configure_mesh().x_desc(xl).y_desc(&p.ylabel).y_label_formatter(&tick).draw().map_err(|e| e.to_string())?;
         finish(&mut c, &lines, p.runs)
     }
 }
@@ -137,7 +139,7 @@ where
     if runs > 0 {
         plot::background_label(c, &runs_text(runs))?;
     }
-    plot::legend(c)
+    plot::legend_at(c, SeriesLabelPosition::UpperRight)
 }
 
 /// A figure of `panels` side by side, or "no data" (naming `what`) when none has a sample.
@@ -183,12 +185,21 @@ fn inside(trace: &Trace, fas_m: f64) -> Vec<(f64, f64)> {
     out
 }
 
+/// The samples one panel of Fig. 12 shows.
+struct Window {
+    /// Phases shown (all when empty).
+    phases: &'static [i32],
+    log: bool,
+    since: (f64, String),
+    name: &'static str,
+}
+
 /// Fig. 12: port-to-port range and speed over the whole mission (log) and in the final approach (linear).
 fn fig12(r: &MissionReport) -> Result<Vec<Figure>, ReportError> {
-    let windows: Vec<(&[i32], bool, (f64, String), &str)> = match final_start(r) {
-        Some(s) => vec![(&[], true, epoch(), "whole mission, log"), (FINAL_APPROACH, false, s, "final approach")],
-        None => vec![(&[], true, epoch(), "whole mission, log")],
-    };
+    let mut windows = vec![Window { phases: &[], log: true, since: epoch(), name: "whole mission, log" }];
+    if let Some(since) = final_start(r) {
+        windows.push(Window { phases: FINAL_APPROACH, log: false, since, name: "final approach" });
+    }
     let fas_iv = inside(&r.nominal, r.fas_m);
     let mut out = Vec::new();
     for (id, what, ylabel, field) in [
@@ -203,11 +214,12 @@ fn fig12(r: &MissionReport) -> Result<Vec<Figure>, ReportError> {
         let mut runs = 0;
         let panels = windows
             .iter()
-            .map(|(phases, log, since, name)| {
-                let mut p = Panel::new(format!("Port-to-port {what}, {name}"), ylabel, *log, since.clone());
+            .map(|w| {
+                let (phases, name) = (w.phases, w.name);
+                let mut p = Panel::new(format!("Port-to-port {what}, {name}"), ylabel, w.log, w.since.clone());
                 p.bold = vec![("nominal".into(), curve(&r.nominal, phases, |i| field(&r.nominal, i)))];
                 (p.thin, p.runs) = run_curves(r, |t| vec![curve(t, phases, |i| field(t, i))]);
-                runs = p.runs;
+                runs = runs.max(p.runs);
                 p.refs = if what == "range" {
                     vec![
                         Ref::Level(format!("KOS, {} m", r.kos_m), r.kos_m),

@@ -2,7 +2,7 @@
 //! equal axis scales (a 200 m circle is round), with the KOS and FAS circles where they are in range.
 
 use super::data::{MissionReport, Trace};
-use super::figure::{runs_text, samples, Figure, PanelGeometry, FINAL_APPROACH, NOMINAL_POINTS, RUN_POINTS};
+use super::figure::{runs_text, samples, tick, Figure, PanelGeometry, FINAL_APPROACH, NOMINAL_POINTS, RUN_POINTS};
 use super::ReportError;
 use crate::plot::memory::{circle, decimate_stride, Area};
 use crate::plot::{self, Line};
@@ -71,12 +71,18 @@ fn equal_panel(
     let (x, y) = plot::axes(lines);
     let (x, y) = plot::equal_scales(x, y, px.0 as f64, px.1 as f64);
     let mut c = plot::plain_chart(&body, Y_LABELS_PX, x.0..x.1, y.0..y.1)?;
-    c.configure_mesh().x_desc(labels.0).y_desc(labels.1).draw().map_err(e)?;
+    c.configure_mesh()
+        .x_desc(labels.0)
+        .y_desc(labels.1)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .draw()
+        .map_err(e)?;
     plot::draw(&mut c, lines)?;
     if runs > 0 {
         plot::background_label(&mut c, &runs_text(runs))?;
     }
-    plot::legend(&mut c)?;
+    plot::legend_at(&mut c, plotters::chart::SeriesLabelPosition::UpperRight)?;
     Ok(PanelGeometry { x, y, px: c.plotting_area().dim_in_pixel() })
 }
 
