@@ -73,3 +73,31 @@ pub fn decimate_stride<T: Copy>(points: &[T], max: usize) -> Vec<T> {
 pub fn circle(r: f64, n: usize) -> Vec<(f64, f64)> {
     (0..=n).map(|k| (k as f64 * std::f64::consts::TAU / n as f64).sin_cos()).map(|(s, c)| (r * c, r * s)).collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn minmax_decimation_keeps_every_bucket_extreme_and_the_ends() {
+        // A slow sine with one spike up and one down: both must survive a 100× cut.
+        let mut pts: Vec<(f64, f64)> = (0..20_000).map(|i| (i as f64, (i as f64 / 3000.0).sin())).collect();
+        pts[7_777].1 = 50.0;
+        pts[12_345].1 = -50.0;
+        let d = decimate_minmax(&pts, 200);
+        assert!(d.len() <= 201, "{} points", d.len());
+        assert!(d.contains(&pts[7_777]) && d.contains(&pts[12_345]), "spikes kept");
+        assert_eq!((d[0], *d.last().unwrap()), (pts[0], pts[19_999]));
+        assert!(d.windows(2).all(|w| w[1].0 > w[0].0), "original order");
+        assert_eq!(decimate_minmax(&pts[..150], 200), pts[..150].to_vec(), "short series untouched");
+    }
+
+    #[test]
+    fn stride_decimation_keeps_first_and_last() {
+        let pts: Vec<usize> = (0..1001).collect();
+        let d = decimate_stride(&pts, 100);
+        assert!(d.len() <= 101 && d[0] == 0 && *d.last().unwrap() == 1000, "{d:?}");
+        assert!(decimate_stride::<usize>(&[], 10).is_empty());
+        assert_eq!(decimate_stride(&[1, 2, 3], 10), vec![1, 2, 3]);
+    }
+}

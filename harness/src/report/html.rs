@@ -139,7 +139,7 @@ pub fn page(r: &MissionReport, figures: &[Figure]) -> String {
     s.push_str("<h2>Mission criteria</h2>\n");
     s.push_str(&limits("table-criteria", &r.criteria));
 
-    s.push_str("<h2>Wall time</h2>\n");
+    s.push_str("<h2>Wall time and speed-up over real time</h2>\n");
     let speedup = if r.wall_s > 0.0 { Some(r.sim_s / r.wall_s) } else { None };
     let perf =
         vec![vec![num(Some(r.sim_s), 1), num(Some(r.sim_s / 86400.0), 3), num(Some(r.wall_s), 2), num(speedup, 0)]];

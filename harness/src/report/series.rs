@@ -309,7 +309,8 @@ fn nav_error(n: &NavTrace) -> Result<Figure, ReportError> {
 }
 
 /// The average NEES of one estimator (linear) with its 95 % bounds; the axis stops at twice the upper bound or
-/// the 99th percentile, whichever is higher, and the caption counts the samples above it.
+/// the 99th percentile, whichever is higher, so one spike cannot flatten the bounds, and the caption counts the
+/// samples above it.
 fn nees(n: &NavTrace) -> Result<Figure, ReportError> {
     let (lo, hi) = n.nees_bounds;
     let mut p = Panel::new(format!("{}: average NEES", n.name), "NEES", false, epoch());
@@ -326,13 +327,14 @@ fn nees(n: &NavTrace) -> Result<Figure, ReportError> {
     let top = (2.0 * hi).max(p99 * 1.05);
     p.y_max = Some(top);
     let cut = finite.iter().filter(|v| **v > top).count();
+    let clipped = match cut {
+        0 => String::new(),
+        _ => format!(" The axis stops at {top:.1}: {cut} of {} samples lie above it.", finite.len()),
+    };
     let caption = format!(
         "{}: average NEES over {} runs ({} degrees of freedom) with the 95 % chi-square bounds [{lo:.2}, {hi:.2}] of \
-         the average, linear axis; {cut} of {} samples lie above the axis top {top:.1}. Paper §5.2.",
-        n.name,
-        n.runs,
-        n.nees_dof,
-        finite.len()
+         the average, linear axis; paper §5.2.{clipped}",
+        n.name, n.runs, n.nees_dof
     );
     figure(&format!("nees-{}", slug(&n.name)), caption, &format!("the {} NEES", n.name), vec![p])
 }
