@@ -115,11 +115,23 @@ fn draw_panel(area: &Area, p: &Panel) -> Result<(), String> {
         let (min, max) = pos.fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
         (lo, hi) = (min * 0.7, max * 1.4);
         let mut c = plot::chart(area, &p.caption, 18, 80, x0..x1, (lo..hi).log_scale())?;
-        c.configure_mesh().x_desc(xl).y_desc(&p.ylabel).y_label_formatter(&tick).draw().map_err(|e| e.to_string())?;
+        c.configure_mesh()
+            .x_desc(xl)
+            .y_desc(&p.ylabel)
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
+            .draw()
+            .map_err(|e| e.to_string())?;
         finish(&mut c, &lines, p.runs)
     } else {
         let mut c = plot::chart(area, &p.caption, 18, 80, x0..x1, lo..hi)?;
-        c.configure_mesh().x_desc(xl).y_desc(&p.ylabel).y_label_formatter(&tick).draw().map_err(|e| e.to_string())?;
+        c.configure_mesh()
+            .x_desc(xl)
+            .y_desc(&p.ylabel)
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
+            .draw()
+            .map_err(|e| e.to_string())?;
         finish(&mut c, &lines, p.runs)
     }
 }
@@ -185,7 +197,7 @@ fn inside(trace: &Trace, fas_m: f64) -> Vec<(f64, f64)> {
     out
 }
 
-/// The samples one panel of Fig. 12 shows.
+/// The samples one panel shows: the whole mission, or the final approach.
 struct Window {
     /// Phases shown (all when empty).
     phases: &'static [i32],
@@ -194,12 +206,19 @@ struct Window {
     name: &'static str,
 }
 
+/// The whole mission (a log axis when `log`) and, if the nominal run reaches it, the final approach (linear).
+fn windows(r: &MissionReport, log: bool) -> Vec<Window> {
+    let name = if log { "whole mission, log" } else { "whole mission" };
+    let mut out = vec![Window { phases: &[], log, since: epoch(), name }];
+    if let Some(since) = final_start(r) {
+        out.push(Window { phases: FINAL_APPROACH, log: false, since, name: "final approach" });
+    }
+    out
+}
+
 /// Fig. 12: port-to-port range and speed over the whole mission (log) and in the final approach (linear).
 fn fig12(r: &MissionReport) -> Result<Vec<Figure>, ReportError> {
-    let mut windows = vec![Window { phases: &[], log: true, since: epoch(), name: "whole mission, log" }];
-    if let Some(since) = final_start(r) {
-        windows.push(Window { phases: FINAL_APPROACH, log: false, since, name: "final approach" });
-    }
+    let windows = windows(r, true);
     let fas_iv = inside(&r.nominal, r.fas_m);
     let mut out = Vec::new();
     for (id, what, ylabel, field) in [
@@ -275,13 +294,26 @@ fn fig13(r: &MissionReport) -> Result<Vec<Figure>, ReportError> {
 
 /// The exchanged angular momentum against the 100 N m s of §5.1.3.
 fn momentum(r: &MissionReport) -> Result<Figure, ReportError> {
-    let mut p = Panel::new("Exchanged angular momentum", "exchanged angular momentum, N m s", false, epoch());
-    p.bold = vec![("nominal".into(), curve(&r.nominal, &[], |i| r.nominal.h_exchanged[i]))];
-    (p.thin, p.runs) = run_curves(r, |t| vec![curve(t, &[], |i| t.h_exchanged[i])]);
-    p.refs = vec![Ref::Level(format!("limit, {H_LIMIT_NMS} N m s (§5.1.3)"), H_LIMIT_NMS)];
+    let mut runs = 0;
+    let panels = windows(r, false)
+        .into_iter()
+        .map(|w| {
+            let mut p = Panel::new(
+                format!("Exchanged angular momentum, {}", w.name),
+                "exchanged angular momentum, N m s",
+                false,
+                w.since,
+            );
+            p.bold = vec![("nominal".into(), curve(&r.nominal, w.phases, |i| r.nominal.h_exchanged[i]))];
+            (p.thin, p.runs) = run_curves(r, |t| vec![curve(t, w.phases, |i| t.h_exchanged[i])]);
+            runs = runs.max(p.runs);
+            p.refs = vec![Ref::Level(format!("limit, {H_LIMIT_NMS} N m s (§5.1.3)"), H_LIMIT_NMS)];
+            p
+        })
+        .collect();
     let caption =
-        format!("Exchanged angular momentum against the {H_LIMIT_NMS} N m s of paper §5.1.3 ({}).", drawn(p.runs));
-    figure("fig-momentum", caption, "the exchanged angular momentum", vec![p])
+        format!("Exchanged angular momentum against the {H_LIMIT_NMS} N m s of paper §5.1.3 ({}).", drawn(runs));
+    figure("fig-momentum", caption, "the exchanged angular momentum", panels)
 }
 
 /// `name` as an HTML id fragment: lower-case ASCII letters and digits, other characters as '-'.
