@@ -177,10 +177,11 @@ fn attr<'a>(tag: &'a str, name: &str) -> &'a str {
     &tag[s..s + tag[s..].find('"').expect("closed attribute")]
 }
 
-const FIGURES: [(&str, &str); 16] = [
+const FIGURES: [(&str, &str); 17] = [
     ("fig-timeline", "§5.1"),
     ("fig7-far-lvlh", "Figs. 6–7"),
     ("fig7-far-mci", "Figs. 6–7"),
+    ("fig7a-hp1-arrival", "Fig. 7a"),
     ("fig9-close-lvlh", "Fig. 9"),
     ("fig9-close-mci", "Fig. 9"),
     ("fig11-final-lvlh", "Fig. 11"),
@@ -273,10 +274,11 @@ fn phase_table_sets_each_phase_next_to_tables_1_and_2() {
 fn trajectory_panels_have_equal_metres_per_pixel_and_hold_the_spheres() {
     let r = mission(3);
     let figs = report::figures(&r).expect("figures");
-    let traj: Vec<_> = figs.iter().filter(|f| f.id.ends_with("-lvlh") || f.id.ends_with("-mci")).collect();
-    assert_eq!(traj.len(), 6);
+    let traj: Vec<_> = figs.iter().filter(|f| !f.panels.is_empty()).collect();
+    let ids: Vec<&str> = traj.iter().map(|f| f.id.as_str()).collect();
+    assert_eq!(ids.len(), 7, "three LVLH, three MCI and the HP1 arrival: {ids:?}");
     for f in &traj {
-        assert_eq!(f.panels.len(), if f.id.ends_with("-lvlh") { 2 } else { 3 }, "{}", f.id);
+        assert_eq!(f.panels.len(), if f.id.ends_with("-mci") { 3 } else { 2 }, "{}", f.id);
         for p in &f.panels {
             let (sx, sy) = p.units_per_px();
             assert!(p.px.0 > 100 && p.px.1 > 100, "{}: plot area {:?}", f.id, p.px);

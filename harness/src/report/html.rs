@@ -115,7 +115,7 @@ pub fn page(r: &MissionReport, figures: &[Figure]) -> String {
     s.push_str(&table("table-phases", &head, phases));
 
     s.push_str("<h2>Trajectories per phase (paper Figs. 6–7, 9, 11)</h2>\n");
-    for g in ["fig7-", "fig9-", "fig11-"] {
+    for g in ["fig7-", "fig7a-", "fig9-", "fig11-"] {
         figs(&mut s, g);
     }
     s.push_str("<h2>Range and speed (paper Fig. 12)</h2>\n");

@@ -43,8 +43,49 @@ pub fn figures(r: &MissionReport) -> Result<Vec<Figure>, ReportError> {
     for g in &GROUPS {
         out.push(lvlh(r, g)?);
         out.push(mci(r, g)?);
+        if g.id == "fig7-far" {
+            out.push(arrival(r)?);
+        }
     }
     Ok(out)
+}
+
+/// LVLH position at the last far-range sample of `trace` (the HP1 arrival), if it flies far range.
+fn hp1_arrival(trace: &Trace) -> Option<[f64; 3]> {
+    let i = *samples(trace, &[7]).last()?;
+    Some(trace.x_lvlh[i]).filter(|x| x.iter().all(|v| v.is_finite()))
+}
+
+/// The HP1 arrival points of every run, LVLH V-bar/R-bar and V-bar/H-bar (paper Fig. 7a's dispersion cloud).
+fn arrival(r: &MissionReport) -> Result<Figure, ReportError> {
+    let id = "fig7a-hp1-arrival";
+    let runs: Vec<[f64; 3]> = r.runs.iter().filter_map(hp1_arrival).collect();
+    let caption = format!(
+        "Far-range arrival at HP1 (the last far-range sample) in LVLH, equal axis scales: {}; paper §5.1.1, \
+         Fig. 7a (dispersion of the HP1 location).",
+        match runs.len() {
+            0 => "the nominal run; no Monte Carlo run".to_string(),
+            n => format!("the nominal run and {}", runs_text(n)),
+        }
+    );
+    let Some(nominal) = hp1_arrival(&r.nominal) else {
+        return Ok(Figure::no_data(id, caption, "the nominal far-range arrival"));
+    };
+    let panels = [((0, 2), "V-bar x", "R-bar z"), ((0, 1), "V-bar x", "H-bar y")];
+    let s = 1e-3;
+    Figure::render(id, caption, (1500, 720), |root| {
+        let mut out = Vec::new();
+        for (area, ((i, j), xl, yl)) in root.split_evenly((1, 2)).iter().zip(panels) {
+            let mut lines = vec![Line::markers("nominal", vec![(nominal[i] * s, nominal[j] * s)])];
+            if !runs.is_empty() {
+                let pts = runs.iter().map(|p| (p[i] * s, p[j] * s)).collect();
+                lines.push(Line::markers(runs_text(runs.len()), pts));
+            }
+            let (xl, yl) = (format!("{xl}, km"), format!("{yl}, km"));
+            out.push(equal_panel(area, &format!("HP1 arrival, {xl} / {yl}"), (&xl, &yl), &lines, 0)?);
+        }
+        Ok(out)
+    })
 }
 
 /// `field` of the samples of `trace` in the group's phases.
