@@ -80,9 +80,14 @@ pub fn page(r: &MissionReport, figures: &[Figure]) -> String {
         escape(&r.title),
         escape(&r.title)
     );
-    let figs = |s: &mut String, prefix: &str| {
-        for f in figures.iter().filter(|f| f.id.starts_with(prefix)) {
-            s.push_str(&figure(f));
+    // Each figure goes in the first section whose prefix it has; any other one at the end, never dropped.
+    let mut placed = vec![false; figures.len()];
+    let mut figs = |s: &mut String, prefix: &str| {
+        for (f, done) in figures.iter().zip(placed.iter_mut()) {
+            if !*done && f.id.starts_with(prefix) {
+                *done = true;
+                s.push_str(&figure(f));
+            }
         }
     };
     s.push_str("<h2>Phase timeline</h2>\n");
@@ -148,6 +153,11 @@ pub fn page(r: &MissionReport, figures: &[Figure]) -> String {
         &["simulated, s", "simulated, days", "wall, s", "speed-up over real time"],
         perf,
     ));
+
+    if placed.iter().any(|p| !p) {
+        s.push_str("<h2>Other figures</h2>\n");
+        figures.iter().zip(&placed).filter(|(_, p)| !**p).for_each(|(f, _)| s.push_str(&figure(f)));
+    }
 
     let summary = serde_json::to_string_pretty(&r.summary).unwrap_or_else(|e| format!("(summary not printable: {e})"));
     let _ = write!(
