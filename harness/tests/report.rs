@@ -25,6 +25,8 @@ const LEGS: [(i32, f64, [f64; 3], usize); 7] = [
     (0, 1200.0, [0.0, 0.0, -PORTS_M], 1200),
 ];
 const HP0: [f64; 3] = [-1.0e7, 2.0e5, 1.0e6];
+/// ΔV of each leg, m/s (the phase table's values).
+const DV: [f64; 7] = [12.0, 0.0, 2.9, 0.85, 0.0, 0.15, 0.0];
 
 fn norm(v: [f64; 3]) -> f64 {
     (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
@@ -52,7 +54,8 @@ fn trace(scale: f64, legs: usize) -> Trace {
     let mut tr = Trace::default();
     let (mut t0, mut p0) = (0.0, HP0);
     let final_start = LEGS[..3].iter().map(|l| l.1).sum::<f64>();
-    for &(phase, dur, p1, n) in &LEGS[..legs] {
+    let mut dv0 = 0.0;
+    for (&(phase, dur, p1, n), dv) in LEGS[..legs].iter().zip(DV) {
         let v: [f64; 3] = std::array::from_fn(|k| (p1[k] - p0[k]) / dur * scale);
         for i in 0..n {
             let s = i as f64 / n as f64;
@@ -74,9 +77,9 @@ fn trace(scale: f64, legs: usize) -> Trace {
             tr.dq_deg.push([10.0 * decay, -5.0 * decay, 3.0 * decay]);
             tr.dw.push([10.0, -5.0, 3.0].map(|a: f64| -a.to_radians() * decay / 600.0));
             tr.h_exchanged.push(h * scale);
-            tr.dv_total.push(0.0);
+            tr.dv_total.push(dv0 + s * dv);
         }
-        (t0, p0) = (t0 + dur, p1);
+        (t0, p0, dv0) = (t0 + dur, p1, dv0 + dv);
     }
     tr
 }
@@ -130,10 +133,10 @@ fn mission(runs: usize) -> MissionReport {
         nav: vec![radio, vision],
         events,
         phases: vec![
-            row("far range", 12.0, 5.0 * 86400.0, None),
-            row("close range (impulsive)", 2.9, 20.0 * 3600.0, Some((2.78, 20.0 * 3600.0))),
-            row("closing", 0.85, 3600.0, Some((0.81, 3600.0))),
-            row("final translation", 0.15, 3600.0, Some((0.16, 3600.0))),
+            row("far range", DV[0], 5.0 * 86400.0, None),
+            row("close range (impulsive)", DV[2], 20.0 * 3600.0, Some((2.78, 20.0 * 3600.0))),
+            row("closing", DV[3], 3600.0, Some((0.81, 3600.0))),
+            row("final translation", DV[5], 3600.0, Some((0.16, 3600.0))),
         ],
         docking: vec![
             limit("position error", 0.012, 0.05, "m"),
@@ -177,8 +180,9 @@ fn attr<'a>(tag: &'a str, name: &str) -> &'a str {
     &tag[s..s + tag[s..].find('"').expect("closed attribute")]
 }
 
-const FIGURES: [(&str, &str); 17] = [
+const FIGURES: [(&str, &str); 18] = [
     ("fig-timeline", "§5.1"),
+    ("fig-dv", "Tables 1–2"),
     ("fig7-far-lvlh", "Figs. 6–7"),
     ("fig7-far-mci", "Figs. 6–7"),
     ("fig7a-hp1-arrival", "Fig. 7a"),

@@ -118,6 +118,7 @@ pub fn page(r: &MissionReport, figures: &[Figure]) -> String {
     });
     let head = ["phase", "ΔV, m/s", "paper ΔV, m/s", "ΔV − paper, %", "TOF, h", "paper TOF, h", "note"];
     s.push_str(&table("table-phases", &head, phases));
+    figs(&mut s, "fig-dv");
 
     s.push_str("<h2>Trajectories per phase (paper Figs. 6–7, 9, 11)</h2>\n");
     for g in ["fig7-", "fig7a-", "fig9-", "fig11-"] {

@@ -316,6 +316,18 @@ fn momentum(r: &MissionReport) -> Result<Figure, ReportError> {
     figure("fig-momentum", caption, "the exchanged angular momentum", panels)
 }
 
+/// The chaser's cumulative ΔV against time, next to the per-phase table (paper Tables 1–2).
+fn delta_v(r: &MissionReport) -> Result<Figure, ReportError> {
+    let mut p = Panel::new("Cumulative ΔV", "chaser ΔV so far, m/s", false, epoch());
+    p.bold = vec![("nominal".into(), curve(&r.nominal, &[], |i| r.nominal.dv_total[i]))];
+    (p.thin, p.runs) = run_curves(r, |t| vec![curve(t, &[], |i| t.dv_total[i])]);
+    let caption = format!(
+        "Chaser ΔV so far against time ({}); the table gives each phase's share next to paper Tables 1–2.",
+        drawn(p.runs)
+    );
+    figure("fig-dv", caption, "the chaser ΔV", vec![p])
+}
+
 /// `name` as an HTML id fragment: lower-case ASCII letters and digits, other characters as '-'.
 pub fn slug(name: &str) -> String {
     name.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '-' }).collect()
@@ -373,7 +385,8 @@ fn nees(n: &NavTrace) -> Result<Figure, ReportError> {
 
 /// Every time-series figure, in report order.
 pub fn figures(r: &MissionReport) -> Result<Vec<Figure>, ReportError> {
-    let mut out = fig12(r)?;
+    let mut out = vec![delta_v(r)?];
+    out.extend(fig12(r)?);
     out.extend(fig13(r)?);
     for n in &r.nav {
         out.push(nav_error(n)?);
