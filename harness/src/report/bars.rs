@@ -6,6 +6,10 @@ use super::ReportError;
 use crate::plot;
 use plotters::prelude::*;
 
+/// Guidance phase ids in the order the mission flies them (§5.1): far range, HP1 hold, close range, closing,
+/// HP3 hold, final translation, CAM, done.
+const MISSION_ORDER: [i32; 8] = [7, 8, 4, 2, 6, 3, 5, 0];
+
 /// Consecutive samples of `trace` in one phase: (phase, start s, end s).
 fn segments(trace: &Trace) -> Vec<(i32, f64, f64)> {
     let mut out: Vec<(i32, f64, f64)> = Vec::new();
@@ -34,13 +38,15 @@ pub fn timeline(r: &MissionReport) -> Result<Figure, ReportError> {
             format!(", rows 1–{} the {}", r.runs.len(), runs_text(r.runs.len()))
         }
     );
-    let (t0, t1) = plot::bounds(rows.iter().flat_map(|t| t.t.first().into_iter().chain(t.t.last())));
     if r.nominal.t.is_empty() {
         return Ok(Figure::no_data("fig-timeline", caption, "the nominal phase"));
     }
+    let (t0, t1) = plot::bounds(rows.iter().flat_map(|t| t.t.first().into_iter().chain(t.t.last())));
     let (scale, unit) = time_unit(t1 - t0);
+    // Legend in mission order (§5.1), then any other phase id.
+    let order = |p: &i32| MISSION_ORDER.iter().position(|q| q == p).unwrap_or(MISSION_ORDER.len());
     let mut seen: Vec<i32> = rows.iter().flat_map(|t| t.phase.iter().copied()).collect();
-    seen.sort_unstable();
+    seen.sort_unstable_by_key(|p| (order(p), *p));
     seen.dedup();
     let height = 260 + 6 * rows.len().min(100) as u32;
     Figure::render("fig-timeline", caption, (1600, height), |root| {
