@@ -11,6 +11,7 @@
 //!   guidance inputs).
 //! - [`mission`]: the main job, `harness run`: the whole rendezvous HP0 → docking in one co-simulation.
 //! - [`plot`], [`results`]: PNG figures and CSV result files.
+//! - [`report`]: the self-contained mission report, `report.html`.
 
 pub mod campaign;
 pub mod design;
@@ -20,5 +21,6 @@ pub mod master;
 pub mod metrics;
 pub mod mission;
 pub mod plot;
+pub mod report;
 pub mod results;
 pub mod system_lint;
