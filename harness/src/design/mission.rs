@@ -190,7 +190,7 @@ pub fn apply(g: &Geometry, system: &mut serde_json::Value) -> Result<(), Error> 
     }
     let root = system.as_object_mut().ok_or("system file: not a JSON object")?;
     root.insert("stop".into(), json!(g.hp2.t + AFTER_HP2));
-    root.insert("step".into(), json!(60.0));
+    root.remove("step");
     root.insert(
         "schedule".into(),
         json!([{ "from": 0.0, "step": 60.0 }, { "from": g.hp2.t - FINE_BEFORE_HP2, "step": 1.0 }]),

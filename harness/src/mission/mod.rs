@@ -14,11 +14,12 @@
 //! events), `runs.csv` (one row per run), `summary.json` and the self-contained `report.html`.
 
 pub mod judge;
+pub mod outputs;
 pub mod record;
+pub mod report;
 
 use crate::campaign::{load_plan, progress_bar, start_run, target_attitude};
-use crate::master::SystemSpec;
-use crate::master::Plan;
+use crate::master::{Plan, SystemSpec};
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
 use judge::{End, RunResult};
 use rayon::prelude::*;
@@ -226,8 +227,6 @@ pub fn command(cfg: &MissionRun, fmu_dir: &Path, out: &Path) -> Res<String> {
         r
     };
     let summary = summarise(cfg, &records, start.elapsed().as_secs_f64());
-    outputs::write(out, &plan, &records, &summary)?;
+    outputs::write(out, &records, &summary)?;
     Ok(outputs::text(out, &records[0].result, &summary))
 }
-
-pub mod outputs;

@@ -2,7 +2,6 @@
 
 use super::judge::{self, End, RunResult};
 use super::{MissionSummary, RunRecord};
-use crate::master::Plan;
 use crate::results::CsvWriter;
 use std::path::Path;
 
@@ -68,7 +67,7 @@ fn trace_row(s: &super::record::Sample) -> Vec<f64> {
 }
 
 /// Writes `trace.csv`, `events.csv`, `runs.csv` and `summary.json`.
-pub fn write(out: &Path, _plan: &Plan, records: &[RunRecord], summary: &MissionSummary) -> Res<()> {
+pub fn write(out: &Path, records: &[RunRecord], summary: &MissionSummary) -> Res<()> {
     let mut w = CsvWriter::create(&out.join("trace.csv"), &TRACE)?;
     for s in &records[0].samples {
         w.row(&trace_row(s))?;
@@ -82,7 +81,7 @@ pub fn write(out: &Path, _plan: &Plan, records: &[RunRecord], summary: &MissionS
             format!("{:?}", e.t),
             judge::phase_name(e.from).into(),
             judge::phase_name(e.to).into(),
-            e.reason.to_string(),
+            event_reason(e.reason),
             v(e.x_est),
             v(e.xdot_est),
             v(e.x_true),
@@ -123,7 +122,20 @@ pub fn write(out: &Path, _plan: &Plan, records: &[RunRecord], summary: &MissionS
     w.flush()?;
     let json = serde_json::json!({ "summary": summary, "runs": records.iter().map(|r| &r.result).collect::<Vec<_>>() });
     std::fs::write(out.join("summary.json"), serde_json::to_string_pretty(&json)?)?;
+    crate::report::write_html(out, &super::report::of(records, summary, event_reason))?;
     Ok(())
+}
+
+/// Text of a guidance `event.reason` code (fmus/guidance/readme.md §Events).
+pub fn event_reason(code: i32) -> String {
+    match code {
+        1 => "TOF elapsed".into(),
+        2 => "precise relative estimate (HP3 hold ends)".into(),
+        3 => "collision-avoidance manoeuvre".into(),
+        4 => "HP3 hold timeout".into(),
+        5 => "sequence done".into(),
+        c => format!("reason {c}"),
+    }
 }
 
 /// The printed summary.
