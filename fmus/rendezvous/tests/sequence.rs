@@ -111,3 +111,30 @@ fn bad_tcm_lists_are_refused_by_name() {
     let e = Config { tcm_far: vec![0.2, 1.5], ..Config::default() }.validate().unwrap_err().to_string();
     assert!(e.starts_with("tcm.far = [0.2, 1.5]: entry 2 = 1.5"), "{e}");
 }
+
+/// The hold through perilune, where the gravity-gradient torque is largest (the default scenario starts at
+/// aposelene; the 9:2 NRHO's perilune is ≈ 3.3 d later): coasting 4 d at HP1 with 60 s steps, the attitude error
+/// sampled every 6 h and hourly around perilune stays inside the 0.5° docking attitude tolerance (measured: 0.12°
+/// one hour after perilune, < 0.02° elsewhere; the law has no feedforward of the target's own gravity-gradient
+/// angular acceleration).
+#[test]
+fn attitude_hold_holds_through_perilune() {
+    let p = common::plant();
+    let mut cfg = Config { sequence: vec![Phase::Hp1Hold], ..Config::default() };
+    let span = 4.0 * 86_400.0;
+    cfg.tof[Phase::Hp1Hold.slot()] = span;
+    let s0 = common::state(&p, Vector3::new(-100e3, 0.0, 0.0), Vector3::zeros(), UnitQuaternion::identity());
+    let mut samples: Vec<f64> = (1..16).map(|k| k as f64 * 21_600.0).collect();
+    samples.extend((0..12).map(|k| 270_000.0 + k as f64 * 3_600.0));
+    let (mut worst, mut closest) = (0.0_f64, f64::INFINITY);
+    for t in samples {
+        let f = fly(&p, cfg.clone(), &s0, t, 60.0, |_| 1.0);
+        let (att, _) = attitude_error(&f.s);
+        let r = f.s.fixed_rows::<3>(idx::R_T).norm();
+        eprintln!("t = {t} s: target at {:.0} km from the Moon, attitude error {:.4}°", r / 1e3, att.to_degrees());
+        worst = worst.max(att);
+        closest = closest.min(r);
+    }
+    assert!(closest < 5_000e3, "the samples miss perilune: closest {closest} m");
+    assert!(worst < 0.5f64.to_radians(), "attitude error {}°", worst.to_degrees());
+}
