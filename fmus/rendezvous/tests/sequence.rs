@@ -115,7 +115,7 @@ fn bad_tcm_lists_are_refused_by_name() {
 /// The hold through perilune, where the gravity-gradient torque is largest (the default scenario starts at
 /// aposelene; the 9:2 NRHO's perilune is ≈ 3.3 d later): coasting 4 d at HP1 with 60 s steps, the attitude error
 /// sampled every 6 h and hourly around perilune stays inside the 0.5° docking attitude tolerance (measured: 0.12°
-/// one hour after perilune, < 0.02° elsewhere; the law has no feedforward of the target's own gravity-gradient
+/// at perilune, < 0.02° elsewhere; the law has no feedforward of the target's own gravity-gradient
 /// angular acceleration).
 #[test]
 fn attitude_hold_holds_through_perilune() {
