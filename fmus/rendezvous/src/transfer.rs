@@ -88,7 +88,7 @@ fn chaser_plant(plant: &Plant) -> Result<Plant, String> {
 }
 
 /// The aim point at `t1`: the LVLH position `x_l` and velocity `v_l` (seen in LVLH) in MCI, about the target
-/// of the 26-state `s` (at `t`) propagated to `t1`.
+/// of the 26-state `s` (at `t`) propagated to `t1`; an arrival outside the ephemeris coverage is refused.
 pub fn aim(
     plant: &Plant,
     t: f64,
@@ -97,6 +97,7 @@ pub fn aim(
     x_l: &Vector3<f64>,
     v_l: &Vector3<f64>,
 ) -> Result<Vector6<f64>, String> {
+    plant.check_span(t, t1).map_err(|e| format!("arrival at t = {t1} s: {e}"))?;
     let chaser = chaser_plant(plant)?;
     let m = Relative { target: plant, chaser: &chaser };
     let target0 = Vector6::from_iterator(s.rows(idx::R_T, 6).iter().copied());

@@ -138,3 +138,18 @@ fn attitude_hold_holds_through_perilune() {
     assert!(closest < 5_000e3, "the samples miss perilune: closest {closest} m");
     assert!(worst < 0.5f64.to_radians(), "attitude error {}°", worst.to_degrees());
 }
+
+/// A transfer whose arrival lies outside the ephemeris coverage is refused with a warning naming the arrival
+/// time; nothing is commanded.
+#[test]
+fn a_transfer_beyond_the_ephemeris_is_refused() {
+    let p = common::plant();
+    let mut cfg = Config { sequence: vec![Phase::FarRange], ..Config::default() };
+    cfg.tof[Phase::FarRange.slot()] = 1e12;
+    let s0 = common::state(&p, Vector3::new(-10e6, 0.0, 0.0), Vector3::zeros(), UnitQuaternion::identity());
+    let mut g = cislunar_rendezvous::guidance::Guidance::new(cfg, 0.0).unwrap();
+    let cmd = g.step(&p, 0.0, &s0, false);
+    assert_eq!((cmd.dv_count, g.failures, g.status), (0, 1, cislunar_rendezvous::guidance::Status::SolverFailed));
+    let n = &g.log[0];
+    assert!(n.warning && n.text.contains("impulsive transfer failed (arrival at t = 1000000000000 s"), "{n:?}");
+}
