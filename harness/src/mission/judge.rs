@@ -29,6 +29,10 @@ pub fn phase_name(p: i32) -> &'static str {
 
 /// Impulsive phases whose arrival burn fires at the switch to the next phase.
 const IMPULSIVE: [i32; 2] = [7, 4];
+/// Continuous phases (planned by the energy-optimal NLP, `plan.dv` is their plan's ΔV).
+const CONTINUOUS: [i32; 3] = [1, 2, 3];
+/// Phases of the final approach (§5.1.3): closing, HP3 hold, final translation, CAM.
+pub const FINAL_APPROACH: [i32; 4] = [2, 6, 3, 5];
 
 /// Tolerances (issue 5 / §5.1.3): docking position, velocity, attitude; |v| inside the FAS; exchanged angular
 /// momentum; the KOS radius.
@@ -44,6 +48,8 @@ pub struct PhaseUse {
     pub phase: i32,
     pub dv_mps: f64,
     pub tof_s: f64,
+    /// ΔV of the phase's first plan (guidance `plan.dv` at its first sample; continuous phases), m/s.
+    pub planned_dv_mps: f64,
 }
 
 /// How a run ended.
@@ -69,7 +75,10 @@ pub struct RunResult {
     pub dock_vel_mps: f64,
     pub dock_att_deg: f64,
     pub max_speed_in_fas_mps: f64,
+    /// Angular momentum exchanged by the chaser's attitude control in the final approach (from the HP2 arrival,
+    /// §5.1.3's < 100 N m s), and over the whole mission (the attitude hold of the far and close range included).
     pub h_exchanged_nms: f64,
+    pub h_mission_nms: f64,
     /// Closest approach before the final approach starts (phases 7, 8, 4), m: the KOS (1 km) must not be entered.
     pub min_range_before_final_m: f64,
     pub dv_total_mps: f64,
@@ -92,7 +101,7 @@ pub fn phase_use(s: &[Sample], burns: &[(i32, f64)]) -> Vec<PhaseUse> {
             u.dv_mps += dv;
             u.tof_s += dt;
         }
-        None => out.push(PhaseUse { phase: p, dv_mps: dv, tof_s: dt }),
+        None => out.push(PhaseUse { phase: p, dv_mps: dv, tof_s: dt, planned_dv_mps: f64::NAN }),
     };
     for k in 0..s.len().saturating_sub(1) {
         let inc = s[k + 1].dv_total - s[k].dv_total;
@@ -107,6 +116,9 @@ pub fn phase_use(s: &[Sample], burns: &[(i32, f64)]) -> Vec<PhaseUse> {
         add(s[k].phase, inc - impulse, s[k + 1].t - s[k].t);
     }
     out.retain(|u| u.phase != 0 || u.dv_mps > 0.0);
+    for u in out.iter_mut().filter(|u| CONTINUOUS.contains(&u.phase)) {
+        u.planned_dv_mps = s.iter().find(|x| x.phase == u.phase).map_or(f64::NAN, |x| x.plan_dv);
+    }
     out
 }
 
@@ -130,7 +142,8 @@ pub fn judge(run: usize, s: &[Sample], burns: &[(i32, f64)], contact: Option<usi
         dock_vel_mps: at.port[1],
         dock_att_deg: at.port[2].to_degrees(),
         max_speed_in_fas_mps: max_fas,
-        h_exchanged_nms: at.h_exchanged,
+        h_exchanged_nms: at.h_exchanged - s.iter().find(|x| FINAL_APPROACH.contains(&x.phase)).map_or(at.h_exchanged, |x| x.h_exchanged),
+        h_mission_nms: at.h_exchanged,
         min_range_before_final_m: before,
         dv_total_mps: at.dv_total,
         phases: phase_use(&s[..=contact.unwrap_or(s.len() - 1)], burns),

@@ -59,6 +59,8 @@ pub struct Sample {
     /// Guidance's navigation source (`nav.used`: 1 vision, 2 radiometric) and impulse counter (`u.dv_count`).
     pub nav_used: i32,
     pub dv_count: i32,
+    /// ΔV ∫|a| dt of the guidance's current plan (`plan.dv`), m/s.
+    pub plan_dv: f64,
 }
 
 /// A guidance phase event (`event.*` outputs).
@@ -84,6 +86,7 @@ pub struct Probe {
     rad_real: Vec<u32>,
     rad_cov: Vec<u32>,
     gui_int: Vec<u32>,
+    gui_real: Vec<u32>,
     event_real: Vec<u32>,
     event_int: Vec<u32>,
     dock: Docking,
@@ -128,6 +131,7 @@ impl Probe {
             rad_real: plan.fmus[r].vrs(&["est.x[1]", "est.x[2]", "est.x[3]", "est.xdot[1]", "est.xdot[2]", "est.xdot[3]"])?,
             rad_cov: plan.fmus[r].vrs(&cov)?,
             gui_int: plan.fmus[g].vrs(&GUI_INT)?,
+            gui_real: plan.fmus[g].vrs(&["plan.dv"])?,
             event_real: plan.fmus[g].vrs(&EVENT_REAL)?,
             event_int: plan.fmus[g].vrs(&EVENT_INT)?,
             dock,
@@ -142,6 +146,7 @@ impl Probe {
         let rad = self.radiometric(&mut sys.members[self.radionav], &truth)?;
         let vis = if sys.is_started(self.vision) { vision(&mut sys.members[self.vision], &truth)? } else { NavSample::NONE };
         let gi = sys.members[self.guidance].inst.get_integer(&self.gui_int)?;
+        let plan_dv = sys.members[self.guidance].inst.get_real(&self.gui_real)?[0];
         let v3 = |i: usize| [d[i], d[i + 1], d[i + 2]];
         let DockingErrors { pos, vel, att } = de;
         let s = Sample {
@@ -160,6 +165,7 @@ impl Probe {
             nav: [rad, vis],
             nav_used: gi[2],
             dv_count: gi[3],
+            plan_dv,
         };
         Ok((s, gi[4]))
     }

@@ -21,7 +21,43 @@ fn paper(phase: i32) -> (Option<f64>, Option<f64>, &'static str) {
     }
 }
 
+/// The report's series of samples `s`. The exchanged angular momentum counts from the HP2 arrival (the final
+/// approach, where §5.1.3 limits it to 100 N m s; the far- and close-range attitude hold is reported apart in
+/// `summary.json`, `h_mission_nms`), NaN before.
+/// Why phase `u`'s ΔV is more than 20 % above the paper's `paper`, from its first plan and the HP2 the chaser
+/// reached (`hp2`, LVLH m).
+fn explain(u: &judge::PhaseUse, paper: f64, hp2: [f64; 3]) -> String {
+    let excess = 100.0 * (u.dv_mps / paper - 1.0);
+    let plan = if (u.dv_mps - u.planned_dv_mps).abs() <= 0.1 * u.planned_dv_mps {
+        format!(
+            "the executed ΔV is within 10 % of the phase's first plan ({:.3} m/s), so the excess is in the plan, not in \
+             the closed-loop corrections",
+            u.planned_dv_mps
+        )
+    } else {
+        format!(
+            "closed-loop corrections on the estimates took the ΔV from the first plan's {:.3} m/s to {:.3} m/s",
+            u.planned_dv_mps, u.dv_mps
+        )
+    };
+    format!(
+        "{excess:.0} % above the paper: {plan}; the closing starts from HP2 at LVLH ({:.0}, {:.0}, {:.0}) m on the \
+         unstable direction (§5.1.2, `harness design mission`), and the energy-optimal guidance minimises ½∫uᵀu dt, \
+         not ∫|a| dt",
+        hp2[0], hp2[1], hp2[2]
+    )
+}
+
 fn trace(s: &[Sample]) -> Trace {
+    let h0 = s.iter().find(|x| judge::FINAL_APPROACH.contains(&x.phase)).map_or(f64::NAN, |x| x.h_exchanged);
+    let mut started = false;
+    let h = s
+        .iter()
+        .map(|x| {
+            started |= judge::FINAL_APPROACH.contains(&x.phase);
+            if started { x.h_exchanged - h0 } else { f64::NAN }
+        })
+        .collect();
     Trace {
         t: s.iter().map(|x| x.t).collect(),
         phase: s.iter().map(|x| x.phase).collect(),
@@ -33,7 +69,7 @@ fn trace(s: &[Sample]) -> Trace {
         port_speed: s.iter().map(|x| x.port[1]).collect(),
         dq_deg: s.iter().map(|x| x.dq_deg).collect(),
         dw: s.iter().map(|x| x.dw).collect(),
-        h_exchanged: s.iter().map(|x| x.h_exchanged).collect(),
+        h_exchanged: h,
         dv_total: s.iter().map(|x| x.dv_total).collect(),
     }
 }
@@ -88,14 +124,19 @@ pub fn of(records: &[RunRecord], summary: &MissionSummary, event_reason: impl Fn
         .phases
         .iter()
         .map(|u| {
-            let (dv, tof, note) = paper(u.phase);
+            let (dv, tof, source) = paper(u.phase);
+            let hp2 = records[0].samples.iter().find(|x| x.phase == 2).map(|x| x.x_lvlh);
+            let note = match (dv, hp2) {
+                (Some(p), Some(x)) if u.dv_mps > 1.2 * p => format!("{source}; {}", explain(u, p, x)),
+                _ => source.to_string(),
+            };
             PhaseRow {
                 name: judge::phase_name(u.phase).into(),
                 dv_mps: u.dv_mps,
                 tof_s: u.tof_s,
                 paper_dv_mps: dv,
                 paper_tof_s: tof,
-                note: note.into(),
+                note,
             }
         })
         .collect();

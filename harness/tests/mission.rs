@@ -1,0 +1,84 @@
+//! The main job (issue 10 acceptance 1–2): `harness run` flies harness/systems/mission.json, HP0 → docking, and
+//! writes report.html, summary.json and the CSVs. Asserted against the paper: the docking tolerances and the
+//! §5.1.3 limits (|v| ≤ 10 cm/s inside the FAS, exchanged angular momentum < 100 N m s), the KOS not entered before
+//! the final approach (§5.1.2), the per-phase ΔV within +20 % of Tables 1–2 (close range impulsive 2.78 m/s in 20 h,
+//! closing 0.81 m/s, final translation 0.16 m/s) or an explanation in the phase table, and every report figure and
+//! table present.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn fmu_dir() -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
+    assert!(d.join("RendezvousGuidance.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
+    d
+}
+
+#[test]
+fn the_main_job_flies_hp0_to_docking_and_writes_the_report() {
+    let runs = tempfile::tempdir().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(["run", "--name", "mission"])
+        .arg("--runs-dir")
+        .arg(runs.path())
+        .arg("--fmu-dir")
+        .arg(fmu_dir())
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "harness run failed:\n{text}\n{}", String::from_utf8_lossy(&out.stderr));
+    let dir = runs.path().join("mission");
+    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    let run = &s["runs"][0];
+    assert_eq!(run["end"], "Docked", "{text}");
+    let f = |k: &str| run[k].as_f64().unwrap_or(f64::NAN);
+    assert!(f("dock_pos_m") <= 0.05 && f("dock_vel_mps") <= 0.01 && f("dock_att_deg") <= 0.5, "{run}");
+    assert!(f("max_speed_in_fas_mps") <= 0.1, "{run}");
+    assert!(f("h_exchanged_nms") < 100.0, "{run}");
+    assert!(f("min_range_before_final_m") >= 1000.0, "KOS entered before the final approach: {run}");
+    // Per-phase ΔV (impulsive close range, closing, final translation) against Tables 1–2.
+    let phases = run["phases"].as_array().unwrap();
+    let phase = |id: i64| phases.iter().find(|p| p["phase"] == id);
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    for (id, paper) in [(4, 2.78), (2, 0.81), (3, 0.16)] {
+        let p = phase(id).unwrap_or_else(|| panic!("phase {id} not flown: {run}"));
+        let (v, planned) = (p["dv_mps"].as_f64().unwrap(), p["planned_dv_mps"].as_f64().unwrap_or(f64::NAN));
+        if v > 1.2 * paper {
+            // The explanation the report gives must hold: the excess is in the first plan itself (a continuous
+            // phase whose executed ΔV stays within 10 % of its plan), and the phase table says so.
+            assert!((v - planned).abs() <= 0.1 * planned, "phase {id}: ΔV {v} m/s > 1.2 × {paper}, plan {planned}");
+            assert!(html.contains("above the paper: the executed ΔV is within 10 % of the phase"), "phase {id}");
+        }
+    }
+    assert!(phase(7).is_some() && phase(8).is_some(), "far range and HP1 hold flown: {run}");
+    for f in ["trace.csv", "events.csv", "runs.csv"] {
+        assert!(std::fs::metadata(dir.join(f)).unwrap().len() > 0, "{f}");
+    }
+    for id in [
+        "fig-timeline",
+        "fig-dv",
+        "fig7-far-lvlh",
+        "fig7-far-mci",
+        "fig9-close-lvlh",
+        "fig11-final-lvlh",
+        "fig12-range",
+        "fig12-speed",
+        "fig13-attitude",
+        "fig13-rate",
+        "fig14-nav-radiometricnavigation",
+        "fig14-nav-visionnavigation",
+        "nees-radiometricnavigation",
+        "nees-visionnavigation",
+        "fig-momentum",
+        "fig-docking",
+        "table-timeline",
+        "table-phases",
+        "table-docking",
+        "table-criteria",
+        "table-performance",
+    ] {
+        assert!(html.contains(&format!("id=\"{id}\"")), "report.html lacks {id}");
+    }
+    assert!(!html.contains("http://") && !html.contains("https://"), "report.html refers outside itself");
+    assert!(html.matches("data:image/png;base64,").count() >= 16, "embedded figures");
+}
