@@ -118,7 +118,7 @@ macro_rules! named_array {
 
 named_array!(
     /// The real settings, in the order of `REAL_NAMES`.
-    Tuning, 11 { fas, v_max, corridor, replan, min_horizon, cam_factor, cam_dv, cam_miss, hold_horizon, hold_max, seed }
+    Tuning, 12 { fas, fas_margin, v_max, corridor, replan, min_horizon, cam_factor, cam_dv, cam_miss, hold_horizon, hold_max, seed }
 );
 named_array!(
     /// The integer settings, in the order of `INT_NAMES`.
@@ -126,12 +126,18 @@ named_array!(
 );
 
 /// Names and defaults of the real settings ([`Tuning`] field order).
-const REAL_NAMES: [(&str, f64, Option<&str>, &str); 11] = [
+const REAL_NAMES: [(&str, f64, Option<&str>, &str); 12] = [
     (
         "fas",
         FAS_RADIUS,
         Some("m"),
         "final-approach sphere: HP3 puts the chaser port this far from the target port along the docking axis",
+    ),
+    (
+        "fas.margin",
+        10.0,
+        Some("m"),
+        "the closing keeps |x| >= fas + this at its path nodes, so that its arc between nodes stays out of the FAS sphere",
     ),
     ("v_max", 0.1, Some("m/s"), "speed limit inside the FAS (final-translation path constraint)"),
     ("corridor", 1.0, Some("m"), "final-translation corridor radius about the docking axis"),
@@ -610,6 +616,7 @@ impl GuidanceModel {
             att_hold: AttitudeHold { omega: v.real(l.att_hold[0]), zeta: v.real(l.att_hold[1]) },
             docking: Docking { port_t: v3(&l.port_t), port_c: v3(&l.port_c), axis_t: v3(&l.axis_t) },
             fas: r.fas,
+            fas_margin: r.fas_margin,
             v_max: r.v_max,
             corridor: r.corridor,
             replan: r.replan,

@@ -129,6 +129,8 @@ pub struct Config {
     pub cam_miss: f64,
     /// Rolling horizon of the HP3 hold plans and the longest hold before backing off, s.
     pub hold_horizon: f64,
+    /// The closing's keep-out radius is `fas + fas_margin` (its path constraint holds at the nodes only).
+    pub fas_margin: f64,
     pub hold_max: f64,
     pub form: AttitudeForm,
     pub bound_nodes: usize,
@@ -168,6 +170,7 @@ impl Default for Config {
             cam_dv: 0.2,
             cam_miss: 1.0,
             hold_horizon: 300.0,
+            fas_margin: 10.0,
             hold_max: 1800.0,
             form: AttitudeForm::Scalar,
             bound_nodes: 11,
@@ -208,6 +211,7 @@ impl Config {
             ("cam.factor", self.cam_factor, None),
             ("cam.miss", self.cam_miss, Some("m")),
             ("hold.horizon", self.hold_horizon, Some("s")),
+            ("fas.margin", self.fas_margin, Some("m")),
         ];
         for (name, v, unit) in pos {
             if !(v > 0.0 && v.is_finite()) {
@@ -286,7 +290,10 @@ impl Config {
                     attitude: aligned,
                     form: self.form,
                 },
-                PathConstraints { keep_out: Some(self.fas), nodes: self.path_nodes, ..none },
+                // The path constraint holds at the nodes; between two nodes Δt apart an arc at speed v grazing the
+                // sphere dips by about (v Δt)²/(8 r) (3.5 m at 0.25 m/s and 300 s), and the CAM arms at the FAS
+                // sphere itself (`safety`): hence the margin.
+                PathConstraints { keep_out: Some(self.fas + self.fas_margin), nodes: self.path_nodes, ..none },
             ),
             Phase::Final => (
                 Terminal {
@@ -507,11 +514,18 @@ impl Guidance {
         if self.cam || self.stage >= self.cfg.sequence.len() {
             return self.cmd;
         }
-        // Phase change at the end of the arc (the arrival impulse of an impulsive phase fires first).
+        // Phase change at the end of the arc (the arrival impulse of an impulsive phase fires first). The plant
+        // applies it at t, at the start of its next step, so the rest of this step (the next phase's first plan)
+        // starts from the state after it: planned from the state before, the closing's first plan cancelled the
+        // arrival velocity a second time (2.3 m/s planned against 0.8 m/s, `harness run`).
+        let mut after = *s;
         if let Some(leg) = self.leg.take_if(|l| t >= l.t1 - 1e-9) {
             self.impulse(leg.dv2);
             self.info(format!("t = {t} s: arrival impulse |Δv| {:.4} m/s", leg.dv2.norm()));
+            let mut v = after.fixed_rows_mut::<3>(idx::XDOT);
+            v += leg.dv2;
         }
+        let s = &after;
         if self.phase_end().is_some_and(|e| t >= e - 1e-9) {
             if self.cfg.sequence.get(self.stage + 1) == Some(&Phase::Final) && !precise {
                 return self.hold(plant, t, s);
