@@ -28,7 +28,8 @@ fn the_main_job_flies_hp0_to_docking_and_writes_the_report() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "harness run failed:\n{text}\n{}", String::from_utf8_lossy(&out.stderr));
     let dir = runs.path().join("mission");
-    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
     let run = &s["runs"][0];
     assert_eq!(run["end"], "Docked", "{text}");
     let f = |k: &str| run[k].as_f64().unwrap_or(f64::NAN);
@@ -81,4 +82,31 @@ fn the_main_job_flies_hp0_to_docking_and_writes_the_report() {
     }
     assert!(!html.contains("http://") && !html.contains("https://"), "report.html refers outside itself");
     assert!(html.matches("data:image/png;base64,").count() >= 16, "embedded figures");
+}
+
+/// `harness run --help` documents every option; a bad option value is refused naming the option, before any run.
+#[test]
+fn run_options_are_documented_and_bad_values_refused() {
+    let help = Command::new(env!("CARGO_BIN_EXE_harness")).args(["run", "--help"]).output().unwrap();
+    let help = String::from_utf8_lossy(&help.stdout);
+    for opt in ["--name", "--system", "--runs", "--seed", "--threads", "--fmu-dir", "--runs-dir"] {
+        assert!(help.contains(opt), "--help lacks {opt}:\n{help}");
+    }
+    let runs = tempfile::tempdir().unwrap();
+    for (args, names) in [
+        (vec!["--runs", "0"], "--runs"),
+        (vec!["--threads", "0"], "--threads"),
+        (vec!["--seed=abc"], "--seed"),
+        (vec!["--system", "/nonexistent/mission.json"], "/nonexistent/mission.json"),
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_harness"))
+            .arg("run")
+            .args(&args)
+            .arg("--runs-dir")
+            .arg(runs.path())
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success() && err.contains(names), "{args:?}: {err}");
+    }
 }

@@ -265,7 +265,11 @@ mod tests {
         assert!((along.transpose() * b * across)[0].abs() < 1e-15);
         let mut rest = e.p;
         rest.fixed_view_mut::<3, 3>(IVC, IVC).fill(0.0);
-        assert_eq!(rest, Mat12::identity() * 1e-6 - Mat12::from_fn(|i, j| if i == j && (IVC..IVC + 3).contains(&i) { 1e-6 } else { 0.0 }));
+        assert_eq!(
+            rest,
+            Mat12::identity() * 1e-6
+                - Mat12::from_fn(|i, j| if i == j && (IVC..IVC + 3).contains(&i) { 1e-6 } else { 0.0 })
+        );
     }
 
     /// The Joseph update of a linear measurement of one component equals the scalar Kalman formulae.

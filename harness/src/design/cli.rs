@@ -144,14 +144,13 @@ pub struct MissionArgs {
 
 impl MissionArgs {
     pub fn design(&self) -> Result<super::mission::MissionDesign, Error> {
-        let o = OrbitArgs {
-            name: None,
-            orbit: self.orbit.clone(),
-            revs: self.revs,
-            epoch: self.epoch,
-            srp: !self.no_srp,
-        };
-        for (flag, v) in [("--days-before", self.days_before), ("--tof-far-days", self.tof_far_days), ("--tof-close-h", self.tof_close_h)] {
+        let o =
+            OrbitArgs { name: None, orbit: self.orbit.clone(), revs: self.revs, epoch: self.epoch, srp: !self.no_srp };
+        for (flag, v) in [
+            ("--days-before", self.days_before),
+            ("--tof-far-days", self.tof_far_days),
+            ("--tof-close-h", self.tof_close_h),
+        ] {
             if !(v > 0.0 && v.is_finite()) {
                 return Err(format!("{flag} {v}: must be finite and > 0").into());
             }

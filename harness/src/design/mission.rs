@@ -186,7 +186,10 @@ pub fn apply(g: &Geometry, system: &mut serde_json::Value) -> Result<(), Error> 
     set("guidance", "hp2.v_lvlh", json!(g.hp2.v_lvlh))?;
     let hp3 = g.hp2.t + TOF_CLOSING;
     for fmu in ["camera", "navigation"] {
-        fmus.get_mut(fmu).and_then(|f| f.as_object_mut()).ok_or(format!("system file: no fmus.{fmu}"))?.insert("start".into(), json!(hp3));
+        fmus.get_mut(fmu)
+            .and_then(|f| f.as_object_mut())
+            .ok_or(format!("system file: no fmus.{fmu}"))?
+            .insert("start".into(), json!(hp3));
     }
     let root = system.as_object_mut().ok_or("system file: not a JSON object")?;
     root.insert("stop".into(), json!(g.hp2.t + AFTER_HP2));
@@ -204,8 +207,7 @@ pub fn write_system(g: &Geometry, path: &Path) -> Result<(), Error> {
     let mut v: serde_json::Value =
         serde_json::from_str(&text).map_err(|e| format!("{}: not JSON: {e}", path.display()))?;
     apply(g, &mut v)?;
-    std::fs::write(path, layout(&v)?)
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    std::fs::write(path, layout(&v)?).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     Ok(())
 }
 
@@ -221,7 +223,8 @@ fn layout(v: &serde_json::Value) -> Result<String, Error> {
         let x = &root[k];
         let body = match (k.as_str(), x) {
             ("fmus", serde_json::Value::Object(m)) => {
-                let rows: Result<Vec<String>, serde_json::Error> = m.iter().map(|(n, f)| Ok(format!("    {}: {}", c(&n.as_str().into())?, c(f)?))).collect();
+                let rows: Result<Vec<String>, serde_json::Error> =
+                    m.iter().map(|(n, f)| Ok(format!("    {}: {}", c(&n.as_str().into())?, c(f)?))).collect();
                 format!("{{\n{}\n  }}", rows?.join(",\n"))
             }
             ("connections", serde_json::Value::Array(a)) => {

@@ -124,7 +124,14 @@ pub fn phase_use(s: &[Sample], burns: &[(i32, f64)]) -> Vec<PhaseUse> {
 
 /// Judges a run from its samples (`contact`: index of the sample where the guidance reported the final translation
 /// done, status 3).
-pub fn judge(run: usize, s: &[Sample], burns: &[(i32, f64)], contact: Option<usize>, failures: i32, wall_s: f64) -> RunResult {
+pub fn judge(
+    run: usize,
+    s: &[Sample],
+    burns: &[(i32, f64)],
+    contact: Option<usize>,
+    failures: i32,
+    wall_s: f64,
+) -> RunResult {
     let last = s.last().expect("a run has samples");
     let range = |x: &Sample| nalgebra::Vector3::from(x.x_lvlh).norm();
     let speed = |x: &Sample| nalgebra::Vector3::from(x.v_lvlh).norm();
@@ -142,7 +149,8 @@ pub fn judge(run: usize, s: &[Sample], burns: &[(i32, f64)], contact: Option<usi
         dock_vel_mps: at.port[1],
         dock_att_deg: at.port[2].to_degrees(),
         max_speed_in_fas_mps: max_fas,
-        h_exchanged_nms: at.h_exchanged - s.iter().find(|x| FINAL_APPROACH.contains(&x.phase)).map_or(at.h_exchanged, |x| x.h_exchanged),
+        h_exchanged_nms: at.h_exchanged
+            - s.iter().find(|x| FINAL_APPROACH.contains(&x.phase)).map_or(at.h_exchanged, |x| x.h_exchanged),
         h_mission_nms: at.h_exchanged,
         min_range_before_final_m: before,
         dv_total_mps: at.dv_total,
@@ -160,11 +168,8 @@ pub fn judge(run: usize, s: &[Sample], burns: &[(i32, f64)], contact: Option<usi
         ("docking velocity error", r.dock_vel_mps, DOCK_VEL_MPS, "m/s"),
         ("docking attitude error", r.dock_att_deg, DOCK_ATT_DEG, "deg"),
     ];
-    let out_of_tolerance: Vec<String> = checks
-        .iter()
-        .filter(|c| !(c.1 <= c.2))
-        .map(|c| format!("{} {:.4} {} > {}", c.0, c.1, c.3, c.2))
-        .collect();
+    let out_of_tolerance: Vec<String> =
+        checks.iter().filter(|c| !(c.1 <= c.2)).map(|c| format!("{} {:.4} {} > {}", c.0, c.1, c.3, c.2)).collect();
     if !(r.max_speed_in_fas_mps <= V_MAX_FAS_MPS) {
         why.push(format!("max |v| inside the FAS {:.4} m/s > {V_MAX_FAS_MPS}", r.max_speed_in_fas_mps));
     }

@@ -62,7 +62,8 @@ pub fn run_one(plan: &Plan, q_t0: [f64; 4], seed: u64, run: usize, bar: Option<&
     let gui = plan.index("guidance")?;
     let probe = Probe::new(&sys, crate::campaign::approach::docking(plan, gui)?)?;
     let burns_vrs = plan.fmus[probe.dynamics].vrs(&["chaser.burns"])?;
-    let applied_vrs = plan.fmus[probe.dynamics].vrs(&["chaser.dv_applied[1]", "chaser.dv_applied[2]", "chaser.dv_applied[3]"])?;
+    let applied_vrs =
+        plan.fmus[probe.dynamics].vrs(&["chaser.dv_applied[1]", "chaser.dv_applied[2]", "chaser.dv_applied[3]"])?;
     let fail_vrs = plan.fmus[gui].vrs(&["solver.failures"])?;
     let mut samples = Vec::new();
     let mut burns = Vec::new();
@@ -168,7 +169,11 @@ fn summarise(cfg: &MissionRun, records: &[RunRecord], wall_s: f64) -> MissionSum
         ("docking attitude error, deg".into(), judge::DOCK_ATT_DEG, dist(&|r| r.dock_att_deg)),
         ("max |v| inside the FAS, m/s".into(), judge::V_MAX_FAS_MPS, dist(&|r| r.max_speed_in_fas_mps)),
         ("exchanged angular momentum, N m s".into(), judge::H_MAX_NMS, dist(&|r| r.h_exchanged_nms)),
-        ("closest approach before the final approach, m (≥)".into(), cislunar::holding::KOS, dist(&|r| r.min_range_before_final_m)),
+        (
+            "closest approach before the final approach, m (≥)".into(),
+            cislunar::holding::KOS,
+            dist(&|r| r.min_range_before_final_m),
+        ),
     ];
     let phases = judge::PHASES
         .iter()

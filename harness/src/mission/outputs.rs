@@ -155,7 +155,12 @@ pub fn text(out: &Path, first: &RunResult, s: &MissionSummary) -> String {
     );
     t += &format!("  run 0: {:?} at t = {:.0} s ({:.2} d)\n", first.end, first.t_end_s, first.t_end_s / 86_400.0);
     for u in &first.phases {
-        t += &format!("    {:<36} ΔV {:>9.4} m/s  TOF {:>8.2} h\n", judge::phase_name(u.phase), u.dv_mps, u.tof_s / 3600.0);
+        t += &format!(
+            "    {:<36} ΔV {:>9.4} m/s  TOF {:>8.2} h\n",
+            judge::phase_name(u.phase),
+            u.dv_mps,
+            u.tof_s / 3600.0
+        );
     }
     t += &format!(
         "    docking errors {:.4} m, {:.5} m/s, {:.4} deg; max |v| in FAS {:.4} m/s; h {:.2} N m s; closest before the \

@@ -112,7 +112,8 @@ const DYN_REAL: [&str; 17] = [
     "rel.x[3]",
 ];
 const GUI_INT: [&str; 5] = ["phase", "status", "nav.used", "u.dv_count", "event.count"];
-const EVENT_REAL: [&str; 7] = ["event.t", "event.x[1]", "event.x[2]", "event.x[3]", "event.xdot[1]", "event.xdot[2]", "event.xdot[3]"];
+const EVENT_REAL: [&str; 7] =
+    ["event.t", "event.x[1]", "event.x[2]", "event.x[3]", "event.xdot[1]", "event.xdot[2]", "event.xdot[3]"];
 const EVENT_INT: [&str; 3] = ["event.from", "event.to", "event.reason"];
 
 impl Probe {
@@ -128,7 +129,14 @@ impl Probe {
             vision: v,
             guidance: g,
             dyn_real: plan.fmus[d].vrs(&DYN_REAL)?,
-            rad_real: plan.fmus[r].vrs(&["est.x[1]", "est.x[2]", "est.x[3]", "est.xdot[1]", "est.xdot[2]", "est.xdot[3]"])?,
+            rad_real: plan.fmus[r].vrs(&[
+                "est.x[1]",
+                "est.x[2]",
+                "est.x[3]",
+                "est.xdot[1]",
+                "est.xdot[2]",
+                "est.xdot[3]",
+            ])?,
             rad_cov: plan.fmus[r].vrs(&cov)?,
             gui_int: plan.fmus[g].vrs(&GUI_INT)?,
             gui_real: plan.fmus[g].vrs(&["plan.dv"])?,
@@ -144,7 +152,8 @@ impl Probe {
         let truth = RelativeState::read(&mut sys.members[self.dynamics], "rel")?;
         let de = metrics::read_docking_errors(&mut sys.members[self.dynamics], &self.dock)?;
         let rad = self.radiometric(&mut sys.members[self.radionav], &truth)?;
-        let vis = if sys.is_started(self.vision) { vision(&mut sys.members[self.vision], &truth)? } else { NavSample::NONE };
+        let vis =
+            if sys.is_started(self.vision) { vision(&mut sys.members[self.vision], &truth)? } else { NavSample::NONE };
         let gi = sys.members[self.guidance].inst.get_integer(&self.gui_int)?;
         let plan_dv = sys.members[self.guidance].inst.get_real(&self.gui_real)?[0];
         let v3 = |i: usize| [d[i], d[i + 1], d[i + 2]];
@@ -198,7 +207,12 @@ impl Probe {
         }
         let pr = dm * p * dm.transpose();
         let e = SVector::<f64, 6>::from_fn(|k, _| if k < 3 { truth.x[k] - est[k] } else { truth.xdot[k - 3] - est[k] });
-        Ok(nav_sample(&e.fixed_rows::<3>(0).into_owned(), &e.fixed_rows::<3>(3).into_owned(), &pr, relative_nees(&e, &pr)))
+        Ok(nav_sample(
+            &e.fixed_rows::<3>(0).into_owned(),
+            &e.fixed_rows::<3>(3).into_owned(),
+            &pr,
+            relative_nees(&e, &pr),
+        ))
     }
 }
 

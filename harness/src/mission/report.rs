@@ -55,7 +55,11 @@ fn trace(s: &[Sample]) -> Trace {
         .iter()
         .map(|x| {
             started |= judge::FINAL_APPROACH.contains(&x.phase);
-            if started { x.h_exchanged - h0 } else { f64::NAN }
+            if started {
+                x.h_exchanged - h0
+            } else {
+                f64::NAN
+            }
         })
         .collect();
     Trace {
