@@ -100,6 +100,22 @@ pub fn read_covariance(m: &mut Member) -> Result<Mat12, FmiError> {
     Ok(covariance(&m.inst.get_real(&vrs)?))
 }
 
+/// The covariance D P Dᵀ of the relative state (r_C − r_T, v_C − v_T) from a 12×12 covariance over
+/// [r_T, v_T, r_C, v_C] (RadiometricNavigation's `cov[i,j]`), D = [−I, I].
+pub fn relative_covariance(p: &Mat12) -> SMatrix<f64, 6, 6> {
+    let mut d = SMatrix::<f64, 6, 12>::zeros();
+    for k in 0..6 {
+        d[(k, k)] = -1.0;
+        d[(k, k + 6)] = 1.0;
+    }
+    d * p * d.transpose()
+}
+
+/// eᵀ P⁻¹ e by Cholesky, NaN when P is not positive definite.
+pub fn nees_or_nan<const N: usize>(e: &SVector<f64, N>, p: &SMatrix<f64, N, N>) -> f64 {
+    p.cholesky().map_or(f64::NAN, |c| e.dot(&c.solve(e)))
+}
+
 /// e_ρ (m), e_θ (rad) and NEES of one sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NavErrors {
@@ -132,6 +148,11 @@ pub struct DockingErrors {
 /// `rel.x`, `rel.xdot`, `target.q/w`, `chaser.q/w`, and the rotation angle of `rel.dq` (aligned docking).
 pub fn read_docking_errors(plant: &mut Member, dock: &Docking) -> Result<DockingErrors, FmiError> {
     let rel = RelativeState::read(plant, "rel")?;
+    docking_errors(plant, &rel, dock)
+}
+
+/// [`read_docking_errors`] with the plant's `rel.*` already read as `rel`.
+pub fn docking_errors(plant: &mut Member, rel: &RelativeState, dock: &Docking) -> Result<DockingErrors, FmiError> {
     let q = |m: &mut Member, n: &str| reals::<4>(m, n).map(|c| from_xyzw(&c.into()));
     let (q_t, q_c) = (q(plant, "target.q")?, q(plant, "chaser.q")?);
     let (w_t, w_c) = (reals::<3>(plant, "target.w")?.into(), reals::<3>(plant, "chaser.w")?.into());

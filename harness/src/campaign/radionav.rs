@@ -127,15 +127,8 @@ pub struct GeometrySummary {
 
 /// The NEES of the absolute error `e` (12) and of the relative error under `p`.
 fn nees(e: &SVector<f64, 12>, p: &SMatrix<f64, 12, 12>) -> (f64, f64) {
-    let abs = p.cholesky().map_or(f64::NAN, |c| e.dot(&c.solve(e)));
-    let mut d = SMatrix::<f64, 6, 12>::zeros();
-    for k in 0..6 {
-        d[(k, k)] = -1.0;
-        d[(k, k + 6)] = 1.0;
-    }
-    let (er, pr) = (d * e, d * p * d.transpose());
-    let rel = pr.cholesky().map_or(f64::NAN, |c| er.dot(&c.solve(&er)));
-    (abs, rel)
+    let er = SVector::<f64, 6>::from_fn(|k, _| e[k + 6] - e[k]);
+    (crate::metrics::nees_or_nan(e, p), crate::metrics::nees_or_nan(&er, &crate::metrics::relative_covariance(p)))
 }
 
 /// One run of one geometry.

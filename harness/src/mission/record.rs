@@ -150,7 +150,7 @@ impl Probe {
     pub fn sample(&self, sys: &mut System) -> Res<(Sample, i32)> {
         let d = sys.members[self.dynamics].inst.get_real(&self.dyn_real)?;
         let truth = RelativeState::read(&mut sys.members[self.dynamics], "rel")?;
-        let de = metrics::read_docking_errors(&mut sys.members[self.dynamics], &self.dock)?;
+        let de = metrics::docking_errors(&mut sys.members[self.dynamics], &truth, &self.dock)?;
         let rad = self.radiometric(&mut sys.members[self.radionav], &truth)?;
         let vis =
             if sys.is_started(self.vision) { vision(&mut sys.members[self.vision], &truth)? } else { NavSample::NONE };
@@ -199,26 +199,15 @@ impl Probe {
     /// RadiometricNavigation's relative error, its 3σ and its 6-dof NEES.
     fn radiometric(&self, m: &mut Member, truth: &RelativeState) -> Res<NavSample> {
         let est = m.inst.get_real(&self.rad_real)?;
-        let p = metrics::covariance(&m.inst.get_real(&self.rad_cov)?);
-        let mut dm = SMatrix::<f64, 6, 12>::zeros();
-        for k in 0..6 {
-            dm[(k, k)] = -1.0;
-            dm[(k, k + 6)] = 1.0;
-        }
-        let pr = dm * p * dm.transpose();
+        let pr = metrics::relative_covariance(&metrics::covariance(&m.inst.get_real(&self.rad_cov)?));
         let e = SVector::<f64, 6>::from_fn(|k, _| if k < 3 { truth.x[k] - est[k] } else { truth.xdot[k - 3] - est[k] });
         Ok(nav_sample(
             &e.fixed_rows::<3>(0).into_owned(),
             &e.fixed_rows::<3>(3).into_owned(),
             &pr,
-            relative_nees(&e, &pr),
+            metrics::nees_or_nan(&e, &pr),
         ))
     }
-}
-
-/// eᵀ P⁻¹ e of a 6-state (NaN if P is not positive definite).
-pub fn relative_nees(e: &SVector<f64, 6>, p: &SMatrix<f64, 6, 6>) -> f64 {
-    p.cholesky().map_or(f64::NAN, |c| e.dot(&c.solve(e)))
 }
 
 /// Errors and 3σ = 3 √trace of the position and velocity blocks (the first two 3×3 diagonal blocks of `p`).
