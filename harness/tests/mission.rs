@@ -52,6 +52,31 @@ fn the_main_job_flies_hp0_to_docking_and_writes_the_report() {
         }
     }
     assert!(phase(7).is_some() && phase(8).is_some(), "far range and HP1 hold flown: {run}");
+    // Attitude acquisition (issue 10 item 6, paper §5.1.3 and Fig. 13): the chaser reaches HP2 in the close-range
+    // attitude the system file holds (`att.hold.dq`), and the closing aligns it before the final translation.
+    let system: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/systems/mission.json")).unwrap(),
+    )
+    .unwrap();
+    let dq = &system["fmus"]["guidance"]["parameters"]["att.hold.dq"];
+    let held_deg = 2.0 * dq[3].as_f64().expect("mission.json sets att.hold.dq").abs().min(1.0).acos().to_degrees();
+    assert!(held_deg > 30.0, "the close-range attitude is {held_deg}° from the docking attitude");
+    let trace = std::fs::read_to_string(dir.join("trace.csv")).unwrap();
+    let mut rows = trace.lines();
+    let header: Vec<&str> = rows.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (t_col, phase_col, att_col) = (col("t_s"), col("phase"), col("dock_att_err_deg"));
+    let rows: Vec<Vec<f64>> = rows.map(|l| l.split(',').map(|v| v.parse().unwrap_or(f64::NAN)).collect()).collect();
+    let first_in = |id: f64| rows.iter().find(|r| r[phase_col] == id).unwrap_or_else(|| panic!("no phase {id}"));
+    let at_hp2 = first_in(2.0);
+    assert!(
+        (at_hp2[att_col] - held_deg).abs() < 1.0,
+        "at HP2 (t = {} s) the chaser is {}° from the docking attitude, not the close-range {held_deg}°",
+        at_hp2[t_col],
+        at_hp2[att_col]
+    );
+    let at_final = first_in(3.0);
+    assert!(at_final[att_col] < 0.5, "final translation starts {}° from the docking attitude", at_final[att_col]);
     for f in ["trace.csv", "events.csv", "runs.csv"] {
         assert!(std::fs::metadata(dir.join(f)).unwrap().len() > 0, "{f}");
     }
@@ -109,4 +134,55 @@ fn run_options_are_documented_and_bad_values_refused() {
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(!out.status.success() && err.contains(names), "{args:?}: {err}");
     }
+}
+
+/// Issue 10 item 4: the Monte Carlo is bit-identical on 1 and N threads. Two runs (run 1 draws other sensor noise,
+/// markers, initial estimates and burn errors than run 0) on one thread and on two: every file equal byte for byte,
+/// but for the wall times.
+#[test]
+fn the_monte_carlo_is_the_same_on_one_and_two_threads() {
+    let runs = tempfile::tempdir().unwrap();
+    let fly = |threads: &str| {
+        let name = format!("mc-{threads}");
+        let out = Command::new(env!("CARGO_BIN_EXE_harness"))
+            .args(["run", "--runs", "2", "--seed", "11", "--threads", threads, "--name", &name])
+            .arg("--runs-dir")
+            .arg(runs.path())
+            .arg("--fmu-dir")
+            .arg(fmu_dir())
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "--threads {threads}: {}", String::from_utf8_lossy(&out.stderr));
+        runs.path().join(name)
+    };
+    let (one, two) = (fly("1"), fly("2"));
+    let read = |dir: &PathBuf, f: &str| std::fs::read_to_string(dir.join(f)).unwrap();
+    for f in ["trace.csv", "events.csv"] {
+        assert!(read(&one, f) == read(&two, f), "{f} differs between 1 and 2 threads");
+    }
+    // runs.csv without its wall_s column.
+    let without_wall = |text: String| -> Vec<String> {
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = header.iter().position(|h| *h == "wall_s").expect("runs.csv has wall_s");
+        std::iter::once(header.join(","))
+            .chain(lines.map(|l| {
+                l.split(',').enumerate().filter(|(k, _)| *k != col).map(|(_, v)| v).collect::<Vec<_>>().join(",")
+            }))
+            .collect()
+    };
+    let (a, b) = (without_wall(read(&one, "runs.csv")), without_wall(read(&two, "runs.csv")));
+    assert_eq!(a.len(), 3, "header and two runs");
+    assert_eq!(a, b, "runs.csv differs between 1 and 2 threads");
+    assert_ne!(a[1].split_once(',').unwrap().1, a[2].split_once(',').unwrap().1, "runs 0 and 1 are dispersed");
+    // summary.json: every run record but its wall time.
+    let records = |dir: &PathBuf| -> Vec<serde_json::Value> {
+        let s: serde_json::Value = serde_json::from_str(&read(dir, "summary.json")).unwrap();
+        let mut r = s["runs"].as_array().unwrap().clone();
+        for x in &mut r {
+            x.as_object_mut().unwrap().remove("wall_s");
+        }
+        r
+    };
+    assert_eq!(records(&one), records(&two), "summary.json run records differ between 1 and 2 threads");
 }

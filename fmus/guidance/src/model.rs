@@ -43,6 +43,7 @@ struct Layout {
     tcm_far: Str,
     tcm_close: Str,
     att_hold: [Real; 2],
+    att_hold_dq: [Real; 4],
     port_t: [Real; 3],
     port_c: [Real; 3],
     axis_t: [Real; 3],
@@ -201,10 +202,17 @@ fn build_table() -> (Layout, Vec<Variable>) {
             "att.hold.omega",
             defaults.att_hold.omega,
             Some("rad/s"),
-            "natural frequency of the attitude hold of phases 7, 8, 4 (aligned with the target)",
+            "natural frequency of the attitude hold of phases 7, 8, 4",
         ),
         t.param_real("att.hold.zeta", defaults.att_hold.zeta, None, "damping ratio of the attitude hold"),
     ];
+    let att_hold_dq = t.param_reals(
+        "att.hold.dq",
+        defaults.att_hold.dq,
+        None,
+        "close-range attitude held in phases 7, 8, 4: relative attitude q_T^-1 q_C, scalar last (identity: aligned); \
+         the closing acquires the docking attitude from it",
+    );
     let d = Config::default().docking;
     let port_t =
         t.param_reals("dock.port_target", d.port_t.into(), Some("m"), "docking port on the target, target body axes");
@@ -328,6 +336,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
         tcm_far,
         tcm_close,
         att_hold,
+        att_hold_dq,
         port_t,
         port_c,
         axis_t,
@@ -613,7 +622,11 @@ impl GuidanceModel {
             hp1_v: v3(&l.hp1_v),
             tcm_far: parse_fractions("tcm.far", v.string(l.tcm_far)).map_err(guidance_err)?,
             tcm_close: parse_fractions("tcm.close", v.string(l.tcm_close)).map_err(guidance_err)?,
-            att_hold: AttitudeHold { omega: v.real(l.att_hold[0]), zeta: v.real(l.att_hold[1]) },
+            att_hold: AttitudeHold {
+                omega: v.real(l.att_hold[0]),
+                zeta: v.real(l.att_hold[1]),
+                dq: v.reals(&l.att_hold_dq),
+            },
             docking: Docking { port_t: v3(&l.port_t), port_c: v3(&l.port_c), axis_t: v3(&l.axis_t) },
             fas: r.fas,
             fas_margin: r.fas_margin,

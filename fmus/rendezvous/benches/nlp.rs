@@ -1,13 +1,15 @@
 //! Issue 5 acceptance 6: one cold NLP solve of the closing phase (target ≤ 1 s on one core) and one warm replan
-//! (target ≤ 200 ms), from the default scenario. The solver figures (iterations, propagations, defects) are
-//! printed once before the timing.
+//! (target ≤ 200 ms), from the default scenario. Issue 10 item 6: the cold closing solve that acquires the docking
+//! attitude from the mission's close-range attitude (60° about (1, 1, 1)/√3), with the scalar and the vector
+//! attitude end constraint (fmus/guidance/readme.md §Attitude acquisition). The solver figures (iterations,
+//! propagations, defects) are printed once before the timing.
 
 use cislunar::plant::{idx, State};
 use cislunar_rendezvous::guidance::{shift, Config, Phase};
-use cislunar_rendezvous::nlp::{self, Solution, SolveOptions};
+use cislunar_rendezvous::nlp::{self, AttitudeForm, Solution, SolveOptions};
 use cislunar_rendezvous::{scenario, shooting};
 use criterion::{criterion_group, criterion_main, Criterion};
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::{Unit, UnitQuaternion, Vector3};
 
 fn report(what: &str, s: &Solution) {
     eprintln!(
@@ -37,6 +39,20 @@ fn bench(c: &mut Criterion) {
             &nlp::solve(&plant, &prob, None, &opts).unwrap(),
         );
         g.bench_function(format!("closing cold solve (tilt {tilt_deg} deg)"), |b| {
+            b.iter(|| nlp::solve(&plant, &prob, None, &opts).unwrap())
+        });
+    }
+    let close_range =
+        UnitQuaternion::from_axis_angle(&Unit::new_normalize(Vector3::new(1.0, 1.0, 1.0)), 60f64.to_radians());
+    let s0 = scenario::state(&plant, Vector3::new(-1000.0, 0.0, 0.0), Vector3::zeros(), close_range);
+    for form in [AttitudeForm::Vector, AttitudeForm::Scalar] {
+        let mut prob = cfg.phase_problem(Phase::Closing, 0.0, &s0, 3600.0);
+        prob.terminal.form = form;
+        report(
+            &format!("closing cold, 60° acquisition, {form:?} form"),
+            &nlp::solve(&plant, &prob, None, &opts).unwrap(),
+        );
+        g.bench_function(format!("closing cold solve (60 deg acquisition, {form:?})"), |b| {
             b.iter(|| nlp::solve(&plant, &prob, None, &opts).unwrap())
         });
     }

@@ -78,6 +78,36 @@ fn attitude_hold_converges_from_a_10_degree_offset_and_holds() {
     }
 }
 
+/// The close-range attitude (issue 10 item 6): with `att.hold.dq` a 60° rotation about (1, 1, 1)/√3, the hold
+/// turns the chaser from alignment to that relative attitude and keeps it there, synchronised with the target.
+/// Checked against the composition of the absolute attitudes: q_C = q_T ⊗ δq_ref (eq. 7).
+#[test]
+fn attitude_hold_acquires_and_holds_a_close_range_attitude() {
+    let p = common::plant();
+    let axis = nalgebra::Unit::new_normalize(Vector3::new(1.0, 1.0, 1.0));
+    let r = UnitQuaternion::from_axis_angle(&axis, 60f64.to_radians());
+    let mut cfg = Config { sequence: vec![Phase::Hp1Hold], ..Config::default() };
+    cfg.att_hold.dq = [r.i, r.j, r.k, r.w];
+    cfg.tof[Phase::Hp1Hold.slot()] = 7200.0;
+    let s0 = common::state(&p, Vector3::new(-100e3, 0.0, 0.0), Vector3::zeros(), UnitQuaternion::identity());
+    let q = |s: &cislunar::plant::State, i: usize| cislunar::attitude::from_xyzw(&s.fixed_rows::<4>(i).into_owned());
+    for (t_end, below_deg) in [(3600.0, 0.01), (7140.0, 0.01)] {
+        let f = fly(&p, cfg.clone(), &s0, t_end, 60.0, |_| 1.0);
+        let wanted = q(&f.s, idx::Q_T) * r;
+        let off = cislunar::attitude::angle(&(wanted.inverse() * q(&f.s, idx::Q_C))).to_degrees();
+        let (from_aligned, rate) = attitude_error(&f.s);
+        eprintln!(
+            "t = {t_end} s: {off:.5}° from q_T ⊗ δq_ref, {:.3}° from aligned, |δω| {rate:.2e}",
+            from_aligned.to_degrees()
+        );
+        assert!(off < below_deg, "t = {t_end} s: {off}° from the close-range attitude");
+        assert!((from_aligned.to_degrees() - 60.0).abs() < 0.02 && rate < 1e-6);
+    }
+    // Not a unit quaternion: refused by name.
+    let e = AttitudeHold { dq: [0.0, 0.0, 0.0, 2.0], ..AttitudeHold::default() }.validate().unwrap_err().to_string();
+    assert!(e.starts_with("att.hold.dq = [0, 0, 0, 2]") && e.contains("unit quaternion"), "{e}");
+}
+
 #[test]
 fn attitude_hold_gains_are_checked_for_the_60_s_step() {
     let d = AttitudeHold::default();
@@ -86,9 +116,9 @@ fn attitude_hold_gains_are_checked_for_the_60_s_step() {
     eprintln!("default hold: spectral radius {rho:.4} per 60 s step");
     assert!(rho < 0.8);
     // Too fast for a 60 s zero-order hold: refused by name.
-    let e = AttitudeHold { omega: 0.05, zeta: 0.9 }.validate().unwrap_err().to_string();
+    let e = AttitudeHold { omega: 0.05, ..AttitudeHold::default() }.validate().unwrap_err().to_string();
     assert!(e.starts_with("att.hold.omega = 0.05 rad/s") && e.contains("unstable"), "{e}");
-    let e = AttitudeHold { omega: 5e-3, zeta: f64::NAN }.validate().unwrap_err().to_string();
+    let e = AttitudeHold { zeta: f64::NAN, ..AttitudeHold::default() }.validate().unwrap_err().to_string();
     assert!(e.starts_with("att.hold.zeta = NaN"), "{e}");
 }
 
