@@ -40,6 +40,7 @@ fn the_main_job_flies_hp0_to_docking_and_writes_the_report() {
     // Per-phase ΔV (impulsive close range, closing, final translation) against Tables 1–2.
     let phases = run["phases"].as_array().unwrap();
     let phase = |id: i64| phases.iter().find(|p| p["phase"] == id);
+    assert!(phases.iter().all(|p| p["dv_mps"].as_f64().unwrap() >= 0.0), "a phase with negative ΔV: {run}");
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
     for (id, paper) in [(4, 2.78), (2, 0.81), (3, 0.16)] {
         let p = phase(id).unwrap_or_else(|| panic!("phase {id} not flown: {run}"));

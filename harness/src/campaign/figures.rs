@@ -50,8 +50,21 @@ fn linear(path: &Path, caption: &str, labels: (&str, &str), thin: &[Curve], thic
     plot(path, caption, labels, x0..x1, y0..y1, &lines)
 }
 
-/// Fig. 11 (relative trajectory in LVLH, V-bar × R-bar, with the FAS) and Fig. 12 (range and speed against time,
-/// with the 10 cm/s limit): every run thin, run 0 thick.
+/// A trajectory chart of `thin` and `thick` with equal axis scales (a circle is drawn round): the ranges are
+/// widened to the plotting area's aspect, measured on the same layout.
+fn equal(path: &Path, caption: &str, labels: (&str, &str), thin: &[Curve], thick: &[(String, Curve)]) -> Res {
+    let lines = lines(thin, thick);
+    let mut scratch = vec![0u8; 1000 * 600 * 3];
+    let root = BitMapBackend::with_buffer(&mut scratch, (1000, 600)).into_drawing_area();
+    let px = plot::chart(&root, caption, 22, 70, 0.0..1.0, 0.0..1.0)?.plotting_area().dim_in_pixel();
+    let (x, y) = plot::axes(&lines);
+    let (x, y) = plot::equal_scales(x, y, px.0 as f64, px.1 as f64);
+    plot(path, caption, labels, x.0..x.1, y.0..y.1, &lines)
+}
+
+/// Fig. 11 (relative trajectory in LVLH, V-bar × R-bar, with the FAS, on equal axis scales) and Fig. 12 (range and
+/// speed against time, with the 10 cm/s limit drawn where it applies: while run 0 is inside the FAS): every run
+/// thin, run 0 thick.
 pub fn approach(dir: &Path, step: f64, runs: &[ApproachSeries]) -> Res {
     let n = runs.len();
     let traj = |r: &ApproachSeries| r.x_lvlh.iter().map(|x| (x[0], x[2])).collect::<Curve>();
@@ -60,9 +73,9 @@ pub fn approach(dir: &Path, step: f64, runs: &[ApproachSeries]) -> Res {
         .map(|(s, c)| (200.0 * c, 200.0 * s))
         .collect();
     let all: Vec<Curve> = runs.iter().map(traj).collect();
-    linear(
+    equal(
         &dir.join("fig11_trajectory_lvlh.png"),
-        &format!("Fig. 11: closing and final translation in LVLH, {n} runs"),
+        &format!("Fig. 11: closing and final translation in LVLH, equal scales; {n} runs thin, run 0 bold"),
         ("V-bar x, m", "R-bar z, m"),
         &all,
         &[("run 0".into(), traj(&runs[0])), ("FAS, 200 m".into(), fas)],
@@ -75,19 +88,22 @@ pub fn approach(dir: &Path, step: f64, runs: &[ApproachSeries]) -> Res {
     let range = series(&|r, i| r.range[i]);
     linear(
         &dir.join("fig12a_range.png"),
-        &format!("Fig. 12: range, {n} runs"),
+        &format!("Fig. 12: range; {n} runs thin, run 0 bold"),
         ("time from HP2, s", "range, m"),
         &range,
         &[("run 0".into(), range[0].clone())],
     )?;
     let speed = series(&|r, i| (r.v_lvlh[i][0].powi(2) + r.v_lvlh[i][1].powi(2) + r.v_lvlh[i][2].powi(2)).sqrt());
-    let t_end = speed[0].last().map_or(0.0, |p| p.0);
+    // The limit from run 0's first sample inside the FAS to its end.
+    let inside = runs[0].range.iter().position(|r| *r <= 200.0);
+    let limit: Curve =
+        inside.map_or_else(Vec::new, |i| vec![(i as f64 * step, 0.1), (speed[0].last().map_or(0.0, |p| p.0), 0.1)]);
     linear(
         &dir.join("fig12b_speed.png"),
-        &format!("Fig. 12: speed in LVLH, {n} runs"),
+        &format!("Fig. 12: speed in LVLH; {n} runs thin, run 0 bold"),
         ("time from HP2, s", "|v|, m/s"),
         &speed,
-        &[("run 0".into(), speed[0].clone()), ("10 cm/s limit inside the FAS".into(), vec![(0.0, 0.1), (t_end, 0.1)])],
+        &[("run 0".into(), speed[0].clone()), ("10 cm/s limit inside the FAS".into(), limit)],
     )?;
     Ok(())
 }

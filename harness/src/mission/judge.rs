@@ -113,7 +113,9 @@ pub fn phase_use(s: &[Sample], burns: &[(i32, f64)]) -> Vec<PhaseUse> {
             s[k].phase
         };
         add(owner, impulse, 0.0);
-        add(s[k].phase, inc - impulse, s[k + 1].t - s[k].t);
+        // dv_total never decreases, so a negative remainder is the round-off of (a + b) − b: it printed as a
+        // −0.0000 m/s HP1 hold.
+        add(s[k].phase, (inc - impulse).max(0.0), s[k + 1].t - s[k].t);
     }
     out.retain(|u| u.phase != 0 || u.dv_mps > 0.0);
     for u in out.iter_mut().filter(|u| CONTINUOUS.contains(&u.phase)) {
