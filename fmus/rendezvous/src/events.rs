@@ -1,6 +1,6 @@
 //! Phase events of the sequencer (FMU outputs `event.*`, readme §Events): each phase change — to the next phase
-//! of the sequence, into and out of the HP3 hold, to the CAM, to done — with its time, reason and the estimate
-//! the guidance used at the switch.
+//! of the sequence, into and out of the HP3 hold, to the CAM, into the safe hold, to a retry, to done — and each
+//! safe-hold decision (no retry any more), with its time, reason and the estimate the guidance used at the switch.
 
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -18,6 +18,14 @@ pub enum Reason {
     HoldTimeout = 4,
     /// The last phase of the sequence ended.
     SequenceDone = 5,
+    /// The retreat after a CAM reached the safe hold point (phase 9).
+    SafeHold = 6,
+    /// A precise estimate and the retry budget allow it: the final translation starts again from the safe hold.
+    Retry = 7,
+    /// The retry budget (`retry.max` attempts, `retry.dv_max` ΔV) is spent: the safe hold is kept for good.
+    RetryExhausted = 8,
+    /// Inside `dock.gate` the estimate's covariance cannot meet the docking tolerances: CAM.
+    DockGate = 9,
 }
 
 impl Reason {
@@ -28,7 +36,16 @@ impl Reason {
             Self::Cam => "CAM",
             Self::HoldTimeout => "hold timeout",
             Self::SequenceDone => "sequence done",
+            Self::SafeHold => "safe hold reached",
+            Self::Retry => "retry",
+            Self::RetryExhausted => "retry budget exhausted",
+            Self::DockGate => "docking gate",
         }
+    }
+
+    /// Something went wrong (a CAM, no retry left): the event is logged as a warning.
+    pub fn is_warning(self) -> bool {
+        matches!(self, Self::Cam | Self::HoldTimeout | Self::RetryExhausted | Self::DockGate)
     }
 }
 

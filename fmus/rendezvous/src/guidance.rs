@@ -33,9 +33,21 @@
 //! constraint), if the estimated relative speed (target frame) exceeds `cam_factor · v_max`, or
 //! in the final translation the lateral distance from the corridor axis exceeds `cam_factor · corridor`, or a
 //! final-translation replan fails while the last plan's re-propagated terminal position misses the port by more
-//! than `cam_miss`: one impulse cancels the relative velocity and adds `cam_dv` radially away from the target,
-//! then the guidance holds (phase 5, zero commands). Passive safety then rests on the drift of the natural
-//! motion, which the mission design keeps outside the KOS (issue 3's safety analysis).
+//! than `cam_miss`, or inside the docking gate (below): one impulse cancels the relative velocity and adds
+//! `cam_dv` radially away from the target.
+//!
+//! Safe hold and retry ([`crate::recovery`], readme §Safe hold and retry): after the CAM impulse the guidance
+//! retreats (phase [`PHASE_CAM`]) on the closing machinery — the energy-optimal NLP of the closing with its
+//! terminal point moved to the safe hold point `retry.dist` out along the docking axis (default HP3) and its
+//! keep-out radius no larger than the range at the CAM — over `retry.tof` s with shrinking-horizon replans, then
+//! holds that point (phase [`PHASE_SAFE_HOLD`]) on rolling `hold_horizon` plans as the HP3 hold does. From the
+//! hold the final translation starts again when the estimate is precise and the retry budget allows it
+//! ([`RetryConfig::decide`]); otherwise the chaser stays in the safe hold, never uncontrolled. Each step is an
+//! event with the criterion values.
+//!
+//! Docking gate ([`DockGate`]): in the final translation, inside `dock.gate` m of estimated port distance, the
+//! estimate's 1σ (position, velocity, attitude) times `dock.sigmas` must be within the docking tolerances, or the
+//! guidance backs off with a CAM (reason [`Reason::DockGate`]) and recovers as above.
 
 use crate::attitude_hold::AttitudeHold;
 use crate::control::Parametrisation;
@@ -44,6 +56,7 @@ use crate::events::{Event, Reason};
 use crate::nlp::{
     self, AttitudeForm, Corridor, Frame, PathConstraints, PhaseProblem, Solution, SolveOptions, Terminal,
 };
+use crate::recovery::{Decision, DockGate, Recovery, RetryConfig, Sigma};
 use crate::transfer::{self, Guess, Leg};
 use cislunar::attitude::from_xyzw;
 use cislunar::docking::{Docking, FAS_RADIUS};
@@ -82,11 +95,14 @@ impl Phase {
     }
 }
 
-/// Phase output while idle (sequence finished) and after a CAM.
+/// Phase output while idle (sequence finished).
 pub const PHASE_DONE: i32 = 0;
+/// Phase output at a CAM and during the retreat to the safe hold point that follows it.
 pub const PHASE_CAM: i32 = 5;
 /// Phase output while holding HP3 for a precise estimate (end of the closing, before the final translation).
 pub const PHASE_HOLD: i32 = 6;
+/// Phase output while holding the safe hold point after a CAM (waiting to retry, or for good).
+pub const PHASE_SAFE_HOLD: i32 = 9;
 
 /// Solver / guidance status (FMU output `status`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -138,6 +154,10 @@ pub struct Config {
     pub starts: usize,
     pub seed: u64,
     pub max_iter: usize,
+    /// Safe hold and retry after a CAM.
+    pub retry: RetryConfig,
+    /// The check of the estimate before the last metres.
+    pub gate: DockGate,
 }
 
 /// Largest `bound_nodes` and `path_nodes` [`Config::validate`] accepts.
@@ -178,6 +198,8 @@ impl Default for Config {
             starts: 3,
             seed: 1,
             max_iter: 60,
+            retry: RetryConfig::default(),
+            gate: DockGate::default(),
         }
     }
 }
@@ -262,6 +284,8 @@ impl Config {
         }
         transfer::check_fractions("tcm.far", &self.tcm_far)?;
         transfer::check_fractions("tcm.close", &self.tcm_close)?;
+        self.retry.validate(self.fas)?;
+        self.gate.validate()?;
         self.att_hold.validate()
     }
 
@@ -312,6 +336,17 @@ impl Config {
             ),
         };
         PhaseProblem { par: self.par, t0, s0: *s0, tof, tof_free: false, terminal, path, bound_nodes: self.bound_nodes }
+    }
+
+    /// The retreat after a CAM and the safe hold: the closing problem from `s0` at `t0` over `tof` to the safe
+    /// hold point `retry.dist` out along the docking axis, with the keep-out radius lowered to the current range
+    /// when the chaser is inside it (a CAM inside the FAS), so that the plan never comes closer than that.
+    pub fn safe_hold_problem(&self, t0: f64, s0: &State, tof: f64) -> PhaseProblem {
+        let mut prob = self.phase_problem(Phase::Closing, t0, s0, tof);
+        prob.terminal.x = self.docking.on_axis(self.retry.dist);
+        let range = s0.fixed_rows::<3>(idx::X).norm();
+        prob.path.keep_out = prob.path.keep_out.map(|r| r.min(range));
+        prob
     }
 
     /// Port-to-port docking errors of the 26-state `s` ([`Docking::error`]): (distance m, relative speed m/s,
@@ -392,7 +427,12 @@ pub struct Guidance {
     pub plan: Option<Solution>,
     pub last_solve: Option<f64>,
     pub status: Status,
-    pub cam: bool,
+    /// After a CAM: the retreat and the safe hold (phases 5 and 9).
+    pub recovery: Option<Recovery>,
+    /// Final translations started again from the safe hold (FMU output `retry.count`).
+    pub retries: usize,
+    /// [`Guidance::dv_commanded`] just before the first CAM (the retry budget counts from there).
+    pub dv_at_cam: Option<f64>,
     pub cmd: Command,
     /// The impulsive transfer in flight (phases 7 and 4).
     pub leg: Option<Leg>,
@@ -423,7 +463,9 @@ impl Guidance {
             plan: None,
             last_solve: None,
             status: Status::Ok,
-            cam: false,
+            recovery: None,
+            retries: 0,
+            dv_at_cam: None,
             cmd: Command::default(),
             leg: None,
             hold_since: None,
@@ -438,10 +480,14 @@ impl Guidance {
         })
     }
 
-    /// Current phase id (0 done, 5 CAM).
+    /// Current phase id (0 done, 5 CAM and retreat, 6 HP3 hold, 9 safe hold).
     pub fn phase_id(&self) -> i32 {
-        if self.cam {
-            PHASE_CAM
+        if let Some(r) = &self.recovery {
+            if r.holding {
+                PHASE_SAFE_HOLD
+            } else {
+                PHASE_CAM
+            }
         } else if self.hold_since.is_some() {
             PHASE_HOLD
         } else {
@@ -452,6 +498,11 @@ impl Guidance {
     /// Σ|Δv| commanded: the impulses and ∫|a| dt of the continuous commands, m/s.
     pub fn dv_commanded(&self) -> f64 {
         self.dv_used + self.dv_continuous
+    }
+
+    /// ΔV left of `retry.dv_max` (FMU output `retry.dv_left`): all of it before the first CAM, m/s.
+    pub fn retry_dv_left(&self) -> f64 {
+        self.cfg.retry.dv_max - self.dv_at_cam.map_or(0.0, |d| self.dv_commanded() - d)
     }
 
     fn phase_end(&self) -> Option<f64> {
@@ -492,7 +543,7 @@ impl Guidance {
             e.xdot[1],
             e.xdot[2]
         );
-        if matches!(reason, Reason::Cam | Reason::HoldTimeout) {
+        if reason.is_warning() {
             self.warn(text);
         } else {
             self.info(text);
@@ -502,8 +553,14 @@ impl Guidance {
     /// One guidance step at FMU time `t` with the estimated 26-state `s` (target from its own knowledge, chaser
     /// relative state from navigation); `precise` says whether that relative estimate is good enough to start the
     /// final translation (see the HP3 hold in the module docs). Returns the commands to hold until the next step.
-    /// `log` lists what happened (phase events, plans, TCMs, failed solves, CAM).
+    /// `log` lists what happened (phase events, plans, TCMs, failed solves, CAM). The estimate is taken as exact
+    /// for the docking gate ([`Guidance::step_with`]).
     pub fn step(&mut self, plant: &Plant, t: f64, s: &State, precise: bool) -> Command {
+        self.step_with(plant, t, s, precise, &Sigma::EXACT)
+    }
+
+    /// [`Guidance::step`] with the 1σ `sigma` of the relative estimate, which the docking gate checks.
+    pub fn step_with(&mut self, plant: &Plant, t: f64, s: &State, precise: bool, sigma: &Sigma) -> Command {
         self.log.clear();
         if let Some(t0) = self.last_t {
             self.dv_continuous += self.cmd.a.norm() * (t - t0).max(0.0);
@@ -511,7 +568,7 @@ impl Guidance {
         self.last_t = Some(t);
         self.cmd.a = Vector3::zeros();
         self.cmd.alpha = Vector3::zeros();
-        if self.cam || self.stage >= self.cfg.sequence.len() {
+        if self.stage >= self.cfg.sequence.len() || (self.recovery.is_some() && !self.recover(plant, t, s, precise)) {
             return self.cmd;
         }
         // Phase change at the end of the arc (the arrival impulse of an impulsive phase fires first). The plant
@@ -558,7 +615,7 @@ impl Guidance {
             Phase::Hp1Hold => return self.cmd,
             _ => {}
         }
-        if self.safety(t, s, phase) {
+        if self.safety(t, s, phase) || (phase == Phase::Final && self.dock_gate(t, s, sigma)) {
             return self.cmd;
         }
         let end = self.phase_end().unwrap_or(t);
@@ -615,13 +672,19 @@ impl Guidance {
 
     fn replan(&mut self, plant: &Plant, phase: Phase, t: f64, s: &State, remaining: f64) {
         let prob = self.cfg.phase_problem(phase, t, s, remaining);
+        self.solve(plant, phase as i32, &prob, t, s);
+    }
+
+    /// Solves `prob` (of phase id `phase`) warm-started from the current plan, which it replaces when feasible.
+    fn solve(&mut self, plant: &Plant, phase: i32, prob: &PhaseProblem, t: f64, s: &State) {
+        let remaining = prob.tof;
         let warm = self.plan.as_ref().map(|p| {
             let tf_old = p.p[self.cfg.par.tf_index()];
             shift(&self.cfg.par, &p.p, (t - p.t0) / tf_old, remaining)
         });
         self.last_solve = Some(t);
         self.solves += 1;
-        match nlp::solve(plant, &prob, warm.as_deref(), &self.cfg.solve_options()) {
+        match nlp::solve(plant, prob, warm.as_deref(), &self.cfg.solve_options()) {
             Ok(sol) if sol.feasible => {
                 self.status = Status::Ok;
                 self.plan = Some(sol);
@@ -640,13 +703,14 @@ impl Guidance {
         }
     }
 
-    fn solve_failed(&mut self, plant: &Plant, phase: Phase, t: f64, s: &State, why: String) {
+    fn solve_failed(&mut self, plant: &Plant, phase: i32, t: f64, s: &State, why: String) {
         self.failures += 1;
         self.status = Status::SolverFailed;
-        self.warn(format!("t = {t} s: phase {} solve failed ({why}); keeping the last plan", phase as i32));
-        if phase != Phase::Final {
+        self.warn(format!("t = {t} s: phase {phase} solve failed ({why}); keeping the last plan"));
+        if phase != Phase::Final as i32 {
             return;
         }
+        let phase = Phase::Final;
         // Would the last plan still dock from here?
         let miss = self.plan.as_ref().and_then(|p| {
             let tfi = self.cfg.par.tf_index();
@@ -699,19 +763,95 @@ impl Guidance {
         false
     }
 
+    /// The docking gate of the final translation ([`DockGate::check`]); returns true when it backed off.
+    fn dock_gate(&mut self, t: f64, s: &State, sigma: &Sigma) -> bool {
+        let why = self.cfg.gate.check(self.cfg.docking_error(s).0, sigma);
+        if let Some(why) = why {
+            self.collision_avoidance(t, s, Reason::DockGate, why);
+        }
+        self.recovery.is_some()
+    }
+
+    /// The CAM impulse, then the retreat to the safe hold point (phase 5; [`Guidance::recover`]).
     fn collision_avoidance(&mut self, t: f64, s: &State, reason: Reason, why: String) {
         let x: Vector3<f64> = s.fixed_rows::<3>(idx::X).into_owned();
         let v: Vector3<f64> = s.fixed_rows::<3>(idx::XDOT).into_owned();
         let away = if x.norm() > 0.0 { x.normalize() } else { Vector3::z() };
         let from = self.phase_id();
+        self.dv_at_cam.get_or_insert(self.dv_commanded());
         self.impulse(-v + away * self.cfg.cam_dv);
-        self.cam = true;
+        self.recovery = Some(Recovery { cam_t: t, holding: false, exhausted: false });
         self.hold_since = None;
         self.status = Status::Cam;
         self.plan = None;
+        self.last_solve = None;
         self.cmd.a = Vector3::zeros();
         self.cmd.alpha = Vector3::zeros();
-        self.event(t, from, reason, s, &format!("collision-avoidance manoeuvre: {why}"));
+        let detail = format!(
+            "collision-avoidance manoeuvre: {why}; retreat to the safe hold point {} m out along the docking axis \
+             by t = {} s",
+            self.cfg.retry.dist,
+            t + self.cfg.retry.tof
+        );
+        self.event(t, from, reason, s, &detail);
+    }
+
+    /// One step after a CAM: the retreat (shrinking-horizon plans to the safe hold point until `retry.tof` has
+    /// elapsed), then the safe hold (rolling `hold_horizon` plans) and its retry decision. Returns true when a
+    /// retry starts: the caller then flies the final translation's first step.
+    fn recover(&mut self, plant: &Plant, t: f64, s: &State, precise: bool) -> bool {
+        let Some(mut r) = self.recovery else { return false };
+        let remaining = r.cam_t + self.cfg.retry.tof - t;
+        if !r.holding && remaining > 0.0 {
+            let due = self.last_solve.is_none_or(|l| t - l >= self.cfg.replan - 1e-9)
+                && (self.plan.is_none() || remaining >= self.cfg.min_horizon);
+            if due {
+                let prob = self.cfg.safe_hold_problem(t, s, remaining);
+                self.solve(plant, PHASE_CAM, &prob, t, s);
+            }
+            self.apply_plan(t);
+            return false;
+        }
+        let spent = self.dv_at_cam.map_or(0.0, |d| self.dv_commanded() - d);
+        if !r.holding {
+            r.holding = true;
+            self.recovery = Some(r);
+            self.last_solve = None;
+            let (d, v, _) = self.cfg.docking_error(s);
+            let detail = format!(
+                "retreat over: estimated port distance {d:.3} m (hold point {} m, FAS {} m), speed {v:.4} m/s; \
+                 {} retries made, ΔV since the first CAM {spent:.4} m/s; precise estimate: {precise}",
+                self.cfg.retry.dist, self.cfg.fas, self.retries
+            );
+            self.event(t, PHASE_CAM, Reason::SafeHold, s, &detail);
+        }
+        let has_final = self.cfg.sequence[self.stage..].contains(&Phase::Final);
+        match self.cfg.retry.decide(self.retries, spent, precise, has_final) {
+            Decision::Retry(detail) => {
+                let k = self.cfg.sequence[self.stage..].iter().position(|p| *p == Phase::Final);
+                self.stage += k.unwrap_or(0);
+                self.recovery = None;
+                self.retries += 1;
+                self.phase_start = t;
+                self.plan = None;
+                self.last_solve = None;
+                self.event(t, PHASE_SAFE_HOLD, Reason::Retry, s, &detail);
+                return true;
+            }
+            Decision::Never(detail) if !r.exhausted => {
+                r.exhausted = true;
+                self.recovery = Some(r);
+                let detail = format!("{detail}: keeping the safe hold for good");
+                self.event(t, PHASE_SAFE_HOLD, Reason::RetryExhausted, s, &detail);
+            }
+            Decision::Never(_) | Decision::Wait => {}
+        }
+        if self.last_solve.is_none_or(|l| t - l >= self.cfg.replan - 1e-9) {
+            let prob = self.cfg.safe_hold_problem(t, s, self.cfg.hold_horizon);
+            self.solve(plant, PHASE_SAFE_HOLD, &prob, t, s);
+        }
+        self.apply_plan(t);
+        false
     }
 
     fn impulse(&mut self, dv: Vector3<f64>) {

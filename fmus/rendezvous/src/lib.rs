@@ -11,6 +11,7 @@
 //! - [`transfer`]: the impulsive transfers (far range, impulsive close range) with their TCMs.
 //! - [`attitude_hold`]: the PD attitude hold of the impulsive and hold phases.
 //! - [`events`]: the phase events.
+//! - [`recovery`]: the safe hold and retry after a CAM, and the docking gate.
 //! - [`scenario`]: the default scenario (spacecraft, target orbit and attitude) for tests and tools.
 
 pub mod attitude_hold;
@@ -19,6 +20,7 @@ pub mod error;
 pub mod events;
 pub mod guidance;
 pub mod nlp;
+pub mod recovery;
 pub mod scenario;
 pub mod shooting;
 pub mod sqp;
