@@ -3,8 +3,10 @@
 //! this folder's readme.md.
 //!
 //! - [`model`]: the FMU model (variables, inputs → commands).
+//! - [`recovery`]: the variables of the safe hold, the retry and the docking gate.
 
 pub mod model;
+pub mod recovery;
 
 pub use model::GuidanceModel;
 

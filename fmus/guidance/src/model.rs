@@ -22,6 +22,7 @@ use cislunar_fmu_params::ephemeris_path;
 use cislunar_rendezvous::attitude_hold::AttitudeHold;
 use cislunar_rendezvous::guidance::{estimated_state, Config, Guidance, Phase};
 use cislunar_rendezvous::nlp::AttitudeForm;
+use cislunar_rendezvous::recovery::Sigma;
 use cislunar_rendezvous::transfer::parse_fractions;
 use cislunar_rendezvous::GuidanceError;
 use fmi2::{Bool, Context, FmuError, FmuModel, Int, Real, Str, TableBuilder, Values, Variable};
@@ -91,6 +92,7 @@ struct Layout {
     event_xdot: [Real; 3],
     tcm_count: Int,
     dv_commanded: Real,
+    recovery: crate::recovery::Vars,
 }
 
 /// A struct of named fields of one type, built from and read as an array in field order.
@@ -315,6 +317,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
         Some("rad/s"),
         "chaser body rate, for nav.source 2 (AttitudeSensors chaser.w_est)",
     );
+    let recovery = crate::recovery::Vars::declare(&mut t);
     let layout = Layout {
         epoch,
         ephemeris_file,
@@ -349,14 +352,15 @@ fn build_table() -> (Layout, Vec<Variable>) {
         rad_valid,
         chaser_q,
         chaser_w,
+        recovery,
         u_a: t.output_reals("u.a", Some("m/s2"), "commanded chaser acceleration, MCI (held over the next step)"),
         u_alpha: t.output_reals("u.alpha", Some("rad/s2"), "commanded chaser angular acceleration, chaser body axes"),
         u_dv: t.output_reals("u.dv", Some("m/s"), "latest commanded impulse, MCI"),
         u_dv_count: t.output_integer("u.dv_count", "impulse counter (the plant applies u.dv when it changes)"),
         phase: t.output_integer(
             "phase",
-            "current phase: 1..4, 7, 8 as phase.sequence, 0 sequence done, 5 after a CAM, 6 holding HP3 for a precise \
-             estimate",
+            "current phase: 1..4, 7, 8 as phase.sequence, 0 sequence done, 5 CAM and retreat, 6 holding HP3 for a \
+             precise estimate, 9 safe hold after a CAM",
         ),
         status: t.output_integer("status", "0 ok, 1 last solve failed (last good plan kept), 2 CAM commanded, 3 done"),
         iterations: t.output_integer("solver.iterations", "SQP iterations of the last solve"),
@@ -383,7 +387,8 @@ fn build_table() -> (Layout, Vec<Variable>) {
             t.output_integer(
                 "event.reason",
                 "reason of the last phase change: 1 TOF elapsed, 2 precise estimate, 3 CAM, 4 hold timeout, \
-                 5 sequence done (0 before the first)",
+                 5 sequence done, 6 safe hold reached, 7 retry, 8 retry budget exhausted, 9 docking gate CAM \
+                 (0 before the first)",
             ),
         ],
         event_x: t.output_reals("event.x", Some("m"), "estimate of x = r_C - r_T used at the last phase change, MCI"),
@@ -598,6 +603,7 @@ impl GuidanceModel {
             f => return Err(err(format!("attitude_constraint = {f}: must be 0 (scalar) or 1 (vector)"))),
         };
         let v3 = |vrs: &[Real; 3]| Vector3::from(v.reals(vrs));
+        let (retry, gate) = l.recovery.config(v)?;
         let cfg = Config {
             par: cislunar_rendezvous::control::Parametrisation {
                 poly_degree: n.poly_degree,
@@ -632,6 +638,8 @@ impl GuidanceModel {
             starts: n.starts,
             seed: r.seed as u64,
             max_iter: n.max_iter,
+            retry,
+            gate,
         };
         cfg.validate().map_err(guidance_err)?;
         Ok(cfg)
@@ -653,8 +661,9 @@ impl GuidanceModel {
     /// The 26-state the guidance plans from at time `t` (source chosen by `nav.source`), with the check that
     /// every input used is finite, and whether it is precise enough for the final translation (the HP3 hold,
     /// `cislunar_rendezvous::guidance`): the valid flag of the one source with `nav.source` 1 or 2, a valid
-    /// vision estimate with the automatic handover 3. Handover and degraded-source messages are pushed to `events`.
-    fn inputs(&mut self, v: &Values, t: f64, events: &mut Vec<String>) -> Result<(State, bool), FmuError> {
+    /// vision estimate with the automatic handover 3; and the estimate's 1σ for the docking gate
+    /// ([`crate::recovery::Vars::sigma`]). Handover and degraded-source messages are pushed to `events`.
+    fn inputs(&mut self, v: &Values, t: f64, events: &mut Vec<String>) -> Result<(State, bool, Sigma), FmuError> {
         let l = &self.layout;
         let finite = |vrs: &[Real], name: &str| -> Result<Vec<f64>, FmuError> {
             let x: Vec<f64> = vrs.iter().map(|vr| v.real(*vr)).collect();
@@ -726,6 +735,7 @@ impl GuidanceModel {
                 radiometric_state(&target, &x, &xdot, &q_c, &w_c)
             }
         };
+        let sigma = l.recovery.sigma(v, used == Source::Vision)?;
         // Every input read: commit the bookkeeping.
         self.rates = rates;
         if used != self.nav.used {
@@ -748,7 +758,7 @@ impl GuidanceModel {
             }
         }
         self.nav.was_degraded = !valid;
-        Ok((state, valid && (self.nav.mode != 3 || used == Source::Vision)))
+        Ok((state, valid && (self.nav.mode != 3 || used == Source::Vision), sigma))
     }
 
     fn write(&self, v: &mut Values, s: &State) {
@@ -778,6 +788,7 @@ impl GuidanceModel {
         v.set_integer(l.handovers, self.nav.handovers);
         v.set_real(l.handover_t, self.nav.handover_t);
         v.set_integer(l.degraded, self.nav.degraded);
+        l.recovery.write(v, g);
         if let Some(p) = &g.plan {
             v.set_integer(l.iterations, p.iterations as i32);
             v.set_real(l.cost, p.cost);
@@ -796,13 +807,13 @@ impl GuidanceModel {
 
     fn advance(&mut self, v: &mut Values, t: f64, ctx: &mut Context) -> Result<(), FmuError> {
         let mut events = Vec::new();
-        let (s, precise) = self.inputs(v, t, &mut events)?;
+        let (s, precise, sigma) = self.inputs(v, t, &mut events)?;
         for e in &events {
             ctx.log_info(e);
         }
         let plant = self.plant.as_ref().expect("plant built at initialisation");
         let g = self.guidance.as_mut().expect("guidance built at initialisation");
-        g.step(plant, t, &s, precise);
+        g.step_with(plant, t, &s, precise, &sigma);
         for note in &g.log {
             if note.warning {
                 ctx.log_warning(&note.text);
