@@ -96,3 +96,34 @@ fn events_and_the_attitude_hold_through_the_outputs() {
     assert_eq!(g.get_vec::<3>("event.x"), g.get_vec::<3>("rad.x"));
     assert_eq!((g.int("phase"), g.int("tcm.count"), g.get("dv.commanded")), (0, 0, 0.0));
 }
+
+/// The safe-hold, retry and docking-gate settings are checked by name (fmus/rendezvous `recovery`), and so are the
+/// gate's 1σ inputs; before any CAM the retry outputs show the whole budget.
+#[test]
+fn retry_and_gate_settings_and_sigma_inputs_are_checked_by_name() {
+    for (name, value, needle) in [
+        ("retry.dist", 150.0, "retry.dist = 150 m: must be finite and ≥ fas = 200 m"),
+        ("retry.tof", 0.0, "retry.tof"),
+        ("retry.dv_max", f64::NAN, "retry.dv_max"),
+        ("dock.gate", -1.0, "dock.gate"),
+        ("dock.sigmas", 0.0, "dock.sigmas"),
+        ("dock.tol_att", 0.0, "dock.tol_att"),
+    ] {
+        let mut g = guidance();
+        g.set(name, value);
+        let m = init_error(&mut g);
+        assert!(m.contains(needle), "{name}: {m}");
+    }
+    let mut g = guidance();
+    g.set_int("retry.max", -1);
+    assert!(init_error(&mut g).contains("retry.max = -1"));
+    // A negative 1σ on the vision source is refused with its input's name.
+    let mut g = guidance();
+    g.set_int("nav.source", 1).set_str("phase.sequence", "8").set("vis.sigma_xdot[2]", -1e-3);
+    let m = init_error(&mut g);
+    assert!(m.contains("input vis.sigma_xdot[2] = -0.001: must be finite and ≥ 0"), "{m}");
+    let mut g = guidance();
+    g.set_str("phase.sequence", "8").set("retry.dv_max", 0.7);
+    g.init().unwrap();
+    assert_eq!((g.int("retry.count"), g.get("retry.dv_left"), g.bool("retry.exhausted")), (0, 0.7, false));
+}

@@ -11,7 +11,7 @@ use super::record::Sample;
 use serde::{Deserialize, Serialize};
 
 /// Phase ids as the guidance's `phase` output gives them, with the report's names, in mission order.
-pub const PHASES: [(i32, &str); 8] = [
+pub const PHASES: [(i32, &str); 9] = [
     (7, "far range HP0 → HP1"),
     (8, "HP1 hold"),
     (4, "close range HP1 → HP2"),
@@ -19,7 +19,8 @@ pub const PHASES: [(i32, &str); 8] = [
     (2, "closing HP2 → HP3"),
     (6, "HP3 hold"),
     (3, "final translation"),
-    (5, "CAM and safe hold"),
+    (5, "CAM and retreat"),
+    (9, "safe hold after a CAM"),
 ];
 
 /// Name of phase id `p`.
@@ -31,8 +32,8 @@ pub fn phase_name(p: i32) -> &'static str {
 const IMPULSIVE: [i32; 2] = [7, 4];
 /// Continuous phases (planned by the energy-optimal NLP, `plan.dv` is their plan's ΔV).
 const CONTINUOUS: [i32; 3] = [1, 2, 3];
-/// Phases of the final approach (§5.1.3): closing, HP3 hold, final translation, CAM.
-pub const FINAL_APPROACH: [i32; 4] = [2, 6, 3, 5];
+/// Phases of the final approach (§5.1.3): closing, HP3 hold, final translation, CAM and retreat, safe hold.
+pub const FINAL_APPROACH: [i32; 5] = [2, 6, 3, 5, 9];
 
 /// Tolerances (issue 5 / §5.1.3): docking position, velocity, attitude; |v| inside the FAS; exchanged angular
 /// momentum; the KOS radius.

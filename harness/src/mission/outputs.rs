@@ -134,6 +134,10 @@ pub fn event_reason(code: i32) -> String {
         3 => "collision-avoidance manoeuvre".into(),
         4 => "HP3 hold timeout".into(),
         5 => "sequence done".into(),
+        6 => "retreat over: safe hold reached".into(),
+        7 => "retry of the final translation".into(),
+        8 => "retry budget exhausted (safe hold kept)".into(),
+        9 => "docking gate: estimate cannot meet the tolerance (CAM)".into(),
         c => format!("reason {c}"),
     }
 }

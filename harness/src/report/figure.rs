@@ -80,8 +80,8 @@ pub const NOMINAL_POINTS: usize = 4000;
 /// Points of each Monte Carlo run drawn at most.
 pub const RUN_POINTS: usize = 800;
 
-/// Phases of the final approach (§5.1.3): closing, HP3 hold, final translation, CAM, done.
-pub const FINAL_APPROACH: &[i32] = &[2, 6, 3, 5, 0];
+/// Phases of the final approach (§5.1.3): closing, HP3 hold, final translation, CAM and retreat, safe hold, done.
+pub const FINAL_APPROACH: &[i32] = &[2, 6, 3, 5, 9, 0];
 
 /// Guidance phase name of id `p` (the ids of [`Trace::phase`]).
 pub fn phase_name(p: i32) -> String {
@@ -93,6 +93,7 @@ pub fn phase_name(p: i32) -> String {
         6 => "HP3 hold".into(),
         3 => "final translation".into(),
         5 => "CAM".into(),
+        9 => "safe hold".into(),
         0 => "done".into(),
         _ => format!("phase {p}"),
     }
@@ -108,6 +109,7 @@ pub fn phase_color(p: i32) -> RGBColor {
         6 => RGBColor(255, 187, 120),
         3 => RGBColor(214, 39, 40),
         5 => RGBColor(148, 103, 189),
+        9 => RGBColor(197, 176, 213),
         0 => RGBColor(127, 127, 127),
         _ => RGBColor(0, 0, 0),
     }
