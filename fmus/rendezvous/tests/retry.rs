@@ -103,7 +103,9 @@ fn a_poor_estimate_at_the_gate_backs_off_holds_outside_the_fas_and_the_retry_doc
     eprintln!("docking errors {d:.2e} m, {v:.2e} m/s, {:.4}°; ΔV {:.4} m/s", a.to_degrees(), g.dv_commanded());
     assert!(d < 0.05 && v < 0.01 && a.to_degrees() < 0.5, "{d} m, {v} m/s, {a} rad");
     assert_eq!(g.retries, 1);
-    assert!(g.retry_dv_left() > 0.0 && g.retry_dv_left() < cfg.retry.dv_max, "{}", g.retry_dv_left());
+    let spent = cfg.retry.dv_max - g.retry_dv_left();
+    eprintln!("ΔV from the CAM on (CAM, retreat, hold, retry) {spent:.4} m/s");
+    assert!(spent > cfg.cam_dv && spent < cfg.retry.dv_max, "{spent} m/s");
 }
 
 /// (b) A CAM (HP3 hold timeout) with a retry ΔV budget below the CAM impulse: the retreat returns to the safe
