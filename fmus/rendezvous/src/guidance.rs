@@ -42,8 +42,8 @@
 //! keep-out radius no larger than the range at the CAM — over `retry.tof` s with shrinking-horizon replans, then
 //! holds that point (phase [`PHASE_SAFE_HOLD`]) on rolling `hold_horizon` plans as the HP3 hold does. From the
 //! hold the final translation starts again when the estimate is precise and the retry budget allows it
-//! ([`RetryConfig::decide`]); otherwise the chaser stays in the safe hold, never uncontrolled. Each step is an
-//! event with the criterion values.
+//! ([`RetryConfig::decide`]); otherwise the chaser stays in the safe hold, never uncontrolled. Each decision is
+//! an event logged with its criterion values.
 //!
 //! Docking gate ([`DockGate`]): in the final translation, inside `dock.gate` m of estimated port distance, the
 //! estimate's 1σ (position, velocity, attitude) times `dock.sigmas` must be within the docking tolerances, or the
@@ -765,11 +765,9 @@ impl Guidance {
 
     /// The docking gate of the final translation ([`DockGate::check`]); returns true when it backed off.
     fn dock_gate(&mut self, t: f64, s: &State, sigma: &Sigma) -> bool {
-        let why = self.cfg.gate.check(self.cfg.docking_error(s).0, sigma);
-        if let Some(why) = why {
-            self.collision_avoidance(t, s, Reason::DockGate, why);
-        }
-        self.recovery.is_some()
+        let Some(why) = self.cfg.gate.check(self.cfg.docking_error(s).0, sigma) else { return false };
+        self.collision_avoidance(t, s, Reason::DockGate, why);
+        true
     }
 
     /// The CAM impulse, then the retreat to the safe hold point (phase 5; [`Guidance::recover`]).
@@ -825,11 +823,10 @@ impl Guidance {
             );
             self.event(t, PHASE_CAM, Reason::SafeHold, s, &detail);
         }
-        let has_final = self.cfg.sequence[self.stage..].contains(&Phase::Final);
-        match self.cfg.retry.decide(self.retries, spent, precise, has_final) {
-            Decision::Retry(detail) => {
-                let k = self.cfg.sequence[self.stage..].iter().position(|p| *p == Phase::Final);
-                self.stage += k.unwrap_or(0);
+        let next_final = self.cfg.sequence[self.stage..].iter().position(|p| *p == Phase::Final);
+        match (self.cfg.retry.decide(self.retries, spent, precise, next_final.is_some()), next_final) {
+            (Decision::Retry(detail), Some(k)) => {
+                self.stage += k;
                 self.recovery = None;
                 self.retries += 1;
                 self.phase_start = t;
@@ -838,13 +835,13 @@ impl Guidance {
                 self.event(t, PHASE_SAFE_HOLD, Reason::Retry, s, &detail);
                 return true;
             }
-            Decision::Never(detail) if !r.exhausted => {
+            (Decision::Never(detail), _) if !r.exhausted => {
                 r.exhausted = true;
                 self.recovery = Some(r);
                 let detail = format!("{detail}: keeping the safe hold for good");
                 self.event(t, PHASE_SAFE_HOLD, Reason::RetryExhausted, s, &detail);
             }
-            Decision::Never(_) | Decision::Wait => {}
+            _ => {}
         }
         if self.last_solve.is_none_or(|l| t - l >= self.cfg.replan - 1e-9) {
             let prob = self.cfg.safe_hold_problem(t, s, self.cfg.hold_horizon);
