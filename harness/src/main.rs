@@ -69,6 +69,10 @@ struct RunArgs {
     /// Master seed of the dispersions.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Fly only run K of the seed's Monte Carlo, alone and with every sample (to reproduce one run of a
+    /// `--runs N` campaign: the same run K gives the same result).
+    #[arg(long, value_name = "K", conflicts_with = "runs")]
+    only_run: Option<u64>,
     /// Worker threads for the Monte Carlo (default: one per core); results are the same on any number.
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     threads: Option<u64>,
@@ -81,7 +85,12 @@ fn run(a: RunArgs, fmu_dir: &std::path::Path, runs_dir: &std::path::Path) -> Exi
             return ExitCode::FAILURE;
         }
     }
-    let cfg = harness::mission::MissionRun { system_file: a.system.clone(), runs: a.runs as usize, seed: a.seed };
+    let cfg = harness::mission::MissionRun {
+        system_file: a.system.clone(),
+        runs: a.runs as usize,
+        seed: a.seed,
+        only: a.only_run.map(|k| k as usize),
+    };
     let out = runs_dir.join(&a.name);
     match harness::mission::command(&cfg, fmu_dir, &out) {
         Ok(text) => {

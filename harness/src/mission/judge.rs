@@ -75,6 +75,7 @@ pub struct RunResult {
     pub dock_pos_m: f64,
     pub dock_vel_mps: f64,
     pub dock_att_deg: f64,
+    /// Largest |v| inside the FAS but in the CAM and retreat (phase 5).
     pub max_speed_in_fas_mps: f64,
     /// Angular momentum exchanged by the chaser's attitude control in the final approach (from the HP2 arrival,
     /// §5.1.3's < 100 N m s), and over the whole mission (the attitude hold of the far and close range included).
@@ -138,7 +139,9 @@ pub fn judge(
     let last = s.last().expect("a run has samples");
     let range = |x: &Sample| nalgebra::Vector3::from(x.x_lvlh).norm();
     let speed = |x: &Sample| nalgebra::Vector3::from(x.v_lvlh).norm();
-    let max_fas = s.iter().filter(|x| range(x) < cislunar::holding::FAS).map(speed).fold(0.0, f64::max);
+    // The 10 cm/s limit holds for the guided motion inside the FAS "so that a CAM can be performed in time"
+    // (§5.1.3): the CAM and its retreat (phase 5), which leave at `cam.dv`, are outside it.
+    let max_fas = s.iter().filter(|x| x.phase != 5 && range(x) < cislunar::holding::FAS).map(speed).fold(0.0, f64::max);
     let before = s.iter().filter(|x| [7, 8, 4, 1].contains(&x.phase)).map(range).fold(f64::INFINITY, f64::min);
     let cam = s.iter().position(|x| x.phase == 5);
     let hp2 = s.iter().position(|x| x.phase == 2).map(|k| s[k].nav[0]);

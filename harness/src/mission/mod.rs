@@ -40,6 +40,9 @@ pub struct MissionRun {
     pub system_file: PathBuf,
     pub runs: usize,
     pub seed: u64,
+    /// Fly only this run of the seed's Monte Carlo (to reproduce it alone, with every sample), instead of runs
+    /// 0..`runs`.
+    pub only: Option<usize>,
 }
 
 /// One run's record: its samples (every point for run 0, decimated for the others), events and result.
@@ -55,7 +58,8 @@ pub struct RunRecord {
 /// up, and ~2000 samples a run for the report's thin lines.
 const KEEP_EVERY: f64 = 10.0;
 
-/// Flies run `run`; `bar` (a single run) shows the simulated time and the current phase.
+/// Flies run `run`; `bar` (a single run) shows the simulated time and the current phase. A run flown alone (with
+/// `bar`) or run 0 keeps every sample; the others are decimated ([`KEEP_EVERY`]).
 pub fn run_one(plan: &Plan, q_t0: [f64; 4], seed: u64, run: usize, bar: Option<&ProgressBar>) -> Res<RunRecord> {
     let wall = std::time::Instant::now();
     let mut sys = start_run(plan, q_t0, seed, run)?;
@@ -97,7 +101,7 @@ pub fn run_one(plan: &Plan, q_t0: [f64; 4], seed: u64, run: usize, bar: Option<&
     let failures = sys.members[gui].inst.get_integer(&fail_vrs)?[0];
     sys.terminate()?;
     let result = judge::judge(run, &samples, &burns, contact, failures, wall.elapsed().as_secs_f64());
-    if run != 0 {
+    if run != 0 && bar.is_none() {
         let last = *samples.last().expect("samples");
         let grid = &plan.grid;
         let mut k = 0;
@@ -212,13 +216,18 @@ pub fn command(cfg: &MissionRun, fmu_dir: &Path, out: &Path) -> Res<String> {
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let plan = load_plan(&cfg.system_file, fmu_dir, SystemSpec::load(&cfg.system_file)?)?;
     let q_t0 = target_attitude(&plan)?;
-    let records: Vec<RunRecord> = if cfg.runs == 1 {
+    let alone = match cfg.only {
+        Some(r) => Some(r),
+        None if cfg.runs == 1 => Some(0),
+        None => None,
+    };
+    let records: Vec<RunRecord> = if let Some(run) = alone {
         let bar = ProgressBar::new(plan.spec.stop as u64).with_style(
             ProgressStyle::with_template("{elapsed_precise} [{bar:40}] t = {pos}/{len} s  {msg}")
                 .expect("template")
                 .progress_chars("=> "),
         );
-        let r = run_one(&plan, q_t0, cfg.seed, 0, Some(&bar)).map_err(|e| format!("run 0: {e}"))?;
+        let r = run_one(&plan, q_t0, cfg.seed, run, Some(&bar)).map_err(|e| format!("run {run}: {e}"))?;
         bar.finish_and_clear();
         vec![r]
     } else {
