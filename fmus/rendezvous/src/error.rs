@@ -80,6 +80,9 @@ pub enum GuidanceError {
     Propagation(#[serde(with = "IntegrationErrorDef")] IntegrationError),
     /// No solver attempt ended at a point that could be propagated; `last` is the last attempt's error.
     NoEvaluableAttempt { attempts: usize, last: Box<GuidanceError> },
+    /// A phase solve spent its integrator step budget ([`crate::nlp::SolveOptions::max_steps`]) before any attempt
+    /// gave a plan: `steps` taken of `budget`.
+    StepBudget { steps: usize, budget: usize },
 }
 
 impl GuidanceError {
@@ -139,6 +142,9 @@ impl fmt::Display for GuidanceError {
                 "no attempt could be evaluated (propagation failed at every solver point; {attempts} attempts, \
                  the last: {last})"
             ),
+            Self::StepBudget { steps, budget } => {
+                write!(f, "integrator step budget of the solve spent: {steps} steps of {budget} (max_steps)")
+            }
         }
     }
 }
@@ -150,7 +156,10 @@ impl std::error::Error for GuidanceError {
             Self::Ephemeris(e) => Some(e),
             Self::Propagation(e) => Some(e),
             Self::NoEvaluableAttempt { last, .. } => Some(last.as_ref()),
-            Self::InvalidParameter { .. } | Self::InvalidProblem { .. } | Self::UnknownPhase { .. } => None,
+            Self::InvalidParameter { .. }
+            | Self::InvalidProblem { .. }
+            | Self::UnknownPhase { .. }
+            | Self::StepBudget { .. } => None,
         }
     }
 }

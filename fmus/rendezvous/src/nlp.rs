@@ -6,10 +6,13 @@
 //! components, and mapped to MCI at t_f from the propagated target. Decision variables are the free entries of
 //! the parameter vector p, each scaled to O(1); constraint rows are scaled to O(1) with the tolerances below
 //! (docs/dependencies.md §SQP: SQP has no internal scaling).
+//!
+//! A phase solve is bounded in integrator steps over all its attempts and shots ([`SolveOptions::max_steps`],
+//! docs/guidance_bounds.md), so that it returns in bounded time whatever the start state.
 
 use crate::control::Parametrisation;
 use crate::error::GuidanceError;
-use crate::shooting::{self, Shot};
+use crate::shooting::{self, Shot, MAX_SHOT_STEPS};
 use crate::sqp::{self, Eval, Options, Problem, Status};
 use cislunar::attitude::from_xyzw;
 use cislunar::integrate::Tolerances;
@@ -133,6 +136,10 @@ pub struct Solution {
     /// Predicted 26-state at t0 + t_f.
     pub s_f: Vec<f64>,
     pub starts: usize,
+    /// Integrator steps of the solve, every attempt and check shot included (failed shots counted at their step
+    /// limit); at most [`SolveOptions::max_steps`] + [`crate::shooting::MAX_SHOT_STEPS`].
+    #[serde(default)]
+    pub steps: usize,
 }
 
 /// Desired x, ẋ (MCI) of `term` for the target 26-state `s` (its target part) at FMU time `t`.
@@ -269,6 +276,9 @@ pub struct Nlp<'a> {
     cost_scale: f64,
     samples: Vec<f64>,
     pub propagations: usize,
+    /// Integrator steps of the shots so far (a failed propagation counts its step limit) and their budget.
+    pub steps: usize,
+    budget: usize,
 }
 
 impl<'a> Nlp<'a> {
@@ -350,7 +360,14 @@ impl<'a> Nlp<'a> {
         } else {
             Vec::new()
         };
-        Ok(Self { plant, prob, free, scale, base, cost_scale, samples, propagations: 0 })
+        Ok(Self { plant, prob, free, scale, base, cost_scale, samples, propagations: 0, steps: 0, budget: usize::MAX })
+    }
+
+    /// Limits the integrator steps of all shots of this NLP to `steps` (each shot also to
+    /// [`MAX_SHOT_STEPS`]); once they are spent, [`Problem::exhausted`] stops the SQP.
+    pub fn with_budget(mut self, steps: usize) -> Self {
+        self.budget = steps;
+        self
     }
 
     /// Full parameter vector of scaled free variables `y`.
@@ -369,7 +386,8 @@ impl<'a> Nlp<'a> {
 
     fn shoot(&mut self, p: &[f64]) -> Result<Shot, GuidanceError> {
         self.propagations += 1;
-        shooting::propagate(
+        let max = MAX_SHOT_STEPS.min(self.budget.saturating_sub(self.steps));
+        let shot = shooting::propagate_within(
             self.plant,
             &self.prob.par,
             p,
@@ -377,7 +395,15 @@ impl<'a> Nlp<'a> {
             &self.prob.s0,
             &self.samples,
             &shot_tolerances(),
-        )
+            max,
+        );
+        self.steps += match &shot {
+            Ok(s) => s.steps,
+            // Where the integrator stopped is not reported: charge the limit, an upper bound.
+            Err(GuidanceError::Propagation(_)) => max,
+            Err(_) => 0,
+        };
+        shot
     }
 
     /// Terminal rows (unscaled) and their Jacobian w.r.t. the full p, from a shot.
@@ -551,6 +577,10 @@ impl Problem for Nlp<'_> {
         self.evaluate(&p).map(|e| e.0)
     }
 
+    fn exhausted(&self) -> Option<GuidanceError> {
+        (self.steps >= self.budget).then_some(GuidanceError::StepBudget { steps: self.steps, budget: self.budget })
+    }
+
     fn hessian0(&self, y: &DVector<f64>) -> DMatrix<f64> {
         let p = self.params(y);
         let (_, _, h) = self.prob.par.objective(&p);
@@ -588,7 +618,14 @@ pub struct SolveOptions {
     /// Extra seeded random starts after the deterministic one fails (paper §3.1.2: random normal guesses).
     pub starts: usize,
     pub seed: u64,
+    /// Integrator steps of the whole solve (all attempts and their shots); the attempt under way when they are
+    /// spent ends with [`Status::Exhausted`], later ones are not started (docs/guidance_bounds.md).
+    pub max_steps: usize,
 }
+
+/// Default [`SolveOptions::max_steps`]: ~5× the largest solve of the nominal mission (53 024 steps, three
+/// attempts), about 40 s of shots on the 2-core development machine (docs/guidance_bounds.md).
+pub const MAX_SOLVE_STEPS: usize = 250_000;
 
 impl Default for SolveOptions {
     fn default() -> Self {
@@ -597,6 +634,7 @@ impl Default for SolveOptions {
             sqp: Options { max_iter: 60, tol_con: ROW_TOL, tol_kkt: 1e-6, ..Options::default() },
             starts: 3,
             seed: 1,
+            max_steps: MAX_SOLVE_STEPS,
         }
     }
 }
@@ -607,7 +645,9 @@ impl Default for SolveOptions {
 /// see BENCHMARKS.md), then seeded random guesses with the configured form (paper §3.1.2). Returns the first
 /// converged feasible attempt, else the cheapest feasible one, else the least-violating one. Defects are those
 /// of the configured problem from a fresh shot at the returned parameters (never the solver's word alone;
-/// docs/dependencies.md §SQP).
+/// docs/dependencies.md §SQP). Bounded by `opts.max_steps` integrator steps (plus the check shot of the attempt
+/// that spends them): no attempt starts once they are spent, and if none gave a plan by then the error is
+/// [`GuidanceError::StepBudget`].
 pub fn solve(
     plant: &Plant,
     prob: &PhaseProblem,
@@ -641,13 +681,18 @@ pub fn solve(
         attempts.push((prob, keep_tau(&check, y)));
     }
     let mut best: Option<Solution> = None;
-    let (mut starts, mut propagations) = (0, 0);
+    let (mut starts, mut propagations, mut steps) = (0, 0, 0);
     let mut last_error = None;
     for (pr, y0) in attempts {
-        let mut nlp = Nlp::new(plant, pr)?;
+        if steps + check.steps >= opts.max_steps {
+            last_error = Some(GuidanceError::StepBudget { steps: steps + check.steps, budget: opts.max_steps });
+            break;
+        }
+        let mut nlp = Nlp::new(plant, pr)?.with_budget(opts.max_steps - steps - check.steps);
         starts += 1;
         let r = sqp::solve(&mut nlp, &y0, &opts.sqp);
         propagations += nlp.propagations;
+        steps += nlp.steps;
         let p = nlp.params(&r.x);
         let (shot, d) = match check.evaluate(&p) {
             Ok((_, shot, d)) => (shot, d),
@@ -671,6 +716,7 @@ pub fn solve(
             defects: d,
             s_f: shot.s_f.as_slice().to_vec(),
             starts: 0,
+            steps: 0,
         };
         let better = match &best {
             None => true,
@@ -687,11 +733,13 @@ pub fn solve(
     }
     let mut b = match (best, last_error) {
         (Some(b), _) => b,
+        (None, Some(e @ GuidanceError::StepBudget { .. })) => return Err(e),
         (None, Some(last)) => return Err(GuidanceError::NoEvaluableAttempt { attempts: starts, last: Box::new(last) }),
         (None, None) => unreachable!("every attempt either yields a solution or records its error"),
     };
     b.propagations = propagations + check.propagations;
     b.starts = starts;
+    b.steps = steps + check.steps;
     Ok(b)
 }
 

@@ -13,6 +13,9 @@
 //! that the RMS error norm over N_AUG components accepts exactly the steps the 26-state norm would.
 //! Shadow boundaries are not located as in `Plant::propagate` (the eclipse kink of SRP is left to the step
 //! control). The quaternions are renormalised only in the returned states, never during integration.
+//!
+//! Every shot is bounded: at most [`MAX_SHOT_STEPS`] integrator steps (or fewer, [`propagate_within`]), else
+//! `IntegrationError::TooManySteps` (docs/guidance_bounds.md).
 
 use crate::control::Parametrisation;
 use crate::error::GuidanceError;
@@ -23,6 +26,11 @@ use cislunar::variational::Fer4bp;
 use nalgebra::{DMatrix, Matrix3, Matrix3x4, Matrix4, SMatrix, SVector, Vector3, Vector4};
 use std::cell::Cell;
 
+/// Integrator steps (accepted + rejected) one shot may take. The step count grows with the chaser's rate times
+/// t_f: a 1 h shot of the default closing takes ~40 steps, the largest shot of the nominal mission (`harness run`,
+/// an SQP trial point that spins the chaser up) 31 812, a shot from a 2.15 rad/s tumble ~10 000 and one of the
+/// 135° attitude error of docs/guidance_bounds.md grew past 110 000 (docs/guidance_bounds.md).
+pub const MAX_SHOT_STEPS: usize = 100_000;
 /// Largest number of parameters (d = 3, K = 4).
 pub const N_MAX: usize = 43;
 /// Chaser states whose sensitivities are carried: [x, ẋ, q_C, ω_C].
@@ -44,6 +52,8 @@ pub struct Shot {
     pub samples: Vec<(f64, State, DMatrix<f64>)>,
     /// Right-hand-side evaluations, dense output included.
     pub rhs_evals: usize,
+    /// Integrator steps, accepted and rejected.
+    pub steps: usize,
 }
 
 fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
@@ -139,7 +149,8 @@ fn renormalised(mut s: State) -> State {
 /// Propagates target and chaser from FMU time `t0` (state `s0`) to `t0 + t_f` under the chaser control
 /// `par.eval(p, t − t0)`, with the sensitivities of the chaser's 13 states to `p`. `samples` are fractions of
 /// t_f in [0, 1] where states and sensitivities are also returned (from the dense output: they do not alter the
-/// integration). `tol` are the 26-state tolerances (e.g. `cislunar::plant::tolerances`). FER4BP only.
+/// integration). `tol` are the 26-state tolerances (e.g. `cislunar::plant::tolerances`). FER4BP only. At most
+/// [`MAX_SHOT_STEPS`] integrator steps.
 pub fn propagate(
     plant: &Plant,
     par: &Parametrisation,
@@ -148,6 +159,22 @@ pub fn propagate(
     s0: &State,
     samples: &[f64],
     tol: &Tolerances<N>,
+) -> Result<Shot, GuidanceError> {
+    propagate_within(plant, par, p, t0, s0, samples, tol, MAX_SHOT_STEPS)
+}
+
+/// [`propagate`] with at most `max_steps` integrator steps (accepted + rejected): a shot that needs more fails
+/// with `GuidanceError::Propagation(IntegrationError::TooManySteps { t, max })` after that many steps.
+#[allow(clippy::too_many_arguments)]
+pub fn propagate_within(
+    plant: &Plant,
+    par: &Parametrisation,
+    p: &[f64],
+    t0: f64,
+    s0: &State,
+    samples: &[f64],
+    tol: &Tolerances<N>,
+    max_steps: usize,
 ) -> Result<Shot, GuidanceError> {
     par.validate()?;
     let n = par.n();
@@ -205,6 +232,7 @@ pub fn propagate(
     let mut atol = Aug::repeat(1e30);
     atol.fixed_rows_mut::<N>(0).copy_from(&(tol.atol * scale));
     let mut ode = Dop853::new(Tolerances { rtol: tol.rtol * scale, atol });
+    ode.max_steps = max_steps;
     let mut y0 = Aug::zeros();
     y0.fixed_rows_mut::<N>(0).copy_from(s0);
 
@@ -217,7 +245,7 @@ pub fn propagate(
         found[order[next]] = Some((t0, renormalised(*s0), sensitivity(t0, &y0, 0.0)));
         next += 1;
     }
-    let (y1, _) = ode
+    let (y1, stats) = ode
         .propagate_observed(&rhs, t0, y0, t1, |step| {
             if next < order.len() && t0 + samples[order[next]] * tf <= step.t1 {
                 let dense = step.dense();
@@ -242,5 +270,6 @@ pub fn propagate(
         sens_f,
         samples: found.into_iter().map(|s| s.expect("every sample lies in [t0, t0 + t_f]")).collect(),
         rhs_evals: evals.get(),
+        steps: stats.accepted + stats.rejected,
     })
 }

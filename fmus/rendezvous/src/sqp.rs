@@ -16,6 +16,11 @@
 //! `tol_kkt` or ‖d‖∞ ≤ `tol_step`·(1 + ‖x‖∞)). The scaled KKT residual is
 //! max(‖∇f + J_eqᵀλ + J_inᵀμ + ν‖∞, max|μᵢ c_in,ᵢ|, max|νᵢ|·bound gap) / max(1, ‖∇f‖∞) with the QP multipliers.
 //! Deterministic: no randomness, no threads. Scale variables to ~[−1, 1] and constraint rows to O(1).
+//!
+//! Bounded (docs/guidance_bounds.md): at most `max_iter` iterations and `max_eval` evaluations; each QP at most
+//! [`QP_MAX_ITER`] interior-point iterations; each line search shrinks the step by ≥ 2 per trial, so it ends
+//! within ~50 trials even before `max_eval`; and a problem with a work budget stops the solve through
+//! [`Problem::exhausted`] before an evaluation it can no longer pay for.
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
@@ -44,7 +49,15 @@ pub trait Problem {
     fn eval(&mut self, x: &DVector<f64>) -> Result<Eval, Self::Error>;
     /// Initial Lagrangian Hessian guess (e.g. the objective's exact Hessian), symmetric.
     fn hessian0(&self, x: &DVector<f64>) -> DMatrix<f64>;
+    /// `Some(why)` once the problem's own work budget is spent: the solve then ends with
+    /// [`Status::Exhausted`] instead of evaluating again. Checked before every evaluation after the first.
+    fn exhausted(&self) -> Option<Self::Error> {
+        None
+    }
 }
+
+/// Interior-point iterations of one QP subproblem (clarabel's default, set here so that the bound is explicit).
+pub const QP_MAX_ITER: u32 = 200;
 
 #[derive(Debug, Clone)]
 pub struct Options {
@@ -76,6 +89,8 @@ pub enum Status<E> {
     EvalFailed(E),
     /// The evaluation at the start point returned a NaN or an infinity.
     NonFiniteEval,
+    /// The problem's work budget was spent ([`Problem::exhausted`], which says why).
+    Exhausted(E),
 }
 
 /// The variant's name, and the evaluation error's message in parentheses.
@@ -89,6 +104,7 @@ impl<E: std::fmt::Display> std::fmt::Display for Status<E> {
             Self::InfeasibleQp => write!(f, "InfeasibleQp"),
             Self::EvalFailed(e) => write!(f, "EvalFailed({e})"),
             Self::NonFiniteEval => write!(f, "NonFiniteEval"),
+            Self::Exhausted(e) => write!(f, "Exhausted({e})"),
         }
     }
 }
@@ -183,6 +199,7 @@ fn qp(
     let settings = DefaultSettingsBuilder::default()
         .verbose(false)
         .max_threads(1)
+        .max_iter(QP_MAX_ITER)
         .tol_feas(1e-10)
         .tol_gap_abs(1e-10)
         .tol_gap_rel(1e-10)
@@ -326,6 +343,9 @@ pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Soluti
             if evals >= opts.max_eval {
                 break Err(Status::MaxEvaluations);
             }
+            if let Some(why) = p.exhausted() {
+                break Err(Status::Exhausted(why));
+            }
             let xt = (&x + &st.d * alpha).zip_zip_map(&lo, &hi, |x, l, h| x.max(l).min(h));
             match checked_eval(p, &xt, &mut evals) {
                 Ok(et) => {
@@ -335,7 +355,7 @@ pub fn solve<P: Problem>(p: &mut P, x0: &DVector<f64>, opts: &Options) -> Soluti
                     }
                     // Second-order correction of a rejected full step (Maratos effect): re-solve the QP
                     // with the constraint values at x + d, i.e. constants c(x + d) − J(x)d.
-                    if alpha == 1.0 && !st.elastic && evals < opts.max_eval {
+                    if alpha == 1.0 && !st.elastic && evals < opts.max_eval && p.exhausted().is_none() {
                         let soc =
                             Eval { c_eq: &et.c_eq - &e.j_eq * &st.d, c_in: &et.c_in - &e.j_in * &st.d, ..e.clone() };
                         if let Some(d2) = qp(&b, &soc, &x, &lo, &hi, None) {

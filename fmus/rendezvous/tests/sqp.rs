@@ -318,3 +318,56 @@ fn maratos_example() {
     assert_opt(&s, &[1.0, 0.0], -1.0, 1e-7);
     assert!(s.evaluations <= 10, "{} evaluations", s.evaluations); // 14 without the second-order correction
 }
+
+/// `Fns` with a budget of evaluations reported through [`Problem::exhausted`].
+struct Budgeted {
+    inner: Fns,
+    left: usize,
+}
+
+impl Problem for Budgeted {
+    type Error = String;
+
+    fn n(&self) -> usize {
+        self.inner.n()
+    }
+    fn bounds(&self) -> (DVector<f64>, DVector<f64>) {
+        self.inner.bounds()
+    }
+    fn eval(&mut self, x: &DVector<f64>) -> Result<Eval, String> {
+        self.left -= 1;
+        self.inner.eval(x)
+    }
+    fn hessian0(&self, x: &DVector<f64>) -> DMatrix<f64> {
+        self.inner.hessian0(x)
+    }
+    fn exhausted(&self) -> Option<String> {
+        (self.left == 0).then(|| "budget spent".into())
+    }
+}
+
+/// A problem's work budget stops the SQP before the evaluation it cannot pay for, with `Status::Exhausted`; a
+/// budget that covers the whole solve leaves it bit for bit as without one.
+#[test]
+fn exhausted_budget_stops_the_solve_before_the_next_evaluation() {
+    let rosen = || Fns {
+        lo: DVector::from_element(2, -INF),
+        hi: DVector::from_element(2, INF),
+        // Rosenbrock from (−1.2, 1): many line-search evaluations before x* = (1, 1).
+        eval: |x| {
+            let (a, b) = (1.0 - x[0], x[1] - x[0] * x[0]);
+            Ok(ev(a * a + 100.0 * b * b, v(&[-2.0 * a - 400.0 * x[0] * b, 200.0 * b]), vec![], vec![], vec![], vec![]))
+        },
+        h0: |_| DMatrix::identity(2, 2),
+    };
+    let free = run(&mut rosen(), v(&[-1.2, 1.0]));
+    assert_eq!(free.status, Status::Converged);
+    assert!(free.evaluations > 10, "{} evaluations", free.evaluations);
+    let opts = Options::default();
+    let mut p = Budgeted { inner: rosen(), left: free.evaluations };
+    let full = solve(&mut p, &v(&[-1.2, 1.0]), &opts);
+    assert_eq!((full.status, full.x, full.evaluations), (Status::Converged, free.x, free.evaluations));
+    let mut p = Budgeted { inner: rosen(), left: 5 };
+    let cut = solve(&mut p, &v(&[-1.2, 1.0]), &opts);
+    assert_eq!((cut.status, cut.evaluations, p.left), (Status::Exhausted("budget spent".into()), 5, 0));
+}

@@ -1,0 +1,75 @@
+//! Regression cases of the two RendezvousGuidance hangs the fuzzer found in `fmi2ExitInitializationMode`
+//! (docs/fmi.md §Fuzzing and soak; issue 12 item 2): `cases/guidance_tumbling_chaser.json` (seed 1812 case 266,
+//! shrunk by hand to the call that matters: `chaser.w[3]` = −2.1486 rad/s) and
+//! `cases/guidance_large_attitude_error.json` (`chaser.q` = (0, 2.43, 0, 1), from seed 20261218 case 19 of the
+//! generator of that time). Each is replayed under the fuzzer's oracle in a `fmi-fuzz replay` child, as the
+//! fuzzer's supervisor runs a case: it must pass (every call returns an allowed status, then the follow-up), and it
+//! must end before the supervisor's default case timeout of 120 s, the fuzzer's definition of a hang. The
+//! deterministic bounds themselves (step counts) are asserted in fmus/rendezvous/tests/bounded.rs.
+
+mod common;
+
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+const CASE_TIMEOUT: Duration = Duration::from_secs(120);
+
+/// Replays `case` on the packed RendezvousGuidance with the call trace on; returns (stdout, stderr).
+fn replay(case: &str) -> (String, String) {
+    let fmu = common::fmu_dir().join("RendezvousGuidance.fmu");
+    assert!(fmu.is_file(), "{} missing: run `cargo xtask fmus`", fmu.display());
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases").join(case);
+    let out_dir = std::env::temp_dir().join(format!("fmi-fuzz-hang-{}-{case}", std::process::id()));
+    std::fs::create_dir_all(&out_dir).unwrap();
+    let (out, err) = (out_dir.join("stdout"), out_dir.join("stderr"));
+    let mut child = Command::new(env!("CARGO_BIN_EXE_fmi-fuzz"))
+        .args(["replay", "--fmu"])
+        .arg(&fmu)
+        .arg("--file")
+        .arg(&file)
+        .env("FMI_FUZZ_TRACE", "1")
+        .stdout(Stdio::from(std::fs::File::create(&out).unwrap()))
+        .stderr(Stdio::from(std::fs::File::create(&err).unwrap()))
+        .spawn()
+        .unwrap();
+    let t0 = Instant::now();
+    let status = loop {
+        if let Some(st) = child.try_wait().unwrap() {
+            break st;
+        }
+        if t0.elapsed() > CASE_TIMEOUT {
+            child.kill().unwrap();
+            child.wait().unwrap();
+            panic!("{case}: no result within the fuzzer's case timeout of {CASE_TIMEOUT:?} (a hang)");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    let text = |p: &Path| std::fs::read_to_string(p).unwrap();
+    let (stdout, stderr) = (text(&out), text(&err));
+    let _ = std::fs::remove_dir_all(&out_dir);
+    assert!(status.success() && stdout.starts_with("ok"), "{case}: {stdout}\n{stderr}");
+    (stdout, stderr)
+}
+
+/// The line of the trace for the call `[index]`.
+fn trace_line(stderr: &str, index: usize) -> &str {
+    let tag = format!("[{index}] ");
+    stderr.lines().find(|l| l.starts_with(&tag)).unwrap_or_else(|| panic!("no call {index} in the trace:\n{stderr}"))
+}
+
+#[test]
+fn tumbling_chaser_exit_initialization_returns_and_logs_the_step_budget() {
+    let (_, stderr) = replay("guidance_tumbling_chaser.json");
+    // Call 4 is fmi2ExitInitializationMode: the solve stopped at its integrator step budget, said so in the log
+    // (a warning: the guidance keeps its last plan, here none, so it commands zero).
+    let exit = trace_line(&stderr, 4);
+    assert!(exit.contains("ExitInit") && exit.contains("step budget of the solve spent"), "{exit}");
+}
+
+#[test]
+fn large_attitude_error_exit_initialization_returns() {
+    let (_, stderr) = replay("guidance_large_attitude_error.json");
+    let exit = trace_line(&stderr, 4);
+    assert!(exit.contains("ExitInit"), "{exit}");
+}
