@@ -59,17 +59,18 @@ fn trace_line(stderr: &str, index: usize) -> &str {
 }
 
 #[test]
-fn tumbling_chaser_exit_initialization_returns_and_logs_the_step_budget() {
+fn tumbling_chaser_exit_initialization_returns() {
+    // Call 4 is fmi2ExitInitializationMode: its solve stops at the integrator step budget (with a plan that
+    // passes the defect acceptance, fmus/rendezvous/tests/bounded.rs), and the call returns.
     let (_, stderr) = replay("guidance_tumbling_chaser.json");
-    // Call 4 is fmi2ExitInitializationMode: the solve stopped at its integrator step budget, said so in the log
-    // (a warning: the guidance keeps its last plan, here none, so it commands zero).
     let exit = trace_line(&stderr, 4);
-    assert!(exit.contains("ExitInit") && exit.contains("step budget of the solve spent"), "{exit}");
+    assert!(exit.contains("ExitInit") && exit.contains("Ok(())"), "{exit}");
 }
 
 #[test]
-fn large_attitude_error_exit_initialization_returns() {
+fn large_attitude_error_exit_initialization_returns_and_logs_the_step_budget() {
+    // The solve stops at the step budget without a plan: a warning names the bound, the command stays zero.
     let (_, stderr) = replay("guidance_large_attitude_error.json");
     let exit = trace_line(&stderr, 4);
-    assert!(exit.contains("ExitInit"), "{exit}");
+    assert!(exit.contains("ExitInit") && exit.contains("step budget of the solve spent"), "{exit}");
 }
