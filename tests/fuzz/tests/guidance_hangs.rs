@@ -4,7 +4,8 @@
 //! `cases/guidance_large_attitude_error.json` (`chaser.q` = (0, 2.43, 0, 1), from seed 20261218 case 19 of the
 //! generator of that time). Each is replayed under the fuzzer's oracle in a `fmi-fuzz replay` child, as the
 //! fuzzer's supervisor runs a case: it must pass (every call returns an allowed status, then the follow-up), and it
-//! must end before the supervisor's default case timeout of 120 s, the fuzzer's definition of a hang. The
+//! must end at all. The timeout below only detects a hang (before the bounds these calls ran for an hour); it is
+//! 10× the ~60 s a budget-limited solve takes on the loaded 2-core machine, so that load cannot fail the test. The
 //! deterministic bounds themselves (step counts) are asserted in fmus/rendezvous/tests/bounded.rs.
 
 mod common;
@@ -13,12 +14,14 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-const CASE_TIMEOUT: Duration = Duration::from_secs(120);
+const CASE_TIMEOUT: Duration = Duration::from_secs(600);
 
 /// Replays `case` on the packed RendezvousGuidance with the call trace on; returns (stdout, stderr).
 fn replay(case: &str) -> (String, String) {
-    let fmu = common::fmu_dir().join("RendezvousGuidance.fmu");
-    assert!(fmu.is_file(), "{} missing: run `cargo xtask fmus`", fmu.display());
+    let fmu = common::fmus()
+        .into_iter()
+        .find(|f| f.file_stem().is_some_and(|s| s == "RendezvousGuidance"))
+        .expect("RendezvousGuidance.fmu among the packed FMUs: run `cargo xtask fmus`");
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases").join(case);
     let out_dir = std::env::temp_dir().join(format!("fmi-fuzz-hang-{}-{case}", std::process::id()));
     std::fs::create_dir_all(&out_dir).unwrap();
@@ -41,7 +44,7 @@ fn replay(case: &str) -> (String, String) {
         if t0.elapsed() > CASE_TIMEOUT {
             child.kill().unwrap();
             child.wait().unwrap();
-            panic!("{case}: no result within the fuzzer's case timeout of {CASE_TIMEOUT:?} (a hang)");
+            panic!("{case}: no result within {CASE_TIMEOUT:?} (a hang)");
         }
         std::thread::sleep(Duration::from_millis(100));
     };
