@@ -115,7 +115,7 @@ fn the_main_job_flies_hp0_to_docking_and_writes_the_report() {
 fn run_options_are_documented_and_bad_values_refused() {
     let help = Command::new(env!("CARGO_BIN_EXE_harness")).args(["run", "--help"]).output().unwrap();
     let help = String::from_utf8_lossy(&help.stdout);
-    for opt in ["--name", "--system", "--runs", "--seed", "--threads", "--fmu-dir", "--runs-dir"] {
+    for opt in ["--name", "--system", "--runs", "--seed", "--only-run", "--threads", "--fmu-dir", "--runs-dir"] {
         assert!(help.contains(opt), "--help lacks {opt}:\n{help}");
     }
     let runs = tempfile::tempdir().unwrap();
@@ -123,6 +123,8 @@ fn run_options_are_documented_and_bad_values_refused() {
         (vec!["--runs", "0"], "--runs"),
         (vec!["--threads", "0"], "--threads"),
         (vec!["--seed=abc"], "--seed"),
+        (vec!["--only-run=abc"], "--only-run"),
+        (vec!["--only-run", "3", "--runs", "5"], "--only-run"),
         (vec!["--system", "/nonexistent/mission.json"], "/nonexistent/mission.json"),
     ] {
         let out = Command::new(env!("CARGO_BIN_EXE_harness"))
