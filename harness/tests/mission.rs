@@ -14,17 +14,23 @@ fn fmu_dir() -> PathBuf {
     d
 }
 
-#[test]
-fn the_main_job_flies_hp0_to_docking_and_writes_the_report() {
-    let runs = tempfile::tempdir().unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_harness"))
-        .args(["run", "--name", "mission"])
+/// `harness run <args>` with the results in `runs` and the built FMUs.
+fn harness_run(args: &[&str], runs: &std::path::Path) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_harness"))
+        .arg("run")
+        .args(args)
         .arg("--runs-dir")
-        .arg(runs.path())
+        .arg(runs)
         .arg("--fmu-dir")
         .arg(fmu_dir())
         .output()
-        .unwrap();
+        .unwrap()
+}
+
+#[test]
+fn the_main_job_flies_hp0_to_docking_and_writes_the_report() {
+    let runs = tempfile::tempdir().unwrap();
+    let out = harness_run(&["--name", "mission"], runs.path());
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "harness run failed:\n{text}\n{}", String::from_utf8_lossy(&out.stderr));
     let dir = runs.path().join("mission");
@@ -147,14 +153,7 @@ fn the_monte_carlo_is_the_same_on_one_and_two_threads() {
     let runs = tempfile::tempdir().unwrap();
     let fly = |threads: &str| {
         let name = format!("mc-{threads}");
-        let out = Command::new(env!("CARGO_BIN_EXE_harness"))
-            .args(["run", "--runs", "2", "--seed", "11", "--threads", threads, "--name", &name])
-            .arg("--runs-dir")
-            .arg(runs.path())
-            .arg("--fmu-dir")
-            .arg(fmu_dir())
-            .output()
-            .unwrap();
+        let out = harness_run(&["--runs", "2", "--seed", "11", "--threads", threads, "--name", &name], runs.path());
         assert!(out.status.success(), "--threads {threads}: {}", String::from_utf8_lossy(&out.stderr));
         runs.path().join(name)
     };
