@@ -55,6 +55,15 @@ fn replay(case: &str) -> (String, String) {
     (stdout, stderr)
 }
 
+/// A case sets its variable by value reference: check that `vr` is still `name` in the FMU's modelDescription (a
+/// new variable declared before it shifts the references, and the case would silently set another input).
+fn assert_vr(name: &str, vr: u32) {
+    let md = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/RendezvousGuidance.xml");
+    let xml = std::fs::read_to_string(&md).unwrap();
+    let entry = format!("name=\"{name}\" valueReference=\"{vr}\"");
+    assert!(xml.contains(&entry), "{}: {name} is no longer value reference {vr}: update the case", md.display());
+}
+
 /// The line of the trace for the call `[index]`.
 fn trace_line(stderr: &str, index: usize) -> &str {
     let tag = format!("[{index}] ");
@@ -65,6 +74,7 @@ fn trace_line(stderr: &str, index: usize) -> &str {
 fn tumbling_chaser_exit_initialization_returns() {
     // Call 4 is fmi2ExitInitializationMode: its solve stops at the integrator step budget (with a plan that
     // passes the defect acceptance, fmus/rendezvous/tests/bounded.rs), and the call returns.
+    assert_vr("chaser.w[3]", 127);
     let (_, stderr) = replay("guidance_tumbling_chaser.json");
     let exit = trace_line(&stderr, 4);
     assert!(exit.contains("ExitInit") && exit.contains("Ok(())"), "{exit}");
@@ -73,6 +83,7 @@ fn tumbling_chaser_exit_initialization_returns() {
 #[test]
 fn large_attitude_error_exit_initialization_returns_and_logs_the_step_budget() {
     // The solve stops at the step budget without a plan: a warning names the bound, the command stays zero.
+    assert_vr("chaser.q[2]", 122);
     let (_, stderr) = replay("guidance_large_attitude_error.json");
     let exit = trace_line(&stderr, 4);
     assert!(exit.contains("ExitInit") && exit.contains("step budget of the solve spent"), "{exit}");
