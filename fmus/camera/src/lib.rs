@@ -42,6 +42,8 @@ struct Layout {
     meas_count: Int,
     slots: Vec<SlotVars>,
     checksum: Int,
+    time: Real,
+    inputs_at_end: Bool,
 }
 
 fn build_table() -> (Layout, Vec<Variable>) {
@@ -87,6 +89,14 @@ fn build_table() -> (Layout, Vec<Variable>) {
         "markers.checksum",
         "fingerprint of the marker map imaged (FNV-1a 32 of the coordinates; connect to the navigation's markers.checksum)",
     );
+    let time = t.time();
+    let inputs_at_end = t.param_boolean(
+        "sample.inputs_at_end",
+        true,
+        "true: the inputs of doStep(t, h) hold the truth at t + h (a Gauss-Seidel master stepping the plant before the \
+         camera), a sample instant in (t, t + h] is sampled and tagged t + h; false: they hold the truth at t (FMI's \
+         convention, Jacobi masters), a sample instant in [t, t + h) is sampled and tagged t (readme: Time tags)",
+    );
     (
         Layout {
             rig,
@@ -102,12 +112,19 @@ fn build_table() -> (Layout, Vec<Variable>) {
             meas_count,
             slots,
             checksum,
+            time,
+            inputs_at_end,
         },
         t.finish(),
     )
 }
 
 fmi2::variable_table!(Layout, build_table);
+
+/// Last sample index k with k / rate <= t (a small tolerance absorbs round-off of accumulated times).
+fn sample_index(t: f64, rate: f64) -> i64 {
+    ((t * rate) + 1e-9 * (1.0 + t * rate)).floor() as i64
+}
 
 /// One stereo measurement of every marker slot.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -127,6 +144,8 @@ pub struct CameraModel {
     markers: Vec<Vector3<f64>>,
     sigma: f64,
     rate: f64,
+    /// `sample.inputs_at_end`.
+    inputs_at_end: bool,
     rng: ChaCha8Rng,
     last: Option<Measurement>,
     /// [`marker_checksum`] of `markers`.
@@ -215,6 +234,7 @@ impl FmuModel for CameraModel {
             markers: Vec::new(),
             sigma: 0.0,
             rate: 1.0,
+            inputs_at_end: true,
             rng: ChaCha8Rng::seed_from_u64(0),
             last: None,
             checksum: 0,
@@ -240,10 +260,13 @@ impl FmuModel for CameraModel {
         }
         self.sigma = sigma;
         self.rate = rate;
+        self.inputs_at_end = v.boolean(l.inputs_at_end);
         self.rng = ChaCha8Rng::seed_from_u64(seed as u64);
         self.rng.set_stream(stream as u64);
         l.rig.write_markers(v, &self.markers);
-        let m = self.sample(v, 0.0, 0).map_err(|e| match e {
+        // The first sample is taken at the start time (system time, docs/fmi.md §Time axis).
+        let t0 = v.real(l.time);
+        let m = self.sample(v, t0, sample_index(t0, rate)).map_err(|e| match e {
             FmuError::Discard(m) | FmuError::Error(m) => FmuError::Error(m),
         })?;
         self.last = Some(m);
@@ -252,12 +275,12 @@ impl FmuModel for CameraModel {
     }
 
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _ctx: &mut Context) -> Result<(), FmuError> {
-        let t1 = t + h;
-        // Last sample index k with k / rate <= t1 (a small tolerance absorbs round-off of accumulated times).
-        let k1 = ((t1 * self.rate) + 1e-9 * (1.0 + t1 * self.rate)).floor() as i64;
+        // The instant the inputs hold, and the last sample index at or before it.
+        let at = if self.inputs_at_end { t + h } else { t };
+        let k1 = sample_index(at, self.rate);
         let k0 = self.last.as_ref().map_or(-1, |m| m.k);
         if k1 > k0 {
-            let m = self.sample(v, t1, k1)?;
+            let m = self.sample(v, at, k1)?;
             self.last = Some(m);
         }
         self.write(v);

@@ -85,7 +85,7 @@ pub struct FilterModel {
 }
 
 /// Onboard knowledge held over a filter step.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Onboard {
     /// Chaser attitude q_IC (attitude determination).
     pub q_c: UnitQuaternion<f64>,

@@ -64,6 +64,12 @@ struct Layout {
     cov: Vec<Real>,
     checksum_in: Int,
     checksum_map: Int,
+    time: Real,
+    max_latency: Real,
+    dropped: Int,
+    dropped_late: Int,
+    dropped_future: Int,
+    repeated: Int,
 }
 
 /// Eq. (33) as printed, read as variances: σ_ρ² = 1 m², σ_ρ̇² = 0.1 (m/s)², σ_q² = 1e-5, σ_ω² = 0.1 (deg/s)².
@@ -230,6 +236,29 @@ fn build_table() -> (Layout, Vec<Variable>) {
         "markers.checksum_map",
         "fingerprint of this filter's marker map (FNV-1a 32 of the coordinates, as the camera's markers.checksum)",
     );
+    let time = t.time();
+    let max_latency = t.param_real(
+        "meas.max_latency",
+        3.0,
+        Some("s"),
+        "oldest measurement accepted: a sample tagged up to this long before the filter time is processed at its \
+         tag (readme: Time tags and latency)",
+    );
+    let dropped =
+        t.output_integer("meas.dropped", "measurements not used since the start: meas.dropped_late + _future");
+    let dropped_late = t.output_integer(
+        "meas.dropped_late",
+        "measurements dropped since the start because their tag is older than meas.max_latency (or than the last \
+         update)",
+    );
+    let dropped_future = t.output_integer(
+        "meas.dropped_future",
+        "measurements dropped since the start because their tag is after the filter time",
+    );
+    let repeated = t.output_integer(
+        "meas.repeated",
+        "steps since the start whose measurement tag was the one already seen (a held sample, not used again)",
+    );
     (
         Layout {
             rig,
@@ -273,6 +302,12 @@ fn build_table() -> (Layout, Vec<Variable>) {
             cov,
             checksum_in,
             checksum_map,
+            time,
+            max_latency,
+            dropped,
+            dropped_late,
+            dropped_future,
+            repeated,
         },
         t.finish(),
     )
@@ -298,6 +333,36 @@ pub fn cov_index(i: usize, j: usize) -> usize {
 
 fmi2::variable_table!(Layout, build_table);
 
+/// Most filter instants kept for late measurements (`meas.max_latency` × `rate` is bounded by it).
+pub const MAX_KEPT_INSTANTS: usize = 1000;
+
+/// A filter instant kept for measurements that arrive after it (readme §Time tags and latency).
+#[derive(Clone, Serialize, Deserialize)]
+struct Instant {
+    k: i64,
+    /// Its time, k / rate (or the start time for the first instant).
+    t: f64,
+    /// The estimate at `t` after its prediction and its updates, before the impulses applied at `t`.
+    est: Estimate,
+    /// The onboard chaser attitude an update at this instant uses: that of the step which predicted to it.
+    q_c: UnitQuaternion<f64>,
+    /// Impulses added to the estimated velocity at `t` (a change of `u.dv_count`).
+    dv: Option<Vector3<f64>>,
+    /// The onboard inputs of the prediction from this instant to the next one.
+    ob: Option<Onboard>,
+}
+
+/// Why a measurement was not used ([`NavigationModel::classify`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Unused {
+    /// Tagged more than `meas.max_latency` before the filter time, or before the last update.
+    Late,
+    /// Tagged after the filter time.
+    Future,
+    /// The tag already seen in an earlier step.
+    Repeated,
+}
+
 /// The navigation model: filter configuration, estimate, and the bookkeeping of the filter clock.
 #[derive(Clone, Serialize, Deserialize)]
 pub struct NavigationModel {
@@ -306,10 +371,19 @@ pub struct NavigationModel {
     model: Option<FilterModel>,
     est: Option<Estimate>,
     rate: f64,
-    /// Filter time and step index.
+    /// Filter time and step index (system time: the filter starts at its FMU start time).
     t: f64,
     k: i64,
+    /// The filter instants of the last `meas.max_latency` s, oldest first, the last one at `k`.
+    kept: std::collections::VecDeque<Instant>,
+    /// `meas.max_latency`, s.
+    max_latency: f64,
+    /// The last measurement tag seen, and the filter step index of the last update.
     last_tag: Option<f64>,
+    last_update_k: Option<i64>,
+    /// Measurements dropped (late, future) and repeated tags, since the start; per cause, whether it was logged.
+    drops: [u32; 3],
+    drop_warned: [bool; 3],
     report: UpdateReport,
     update_t: f64,
     /// Filter time of the last update that accepted at least one marker (−1 before the first).
@@ -420,6 +494,11 @@ impl NavigationModel {
             }
         }
         v.set_integer(l.checksum_map, self.checksum);
+        let [late, future, repeated] = self.drops.map(|n| n.min(i32::MAX as u32) as i32);
+        v.set_integer(l.dropped, late.saturating_add(future));
+        v.set_integer(l.dropped_late, late);
+        v.set_integer(l.dropped_future, future);
+        v.set_integer(l.repeated, repeated);
     }
 
     /// The validity rule (readme §Validity and covariance outputs): a measurement update (≥ 1 marker accepted)
@@ -464,6 +543,83 @@ impl NavigationModel {
     pub fn estimate(&self) -> Option<&Estimate> {
         self.est.as_ref()
     }
+
+    /// What to do with the measurement tagged `tag` (readme §Time tags and latency): `Ok(Some(k))`, update at
+    /// the kept filter instant k nearest the tag; `Ok(None)`, no sample (a negative tag, the input's start value
+    /// −1); or why it is not used.
+    fn classify(&self, tag: f64) -> Result<Option<i64>, Unused> {
+        if tag < 0.0 {
+            return Ok(None);
+        }
+        if self.last_tag == Some(tag) {
+            return Err(Unused::Repeated);
+        }
+        let k = (tag * self.rate).round() as i64;
+        if k > self.k {
+            return Err(Unused::Future);
+        }
+        let slack = 1e-9 * (1.0 + self.t.abs());
+        let oldest = self.kept.front().expect("the current instant is kept").k;
+        if self.t - tag > self.max_latency + slack || k < oldest || self.last_update_k.is_some_and(|u| k < u) {
+            return Err(Unused::Late);
+        }
+        Ok(Some(k))
+    }
+
+    /// Updates the kept instant `k` with the measurement `z` and predicts again from it to the filter time with
+    /// the kept onboard inputs and impulses; returns the current estimate.
+    fn update_at(&mut self, model: &FilterModel, k: i64, z: &[Option<[f64; 4]>]) -> Estimate {
+        let first = (k - self.kept[0].k) as usize;
+        let mut est = self.kept[first].est.clone();
+        self.report = model.update(&mut est, &self.kept[first].q_c, z);
+        self.kept[first].est = est.clone();
+        for j in first + 1..self.kept.len() {
+            let prev = &self.kept[j - 1];
+            if let Some(dv) = prev.dv {
+                est.v += dv;
+            }
+            let ob = prev.ob.expect("an instant followed by another has its prediction inputs");
+            model.predict(&mut est, &ob, self.kept[j].t - prev.t);
+            self.kept[j].est = est.clone();
+        }
+        if let Some(dv) = self.kept.back().expect("kept").dv {
+            est.v += dv;
+        }
+        self.update_t = self.kept[first].t;
+        if self.report.used > 0 {
+            self.accepted_t = self.update_t;
+        }
+        self.last_update_k = Some(k);
+        est
+    }
+
+    /// Counts a measurement not used, and logs a warning the first time for each cause.
+    fn count_drop(&mut self, why: Unused, tag: f64, ctx: &mut Context) {
+        let i = why as usize;
+        self.drops[i] = self.drops[i].saturating_add(1);
+        if !std::mem::replace(&mut self.drop_warned[i], true) {
+            let reason = match why {
+                Unused::Late => format!(
+                    "older than meas.max_latency = {} s (or than the last update at {} s)",
+                    self.max_latency, self.update_t
+                ),
+                Unused::Future => "after the filter time".to_string(),
+                Unused::Repeated => "the tag of the previous step (a held sample)".to_string(),
+            };
+            ctx.log_warning(&format!(
+                "measurement tagged meas.t = {tag} s at filter time {} s not used: {reason}; counted in meas.{} \
+                 (warned once)",
+                self.t,
+                ["dropped_late", "dropped_future", "repeated"][i]
+            ));
+        }
+    }
+}
+
+/// The index of the last filter instant k / rate at or before `t` (a small tolerance absorbs round-off of
+/// accumulated times).
+fn instant_index(t: f64, rate: f64) -> i64 {
+    ((t * rate) + 1e-9 * (1.0 + t * rate)).floor() as i64
 }
 
 impl FmuModel for NavigationModel {
@@ -484,7 +640,12 @@ impl FmuModel for NavigationModel {
             rate: 1.0,
             t: 0.0,
             k: 0,
+            kept: Default::default(),
+            max_latency: 3.0,
             last_tag: None,
+            last_update_k: None,
+            drops: [0; 3],
+            drop_warned: [false; 3],
             report: UpdateReport::default(),
             update_t: -1.0,
             accepted_t: -1.0,
@@ -535,6 +696,17 @@ impl FmuModel for NavigationModel {
             return Err(error(format!("epoch = {epoch} s TDB: {e}")));
         }
         let q_alpha = nonneg(l.q_alpha, "Q.alpha")?;
+        let max_latency = nonneg(l.max_latency, "meas.max_latency")?;
+        if max_latency * rate >= MAX_KEPT_INSTANTS as f64 {
+            return Err(error(format!(
+                "meas.max_latency = {max_latency} s at rate = {rate} Hz: keeps more than {MAX_KEPT_INSTANTS} filter \
+                 instants; must be < {MAX_KEPT_INSTANTS} / rate"
+            )));
+        }
+        let t0 = v.real(l.time);
+        let q_c0 = quaternion(v, &l.chaser_q, "chaser.q").map_err(|e| match e {
+            FmuError::Discard(m) | FmuError::Error(m) => error(m),
+        })?;
         let (i_c, i_c_inv) = inertia(v, &l.inertia[0], "chaser")?;
         let (i_t, i_t_inv) = inertia(v, &l.inertia[1], "target")?;
         let mut p = Mat12::zeros();
@@ -556,20 +728,27 @@ impl FmuModel for NavigationModel {
             }
         };
         let dq = rig::unit_quaternion(v.reals(&l.init_dq), "init.dq").map_err(error)?;
-        self.est = Some(Estimate {
+        let est = Estimate {
             x: vec3(&l.init_x, "init.x")?,
             v: vec3(&l.init_v, "init.xdot")?,
             dq,
             dw: vec3(&l.init_dw, "init.dw")?,
             p,
-        });
+        };
         self.checksum = marker_checksum(&markers);
         self.unchecked_warned = false;
         self.model = Some(FilterModel { rig, markers, i_c, i_t, i_c_inv, i_t_inv, sigma_pix, q_acc, q_alpha, gate });
         self.rate = rate;
-        self.t = 0.0;
-        self.k = 0;
+        // The filter starts at the FMU's start time, on the system's time axis (docs/fmi.md §Time axis).
+        self.t = t0;
+        self.k = instant_index(t0, rate);
+        self.kept = [Instant { k: self.k, t: t0, est: est.clone(), q_c: q_c0, dv: None, ob: None }].into();
+        self.est = Some(est);
+        self.max_latency = max_latency;
         self.last_tag = None;
+        self.last_update_k = None;
+        self.drops = [0; 3];
+        self.drop_warned = [false; 3];
         self.report = UpdateReport::default();
         self.update_t = -1.0;
         self.accepted_t = -1.0;
@@ -585,48 +764,50 @@ impl FmuModel for NavigationModel {
     }
 
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64, ctx: &mut Context) -> Result<(), FmuError> {
-        let t1 = t + h;
-        let k1 = ((t1 * self.rate) + 1e-9 * (1.0 + t1 * self.rate)).floor() as i64;
+        let k1 = instant_index(t + h, self.rate);
         let mut est = self.est.clone().expect("estimate initialised");
         // A new impulse counter: u.dv is added to the estimated velocity at the start of the step, as the plant
         // applies it (its execution is taken as known: P is unchanged).
         let count = v.integer(self.layout.u_dv_count);
         if count != self.dv_count {
-            est.v += Vector3::from(finite(v, &self.layout.u_dv, "u.dv")?);
+            let dv = Vector3::from(finite(v, &self.layout.u_dv, "u.dv")?);
+            est.v += dv;
+            let last = self.kept.back_mut().expect("the current instant is kept");
+            last.dv = Some(last.dv.unwrap_or_default() + dv);
         }
-        let mut report = self.report;
+        let model = self.model.clone().expect("model built at initialisation");
         if k1 > self.k {
-            let ob = self.onboard(v, t1)?;
-            // Update at the last filter instant of this step if a new measurement is tagged within half a filter
-            // period of it; its marker map must be this filter's (checked before any state changes).
-            let t_last = k1 as f64 / self.rate;
-            let tag = v.real(self.layout.meas_t);
-            let fresh = tag.is_finite() && self.last_tag != Some(tag) && (tag - t_last).abs() <= 0.5 / self.rate;
-            if fresh {
-                self.check_markers(v, ctx)?;
-            }
-            let model = self.model.as_ref().expect("model built at initialisation");
-            report = UpdateReport::default();
+            self.report = UpdateReport::default();
             // Predict to each filter instant reached in this step (inputs held).
+            let ob = self.onboard(v, t + h)?;
             for k in self.k + 1..=k1 {
                 let tk = k as f64 / self.rate;
                 model.predict(&mut est, &ob, tk - self.t);
+                self.kept.back_mut().expect("the current instant is kept").ob = Some(ob);
+                self.kept.push_back(Instant { k, t: tk, est: est.clone(), q_c: ob.q_c, dv: None, ob: None });
                 self.t = tk;
             }
-            if fresh {
-                let z = self.measurement(v, model.markers.len());
-                report = model.update(&mut est, &ob.q_c, &z);
-                self.last_tag = Some(tag);
-                self.update_t = self.t;
-                if report.used > 0 {
-                    self.accepted_t = self.t;
-                }
-            }
             self.k = k1;
+            let oldest = self.k - (self.max_latency * self.rate).ceil() as i64 - 1;
+            while self.kept.front().is_some_and(|i| i.k < oldest) {
+                self.kept.pop_front();
+            }
+        }
+        let tag = v.real(self.layout.meas_t);
+        match self.classify(tag) {
+            Ok(Some(k)) => {
+                self.check_markers(v, ctx)?;
+                let z = self.measurement(v, model.markers.len());
+                est = self.update_at(&model, k, &z);
+            }
+            Ok(None) => {}
+            Err(why) => self.count_drop(why, tag, ctx),
+        }
+        if tag >= 0.0 {
+            self.last_tag = Some(tag);
         }
         self.dv_count = count;
         self.est = Some(est);
-        self.report = report;
         self.write(v);
         Ok(())
     }

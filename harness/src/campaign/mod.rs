@@ -335,8 +335,8 @@ impl Recorder {
 
 /// Instantiates and initialises run `run` of a system holding `dynamics`, `camera` and `navigation`: the target
 /// attitude `q_t0` (unless the file sets `target.att_init = 1`), the plant's burn-execution errors `exec.seed` = `seed`,
-/// `exec.stream` = `run`, the seeds of the module doc, the navigation's `epoch` (the dynamics' epoch plus the
-/// navigation's start time, so that its own ephemeris is read at the plant's time) and its initial estimate =
+/// `exec.stream` = `run`, the seeds of the module doc, the navigation's `epoch` (the dynamics' epoch: both run on
+/// system time) and its initial estimate =
 /// truth + a draw from its P0 when it starts. Everything else (σ_pix, markers, P0, …) is the plan's: system file, overrides, FMU defaults.
 pub(crate) fn start_run<'p>(
     plan: &'p Plan,
@@ -353,8 +353,8 @@ pub(crate) fn start_run<'p>(
     // A system file whose plant starts the target in its LVLH-flipped attitude itself (`target.att_init = 1`).
     let target_lvlh = plan.integer(dyn_i, "target.att_init")? == 1;
     let s = p0_sigmas(plan, nav_i)?;
-    // The navigation reads its own ephemeris on its own time axis, which starts at its `start` time.
-    let nav_epoch = plan.real(dyn_i, "epoch")? + plan.spec.fmus[&plan.names[nav_i]].start;
+    // The navigation runs on system time (docs/fmi.md §Time axis): its epoch is the plant's.
+    let nav_epoch = plan.real(dyn_i, "epoch")?;
     sys.initialize(move |d, done| {
         let mut p: Vec<(String, Value)> = Vec::new();
         if d == dyn_i {

@@ -1,9 +1,10 @@
-//! Gauss-Seidel co-simulation master over FMI 2.0 CS FMUs, configured by a JSON system file, with a fixed
-//! communication step or a schedule of steps, and per-FMU step multiples (docs/fmi.md §Communication-step schedule).
+//! Co-simulation master over FMI 2.0 CS FMUs (Gauss-Seidel or Jacobi), configured by a JSON system file, with a
+//! fixed communication step or a schedule of steps, and per-FMU step multiples (docs/fmi.md §Communication-step
+//! schedule, §Master algorithms, §Time axis).
 //!
 //! System file (paths relative to the file's folder, or to `--fmu-dir` for bare file names):
 //! ```json
-//! { "step": 1.0, "stop": 3800.0,
+//! { "algorithm": "gauss-seidel", "step": 1.0, "stop": 3800.0,
 //!   "fmus": { "dynamics": { "path": "CislunarDynamics.fmu", "parameters": { "chaser.x0_lvlh": [0, 0, 200] } }, … },
 //!   "order": ["dynamics", "camera", "navigation"],
 //!   "connections": [ { "from": "dynamics.rel.x", "to": "camera.rel.x" }, … ] }
@@ -20,22 +21,26 @@
 //! boundaries and stop are hit exactly. An FMU with `"every": n` is stepped at every n-th point from its start
 //! (and at stop), from its last point, with the step to the current one; its outputs hold in between.
 //!
-//! Gauss-Seidel: in each step t → t + h, the FMUs are stepped in `order`; before its step an FMU's inputs are set
-//! from the current outputs of their sources, so an FMU earlier in the order supplies values at t + h and a later
-//! one values at t. A connection from a later FMU to an earlier one (feedback, e.g. guidance → dynamics commands)
-//! therefore delivers the value of the previous step. At initialisation the FMUs are initialised in order, each
-//! after its inputs were set from the already initialised (earlier) sources; feedback inputs keep their start
-//! values until the first step. An FMU with `"start": t_s` (a communication point) is initialised at the step
-//! that starts at t_s instead (e.g. a filter started when its sensor sees the target), the same way, on its own
-//! time axis from 0. A step an FMU answers with fmi2Discard (or fmi2Pending) stops the run with
-//! [`MasterError::Step`]: the master does not roll back.
+//! Gauss-Seidel (`"algorithm": "gauss-seidel"`, the default): in each step t → t + h, the FMUs are stepped in
+//! `order`; before its step an FMU's inputs are set from the current outputs of their sources, so an FMU earlier
+//! in the order supplies values at t + h and a later one values at t. A connection from a later FMU to an earlier
+//! one (feedback, e.g. guidance → dynamics commands) therefore delivers the value of the previous step. Jacobi
+//! (`"jacobi"`, as libcosim and ecos): every input of the step is set from the outputs at t, then every FMU steps,
+//! so every connection delivers values at t.
+//!
+//! Initialisation is the same under both: the FMUs are initialised in order, each after its inputs were set from
+//! the already initialised (earlier) sources; feedback inputs keep their start values until the first step. All
+//! FMUs run on system time: an FMU is set up with `fmi2SetupExperiment(startTime = t)` at the communication point
+//! t at which it joins (0, or its `"start"`, e.g. a filter started when its sensor sees the target), before any
+//! FMU steps from t, and is then stepped with system time. A step an FMU answers with fmi2Discard (or
+//! fmi2Pending) stops the run with [`MasterError::Step`]: the master does not roll back.
 
 mod schedule;
 
 pub use schedule::{Grid, GridError, Window};
 
 use crate::fmi::{Causality, FmiError, Fmu, Instance, Status, VarType};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -98,8 +103,8 @@ impl std::error::Error for MasterError {
 pub struct FmuSpec {
     /// The `.fmu` file: absolute, relative to the system file's folder, or a bare name in `--fmu-dir`.
     pub path: String,
-    /// System time (s) at which the FMU is initialised (default 0), a communication point. Its own time then
-    /// starts at 0 (local time = t − start); before it, it is not stepped and its outputs are not read (their
+    /// System time (s) at which the FMU is initialised (default 0), a communication point: its
+    /// `fmi2SetupExperiment` start time. Before it, it is not stepped and its outputs are not read (their
     /// destinations keep their values).
     #[serde(default)]
     pub start: f64,
@@ -125,10 +130,44 @@ pub struct ConnectionSpec {
     pub to: String,
 }
 
+/// The master algorithm of a system (docs/fmi.md §Master algorithms).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Algorithm {
+    /// FMUs stepped one after the other in `order`, each with inputs from the outputs as they are then.
+    #[default]
+    GaussSeidel,
+    /// Every input of the step t → t + h set from the outputs at t, then every FMU stepped.
+    Jacobi,
+}
+
+impl std::str::FromStr for Algorithm {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "gauss-seidel" => Ok(Algorithm::GaussSeidel),
+            "jacobi" => Ok(Algorithm::Jacobi),
+            _ => Err(format!("'{s}': must be \"gauss-seidel\" or \"jacobi\"")),
+        }
+    }
+}
+
+impl std::fmt::Display for Algorithm {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Algorithm::GaussSeidel => "gauss-seidel",
+            Algorithm::Jacobi => "jacobi",
+        })
+    }
+}
+
 /// The system file.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SystemSpec {
+    /// The master algorithm (default Gauss-Seidel).
+    #[serde(default)]
+    pub algorithm: Algorithm,
     /// Fixed communication step, s (or `schedule`).
     pub step: Option<f64>,
     /// Communication-step schedule (or `step`).
@@ -137,7 +176,7 @@ pub struct SystemSpec {
     pub stop: f64,
     /// The FMUs by name.
     pub fmus: BTreeMap<String, FmuSpec>,
-    /// The Gauss-Seidel order: every FMU once.
+    /// The order: every FMU once (the Gauss-Seidel order; under Jacobi the order of initialisation).
     pub order: Vec<String>,
     /// Output → input connections.
     pub connections: Vec<ConnectionSpec>,
@@ -593,10 +632,6 @@ impl<'p> System<'p> {
         self.live[d]
     }
 
-    fn start_of(&self, d: usize) -> f64 {
-        self.plan.spec.fmus[&self.plan.names[d]].start
-    }
-
     /// Copies the connected outputs of the started FMUs into FMU `d`'s inputs.
     fn pull(&mut self, d: usize) -> Result<(), FmiError> {
         for l in self.plan.links[d].iter().filter(|l| self.live[l.from]) {
@@ -611,14 +646,15 @@ impl<'p> System<'p> {
         Ok(())
     }
 
-    /// Initialises FMU `d` (local time 0): system-file parameters, the hook's, inputs from the started FMUs.
+    /// Initialises FMU `d` at the current system time (`fmi2SetupExperiment(startTime = t)`, docs/fmi.md §Time
+    /// axis): system-file parameters, the hook's, inputs from the started FMUs.
     fn start(&mut self, d: usize) -> Result<(), MasterError> {
-        let (plan, t, stop) = (self.plan, self.t, self.plan.spec.stop - self.start_of(d));
+        let (plan, t, stop) = (self.plan, self.t, self.plan.spec.stop);
         let ctx = |source: FmiError| MasterError::Fmu { fmu: plan.names[d].clone(), t: Some(t), source };
         let mut set = plan.parameters(d);
         {
             let inst = &mut self.members[d].inst;
-            inst.setup_experiment(None, 0.0, Some(stop)).map_err(ctx)?;
+            inst.setup_experiment(None, t, Some(stop)).map_err(ctx)?;
             inst.enter_initialization_mode().map_err(ctx)?;
             for (_, vr, v) in &self.plan.params[d] {
                 set_value(inst, *vr, v).map_err(ctx)?;
@@ -658,9 +694,11 @@ impl<'p> System<'p> {
         Ok(())
     }
 
-    /// One Gauss-Seidel communication step t_k → t_k+1 of the plan's grid; `false`, doing nothing, at stop. An
-    /// FMU whose start point is t_k is initialised first; an FMU with `"every": n` steps only when n points have
-    /// passed since its last step (or at stop), from that point to t_k+1 ([`Grid::span`]).
+    /// One communication step t_k → t_k+1 of the plan's grid, by the system's [`Algorithm`]; `false`, doing
+    /// nothing, at stop. The FMUs whose start point is t_k are initialised first, in order; an FMU with `"every":
+    /// n` steps only when n points have passed since its last step (or at stop), from that point to t_k+1
+    /// ([`Grid::span`]). Gauss-Seidel sets each FMU's inputs just before its step; Jacobi sets every stepping
+    /// FMU's inputs from the outputs at t_k, then steps them all.
     pub fn advance(&mut self) -> Result<bool, MasterError> {
         let (plan, k) = (self.plan, self.k);
         let last = plan.grid.steps();
@@ -668,31 +706,51 @@ impl<'p> System<'p> {
             return Ok(false);
         }
         for d in 0..self.members.len() {
-            if !self.live[d] {
-                if plan.starts[d] != Some(k) {
-                    continue;
-                }
+            if !self.live[d] && plan.starts[d] == Some(k) {
                 self.start(d)?;
             }
-            let since = self.since[d];
-            if k + 1 - since < plan.every[d] && k + 1 < last {
-                continue;
+        }
+        let due: Vec<usize> = (0..self.members.len())
+            .filter(|&d| self.live[d] && (k + 1 - self.since[d] >= plan.every[d] || k + 1 == last))
+            .collect();
+        if plan.spec.algorithm == Algorithm::Jacobi {
+            for &d in &due {
+                self.pull_at(d)?;
             }
-            let (t, h) = (plan.grid.t(since), plan.grid.span(since, k + 1));
-            let ctx = |source: FmiError| MasterError::Fmu { fmu: plan.names[d].clone(), t: Some(t), source };
-            self.pull(d).map_err(ctx)?;
-            let local = t - self.start_of(d);
-            let inst = &mut self.members[d].inst;
-            let status = inst.do_step(local, h, true).map_err(ctx)?;
-            if matches!(status, Status::Discard | Status::Pending) {
-                let log = inst.take_log().iter().rev().take(5).rev().map(|r| r.to_string()).collect();
-                return Err(MasterError::Step { fmu: plan.names[d].clone(), t, h, status, log });
+        }
+        for &d in &due {
+            if plan.spec.algorithm == Algorithm::GaussSeidel {
+                self.pull_at(d)?;
             }
-            self.since[d] = k + 1;
+            self.step(d, k + 1)?;
         }
         self.k = k + 1;
         self.t = plan.grid.t(self.k);
         Ok(true)
+    }
+
+    /// [`System::pull`] before FMU `d`'s step, errors naming it and its step's start time.
+    fn pull_at(&mut self, d: usize) -> Result<(), MasterError> {
+        let t = self.plan.grid.t(self.since[d]);
+        self.pull(d).map_err(|source| MasterError::Fmu { fmu: self.plan.names[d].clone(), t: Some(t), source })
+    }
+
+    /// Steps FMU `d` from its last point to point `to` (system time, [`Grid::span`]).
+    fn step(&mut self, d: usize, to: usize) -> Result<(), MasterError> {
+        let plan = self.plan;
+        let (t, h) = (plan.grid.t(self.since[d]), plan.grid.span(self.since[d], to));
+        let inst = &mut self.members[d].inst;
+        let status = inst.do_step(t, h, true).map_err(|source| MasterError::Fmu {
+            fmu: plan.names[d].clone(),
+            t: Some(t),
+            source,
+        })?;
+        if matches!(status, Status::Discard | Status::Pending) {
+            let log = inst.take_log().iter().rev().take(5).rev().map(|r| r.to_string()).collect();
+            return Err(MasterError::Step { fmu: plan.names[d].clone(), t, h, status, log });
+        }
+        self.since[d] = to;
+        Ok(())
     }
 
     /// Number of communication steps from 0 to `stop`.
