@@ -135,7 +135,7 @@ pub(crate) fn vec_params(name: &str, x: &[f64]) -> Vec<(String, Value)> {
 
 /// The target attitude at t = 0 whose body axes are LVLH turned 180° about V-bar (z_B = −R-bar, towards zenith),
 /// from a probe instance of the dynamics FMU.
-pub(crate) fn target_attitude(plan: &Plan) -> Result<[f64; 4], Box<dyn std::error::Error + Send + Sync>> {
+pub fn target_attitude(plan: &Plan) -> Result<[f64; 4], Box<dyn std::error::Error + Send + Sync>> {
     let d = plan.index("dynamics")?;
     let mut m =
         Member { name: "probe".into(), fmu: plan.fmus[d].clone(), inst: plan.fmus[d].instantiate("probe", false)? };
@@ -338,7 +338,7 @@ impl Recorder {
 /// `exec.stream` = `run`, the seeds of the module doc, the navigation's `epoch` (the dynamics' epoch: both run on
 /// system time) and its initial estimate =
 /// truth + a draw from its P0 when it starts. Everything else (σ_pix, markers, P0, …) is the plan's: system file, overrides, FMU defaults.
-pub(crate) fn start_run<'p>(
+pub fn start_run<'p>(
     plan: &'p Plan,
     q_t0: [f64; 4],
     seed: u64,
