@@ -621,3 +621,43 @@ fn reference_result_regression() {
         |_, y| 1e-9 * y.abs().max(1e-3),
     );
 }
+
+/// readme §Time tags and latency: samples that arrive one step late (as under a Jacobi master) and are processed at
+/// their tags give bit for bit the estimate of the same samples arriving on time; the repeated and the late
+/// samples are counted.
+#[test]
+fn late_samples_are_processed_at_their_tags_bit_identically() {
+    let truth = Truth::new();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let z: Vec<_> = (0..=40).map(|k| measure(&truth, k as f64, &mut rng)).collect();
+    let (mut on, mut late) = (started(&truth), started(&truth));
+    for k in 1..=40usize {
+        // On time: the sample tagged k during the step into k; at the last step the previous tag again.
+        let j = if k == 40 { 39 } else { k };
+        on.feed(&truth, j as f64, &z[j]);
+        on.step(1.0).unwrap();
+        // One step late: the sample tagged k − 1 during the step into k (none during the first step).
+        late.feed(&truth, if k == 1 { -1.0 } else { (k - 1) as f64 }, &z[k - 1]);
+        late.step(1.0).unwrap();
+        if k > 1 {
+            assert!(late.int("markers.used") > 0, "k = {k}");
+            assert_eq!(late.get("update.t"), (k - 1) as f64);
+        }
+    }
+    let bits = |s: &Sim| {
+        let mut b: Vec<u64> =
+            ["est.x", "est.xdot", "est.dw"].iter().flat_map(|n| s.get_vec::<3>(n)).map(f64::to_bits).collect();
+        b.extend(s.get_vec::<4>("est.dq").map(f64::to_bits));
+        b.extend((1..=12).map(|i| s.get(&format!("cov[{i},{i}]")).to_bits()));
+        b
+    };
+    assert_eq!(on.int("meas.repeated"), 1);
+    assert_eq!(bits(&on), bits(&late));
+    // A sample older than meas.max_latency (3 s) is dropped and counted, as is one tagged after the filter time.
+    late.feed(&truth, 36.0, &z[36]);
+    late.step(1.0).unwrap();
+    assert_eq!((late.int("meas.dropped_late"), late.int("meas.dropped"), late.int("markers.used")), (1, 1, 0));
+    late.feed(&truth, 45.0, &z[36]);
+    late.step(1.0).unwrap();
+    assert_eq!((late.int("meas.dropped_future"), late.int("meas.dropped")), (1, 2));
+}
