@@ -103,3 +103,47 @@ fn a_filter_started_before_its_camera_uses_its_measurements() {
         assert_eq!(used.last().unwrap().0, 160.0);
     }
 }
+
+/// The camera's pixels (σ_pix = 0) by time tag over 20 s of nav.json after `edit`; the plant has no input from
+/// the other FMUs, so its truth is the same under every algorithm.
+fn camera_samples(edit: impl FnOnce(&mut serde_json::Value)) -> Vec<(f64, Vec<u64>)> {
+    let dir = tempfile::tempdir().unwrap();
+    let file = variant(dir.path(), |j| {
+        j["stop"] = 20.0.into();
+        j["fmus"]["camera"]["parameters"]["sigma_pix"] = 0.0.into();
+        edit(j);
+    });
+    let plan = Plan::new(SystemSpec::load(&file).unwrap(), "variant", dir.path(), &fmu_dir()).unwrap();
+    let q_t0 = campaign::target_attitude(&plan).unwrap();
+    let mut sys = campaign::start_run(&plan, q_t0, 3, 0).unwrap();
+    let cam = plan.index("camera").unwrap();
+    let names: Vec<String> =
+        std::iter::once("meas.t".to_string()).chain((1..=25).map(|i| format!("meas[{i}].uL"))).collect();
+    let vrs = plan.fmus[cam].vrs(&names.iter().map(String::as_str).collect::<Vec<_>>()).unwrap();
+    let mut out = Vec::new();
+    while sys.advance().unwrap() {
+        let x = sys.members[cam].inst.get_real(&vrs).unwrap();
+        out.push((x[0], x[1..].iter().map(|p| p.to_bits()).collect()));
+    }
+    out
+}
+
+/// docs/fmi.md §Time tags and latency: a camera sample's tag is the instant of the truth it images. Under Jacobi
+/// with `sample.inputs_at_end = false`, the sample tagged t equals, bit for bit, the Gauss-Seidel sample tagged t;
+/// under Jacobi with the Gauss-Seidel setting it would image the truth one step before its tag.
+#[test]
+fn camera_tags_name_the_instant_of_their_truth_under_both_algorithms() {
+    let gs = camera_samples(|_| {});
+    let jac = camera_samples(jacobi);
+    let wrong = camera_samples(|j| j["algorithm"] = "jacobi".into());
+    assert_eq!(gs[0].0, 1.0, "Gauss-Seidel: the step into 1 s samples at 1 s");
+    assert_eq!(jac[1].0, 1.0, "Jacobi: the step from 1 s samples at 1 s");
+    let at = |s: &[(f64, Vec<u64>)], t: f64| s.iter().find(|x| x.0 == t).map(|x| x.1.clone());
+    let seen = |s: &[u64]| s.iter().filter(|&&p| f64::from_bits(p) != -1.0).count();
+    for t in 1..=19 {
+        let t = t as f64;
+        assert_eq!(seen(&at(&gs, t).unwrap()), 25, "t = {t} s: every marker in view");
+        assert_eq!(at(&jac, t).unwrap(), at(&gs, t).unwrap(), "t = {t} s");
+        assert_ne!(at(&wrong, t).unwrap(), at(&gs, t).unwrap(), "t = {t} s");
+    }
+}
