@@ -84,6 +84,7 @@ struct Layout {
     rejected_total: Int,
     deferred: Int,
     update_t: Real,
+    time: Real,
 }
 
 /// Names of the 12 states, for descriptions.
@@ -219,6 +220,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
         "cross-link ranges and rates of the last step not used because the relative geometry makes them nonlinear",
     );
     let update_t = t.output_real("update.t", Some("s"), "time tag of the last measurement used (-1 before the first)");
+    let time = t.time();
     (
         Layout {
             epoch,
@@ -255,6 +257,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
             rejected_total,
             deferred,
             update_t,
+            time,
         },
         t.finish(),
     )
@@ -392,7 +395,8 @@ impl RadioNavModel {
                 }
             }
         }
-        Ok(Estimate { t: 0.0, x, p })
+        // The estimate holds at the start time, on the system's time axis (docs/fmi.md §Time axis).
+        Ok(Estimate { t: v.real(l.time), x, p })
     }
 
     /// The input slots in processing order: target ground slots, chaser ground slots, the cross-link.

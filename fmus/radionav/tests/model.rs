@@ -427,3 +427,22 @@ fn a_step_past_the_ephemeris_is_discarded_at_once() {
     s.step(60.0).unwrap();
     assert!(all_outputs_finite(&s));
 }
+
+/// docs/fmi.md §Time axis: a filter that joins at system time T (the `time` it is initialised at) holds its
+/// initial estimate at T, not at 0: with its `epoch` moved back by T (the same ephemeris instants), a minute's
+/// prediction from T equals the one from 0 to round-off (before the fix it predicted from 0 to T + 60 s).
+#[test]
+fn a_filter_started_late_predicts_from_its_start_time() {
+    let run = |t0: f64| {
+        let mut s = Sim::default();
+        let epoch = s.get("epoch");
+        s.set("epoch", epoch - t0).set("time", t0);
+        s.t = t0;
+        s.init().unwrap();
+        s.step(60.0).unwrap();
+        estimate(&s)
+    };
+    let (a, b) = (run(0.0), run(86400.0));
+    let rel = (&a - &b).norm() / a.norm();
+    assert!(rel < 1e-12, "relative difference {rel}");
+}
