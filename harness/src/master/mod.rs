@@ -40,7 +40,7 @@ mod schedule;
 pub use schedule::{Grid, GridError, Window};
 
 use crate::fmi::{Causality, FmiError, Fmu, Instance, Status, VarType};
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -131,7 +131,7 @@ pub struct ConnectionSpec {
 }
 
 /// The master algorithm of a system (docs/fmi.md §Master algorithms).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Algorithm {
     /// FMUs stepped one after the other in `order`, each with inputs from the outputs as they are then.
@@ -139,26 +139,6 @@ pub enum Algorithm {
     GaussSeidel,
     /// Every input of the step t → t + h set from the outputs at t, then every FMU stepped.
     Jacobi,
-}
-
-impl std::str::FromStr for Algorithm {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "gauss-seidel" => Ok(Algorithm::GaussSeidel),
-            "jacobi" => Ok(Algorithm::Jacobi),
-            _ => Err(format!("'{s}': must be \"gauss-seidel\" or \"jacobi\"")),
-        }
-    }
-}
-
-impl std::fmt::Display for Algorithm {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            Algorithm::GaussSeidel => "gauss-seidel",
-            Algorithm::Jacobi => "jacobi",
-        })
-    }
 }
 
 /// The system file.
@@ -800,6 +780,15 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("t.json") && e.contains("extra"), "{e}");
+    }
+
+    #[test]
+    fn the_algorithm_defaults_to_gauss_seidel_and_a_bad_one_is_named() {
+        assert_eq!(SystemSpec::parse(OK, "t.json").unwrap().algorithm, Algorithm::GaussSeidel);
+        let j = SystemSpec::parse(&OK.replace(r#""step": 1"#, r#""algorithm": "jacobi", "step": 1"#), "t.json");
+        assert_eq!(j.unwrap().algorithm, Algorithm::Jacobi);
+        let e = err(&OK.replace(r#""step": 1"#, r#""algorithm": "jakobi", "step": 1"#));
+        assert!(e.contains("t.json") && e.contains("jakobi") && e.contains("gauss-seidel"), "{e}");
     }
 
     /// `OK` with its `"step"` replaced by `schedule` and FMU `b` given `b_keys` (e.g. `, "start": 3`).
