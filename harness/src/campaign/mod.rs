@@ -135,7 +135,7 @@ pub(crate) fn vec_params(name: &str, x: &[f64]) -> Vec<(String, Value)> {
 
 /// The target attitude at t = 0 whose body axes are LVLH turned 180° about V-bar (z_B = −R-bar, towards zenith),
 /// from a probe instance of the dynamics FMU.
-pub(crate) fn target_attitude(plan: &Plan) -> Result<[f64; 4], Box<dyn std::error::Error + Send + Sync>> {
+pub fn target_attitude(plan: &Plan) -> Result<[f64; 4], Box<dyn std::error::Error + Send + Sync>> {
     let d = plan.index("dynamics")?;
     let mut m =
         Member { name: "probe".into(), fmu: plan.fmus[d].clone(), inst: plan.fmus[d].instantiate("probe", false)? };
@@ -335,10 +335,10 @@ impl Recorder {
 
 /// Instantiates and initialises run `run` of a system holding `dynamics`, `camera` and `navigation`: the target
 /// attitude `q_t0` (unless the file sets `target.att_init = 1`), the plant's burn-execution errors `exec.seed` = `seed`,
-/// `exec.stream` = `run`, the seeds of the module doc, the navigation's `epoch` (the dynamics' epoch plus the
-/// navigation's start time, so that its own ephemeris is read at the plant's time) and its initial estimate =
+/// `exec.stream` = `run`, the seeds of the module doc, the navigation's `epoch` (the dynamics' epoch: both run on
+/// system time) and its initial estimate =
 /// truth + a draw from its P0 when it starts. Everything else (σ_pix, markers, P0, …) is the plan's: system file, overrides, FMU defaults.
-pub(crate) fn start_run<'p>(
+pub fn start_run<'p>(
     plan: &'p Plan,
     q_t0: [f64; 4],
     seed: u64,
@@ -353,8 +353,8 @@ pub(crate) fn start_run<'p>(
     // A system file whose plant starts the target in its LVLH-flipped attitude itself (`target.att_init = 1`).
     let target_lvlh = plan.integer(dyn_i, "target.att_init")? == 1;
     let s = p0_sigmas(plan, nav_i)?;
-    // The navigation reads its own ephemeris on its own time axis, which starts at its `start` time.
-    let nav_epoch = plan.real(dyn_i, "epoch")? + plan.spec.fmus[&plan.names[nav_i]].start;
+    // The navigation runs on system time (docs/fmi.md §Time axis): its epoch is the plant's.
+    let nav_epoch = plan.real(dyn_i, "epoch")?;
     sys.initialize(move |d, done| {
         let mut p: Vec<(String, Value)> = Vec::new();
         if d == dyn_i {
