@@ -22,6 +22,10 @@ enum Command {
     /// Main job: the whole rendezvous of paper §5.1, HP0 (10 000 km) → docking, in one co-simulation of
     /// harness/systems/mission.json; writes report.html, summary.json and CSV time series into <runs-dir>/<name>/.
     Run(RunArgs),
+    /// Soak: runs 0, 1, … of the mission system flown back to back in this one process on one thread, each record
+    /// dropped once judged; writes soak.csv (per run: end, wall time, resident memory) and soak.json (memory growth
+    /// after the warm-up, wall-time trend) into <runs-dir>/<name>/.
+    Soak(SoakArgs),
     /// Mission design (paper §2.3–2.4, §5.1.1–5.1.2): NRHO, eigen-structure, model comparison, transfers.
     Design {
         #[command(subcommand)]
@@ -50,6 +54,7 @@ fn main() -> ExitCode {
         Command::Guidance { what } => harness::guidance_nlp::main(what, &cli.runs_dir),
         Command::Campaign { what } => harness::campaign::cli::main(what, &cli.fmu_dir, &cli.runs_dir),
         Command::Run(args) => run(args, &cli.fmu_dir, &cli.runs_dir),
+        Command::Soak(args) => soak(args, &cli.fmu_dir, &cli.runs_dir),
     }
 }
 
@@ -92,14 +97,59 @@ fn run(a: RunArgs, fmu_dir: &std::path::Path, runs_dir: &std::path::Path) -> Exi
         only: a.only_run.map(|k| k as usize),
     };
     let out = runs_dir.join(&a.name);
-    match harness::mission::command(&cfg, fmu_dir, &out) {
+    report("run", &a.name, &a.system, harness::mission::command(&cfg, fmu_dir, &out))
+}
+
+/// Prints a command's summary, or its error with the command, run name and system file.
+fn report<E: std::fmt::Display>(cmd: &str, name: &str, system: &std::path::Path, r: Result<String, E>) -> ExitCode {
+    match r {
         Ok(text) => {
             println!("{text}");
             ExitCode::SUCCESS
         }
         Err(e) => {
-            eprintln!("error: run '{}' ({}): {e}", a.name, a.system.display());
+            eprintln!("error: {cmd} '{name}' ({}): {e}", system.display());
             ExitCode::FAILURE
         }
     }
+}
+
+/// Options of `harness soak`.
+#[derive(clap::Args)]
+struct SoakArgs {
+    /// Run name: results go to `<runs-dir>/<name>/`.
+    #[arg(long, default_value = "soak")]
+    name: String,
+    /// System file to fly (default: the bundled harness/systems/mission.json).
+    #[arg(long, default_value_os_t = harness::mission::default_system_file())]
+    system: PathBuf,
+    /// Runs flown back to back (runs 0..N of the seed, as `harness run --runs N` draws them).
+    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(2..))]
+    runs: u64,
+    /// Master seed of the dispersions.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Runs before the memory reference point (at least 1, below --runs).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u64).range(1..))]
+    warmup: u64,
+}
+
+fn soak(a: SoakArgs, fmu_dir: &std::path::Path, runs_dir: &std::path::Path) -> ExitCode {
+    let cfg = harness::mission::soak::SoakRun {
+        system_file: a.system.clone(),
+        runs: a.runs as usize,
+        seed: a.seed,
+        warmup: a.warmup as usize,
+    };
+    let out = runs_dir.join(&a.name);
+    let progress = |r: &harness::mission::soak::SoakRow| {
+        eprintln!(
+            "soak: run {} {:?} in {:.2} s, resident {:.1} MiB",
+            r.run,
+            r.end,
+            r.wall_s,
+            r.rss_bytes as f64 / 1048576.0
+        )
+    };
+    report("soak", &a.name, &a.system, harness::mission::soak::command(&cfg, fmu_dir, &out, progress))
 }

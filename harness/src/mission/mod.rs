@@ -17,6 +17,7 @@ pub mod judge;
 pub mod outputs;
 pub mod record;
 pub mod report;
+pub mod soak;
 
 use crate::campaign::{load_plan, progress_bar, start_run, target_attitude};
 use crate::master::{Plan, SystemSpec};
