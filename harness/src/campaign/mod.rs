@@ -711,6 +711,9 @@ fn nav_outputs(
             p.initial_range_m,
             p.final_range_m
         );
+        if p.mean_e_rho_after_300s_m.is_nan() {
+            text += "    (NaN: the run is shorter than 300 s, so no sample is at t >= 300 s)\n";
+        }
     }
     let mut printed: Vec<&Override> = Vec::new();
     for o in summaries.iter().flat_map(|p| &p.overrides) {

@@ -40,9 +40,12 @@ pub fn summarise(point: Setting, overrides: Vec<Override>, step: f64, series: Ve
     let rho = mean_over_runs(&series, |s| &s.e_rho);
     let theta: Vec<f64> = mean_over_runs(&series, |s| &s.e_theta).into_iter().map(f64::to_degrees).collect();
     let nees = mean_over_runs(&series, |s| &s.nees);
+    // A run shorter than 300 s (`--duration`) has no sample in the window: its figures are NaN (null in
+    // summary.json, named in the printed text), not a mean over nothing.
     let after: Vec<usize> = (0..n).filter(|&i| t[i] >= 300.0).collect();
-    let mean_of = |v: &[f64]| after.iter().map(|&i| v[i]).sum::<f64>() / after.len().max(1) as f64;
-    let max_of = |v: &[f64]| after.iter().map(|&i| v[i]).fold(0.0, f64::max);
+    let over_after = |x: f64| if after.is_empty() { f64::NAN } else { x };
+    let mean_of = |v: &[f64]| over_after(after.iter().map(|&i| v[i]).sum::<f64>() / after.len() as f64);
+    let max_of = |v: &[f64]| over_after(after.iter().map(|&i| v[i]).fold(0.0, f64::max));
     let bounds = nees_bounds(12.0, runs);
     let inside = |i: &&usize| nees[**i] >= bounds.0 && nees[**i] <= bounds.1;
     let stepped: Vec<usize> = (1..n).collect();
@@ -65,7 +68,7 @@ pub fn summarise(point: Setting, overrides: Vec<Override>, step: f64, series: Ve
         final_mean_e_theta_deg: *theta.last().expect("steps"),
         nees_bounds: bounds,
         nees_fraction_inside: stepped.iter().filter(inside).count() as f64 / stepped.len().max(1) as f64,
-        nees_fraction_inside_after_300s: after.iter().filter(inside).count() as f64 / after.len().max(1) as f64,
+        nees_fraction_inside_after_300s: over_after(after.iter().filter(inside).count() as f64 / after.len() as f64),
         mean_markers_used: used.iter().map(|&u| u as f64).sum::<f64>() / used.len().max(1) as f64,
         min_markers_used: used.iter().copied().min().unwrap_or(0),
         total_gated: series.iter().flat_map(|s| s.gated.iter()).map(|&g| g as i64).sum(),
@@ -83,6 +86,35 @@ mod tests {
     fn wilson_hilferty_matches_tabulated_quantiles() {
         assert!((chi2_quantile(100.0, -Z_975) - 74.2219).abs() < 0.02);
         assert!((chi2_quantile(100.0, Z_975) - 129.561).abs() < 0.02);
+    }
+
+    fn series(n: usize, e_rho: f64) -> RunSeries {
+        RunSeries {
+            e_rho: vec![e_rho; n],
+            e_theta: vec![0.001; n],
+            nees: vec![12.0; n],
+            used: vec![25; n],
+            gated: vec![0; n],
+            range: vec![200.0; n],
+            lateral: vec![0.0; n],
+        }
+    }
+
+    #[test]
+    fn the_window_after_300_s_is_averaged_and_an_empty_one_is_nan() {
+        let point = Setting { sigma_pix: 1.0, markers: 25 };
+        // Step 100 s: samples at 0, 100, …, 500 s; the window holds 300, 400, 500 s.
+        let mut s = series(6, 0.5);
+        s.e_rho[3..].copy_from_slice(&[0.01, 0.02, 0.03]);
+        let p = summarise(point, vec![], 100.0, vec![s]);
+        assert!((p.mean_e_rho_after_300s_m - 0.02).abs() < 1e-15);
+        assert_eq!(p.max_mean_e_rho_after_300s_m, 0.03);
+        assert_eq!(p.nees_fraction_inside_after_300s, 1.0);
+        // 120 s of 1 s steps: nothing at t ≥ 300 s.
+        let p = summarise(point, vec![], 1.0, vec![series(121, 0.5)]);
+        assert!(p.mean_e_rho_after_300s_m.is_nan() && p.max_mean_e_theta_after_300s_deg.is_nan());
+        assert!(p.nees_fraction_inside_after_300s.is_nan());
+        assert_eq!(p.final_mean_e_rho_m, 0.5);
     }
 
     #[test]
