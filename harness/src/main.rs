@@ -37,6 +37,11 @@ enum Command {
         #[command(subcommand)]
         what: harness::campaign::cli::Campaign,
     },
+    /// SSP 1.0 system files (docs/ssp.md): write them from JSON, run any system file recording every output.
+    Ssp {
+        #[command(subcommand)]
+        what: harness::master::ssp::cli::Ssp,
+    },
 }
 
 fn default_fmu_dir() -> PathBuf {
@@ -50,6 +55,7 @@ fn main() -> ExitCode {
         Command::Guidance { what } => harness::guidance_nlp::main(what, &cli.runs_dir),
         Command::Campaign { what } => harness::campaign::cli::main(what, &cli.fmu_dir, &cli.runs_dir),
         Command::Run(args) => run(args, &cli.fmu_dir, &cli.runs_dir),
+        Command::Ssp { what } => harness::master::ssp::cli::main(what, &cli.fmu_dir),
     }
 }
 

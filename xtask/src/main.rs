@@ -158,6 +158,8 @@ const USAGE: &str = "usage: cargo xtask <command>
                        + pytest python-check
   run [--name NAME] [ARGS...]
                        fmus + cargo run --release -p harness -- run --name NAME [ARGS...] (NAME: default)
+  ssp                  fmus + harness ssp: harness/systems/<name>/SystemStructure.ssd and .ssv from each
+                       harness/systems/<name>.json (checked in), and target/ssp/<name>.ssp with resources/*.fmu
   bench [ARGS...]      cargo bench --workspace --exclude xtask [ARGS...]
   fuzz --minutes N [--fmu ID] [--seed S]
                        fmus + the FMI API fuzzer (tests/fuzz) for N minutes over every FMU (or ID): call counts per
@@ -169,6 +171,7 @@ fn main() -> ExitCode {
         Some("fmus") if args.len() == 1 => fmus(CheckedIn::Refresh).map(|_| ExitCode::SUCCESS),
         Some("test") if args.len() == 1 => test(),
         Some("run") => run(&args[1..]),
+        Some("ssp") if args.len() == 1 => ssp(),
         Some("bench") => bench(&args[1..]),
         Some("fuzz") => fuzz(&args[1..]),
         Some("help" | "--help" | "-h") => {
@@ -588,6 +591,52 @@ fn run(args: &[String]) -> Result<ExitCode> {
     let mut cmd = cargo(&["run", "--release", "-p", "harness", "--", "run", "--name", &name]);
     cmd.args(&rest);
     forward("run: cargo run --release -p harness", &mut cmd)
+}
+
+/// `ssp` (docs/ssp.md): the SSP files of every harness/systems/*.json, written by `harness ssp` into
+/// harness/systems/<name>/ (checked in; harness/tests/ssp.rs fails when they are stale), then one self-contained
+/// target/ssp/<name>.ssp each: SystemStructure.ssd and the .ssv files at the root, the FMUs under resources/.
+fn ssp() -> Result<ExitCode> {
+    fmus(CheckedIn::Refresh)?;
+    let systems = workspace_root().join("harness/systems");
+    let fmu_dir = target_dir().join("fmu");
+    let mut jsons: Vec<PathBuf> = std::fs::read_dir(&systems)
+        .map_err(|e| format!("ssp: {}: {e}", systems.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "json"))
+        .collect();
+    jsons.sort();
+    banner("ssp: cargo run --release -p harness -- ssp write --out harness/systems harness/systems/*.json");
+    let mut cmd = cargo(&["run", "--release", "-p", "harness", "--", "--fmu-dir"]);
+    cmd.arg(&fmu_dir).args(["ssp", "write", "--out"]).arg(&systems).args(&jsons);
+    checked("ssp: harness ssp", &mut cmd)?;
+    let out = target_dir().join("ssp");
+    std::fs::create_dir_all(&out).map_err(|e| format!("ssp: cannot create {}: {e}", out.display()))?;
+    for json in &jsons {
+        let name = json.file_stem().expect("a .json file has a stem").to_string_lossy().into_owned();
+        let dir = systems.join(&name);
+        let mut entries = Vec::new();
+        for e in std::fs::read_dir(&dir).map_err(|e| format!("ssp: {}: {e}", dir.display()))? {
+            let p = e.map_err(|e| format!("ssp: {}: {e}", dir.display()))?.path();
+            if p.extension().is_some_and(|e| e == "ssd" || e == "ssv") {
+                let data = std::fs::read(&p).map_err(|e| format!("ssp: {}: {e}", p.display()))?;
+                entries.push((p.file_name().expect("a file").to_string_lossy().into_owned(), data));
+            }
+        }
+        let ssd = String::from_utf8_lossy(&entries.iter().find(|e| e.0 == "SystemStructure.ssd").ok_or("no SSD")?.1)
+            .into_owned();
+        // The SSD names its FMUs `source="resources/<File>.fmu"` (harness/src/master/ssp/write.rs).
+        for source in ssd.split("source=\"resources/").skip(1).filter_map(|r| r.split('"').next()) {
+            let fmu = fmu_dir.join(source);
+            let data = std::fs::read(&fmu).map_err(|e| format!("ssp: {name}: {}: {e}", fmu.display()))?;
+            entries.push((format!("resources/{source}"), data));
+        }
+        let zip = fmu_zip(entries).map_err(|e| format!("ssp: {name}.ssp: {e}"))?;
+        let path = out.join(format!("{name}.ssp"));
+        write_if_changed(&path, &zip)?;
+        println!("[xtask] ssp: {}", path.display());
+    }
+    Ok(ExitCode::SUCCESS)
 }
 
 /// The FMUs (the doStep benchmark loads one), the criterion benchmarks, then the heyoka peer of the CR3BP

@@ -43,7 +43,7 @@ use serde::{Deserialize, Serialize};
 use shard::{Input, Kind, Manifest, Shard};
 
 use crate::fmi::FmiError;
-use crate::master::{MasterError, Member, Plan, System, SystemSpec, Value};
+use crate::master::{load_system, MasterError, Member, Plan, System, Value};
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
 use nalgebra::{UnitQuaternion, Vector3};
 use rand::SeedableRng;
@@ -238,25 +238,26 @@ pub(crate) fn load(
     fmu_dir: &Path,
     stop: Option<f64>,
 ) -> Result<(Plan, Vec<Override>), MasterError> {
-    let mut spec = SystemSpec::load(system_file)?;
+    let (mut ssd, fmus) = load_system(system_file, fmu_dir)?;
     let mut overrides = Vec::new();
     if let Some(d) = stop {
         overrides.push(Override {
             key: "stop".into(),
-            system_file: serde_json::json!(spec.stop),
+            system_file: serde_json::json!(ssd.stop),
             value: serde_json::json!(d),
         });
-        spec.stop = d;
+        ssd.stop = d;
     }
-    let plan = load_plan(system_file, fmu_dir, spec)?;
+    let plan = Plan::build(ssd, fmus)?;
     plan.fixed_step()?;
     Ok((plan, overrides))
 }
 
-/// The plan of the system file's `spec` (any communication grid), FMU paths relative to the file's folder.
-pub(crate) fn load_plan(system_file: &Path, fmu_dir: &Path, spec: SystemSpec) -> Result<Plan, MasterError> {
-    let base = system_file.parent().unwrap_or(Path::new("."));
-    Plan::new(spec, &system_file.display().to_string(), base, fmu_dir)
+/// The plan of a system file (`.json`, `.ssd` or `.ssp`, any communication grid), FMU paths relative to the
+/// file's folder.
+pub(crate) fn load_plan(system_file: &Path, fmu_dir: &Path) -> Result<Plan, MasterError> {
+    let (ssd, fmus) = load_system(system_file, fmu_dir)?;
+    Plan::build(ssd, fmus)
 }
 
 /// Navigation outputs recorded for the python-check replay (with every navigation input).

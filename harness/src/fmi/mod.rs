@@ -29,7 +29,7 @@ mod ffi;
 mod instance;
 mod model_description;
 mod refusal;
-mod unpack;
+pub(crate) mod unpack;
 
 use std::fmt;
 use std::path::{Path, PathBuf};

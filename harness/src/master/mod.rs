@@ -36,8 +36,10 @@
 //! fmi2Pending) stops the run with [`MasterError::Step`]: the master does not roll back.
 
 mod schedule;
+pub mod ssp;
 
 pub use schedule::{Grid, GridError, Window};
+pub use ssp::{load_system, Ssd, SspError};
 
 use crate::fmi::{Causality, FmiError, Fmu, Instance, Status, VarType};
 use serde::Deserialize;
@@ -59,6 +61,8 @@ pub enum MasterError {
     NoFmu { file: String, name: String },
     /// An FMI call of FMU `fmu` failed (at system time `t`, once the system runs).
     Fmu { fmu: String, t: Option<f64>, source: FmiError },
+    /// An SSD, SSV or SSP file is not a system the master runs, or a system does not fit its FMUs.
+    Ssp(SspError),
     /// FMU `fmu` did not complete its step from system time `t` by `h` (fmi2Discard or fmi2Pending); `log` holds
     /// its last log lines (the reason it gave).
     Step { fmu: String, t: f64, h: f64, status: Status, log: Vec<String> },
@@ -74,6 +78,7 @@ impl std::fmt::Display for MasterError {
                 write!(f, "system file {file}: connections[{index}] ({from} -> {to}): {reason}")
             }
             MasterError::NoFmu { file, name } => write!(f, "system file {file}: no FMU '{name}'"),
+            MasterError::Ssp(e) => write!(f, "system file {e}"),
             MasterError::Fmu { fmu, t: Some(t), source } => write!(f, "FMU '{fmu}' at t = {t} s: {source}"),
             MasterError::Fmu { fmu, t: None, source } => write!(f, "FMU '{fmu}': {source}"),
             MasterError::Step { fmu, t, h, status, log } => {
@@ -92,6 +97,7 @@ impl std::error::Error for MasterError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             MasterError::Fmu { source, .. } => Some(source),
+            MasterError::Ssp(e) => Some(e),
             _ => None,
         }
     }
@@ -324,8 +330,8 @@ struct Link {
 /// The loaded FMUs of a system (shareable between threads and runs) and its resolved connections.
 #[derive(Clone)]
 pub struct Plan {
-    /// The system file as read (with the stop time a campaign may replace).
-    pub spec: SystemSpec,
+    /// The system as loaded (with the stop time a campaign may replace).
+    pub spec: Ssd,
     /// The communication points up to the spec's stop.
     pub grid: Grid,
     /// Per FMU: the point at which it is initialised (`None`: after stop).
@@ -356,79 +362,106 @@ pub struct Member {
 }
 
 impl Plan {
-    /// Loads the FMUs (bare file names are looked up in `fmu_dir`) and resolves parameters and connections.
+    /// Loads the FMUs of JSON system `spec` (bare file names are looked up in `fmu_dir`), converts it to an
+    /// [`Ssd`] ([`ssp::convert`]) and builds its plan ([`Plan::build`]).
     pub fn new(spec: SystemSpec, origin: &str, base_dir: &Path, fmu_dir: &Path) -> Result<Plan, MasterError> {
-        let names = spec.order.clone();
-        let grid = spec.grid(origin)?;
-        let starts = names.iter().map(|n| spec.start_point(n, &grid, origin)).collect::<Result<_, _>>()?;
-        let every = names.iter().map(|n| spec.fmus[n].every).collect();
-        let mut fmus = Vec::new();
-        for n in &names {
-            let path = spec.fmu_path(n, base_dir, fmu_dir);
-            fmus.push(Fmu::load(&path).map_err(|e| MasterError::Key {
-                file: origin.to_string(),
-                key: format!("fmus.{n}.path"),
-                reason: e.to_string(),
-            })?);
+        let (ssd, fmus) = ssp::from_json(&spec, origin, base_dir, fmu_dir)?;
+        Plan::build(ssd, fmus)
+    }
+
+    /// The plan of system `ssd` with `fmus` its loaded FMUs, in its order: the one plan builder, whatever file
+    /// the system came from. Checks the grid, the components' start points and step multiples, every connector
+    /// against its FMU's variable (kind and type), every parameter against its variable's type, and every
+    /// connection (an output to an input of the same type), and resolves them to value references.
+    pub fn build(ssd: Ssd, fmus: Vec<Fmu>) -> Result<Plan, MasterError> {
+        let origin = ssd.file.clone();
+        let key = |key: String, reason: String| MasterError::Key { file: origin.clone(), key, reason };
+        let fixed = ssd.fixed_step;
+        let grid = Grid::new(&ssd.windows, ssd.stop, |i| if fixed { "step".into() } else { format!("schedule[{i}]") })
+            .map_err(|GridError { key: k, reason }| key(if fixed { "step".into() } else { k }, reason))?;
+        let names: Vec<String> = ssd.components.iter().map(|c| c.name.clone()).collect();
+        if let Some((i, n)) = names.iter().enumerate().find(|(i, n)| names[..*i].contains(n)) {
+            return Err(key(format!("components[{i}]"), format!("'{n}' appears twice")));
         }
-        let idx = |n: &str| names.iter().position(|m| m == n).expect("checked by parse");
+        let mut starts = Vec::new();
+        for c in &ssd.components {
+            if !(c.start >= 0.0 && c.start.is_finite()) || c.every == 0 {
+                let why = format!("start {} must be >= 0 and every {} >= 1", c.start, c.every);
+                return Err(key(format!("fmus.{}", c.name), why));
+            }
+            starts.push(match c.start < ssd.stop {
+                false => None,
+                true => Some(grid.index(c.start).ok_or_else(|| {
+                    let why = format!("{} is not a communication point of the step or schedule", c.start);
+                    key(format!("fmus.{}.start", c.name), why)
+                })?),
+            });
+        }
+        let every = ssd.components.iter().map(|c| c.every).collect();
+        let mismatch = |file: &str, element: &str, reason: String| {
+            MasterError::Ssp(SspError::Mismatch { file: file.into(), element: element.into(), reason })
+        };
         let mut params = Vec::new();
-        for (n, fmu) in names.iter().zip(&fmus) {
-            let mut list = Vec::new();
-            for (key, v) in &spec.fmus[n].parameters {
-                let key_err = |why: String| MasterError::Key {
-                    file: origin.to_string(),
-                    key: format!("fmus.{n}.parameters.{key}"),
-                    reason: why,
-                };
-                for (name, x) in SystemSpec::expand(key, v).map_err(key_err)? {
-                    let var = fmu.variable(&name).map_err(|_| {
-                        key_err(format!("no variable '{name}' in {}", fmu.model_description().model_name))
-                    })?;
-                    let val = typed(var.ty, &x)
-                        .ok_or_else(|| key_err(format!("{x} does not fit the {:?} variable '{name}'", var.ty)))?;
-                    list.push((name, var.value_reference, val));
+        for (c, fmu) in ssd.components.iter().zip(&fmus) {
+            let model = &fmu.model_description().model_name;
+            for k in &c.connectors {
+                let element = format!("ssd:Component '{}' ssd:Connector '{}'", c.name, k.name);
+                let var = fmu
+                    .variable(&k.name)
+                    .map_err(|_| mismatch(&origin, &element, format!("no variable in {model}")))?;
+                if (var.causality, var.ty) != (k.kind, k.ty) {
+                    let why = format!("{} {:?} but the FMU's variable is {} {:?}", k.kind, k.ty, var.causality, var.ty);
+                    return Err(mismatch(&origin, &element, why));
                 }
+            }
+            let mut list = Vec::new();
+            for p in &c.parameters {
+                let var = fmu
+                    .variable(&p.name)
+                    .map_err(|_| mismatch(&p.file, &p.element, format!("no variable '{}' in {model}", p.name)))?;
+                let fits = matches!(
+                    (var.ty, &p.value),
+                    (VarType::Real, Value::Real(_))
+                        | (VarType::Integer, Value::Integer(_))
+                        | (VarType::Boolean, Value::Boolean(_))
+                        | (VarType::String, Value::String(_))
+                );
+                if !fits {
+                    let why = format!("{:?} does not fit the {:?} variable '{}'", p.value, var.ty, p.name);
+                    return Err(mismatch(&p.file, &p.element, why));
+                }
+                list.push((p.name.clone(), var.value_reference, p.value.clone()));
             }
             params.push(list);
         }
         let mut links: Vec<Vec<Link>> = vec![Vec::new(); names.len()];
-        for (i, c) in spec.connections.iter().enumerate() {
-            let (sf, sv) = c.from.split_once('.').expect("checked by parse");
-            let (df, dv) = c.to.split_once('.').expect("checked by parse");
-            let (s, d) = (idx(sf), idx(df));
-            let err = |why: String| MasterError::Connection {
-                file: origin.to_string(),
-                index: i,
-                from: c.from.clone(),
-                to: c.to.clone(),
-                reason: why,
-            };
-            let src_md = fmus[s].model_description();
-            // Exact name; else a pattern with one `*` (any non-empty text, substituted into the `to` name);
-            // else `name` stands for the array `name[*`.
-            let pairs: Vec<(String, String)> = if fmus[s].variable(sv).is_ok() {
-                vec![(sv.to_string(), dv.to_string())]
-            } else {
-                let (pre, post, to) = match sv.split_once('*') {
-                    Some((a, b)) if dv.contains('*') => (a.to_string(), b.to_string(), dv.to_string()),
-                    Some(_) => return Err(err(format!("'{dv}' needs a '*' like '{sv}'"))),
-                    None => (format!("{sv}["), String::new(), format!("{dv}[*")),
-                };
-                src_md
-                    .variables
-                    .iter()
-                    .filter(|v| v.causality == Causality::Output && v.name.len() > pre.len() + post.len())
-                    .filter_map(|v| {
-                        v.name
-                            .strip_prefix(pre.as_str())
-                            .and_then(|r| r.strip_suffix(post.as_str()))
-                            .map(|mid| (v.name.clone(), to.replacen('*', mid, 1)))
+        for k in &ssd.connections {
+            let end = |(comp, conn): &(String, String)| {
+                let i = ssd.index(comp).ok_or_else(|| {
+                    MasterError::Ssp(SspError::UnknownComponent {
+                        file: origin.clone(),
+                        element: k.element.clone(),
+                        name: comp.clone(),
                     })
-                    .collect()
+                })?;
+                let var = fmus[i].variable(conn).map_err(|_| {
+                    MasterError::Ssp(SspError::UnknownConnector {
+                        file: origin.clone(),
+                        element: k.element.clone(),
+                        component: comp.clone(),
+                        connector: conn.clone(),
+                    })
+                })?;
+                Ok::<_, MasterError>((i, var))
             };
-            if pairs.is_empty() {
-                return Err(err(format!("no output '{sv}' (nor '{sv}[…]' or a '*' match) in FMU '{sf}'")));
+            let ((s, va), (d, vb)) = (end(&k.from)?, end(&k.to)?);
+            let (a, b) = (&k.from.1, &k.to.1);
+            if va.causality != Causality::Output || vb.causality != Causality::Input {
+                let why = format!("'{a}' must be an output ({}) and '{b}' an input ({})", va.causality, vb.causality);
+                return Err(mismatch(&origin, &k.element, why));
+            }
+            if va.ty != vb.ty {
+                return Err(mismatch(&origin, &k.element, format!("'{a}' is {:?} but '{b}' is {:?}", va.ty, vb.ty)));
             }
             let pos = match links[d].iter().position(|l| l.from == s) {
                 Some(p) => p,
@@ -437,36 +470,24 @@ impl Plan {
                     links[d].len() - 1
                 }
             };
-            for (a, b) in pairs {
-                let va = fmus[s].variable(&a).map_err(|e| err(e.to_string()))?;
-                let vb = fmus[d].variable(&b).map_err(|_| err(format!("no variable '{b}' in FMU '{df}'")))?;
-                if va.causality != Causality::Output || vb.causality != Causality::Input {
-                    return Err(err(format!(
-                        "'{a}' must be an output ({}) and '{b}' an input ({})",
-                        va.causality, vb.causality
-                    )));
-                }
-                if va.ty != vb.ty {
-                    return Err(err(format!("'{a}' is {:?} but '{b}' is {:?}", va.ty, vb.ty)));
-                }
-                let l = &mut links[d][pos];
-                let slot = match va.ty {
-                    VarType::Real => &mut l.real,
-                    VarType::Integer => &mut l.integer,
-                    VarType::Boolean => &mut l.boolean,
-                    other => return Err(err(format!("{other:?} connections are not supported"))),
-                };
-                slot.0.push(va.value_reference);
-                slot.1.push(vb.value_reference);
-            }
+            let l = &mut links[d][pos];
+            let slot = match va.ty {
+                VarType::Real => &mut l.real,
+                VarType::Integer => &mut l.integer,
+                VarType::Boolean => &mut l.boolean,
+                other => return Err(mismatch(&origin, &k.element, format!("{other:?} connections are not supported"))),
+            };
+            slot.0.push(va.value_reference);
+            slot.1.push(vb.value_reference);
         }
-        Ok(Plan { spec, grid, starts, every, origin: origin.to_string(), names, fmus, params, links })
+        Ok(Plan { spec: ssd, grid, starts, every, origin, names, fmus, params, links })
     }
 
     /// The fixed communication step, for a runner whose series are sampled at one step; an error naming
     /// `schedule` if the system file has a schedule instead.
     pub fn fixed_step(&self) -> Result<f64, MasterError> {
-        self.spec.step.ok_or_else(|| MasterError::Key {
+        let step = self.spec.windows.first().filter(|_| self.spec.fixed_step).map(|w| w.step);
+        step.ok_or_else(|| MasterError::Key {
             file: self.origin.clone(),
             key: "schedule".into(),
             reason: "this runner samples its series at one fixed communication step: give \"step\"".into(),

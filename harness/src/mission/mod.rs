@@ -19,7 +19,7 @@ pub mod record;
 pub mod report;
 
 use crate::campaign::{load_plan, progress_bar, start_run, target_attitude};
-use crate::master::{Plan, SystemSpec};
+use crate::master::Plan;
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
 use judge::{End, RunResult};
 use rayon::prelude::*;
@@ -214,7 +214,7 @@ fn summarise(cfg: &MissionRun, records: &[RunRecord], wall_s: f64) -> MissionSum
 pub fn command(cfg: &MissionRun, fmu_dir: &Path, out: &Path) -> Res<String> {
     let start = std::time::Instant::now();
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let plan = load_plan(&cfg.system_file, fmu_dir, SystemSpec::load(&cfg.system_file)?)?;
+    let plan = load_plan(&cfg.system_file, fmu_dir)?;
     let q_t0 = target_attitude(&plan)?;
     let alone = match cfg.only {
         Some(r) => Some(r),
