@@ -1,9 +1,11 @@
 //! `harness ssp`: writes SSP files from JSON system files, and runs any system file, recording every output
 //! (docs/ssp.md §Command line).
 
-use super::export;
+use super::{export, write_files};
+use crate::campaign;
 use crate::fmi::{Causality, VarType};
 use crate::master::{load_system, Algorithm, MasterError, Plan, System};
+use std::error::Error;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -19,6 +21,10 @@ pub enum Ssp {
         /// Folder that receives <name>/SystemStructure.ssd.
         #[arg(long)]
         out: PathBuf,
+        /// Write the parameters run RUN of seed SEED of a campaign sets (`SEED:RUN`: seeds, target attitude,
+        /// initial estimate drawn from truth, the system file's own), so that any master runs that run.
+        #[arg(long, value_name = "SEED:RUN", value_parser = seed_run)]
+        campaign_run: Option<(u64, usize)>,
     },
     /// Runs a system file (.ssp, .ssd or .json) and writes every output of every component, after
     /// initialisation and after each communication step, as CSV (Reals in shortest round-trip form).
@@ -39,8 +45,11 @@ pub enum Ssp {
 
 pub fn main(what: Ssp, fmu_dir: &Path) -> ExitCode {
     let result = match what {
-        Ssp::Write { systems, out } => systems.iter().try_for_each(|json| {
-            let dir = export(json, fmu_dir, &out)?;
+        Ssp::Write { systems, out, campaign_run } => systems.iter().try_for_each(|json| {
+            let dir = match campaign_run {
+                None => export(json, fmu_dir, &out)?,
+                Some((seed, run)) => export_run(json, fmu_dir, &out, seed, run)?,
+            };
             println!("{} -> {}", json.display(), dir.display());
             Ok(())
         }),
@@ -53,6 +62,25 @@ pub fn main(what: Ssp, fmu_dir: &Path) -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+fn seed_run(s: &str) -> Result<(u64, usize), String> {
+    let (a, b) = s.split_once(':').ok_or("give SEED:RUN, e.g. 1:0")?;
+    Ok((a.parse().map_err(|e| format!("SEED '{a}': {e}"))?, b.parse().map_err(|e| format!("RUN '{b}': {e}"))?))
+}
+
+/// The SSP files of `json` with the parameters campaign run `run` of `seed` sets ([`campaign::start_run`]) in
+/// its `.ssv` files, written into `out/<stem>/`.
+fn export_run(json: &Path, fmu_dir: &Path, out: &Path, seed: u64, run: usize) -> Result<PathBuf, Box<dyn Error>> {
+    let (mut ssd, fmus) = load_system(json, fmu_dir)?;
+    let plan = Plan::build(ssd.clone(), fmus.clone())?;
+    let q_t0 = campaign::target_attitude(&plan).map_err(|e| e.to_string())?;
+    let mut sys = campaign::start_run(&plan, q_t0, seed, run).map_err(|e| e.to_string())?;
+    sys.terminate()?;
+    ssd.set_parameters(&fmus, &sys.parameters, &format!("run {run} of seed {seed}"));
+    let dir = out.join(json.file_stem().ok_or_else(|| format!("{}: no file name", json.display()))?);
+    write_files(&ssd, &dir)?;
+    Ok(dir)
 }
 
 fn run(
@@ -72,16 +100,15 @@ fn run(
         ssd.stop = s;
     }
     let plan = Plan::build(ssd, fmus)?;
-    let file = std::fs::File::create(csv).map_err(|e| format!("{}: {e}", csv.display()))?;
-    let mut out = std::io::BufWriter::new(file);
+    let mut out = csv::Writer::from_path(csv).map_err(|e| format!("{}: {e}", csv.display()))?;
     record(&plan, &mut out)?;
     out.flush().map_err(|e| format!("{}: {e}", csv.display()))?;
     Ok(())
 }
 
 /// Runs `plan` to its stop and writes `time` and every output (`<component>.<variable>`, Real, Integer and
-/// Boolean) after initialisation and after each step.
-pub fn record(plan: &Plan, out: &mut impl Write) -> Result<(), Box<dyn std::error::Error>> {
+/// Boolean, booleans as 0 or 1) after initialisation and after each step, as CSV rows (names with commas quoted).
+pub fn record<W: Write>(plan: &Plan, out: &mut csv::Writer<W>) -> Result<(), Box<dyn std::error::Error>> {
     let outputs: Vec<Vec<(String, VarType, u32)>> = plan
         .fmus
         .iter()
@@ -99,7 +126,7 @@ pub fn record(plan: &Plan, out: &mut impl Write) -> Result<(), Box<dyn std::erro
     for (name, vars) in plan.names.iter().zip(&outputs) {
         header.extend(vars.iter().map(|v| format!("{name}.{}", v.0)));
     }
-    writeln!(out, "{}", header.join(","))?;
+    out.write_record(&header)?;
     let mut sys = System::instantiate(plan, "ssp")?;
     sys.initialize(|_, _| Ok(Vec::new()))?;
     loop {
@@ -114,7 +141,7 @@ pub fn record(plan: &Plan, out: &mut impl Write) -> Result<(), Box<dyn std::erro
                 });
             }
         }
-        writeln!(out, "{}", row.join(","))?;
+        out.write_record(&row)?;
         if !sys.advance()? {
             break;
         }

@@ -91,23 +91,15 @@ pub fn from_json(spec: &SystemSpec, fmus: &[Fmu], origin: &str) -> Result<Ssd, M
         }
     }
     for (c, fmu) in components.iter_mut().zip(fmus) {
-        let used = connections
+        let used: Vec<String> = connections
             .iter()
             .flat_map(|k| [&k.from, &k.to])
             .filter(|(comp, _)| *comp == c.name)
-            .map(|(_, v)| v.as_str())
-            .chain(c.parameters.iter().map(|p| p.name.as_str()));
-        for name in used {
-            if c.connectors.iter().any(|k| k.name == name) {
-                continue;
-            }
-            let var = fmu.variable(name).expect("looked up above");
-            c.connectors.push(Connector {
-                name: name.to_string(),
-                kind: var.causality,
-                ty: var.ty,
-                unit: var.unit.clone(),
-            });
+            .map(|(_, v)| v.clone())
+            .chain(c.parameters.iter().map(|p| p.name.clone()))
+            .collect();
+        for name in &used {
+            add_connector(c, fmu, name);
         }
     }
     let (windows, fixed_step) = match (spec.step, &spec.schedule) {
@@ -125,4 +117,13 @@ pub fn from_json(spec: &SystemSpec, fmus: &[Fmu], origin: &str) -> Result<Ssd, M
         components,
         connections,
     })
+}
+
+/// Declares variable `name` of `fmu` (which has it) as a connector of `c`, once.
+pub(super) fn add_connector(c: &mut Component, fmu: &Fmu, name: &str) {
+    if c.connectors.iter().any(|k| k.name == name) {
+        return;
+    }
+    let var = fmu.variable(name).expect("the caller looked the variable up");
+    c.connectors.push(Connector { name: name.to_string(), kind: var.causality, ty: var.ty, unit: var.unit.clone() });
 }

@@ -155,6 +155,26 @@ impl Ssd {
     pub fn index(&self, name: &str) -> Option<usize> {
         self.components.iter().position(|c| c.name == name)
     }
+
+    /// Replaces every component's parameters by `sets` (per component, in order: e.g. the parameters a
+    /// campaign run set at initialisation, [`super::System::parameters`]), declaring their connectors; `origin`
+    /// names them in errors.
+    pub fn set_parameters(&mut self, fmus: &[Fmu], sets: &[Vec<(String, Value)>], origin: &str) {
+        for ((c, fmu), set) in self.components.iter_mut().zip(fmus).zip(sets) {
+            c.parameters = set
+                .iter()
+                .map(|(name, value)| Parameter {
+                    name: name.clone(),
+                    value: value.clone(),
+                    file: origin.to_string(),
+                    element: format!("{} parameter {name}", c.name),
+                })
+                .collect();
+            for (name, _) in set {
+                convert::add_connector(c, fmu, name);
+            }
+        }
+    }
 }
 
 impl From<SspError> for MasterError {
@@ -247,11 +267,18 @@ pub fn files_of_json(json: &Path, fmu_dir: &Path) -> Result<Vec<write::File>, Bo
 /// Writes the SSP files of JSON system file `json` into `out/<stem of json>/`, replacing that folder's `.ssd` and
 /// `.ssv` files; returns the folder (`cargo xtask ssp`).
 pub fn export(json: &Path, fmu_dir: &Path, out: &Path) -> Result<std::path::PathBuf, Box<dyn std::error::Error>> {
-    let files = files_of_json(json, fmu_dir)?;
+    let (ssd, _) = load_system(json, fmu_dir)?;
     let stem = json.file_stem().ok_or_else(|| format!("{}: no file name", json.display()))?;
     let dir = out.join(stem);
-    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    for old in std::fs::read_dir(&dir).map_err(|e| format!("{}: {e}", dir.display()))? {
+    write_files(&ssd, &dir)?;
+    Ok(dir)
+}
+
+/// Writes the SSP files of `ssd` into `dir`, replacing its `.ssd` and `.ssv` files.
+pub fn write_files(ssd: &Ssd, dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
+    let files = write::write(ssd)?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    for old in std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))? {
         let old = old.map_err(|e| format!("{}: {e}", dir.display()))?.path();
         if matches!(old.extension().and_then(|e| e.to_str()), Some("ssd" | "ssv")) {
             std::fs::remove_file(&old).map_err(|e| format!("{}: {e}", old.display()))?;
@@ -261,5 +288,5 @@ pub fn export(json: &Path, fmu_dir: &Path, out: &Path) -> Result<std::path::Path
         let p = dir.join(name);
         std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
     }
-    Ok(dir)
+    Ok(())
 }
