@@ -1,8 +1,10 @@
-//! Co-simulation master over FMI 2.0 CS FMUs (Gauss-Seidel or Jacobi), configured by a JSON system file, with a
-//! fixed communication step or a schedule of steps, and per-FMU step multiples (docs/fmi.md §Communication-step
-//! schedule, §Master algorithms, §Time axis).
+//! Co-simulation master over FMI 2.0 CS FMUs (Gauss-Seidel or Jacobi), with a fixed communication step or a
+//! schedule of steps, and per-FMU step multiples (docs/fmi.md §Communication-step schedule, §Master algorithms,
+//! §Time axis). It runs one system model, an SSP 1.0 system structure ([`ssp::Ssd`], docs/ssp.md): read from
+//! `.ssd`/`.ssp` files, or converted from a JSON system file ([`ssp::convert`]); [`Plan::build`] is the one plan
+//! builder. [`load_system`] loads any of the three.
 //!
-//! System file (paths relative to the file's folder, or to `--fmu-dir` for bare file names):
+//! JSON system file (paths relative to the file's folder, or to `--fmu-dir` for bare file names):
 //! ```json
 //! { "algorithm": "gauss-seidel", "step": 1.0, "stop": 3800.0,
 //!   "fmus": { "dynamics": { "path": "CislunarDynamics.fmu", "parameters": { "chaser.x0_lvlh": [0, 0, 200] } }, … },
