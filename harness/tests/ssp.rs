@@ -243,3 +243,65 @@ fn checked_in_ssp_files_are_current() {
         }
     }
 }
+
+/// Values that a decimal writer could round, and text that needs escaping, read back unchanged.
+#[test]
+fn awkward_values_survive_the_files_bit_for_bit() {
+    use harness::master::ssp::{read::read_ssd, Component, Parameter};
+    use harness::master::{Value, Window};
+    let reals = [0.1 + 0.2, 1e-300, -0.0, 5e-324, f64::MAX, 1.0 / 3.0, 123456789.125];
+    let mut parameters: Vec<Parameter> = reals
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| Parameter {
+            name: format!("p[{i}]"),
+            value: Value::Real(x),
+            file: String::new(),
+            element: String::new(),
+        })
+        .collect();
+    parameters.push(Parameter {
+        name: "s".into(),
+        value: Value::String("a<b & \"c\"\n'd'".into()),
+        file: String::new(),
+        element: String::new(),
+    });
+    parameters.push(Parameter {
+        name: "i".into(),
+        value: Value::Integer(i32::MIN),
+        file: String::new(),
+        element: String::new(),
+    });
+    parameters.push(Parameter {
+        name: "b".into(),
+        value: Value::Boolean(true),
+        file: String::new(),
+        element: String::new(),
+    });
+    let ssd = Ssd {
+        name: "odd & <named>".into(),
+        file: String::new(),
+        stop: 0.3,
+        algorithm: Algorithm::Jacobi,
+        windows: vec![Window { from: 0.0, step: 0.1 }, Window { from: 0.2, step: 0.05 }],
+        fixed_step: false,
+        components: vec![Component {
+            name: "a".into(),
+            source: "resources/A.fmu".into(),
+            start: 0.2,
+            every: 3,
+            connectors: vec![],
+            parameters,
+        }],
+        connections: vec![],
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let path = write_into(&ssd, dir.path());
+    let back = read_ssd(&path, "t.ssd").unwrap();
+    assert_eq!(meaning(&ssd), meaning(&back));
+    for (p, q) in ssd.components[0].parameters.iter().zip(&back.components[0].parameters) {
+        if let (Value::Real(x), Value::Real(y)) = (&p.value, &q.value) {
+            assert_eq!(x.to_bits(), y.to_bits(), "{}", p.name);
+        }
+    }
+}
