@@ -3,7 +3,7 @@
 1. Every generated harness/systems/<name>/SystemStructure.ssd, with its .ssv files, passes the schema validation
    of fmpy's SSP reader, `fmpy.ssp.ssd.read_ssd(path, validate=True)` (SSP 1.0 XSDs bundled with fmpy), and so do
    the packed target/ssp/<name>.ssp archives when `cargo xtask ssp` has written them.
-2. The nav system, packed as .ssp, runs in libcosim (libcosimpy, its fixed-step Jacobi algorithm) with every
+2. The nav and approach systems, packed as .ssp, run in libcosim (libcosimpy, its fixed-step Jacobi algorithm) with every
    output equal, bit for bit, to the harness's Jacobi run of the same .ssp (`harness ssp run`), at every step.
 
 Kind: independent (fmpy's schemas; libcosim, a second co-simulation master).
@@ -11,6 +11,7 @@ Kind: independent (fmpy's schemas; libcosim, a second co-simulation master).
 from __future__ import annotations
 
 import csv
+import json
 import os
 import pathlib
 import re
@@ -75,7 +76,8 @@ def harness_bin() -> pathlib.Path:
 STOP = 300.0
 
 
-def test_nav_in_libcosim_equals_the_harness_jacobi_run(tmp_path):
+@pytest.mark.parametrize("name", ["nav", "approach"])
+def test_libcosim_equals_the_harness_jacobi_run(name, tmp_path):
     try:
         from libcosimpy.CosimExecution import CosimExecution
         from libcosimpy.CosimObserver import CosimObserver
@@ -83,13 +85,20 @@ def test_nav_in_libcosim_equals_the_harness_jacobi_run(tmp_path):
         print(f"libcosimpy is not installed ({e}): pip install -r python-check/requirements.txt")
         pytest.skip(f"libcosimpy is not installed: {e}")
 
-    # Run 0 of seed 1 of the nav campaign, its initialisation (seeds, target attitude, initial estimate) written
-    # into the .ssv files, so that both masters fly the same run. nav.json has no per-component start or step
-    # multiple (libcosim has neither); the run is shortened to STOP and the annotation asks our master for
-    # Jacobi, the scheme of libcosim's fixed-step algorithm.
+    # libcosim has no per-component start time: a variant of the system in which every component starts at 0
+    # (approach.json starts the camera and the vision filter at 3600 s; nav.json starts everything at 0).
+    system = json.loads((SYSTEMS / f"{name}.json").read_text())
+    for fmu in system["fmus"].values():
+        fmu.pop("start", None)
+        assert fmu.get("every", 1) == 1, "libcosim has no per-component step multiple in SSP"
+    variant = tmp_path / f"{name}.json"
+    variant.write_text(json.dumps(system))
+    # Run 0 of seed 1 of the campaign, its initialisation (seeds, target attitude, initial estimate) written into
+    # the .ssv files, so that both masters fly the same run; shortened to STOP, and the annotation asks our master
+    # for Jacobi, the scheme of libcosim's fixed-step algorithm.
     subprocess.run([str(harness_bin()), "--fmu-dir", str(FMU_DIR), "ssp", "write", "--campaign-run", "1:0",
-                    "--out", str(tmp_path), str(SYSTEMS / "nav.json")], check=True)
-    text = (tmp_path / "nav" / "SystemStructure.ssd").read_text()
+                    "--out", str(tmp_path / "ssd"), str(variant)], check=True)
+    text = (tmp_path / "ssd" / name / "SystemStructure.ssd").read_text()
     settings = re.findall(r'<cg:Component name="[^"]+" start="([^"]+)" every="([^"]+)"', text)
     assert settings and all(s == ("0.0", "1") for s in settings), settings
 
@@ -97,7 +106,7 @@ def test_nav_in_libcosim_equals_the_harness_jacobi_run(tmp_path):
         t = re.sub(r'stopTime="[^"]+"', f'stopTime="{STOP}"', t)
         return t.replace('algorithm="gauss-seidel"', 'algorithm="jacobi"')
 
-    ssp = pack(tmp_path / "nav", tmp_path / "nav.ssp", edit, fmus=True)
+    ssp = pack(tmp_path / "ssd" / name, tmp_path / f"{name}.ssp", edit, fmus=True)
     out = tmp_path / "harness.csv"
     subprocess.run([str(harness_bin()), "--fmu-dir", str(FMU_DIR), "ssp", "run", str(ssp), "--csv", str(out)],
                    check=True)
@@ -106,7 +115,7 @@ def test_nav_in_libcosim_equals_the_harness_jacobi_run(tmp_path):
     header, data = rows[0], rows[1:]
     assert len(data) == int(STOP) + 1
 
-    unpacked = tmp_path / "nav"
+    unpacked = tmp_path / "unpacked"
     with zipfile.ZipFile(ssp) as z:
         z.extractall(unpacked)
     ex = CosimExecution.from_ssp_file(str(unpacked), step_size=int(1e9))
@@ -139,8 +148,10 @@ def test_nav_in_libcosim_equals_the_harness_jacobi_run(tmp_path):
                 if ours != theirs and not (ours != ours and theirs != theirs):  # NaN equals NaN here
                     differ.append((k, header[col], ours, theirs))
     assert not differ, f"{len(differ)} output samples differ, first: {differ[:5]}"
-    # The run exercises the camera → filter path the issue found broken under Jacobi: every filter step uses the
-    # camera's markers and drops no sample.
+    # The nav run exercises the camera → filter path the issue found broken under Jacobi: every filter step uses
+    # the camera's markers and drops no sample. (The approach's first STOP s are flown before the camera's range:
+    # there the check covers the plant, the sensors, the radiometric filter and the guidance.)
     used, dropped = header.index("navigation.markers.used"), header.index("navigation.meas.dropped")
-    assert all(int(r[used]) > 0 for r in data[1:]), [r[used] for r in data[:10]]
     assert all(int(r[dropped]) == 0 for r in data)
+    if name == "nav":
+        assert all(int(r[used]) > 0 for r in data[1:]), [r[used] for r in data[:10]]

@@ -21,8 +21,9 @@ pub enum Ssp {
         /// Folder that receives <name>/SystemStructure.ssd.
         #[arg(long)]
         out: PathBuf,
-        /// Write the parameters run RUN of seed SEED of a campaign sets (`SEED:RUN`: seeds, target attitude,
-        /// initial estimate drawn from truth, the system file's own), so that any master runs that run.
+        /// Write the parameters run RUN of seed SEED of a campaign sets at initialisation (`SEED:RUN`: seeds,
+        /// target attitude, initial estimate drawn from truth, the system file's own), so that any master runs
+        /// that run; components that start later keep the file's parameters.
         #[arg(long, value_name = "SEED:RUN", value_parser = seed_run)]
         campaign_run: Option<(u64, usize)>,
     },
@@ -77,7 +78,11 @@ fn export_run(json: &Path, fmu_dir: &Path, out: &Path, seed: u64, run: usize) ->
     let q_t0 = campaign::target_attitude(&plan).map_err(|e| e.to_string())?;
     let mut sys = campaign::start_run(&plan, q_t0, seed, run).map_err(|e| e.to_string())?;
     sys.terminate()?;
-    ssd.set_parameters(&fmus, &sys.parameters, &format!("run {run} of seed {seed}"));
+    // A component that joins later gets the run's parameters at its start: it keeps the file's.
+    let sets: Vec<_> = (0..plan.names.len())
+        .map(|d| if sys.is_started(d) { sys.parameters[d].clone() } else { plan.parameters(d) })
+        .collect();
+    ssd.set_parameters(&fmus, &sets, &format!("run {run} of seed {seed}"));
     let dir = out.join(json.file_stem().ok_or_else(|| format!("{}: no file name", json.display()))?);
     write_files(&ssd, &dir)?;
     Ok(dir)
