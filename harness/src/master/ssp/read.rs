@@ -117,7 +117,7 @@ fn read_text(path: &Path, file: &str) -> Result<String, SspError> {
 }
 
 /// A relative path that stays inside the folder it is relative to, or why not.
-pub fn inside(source: &str) -> Result<&Path, String> {
+fn inside(source: &str) -> Result<&Path, String> {
     let p = Path::new(source);
     match p.components().all(|c| matches!(c, PathPart::Normal(_) | PathPart::CurDir)) {
         true if !source.is_empty() => Ok(p),
