@@ -10,7 +10,6 @@
 use super::judge::End;
 use super::{run_one, Res};
 use crate::campaign::{load_plan, target_attitude};
-use crate::master::SystemSpec;
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -92,7 +91,7 @@ pub fn soak(cfg: &SoakRun, fmu_dir: &Path, mut on_run: impl FnMut(&SoakRow)) -> 
         return Err(format!("soak: --warmup {} must be at least 1 and below --runs {}", cfg.warmup, cfg.runs).into());
     }
     let start = std::time::Instant::now();
-    let plan = load_plan(&cfg.system_file, fmu_dir, SystemSpec::load(&cfg.system_file)?)?;
+    let plan = load_plan(&cfg.system_file, fmu_dir)?;
     let q_t0 = target_attitude(&plan)?;
     let mut rows = Vec::with_capacity(cfg.runs);
     for run in 0..cfg.runs {

@@ -1,0 +1,156 @@
+//! `harness ssp`: writes SSP files from JSON system files, and runs any system file, recording every output
+//! (docs/ssp.md §Command line).
+
+use super::{export, write_files};
+use crate::campaign;
+use crate::fmi::{Causality, VarType};
+use crate::master::{load_system, Algorithm, MasterError, Plan, System};
+use std::error::Error;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(clap::Subcommand)]
+pub enum Ssp {
+    /// Writes SystemStructure.ssd and the .ssv files of each JSON system file into <out>/<name>/ (`cargo xtask
+    /// ssp` runs it on harness/systems/*.json).
+    Write {
+        /// JSON system files.
+        #[arg(required = true)]
+        systems: Vec<PathBuf>,
+        /// Folder that receives <name>/SystemStructure.ssd.
+        #[arg(long)]
+        out: PathBuf,
+        /// Write the parameters run RUN of seed SEED of a campaign sets at initialisation (`SEED:RUN`: seeds,
+        /// target attitude, initial estimate drawn from truth, the system file's own), so that any master runs
+        /// that run; components that start later keep the file's parameters.
+        #[arg(long, value_name = "SEED:RUN", value_parser = seed_run)]
+        campaign_run: Option<(u64, usize)>,
+    },
+    /// Runs a system file (.ssp, .ssd or .json) and writes every output of every component, after
+    /// initialisation and after each communication step, as CSV (Reals in shortest round-trip form).
+    Run {
+        /// The system file.
+        system: PathBuf,
+        /// CSV file to write.
+        #[arg(long)]
+        csv: PathBuf,
+        /// Master algorithm, replacing the file's.
+        #[arg(long, value_parser = ["gauss-seidel", "jacobi"])]
+        algorithm: Option<String>,
+        /// Stop time (s), replacing the file's.
+        #[arg(long)]
+        stop: Option<f64>,
+    },
+}
+
+pub fn main(what: Ssp, fmu_dir: &Path) -> ExitCode {
+    let result = match what {
+        Ssp::Write { systems, out, campaign_run } => systems.iter().try_for_each(|json| {
+            let dir = match campaign_run {
+                None => export(json, fmu_dir, &out)?,
+                Some((seed, run)) => export_run(json, fmu_dir, &out, seed, run)?,
+            };
+            println!("{} -> {}", json.display(), dir.display());
+            Ok(())
+        }),
+        Ssp::Run { system, csv, algorithm, stop } => run(&system, fmu_dir, &csv, algorithm.as_deref(), stop),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: ssp: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn seed_run(s: &str) -> Result<(u64, usize), String> {
+    let (a, b) = s.split_once(':').ok_or("give SEED:RUN, e.g. 1:0")?;
+    Ok((a.parse().map_err(|e| format!("SEED '{a}': {e}"))?, b.parse().map_err(|e| format!("RUN '{b}': {e}"))?))
+}
+
+/// The SSP files of `json` with the parameters campaign run `run` of `seed` sets ([`campaign::start_run`]) in
+/// its `.ssv` files, written into `out/<stem>/`.
+fn export_run(json: &Path, fmu_dir: &Path, out: &Path, seed: u64, run: usize) -> Result<PathBuf, Box<dyn Error>> {
+    let (mut ssd, fmus) = load_system(json, fmu_dir)?;
+    let plan = Plan::build(ssd.clone(), fmus.clone())?;
+    let q_t0 = campaign::target_attitude(&plan).map_err(|e| e.to_string())?;
+    let mut sys = campaign::start_run(&plan, q_t0, seed, run).map_err(|e| e.to_string())?;
+    sys.terminate()?;
+    // A component that joins later gets the run's parameters at its start: it keeps the file's.
+    let sets: Vec<_> = (0..plan.names.len())
+        .map(|d| if sys.is_started(d) { sys.parameters[d].clone() } else { plan.parameters(d) })
+        .collect();
+    ssd.set_parameters(&fmus, &sets, &format!("run {run} of seed {seed}"));
+    let dir = out.join(json.file_stem().ok_or_else(|| format!("{}: no file name", json.display()))?);
+    write_files(&ssd, &dir)?;
+    Ok(dir)
+}
+
+fn run(
+    system: &Path,
+    fmu_dir: &Path,
+    csv: &Path,
+    algorithm: Option<&str>,
+    stop: Option<f64>,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let (mut ssd, fmus) = load_system(system, fmu_dir)?;
+    match algorithm {
+        Some("jacobi") => ssd.algorithm = Algorithm::Jacobi,
+        Some(_) => ssd.algorithm = Algorithm::GaussSeidel,
+        None => {}
+    }
+    if let Some(s) = stop {
+        ssd.stop = s;
+    }
+    let plan = Plan::build(ssd, fmus)?;
+    let mut out = csv::Writer::from_path(csv).map_err(|e| format!("{}: {e}", csv.display()))?;
+    record(&plan, &mut out)?;
+    out.flush().map_err(|e| format!("{}: {e}", csv.display()))?;
+    Ok(())
+}
+
+/// Runs `plan` to its stop and writes `time` and every output (`<component>.<variable>`, Real, Integer and
+/// Boolean, booleans as 0 or 1) after initialisation and after each step, as CSV rows (names with commas quoted).
+pub fn record<W: Write>(plan: &Plan, out: &mut csv::Writer<W>) -> Result<(), Box<dyn std::error::Error>> {
+    let outputs: Vec<Vec<(String, VarType, u32)>> = plan
+        .fmus
+        .iter()
+        .map(|f| {
+            f.model_description()
+                .variables
+                .iter()
+                .filter(|v| v.causality == Causality::Output)
+                .filter(|v| matches!(v.ty, VarType::Real | VarType::Integer | VarType::Boolean))
+                .map(|v| (v.name.clone(), v.ty, v.value_reference))
+                .collect()
+        })
+        .collect();
+    let mut header = vec!["time".to_string()];
+    for (name, vars) in plan.names.iter().zip(&outputs) {
+        header.extend(vars.iter().map(|v| format!("{name}.{}", v.0)));
+    }
+    out.write_record(&header)?;
+    let mut sys = System::instantiate(plan, "ssp")?;
+    sys.initialize(|_, _| Ok(Vec::new()))?;
+    loop {
+        let mut row = vec![format!("{:?}", sys.t)];
+        for (m, vars) in sys.members.iter_mut().zip(&outputs) {
+            let fmi = |source| MasterError::Fmu { fmu: m.name.clone(), t: None, source };
+            for (_, ty, vr) in vars {
+                row.push(match ty {
+                    VarType::Real => format!("{:?}", m.inst.get_real(&[*vr]).map_err(fmi)?[0]),
+                    VarType::Integer => m.inst.get_integer(&[*vr]).map_err(fmi)?[0].to_string(),
+                    _ => (m.inst.get_boolean(&[*vr]).map_err(fmi)?[0] as i32).to_string(),
+                });
+            }
+        }
+        out.write_record(&row)?;
+        if !sys.advance()? {
+            break;
+        }
+    }
+    sys.terminate()?;
+    Ok(())
+}
