@@ -3,8 +3,8 @@
 //! - `fmus`   build every FMU library and package `target/fmu/<id>.fmu`; refresh `modelDescription/<id>.xml`
 //!   and the interface table of each FMU's readme.md
 //! - `test`   the gates `cargo fmt --all --check` and `cargo clippy --workspace --all-targets -- -D warnings`,
-//!   then `fmus`, then `cargo test --release --workspace` (xtask's own tests included), then pytest on
-//!   `python-check`
+//!   then `fmus`, then `cargo test --release --workspace` (xtask's own tests included), then the
+//!   `target/ssp/*.ssp` archives packed from the checked-in SSP files, then pytest on `python-check`
 //! - `run`    `fmus`, then `cargo run --release -p harness -- run --name NAME [ARGS...]`
 //! - `bench`  `cargo bench --workspace --exclude xtask [ARGS...]`
 //! - `fuzz`   `fmus`, then the FMI API fuzzer `fmi-fuzz run --minutes N [--fmu ID] [--seed S]` (tests/fuzz)
@@ -155,7 +155,7 @@ const USAGE: &str = "usage: cargo xtask <command>
   fmus                 build the FMU libraries, write target/fmu/<id>.fmu and modelDescription/<id>.xml,
                        refresh the interface table of each FMU readme
   test                 cargo fmt --check + cargo clippy -D warnings + fmus + cargo test --release --workspace
-                       + pytest python-check
+                       + pack target/ssp/*.ssp + pytest python-check
   run [--name NAME] [ARGS...]
                        fmus + cargo run --release -p harness -- run --name NAME [ARGS...] (NAME: default)
   ssp                  fmus + harness ssp: harness/systems/<name>/SystemStructure.ssd and .ssv from each
@@ -531,6 +531,9 @@ fn test() -> Result<ExitCode> {
 
     banner("test 4/6: cargo test --release --workspace");
     checked("test: cargo test --release --workspace", &mut cargo(&["test", "--release", "--workspace"]))?;
+    // harness/tests/ssp.rs has just checked that the SSP files are current: pack them for python-check/test_ssp.py.
+    banner("test: pack target/ssp/*.ssp from harness/systems/<name>/ (docs/ssp.md)");
+    pack_ssp(&system_jsons()?)?;
 
     let root = workspace_root();
     let venv_python = root.join("python-check/.venv/bin/python");
@@ -600,19 +603,34 @@ fn ssp() -> Result<ExitCode> {
     fmus(CheckedIn::Refresh)?;
     let systems = workspace_root().join("harness/systems");
     let fmu_dir = target_dir().join("fmu");
+    let jsons = system_jsons()?;
+    banner("ssp: cargo run --release -p harness -- ssp write --out harness/systems harness/systems/*.json");
+    let mut cmd = cargo(&["run", "--release", "-p", "harness", "--", "--fmu-dir"]);
+    cmd.arg(&fmu_dir).args(["ssp", "write", "--out"]).arg(&systems).args(&jsons);
+    checked("ssp: harness ssp", &mut cmd)?;
+    pack_ssp(&jsons)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The harness/systems/*.json files, sorted.
+fn system_jsons() -> Result<Vec<PathBuf>> {
+    let systems = workspace_root().join("harness/systems");
     let mut jsons: Vec<PathBuf> = std::fs::read_dir(&systems)
         .map_err(|e| format!("ssp: {}: {e}", systems.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|e| e == "json"))
         .collect();
     jsons.sort();
-    banner("ssp: cargo run --release -p harness -- ssp write --out harness/systems harness/systems/*.json");
-    let mut cmd = cargo(&["run", "--release", "-p", "harness", "--", "--fmu-dir"]);
-    cmd.arg(&fmu_dir).args(["ssp", "write", "--out"]).arg(&systems).args(&jsons);
-    checked("ssp: harness ssp", &mut cmd)?;
+    Ok(jsons)
+}
+
+/// Packs target/ssp/<name>.ssp from the checked-in harness/systems/<name>/ files and the built FMUs.
+fn pack_ssp(jsons: &[PathBuf]) -> Result<()> {
+    let systems = workspace_root().join("harness/systems");
+    let fmu_dir = target_dir().join("fmu");
     let out = target_dir().join("ssp");
     std::fs::create_dir_all(&out).map_err(|e| format!("ssp: cannot create {}: {e}", out.display()))?;
-    for json in &jsons {
+    for json in jsons {
         let name = json.file_stem().expect("a .json file has a stem").to_string_lossy().into_owned();
         let dir = systems.join(&name);
         let mut entries = Vec::new();
@@ -636,7 +654,7 @@ fn ssp() -> Result<ExitCode> {
         write_if_changed(&path, &zip)?;
         println!("[xtask] ssp: {}", path.display());
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(())
 }
 
 /// The FMUs (the doStep benchmark loads one), the criterion benchmarks, then the heyoka peer of the CR3BP
