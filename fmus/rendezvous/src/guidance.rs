@@ -500,9 +500,19 @@ impl Guidance {
         self.dv_used + self.dv_continuous
     }
 
+    /// ΔV commanded since the first CAM (0 before it), m/s: what the retry budget `retry.dv_max` counts.
+    pub fn dv_since_cam(&self) -> f64 {
+        self.dv_at_cam.map_or(0.0, |d| self.dv_commanded() - d)
+    }
+
     /// ΔV left of `retry.dv_max` (FMU output `retry.dv_left`): all of it before the first CAM, m/s.
     pub fn retry_dv_left(&self) -> f64 {
-        self.cfg.retry.dv_max - self.dv_at_cam.map_or(0.0, |d| self.dv_commanded() - d)
+        self.cfg.retry.dv_max - self.dv_since_cam()
+    }
+
+    /// A closed-loop replan is due at `t`: none made yet in this phase, or `replan` s since the last one.
+    fn replan_due(&self, t: f64) -> bool {
+        self.last_solve.is_none_or(|l| t - l >= self.cfg.replan - 1e-9)
     }
 
     fn phase_end(&self) -> Option<f64> {
@@ -620,7 +630,7 @@ impl Guidance {
         }
         let end = self.phase_end().unwrap_or(t);
         let remaining = end - t;
-        let due = self.last_solve.is_none_or(|l| t - l >= self.cfg.replan - 1e-9)
+        let due = self.replan_due(t)
             && (self.plan.is_none() || remaining >= self.cfg.min_horizon);
         if due && remaining > 0.0 {
             self.replan(plant, phase, t, s, remaining);
@@ -652,7 +662,7 @@ impl Guidance {
         if self.safety(t, s, Phase::Closing) {
             return self.cmd;
         }
-        if self.last_solve.is_none_or(|l| t - l >= self.cfg.replan - 1e-9) {
+        if self.replan_due(t) {
             self.replan(plant, Phase::Closing, t, s, self.cfg.hold_horizon);
         }
         self.apply_plan(t);
@@ -801,7 +811,7 @@ impl Guidance {
         let Some(mut r) = self.recovery else { return false };
         let remaining = r.cam_t + self.cfg.retry.tof - t;
         if !r.holding && remaining > 0.0 {
-            let due = self.last_solve.is_none_or(|l| t - l >= self.cfg.replan - 1e-9)
+            let due = self.replan_due(t)
                 && (self.plan.is_none() || remaining >= self.cfg.min_horizon);
             if due {
                 let prob = self.cfg.safe_hold_problem(t, s, remaining);
@@ -810,7 +820,7 @@ impl Guidance {
             self.apply_plan(t);
             return false;
         }
-        let spent = self.dv_at_cam.map_or(0.0, |d| self.dv_commanded() - d);
+        let spent = self.dv_since_cam();
         if !r.holding {
             r.holding = true;
             self.recovery = Some(r);
@@ -843,7 +853,7 @@ impl Guidance {
             }
             _ => {}
         }
-        if self.last_solve.is_none_or(|l| t - l >= self.cfg.replan - 1e-9) {
+        if self.replan_due(t) {
             let prob = self.cfg.safe_hold_problem(t, s, self.cfg.hold_horizon);
             self.solve(plant, PHASE_SAFE_HOLD, &prob, t, s);
         }
