@@ -26,6 +26,8 @@ pub enum Reason {
     RetryExhausted = 8,
     /// Inside `dock.gate` the estimate's covariance cannot meet the docking tolerances: CAM.
     DockGate = 9,
+    /// The safety monitor on the estimate tripped ([`crate::monitor`]; the log names the check and its values): CAM.
+    Monitor = 10,
 }
 
 impl Reason {
@@ -40,12 +42,13 @@ impl Reason {
             Self::Retry => "retry",
             Self::RetryExhausted => "retry budget exhausted",
             Self::DockGate => "docking gate",
+            Self::Monitor => "safety monitor",
         }
     }
 
     /// Something went wrong (a CAM, no retry left): the event is logged as a warning.
     pub fn is_warning(self) -> bool {
-        matches!(self, Self::Cam | Self::HoldTimeout | Self::RetryExhausted | Self::DockGate)
+        matches!(self, Self::Cam | Self::HoldTimeout | Self::RetryExhausted | Self::DockGate | Self::Monitor)
     }
 }
 

@@ -29,6 +29,12 @@
 //! at rest and aligned. The final translation starts at the first step with a precise estimate; after
 //! `hold_max` s without one the guidance backs off with a CAM.
 //!
+//! Safety monitor ([`crate::monitor`]): from the KOS inwards (estimated range < `monitor.kos`) in the continuous
+//! phases and the HP3 hold, a predicted check (the estimated velocity must not carry the chaser into the FAS
+//! faster than `cam_factor · v_max`) and the estimate-trust checks (markers, NIS, covariance, consistency with the
+//! known controls); a trip is a CAM (reason [`Reason::Monitor`], logged with the check and its values), flown on
+//! the fallback estimate ([`Knowledge::fallback`], the radiometric one) when the vision estimate is untrusted.
+//!
 //! CAM: in the final translation or inside the FAS sphere (|x| < `fas`; the closing keeps out of it by a path
 //! constraint), if the estimated relative speed (target frame) exceeds `cam_factor · v_max`, or
 //! in the final translation the lateral distance from the corridor axis exceeds `cam_factor · corridor`, or a
@@ -53,6 +59,7 @@ use crate::attitude_hold::AttitudeHold;
 use crate::control::Parametrisation;
 use crate::error::{GuidanceError, Value};
 use crate::events::{Event, Reason};
+use crate::monitor::{Health, Monitor, MonitorConfig, Step};
 use crate::nlp::{
     self, AttitudeForm, Corridor, Frame, PathConstraints, PhaseProblem, Solution, SolveOptions, Terminal,
 };
@@ -158,6 +165,8 @@ pub struct Config {
     pub retry: RetryConfig,
     /// The check of the estimate before the last metres.
     pub gate: DockGate,
+    /// The safety monitor on the estimate from the KOS inwards ([`crate::monitor`]).
+    pub monitor: MonitorConfig,
 }
 
 /// Largest `bound_nodes` and `path_nodes` [`Config::validate`] accepts.
@@ -200,6 +209,7 @@ impl Default for Config {
             max_iter: 60,
             retry: RetryConfig::default(),
             gate: DockGate::default(),
+            monitor: MonitorConfig::default(),
         }
     }
 }
@@ -286,6 +296,7 @@ impl Config {
         transfer::check_fractions("tcm.close", &self.tcm_close)?;
         self.retry.validate(self.fas)?;
         self.gate.validate()?;
+        self.monitor.validate()?;
         self.att_hold.validate()
     }
 
@@ -399,6 +410,22 @@ pub fn shift(par: &Parametrisation, p: &[f64], sigma0: f64, tf_new: f64) -> Vec<
     q
 }
 
+/// [`crate::monitor::Health::source`] of the vision estimate.
+pub const SOURCE_VISION: i32 = 1;
+
+/// What the guidance knows about the estimate it plans from at a step.
+#[derive(Debug, Clone, Copy)]
+pub struct Knowledge<'a> {
+    /// The relative estimate is good enough to start the final translation (the HP3 hold).
+    pub precise: bool,
+    /// The 1σ the docking gate checks.
+    pub sigma: Sigma,
+    /// The navigation's health of the estimate, which the safety monitor checks.
+    pub health: Health,
+    /// The estimate a CAM after a trust failure of the vision estimate flies on (the radiometric one).
+    pub fallback: Option<&'a State>,
+}
+
 /// Commands of one step.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Command {
@@ -449,6 +476,8 @@ pub struct Guidance {
     pub tcms: usize,
     /// Every phase change so far.
     pub events: Vec<Event>,
+    /// The safety monitor's memory.
+    pub monitor: Monitor,
     /// What happened in the last step (phase events, plans, TCMs, failed solves, CAM), in order.
     pub log: Vec<Note>,
 }
@@ -476,6 +505,7 @@ impl Guidance {
             last_t: None,
             tcms: 0,
             events: Vec::new(),
+            monitor: Monitor::default(),
             log: Vec::new(),
         })
     }
@@ -569,9 +599,20 @@ impl Guidance {
         self.step_with(plant, t, s, precise, &Sigma::EXACT)
     }
 
-    /// [`Guidance::step`] with the 1σ `sigma` of the relative estimate, which the docking gate checks.
+    /// [`Guidance::step`] with the 1σ `sigma` of the relative estimate, which the docking gate checks; no
+    /// navigation health: the safety monitor applies its trajectory check only.
     pub fn step_with(&mut self, plant: &Plant, t: f64, s: &State, precise: bool, sigma: &Sigma) -> Command {
+        let k = Knowledge { precise, sigma: *sigma, health: Health::UNKNOWN, fallback: None };
+        self.step_monitored(plant, t, s, &k)
+    }
+
+    /// [`Guidance::step`] with what the navigation says about the estimate `s` ([`Knowledge`]): the docking gate
+    /// and the safety monitor ([`crate::monitor`]) check it.
+    pub fn step_monitored(&mut self, plant: &Plant, t: f64, s: &State, k: &Knowledge) -> Command {
+        let precise = k.precise;
         self.log.clear();
+        // The acceleration held since the last step, which the monitor's consistency check propagates.
+        let a_held = self.cmd.a;
         if let Some(t0) = self.last_t {
             self.dv_continuous += self.cmd.a.norm() * (t - t0).max(0.0);
         }
@@ -579,6 +620,7 @@ impl Guidance {
         self.cmd.a = Vector3::zeros();
         self.cmd.alpha = Vector3::zeros();
         if self.stage >= self.cfg.sequence.len() || (self.recovery.is_some() && !self.recover(plant, t, s, precise)) {
+            self.disarm(t);
             return self.cmd;
         }
         // Phase change at the end of the arc (the arrival impulse of an impulsive phase fires first). The plant
@@ -595,7 +637,7 @@ impl Guidance {
         let s = &after;
         if self.phase_end().is_some_and(|e| t >= e - 1e-9) {
             if self.cfg.sequence.get(self.stage + 1) == Some(&Phase::Final) && !precise {
-                return self.hold(plant, t, s);
+                return self.hold(plant, t, s, k, a_held);
             }
             let from = self.phase_id();
             let (reason, detail) = match self.hold_since.take() {
@@ -619,19 +661,22 @@ impl Guidance {
         }
         match phase {
             Phase::Impulsive | Phase::FarRange => {
+                self.disarm(t);
                 self.transfer(plant, t, s, phase);
                 return self.cmd;
             }
-            Phase::Hp1Hold => return self.cmd,
+            Phase::Hp1Hold => {
+                self.disarm(t);
+                return self.cmd;
+            }
             _ => {}
         }
-        if self.safety(t, s, phase) || (phase == Phase::Final && self.dock_gate(t, s, sigma)) {
+        if self.safety(t, s, phase, k, a_held) || (phase == Phase::Final && self.dock_gate(t, s, &k.sigma)) {
             return self.cmd;
         }
         let end = self.phase_end().unwrap_or(t);
         let remaining = end - t;
-        let due = self.replan_due(t)
-            && (self.plan.is_none() || remaining >= self.cfg.min_horizon);
+        let due = self.replan_due(t) && (self.plan.is_none() || remaining >= self.cfg.min_horizon);
         if due && remaining > 0.0 {
             self.replan(plant, phase, t, s, remaining);
         }
@@ -641,7 +686,7 @@ impl Guidance {
 
     /// One step of the HP3 hold: the closing problem over the rolling `hold_horizon`, re-solved every `replan`
     /// s; a CAM after `hold_max` s.
-    fn hold(&mut self, plant: &Plant, t: f64, s: &State) -> Command {
+    fn hold(&mut self, plant: &Plant, t: f64, s: &State, k: &Knowledge, a_held: Vector3<f64>) -> Command {
         if self.hold_since.is_none() {
             let from = self.phase_id();
             self.hold_since = Some(t);
@@ -659,7 +704,7 @@ impl Guidance {
             self.collision_avoidance(t, s, Reason::HoldTimeout, why);
             return self.cmd;
         }
-        if self.safety(t, s, Phase::Closing) {
+        if self.safety(t, s, Phase::Closing, k, a_held) {
             return self.cmd;
         }
         if self.replan_due(t) {
@@ -741,9 +786,14 @@ impl Guidance {
         }
     }
 
-    /// CAM triggers inside the FAS; returns true when a CAM was commanded.
-    fn safety(&mut self, t: f64, s: &State, phase: Phase) -> bool {
+    /// CAM triggers: the safety monitor from the KOS inwards ([`Guidance::monitor`]), then the speed and
+    /// corridor rules inside the FAS; returns true when a CAM was commanded. `a_held` is the acceleration
+    /// commanded over the last step.
+    fn safety(&mut self, t: f64, s: &State, phase: Phase, k: &Knowledge, a_held: Vector3<f64>) -> bool {
         let x: Vector3<f64> = s.fixed_rows::<3>(idx::X).into_owned();
+        if self.monitor(t, s, k, a_held) {
+            return true;
+        }
         if x.norm() > self.cfg.fas && phase != Phase::Final {
             return false;
         }
@@ -773,6 +823,47 @@ impl Guidance {
         false
     }
 
+    /// The safety monitor ([`crate::monitor`]) when the estimated range is inside `monitor.kos`; returns true when
+    /// it tripped and a CAM was commanded: on the fallback estimate (`k.fallback`, the radiometric one) when the
+    /// vision estimate failed a trust check, else on the estimate.
+    fn monitor(&mut self, t: f64, s: &State, k: &Knowledge, a_held: Vector3<f64>) -> bool {
+        let x: Vector3<f64> = s.fixed_rows::<3>(idx::X).into_owned();
+        let xdot: Vector3<f64> = s.fixed_rows::<3>(idx::XDOT).into_owned();
+        let range = x.norm();
+        if !Monitor::arms(&self.cfg.monitor, range) {
+            self.disarm(t);
+            return false;
+        }
+        if !self.monitor.armed {
+            self.monitor.armed = true;
+            let checks: Vec<&str> = Monitor::applies(&k.health).iter().map(|c| c.name()).collect();
+            self.info(format!(
+                "t = {t} s: safety monitor armed at estimated range {range:.3} m < monitor.kos = {} m; checks: {}",
+                self.cfg.monitor.kos,
+                checks.join(", ")
+            ));
+        }
+        let step = Step { t, x: &x, xdot: &xdot, a: a_held, health: &k.health };
+        let limit = self.cfg.cam_factor * self.cfg.v_max;
+        let Some(trip) = self.monitor.check(&self.cfg.monitor, self.cfg.fas, self.cfg.corridor, limit, &step) else {
+            return false;
+        };
+        let fallback = k.fallback.filter(|_| trip.check.is_trust() && k.health.source == SOURCE_VISION);
+        let on = if fallback.is_some() { "the fallback (radiometric) estimate" } else { "the estimate" };
+        let why = format!("safety monitor, {}: {}; CAM on {on}", trip.check.name(), trip.detail);
+        self.collision_avoidance(t, fallback.unwrap_or(s), Reason::Monitor, why);
+        true
+    }
+
+    /// The monitor is not armed at this step: its history restarts (logged when it was armed).
+    fn disarm(&mut self, t: f64) {
+        if self.monitor.armed {
+            self.monitor.armed = false;
+            self.info(format!("t = {t} s: safety monitor disarmed"));
+        }
+        self.monitor.reset();
+    }
+
     /// The docking gate of the final translation ([`DockGate::check`]); returns true when it backed off.
     fn dock_gate(&mut self, t: f64, s: &State, sigma: &Sigma) -> bool {
         let Some(why) = self.cfg.gate.check(self.cfg.docking_error(s).0, sigma) else { return false };
@@ -787,6 +878,7 @@ impl Guidance {
         let away = if x.norm() > 0.0 { x.normalize() } else { Vector3::z() };
         let from = self.phase_id();
         self.dv_at_cam.get_or_insert(self.dv_commanded());
+        self.monitor.reset();
         self.impulse(-v + away * self.cfg.cam_dv);
         self.recovery = Some(Recovery { cam_t: t, holding: false, exhausted: false });
         self.hold_since = None;
@@ -811,8 +903,7 @@ impl Guidance {
         let Some(mut r) = self.recovery else { return false };
         let remaining = r.cam_t + self.cfg.retry.tof - t;
         if !r.holding && remaining > 0.0 {
-            let due = self.replan_due(t)
-                && (self.plan.is_none() || remaining >= self.cfg.min_horizon);
+            let due = self.replan_due(t) && (self.plan.is_none() || remaining >= self.cfg.min_horizon);
             if due {
                 let prob = self.cfg.safe_hold_problem(t, s, remaining);
                 self.solve(plant, PHASE_CAM, &prob, t, s);

@@ -11,6 +11,7 @@
 //! - [`transfer`]: the impulsive transfers (far range, impulsive close range) with their TCMs.
 //! - [`attitude_hold`]: the PD attitude hold of the impulsive and hold phases.
 //! - [`events`]: the phase events.
+//! - [`monitor`]: the safety monitor on the estimate from the KOS inwards (trajectory and estimate-trust checks).
 //! - [`recovery`]: the safe hold and retry after a CAM, and the docking gate.
 //! - [`scenario`]: the default scenario (spacecraft, target orbit and attitude) for tests and tools.
 
@@ -19,6 +20,7 @@ pub mod control;
 pub mod error;
 pub mod events;
 pub mod guidance;
+pub mod monitor;
 pub mod nlp;
 pub mod recovery;
 pub mod scenario;

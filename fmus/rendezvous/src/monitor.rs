@@ -1,0 +1,343 @@
+//! The safety monitor on the estimate (paper §5.1.2–5.1.3: the 1 km keep-out sphere, the 200 m FAS and its
+//! 10 cm/s limit exist "so that a CAM can be performed in time if any failure occurs"; fmus/guidance/readme.md
+//! §Safety monitor).
+//!
+//! It sees only what the guidance sees — the estimate it plans from and the navigation filter's own health
+//! ([`Health`]) — never the truth. It is armed from the KOS (`kos`, estimated range) inwards, in the closing,
+//! the HP3 hold and the final translation. Besides the trajectory checks of the CAM (speed and corridor,
+//! `crate::guidance`), it applies a predicted trajectory check and four estimate-trust checks, each reported
+//! with its criterion values ([`Check`], [`Trip`]):
+//!
+//! - [`Check::Predicted`]: the current estimated relative velocity, held for `horizon` s, enters the FAS sphere
+//!   faster than `cam_factor · v_max` (the CAM's own speed rule, applied before the FAS instead of inside it);
+//! - [`Check::Blind`]: on the vision estimate, no marker used (all gated by the χ² test, or none valid) for
+//!   longer than `blind_max` s;
+//! - [`Check::Nis`]: on the vision estimate, the NIS per degree of freedom above `nis_max` for `nis_count`
+//!   consecutive updates;
+//! - [`Check::Covariance`]: `sigmas` × the estimate's position 1σ (√trace P_xx) larger than `sigma_frac` × the
+//!   estimated range, or than the corridor radius, whichever is larger (the estimate could no longer tell the
+//!   side of the target the chaser is on, or whether it is in the corridor);
+//! - [`Check::Jump`]: the estimate's change over one step differs from the propagation of the last estimate
+//!   with the known controls (the commanded `u.a` held over the step) by more
+//!   than `jump_sigmas` × its 1σ plus the floor `jump_floor` (position m, velocity m/s). The propagation is
+//!   ballistic, x + ẋ Δt + ½ a Δt²: the differential gravity neglected (≈ 2 μ/r³ |x| ≈ 3e-7 m/s² at 1 km from
+//!   the target on the NRHO) moves the estimate by far less than the floor over a 1 s step. The guidance's
+//!   impulses in the armed phases are the arrival impulse at HP2, already in the state the monitor records, and
+//!   the CAM, after which the monitor starts afresh.
+//!
+//! A trust failure of the vision estimate makes the guidance fly its CAM on the fallback estimate (the
+//! radiometric one) when there is one; see `Guidance::step_monitored`.
+
+use crate::error::GuidanceError;
+use crate::recovery::Sigma;
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+/// Keep-out sphere radius of the paper (§5.1.2), m.
+pub const KOS_RADIUS: f64 = 1000.0;
+
+/// The monitor's settings (FMU parameters `monitor.*`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MonitorConfig {
+    /// Armed when the estimated range |x| is below this, m (0: never).
+    pub kos: f64,
+    /// Look-ahead of [`Check::Predicted`], s.
+    pub horizon: f64,
+    /// Longest time without a used marker on the vision estimate, s.
+    pub blind_max: f64,
+    /// NIS per degree of freedom above which an update counts as inconsistent.
+    pub nis_max: f64,
+    /// Consecutive inconsistent updates that trip [`Check::Nis`].
+    pub nis_count: usize,
+    /// σ multiple of [`Check::Covariance`] and [`Check::Jump`].
+    pub sigmas: f64,
+    /// Fraction of the estimated range the `sigmas`-σ position may reach ([`Check::Covariance`]).
+    pub sigma_frac: f64,
+    /// Floors of [`Check::Jump`]: position m, velocity m/s.
+    pub jump_floor: [f64; 2],
+}
+
+impl Default for MonitorConfig {
+    fn default() -> Self {
+        Self {
+            kos: KOS_RADIUS,
+            horizon: 120.0,
+            blind_max: 10.0,
+            nis_max: 4.0,
+            nis_count: 10,
+            sigmas: 3.0,
+            sigma_frac: 0.5,
+            jump_floor: [0.05, 5e-3],
+        }
+    }
+}
+
+/// Parameter names and units of the real settings, in the order of [`MonitorConfig::reals`].
+pub const REAL_NAMES: [(&str, &str); 8] = [
+    ("monitor.kos", "m"),
+    ("monitor.horizon", "s"),
+    ("monitor.blind_max", "s"),
+    ("monitor.nis_max", ""),
+    ("monitor.sigmas", ""),
+    ("monitor.sigma_frac", ""),
+    ("monitor.jump_x", "m"),
+    ("monitor.jump_xdot", "m/s"),
+];
+
+impl MonitorConfig {
+    /// The real settings, in the order of [`REAL_NAMES`].
+    pub fn reals(&self) -> [f64; 8] {
+        let [jx, jv] = self.jump_floor;
+        [self.kos, self.horizon, self.blind_max, self.nis_max, self.sigmas, self.sigma_frac, jx, jv]
+    }
+
+    /// The settings from the reals in the order of [`REAL_NAMES`] and `nis_count`.
+    pub fn from_reals(
+        [kos, horizon, blind_max, nis_max, sigmas, sigma_frac, jx, jv]: [f64; 8],
+        nis_count: usize,
+    ) -> Self {
+        Self { kos, horizon, blind_max, nis_max, nis_count, sigmas, sigma_frac, jump_floor: [jx, jv] }
+    }
+
+    /// Checks the settings; the error names the parameter.
+    pub fn validate(&self) -> Result<(), GuidanceError> {
+        for ((name, unit), v) in REAL_NAMES.iter().zip(self.reals()) {
+            let positive = !matches!(*name, "monitor.kos" | "monitor.jump_x" | "monitor.jump_xdot");
+            let ok = v.is_finite() && if positive { v > 0.0 } else { v >= 0.0 };
+            if !ok {
+                let rule = if positive { "must be finite and > 0" } else { "must be finite and ≥ 0" };
+                return Err(if unit.is_empty() {
+                    GuidanceError::parameter(*name, v, rule)
+                } else {
+                    GuidanceError::parameter_in(*name, v, unit, rule)
+                });
+            }
+        }
+        if self.nis_count == 0 {
+            return Err(GuidanceError::parameter("monitor.nis_count", self.nis_count, "must be ≥ 1"));
+        }
+        Ok(())
+    }
+}
+
+/// The vision filter's last update as the guidance sees it (VisionNavigation outputs).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct VisionHealth {
+    /// `markers.used`, `markers.gated` of the last update.
+    pub used: i32,
+    pub gated: i32,
+    /// `nis` and `nis.dof` of the last update.
+    pub nis: f64,
+    pub nis_dof: i32,
+    /// `update.t`: time of the last filter step with a measurement (−1 before the first), s.
+    pub update_t: f64,
+}
+
+/// What the navigation says about the estimate the guidance plans from.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Health {
+    /// Navigation source of the estimate (the jump check restarts when it changes): 1 vision, 2 radiometric.
+    pub source: i32,
+    /// The vision filter's update, when the estimate is the vision one.
+    pub vision: Option<VisionHealth>,
+    /// 1σ of the estimate (position √trace P_xx is what [`Check::Covariance`] reads; NaN: not known).
+    pub sigma: Sigma,
+}
+
+impl Health {
+    /// No navigation health known: only the trajectory checks apply (the truth-fed loops of the tests).
+    pub const UNKNOWN: Health = Health { source: 0, vision: None, sigma: Sigma::UNKNOWN };
+}
+
+/// A monitor check.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Check {
+    Predicted,
+    Blind,
+    Nis,
+    Covariance,
+    Jump,
+}
+
+impl Check {
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Predicted => "predicted FAS entry speed",
+            Self::Blind => "no marker used",
+            Self::Nis => "NIS persistently high",
+            Self::Covariance => "covariance over its bound",
+            Self::Jump => "estimate inconsistent with the known controls",
+        }
+    }
+
+    /// The check is on the estimate's trustworthiness (not on the trajectory).
+    pub fn is_trust(self) -> bool {
+        !matches!(self, Self::Predicted)
+    }
+}
+
+/// A tripped check with its criterion values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trip {
+    pub check: Check,
+    pub detail: String,
+}
+
+/// The last estimate seen, for [`Check::Jump`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Last {
+    t: f64,
+    source: i32,
+    x: Vector3<f64>,
+    xdot: Vector3<f64>,
+}
+
+/// The monitor's memory of the armed steps (restarted when it disarms and after a CAM).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+struct History {
+    last: Option<Last>,
+    /// Time of the last vision update that used a marker (or of the first armed step), s.
+    seen: Option<f64>,
+    /// Consecutive vision updates with NIS/dof > `nis_max`, and the time of the last one counted.
+    nis_high: usize,
+    nis_t: f64,
+}
+
+/// The monitor (part of the guidance state): its history, whether it is armed, and its trips.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Monitor {
+    history: History,
+    /// Armed at the last step (logged when it arms and disarms).
+    pub armed: bool,
+    /// Checks tripped so far, and the last one.
+    pub trips: usize,
+    pub tripped: Option<Check>,
+}
+
+/// The estimate at `t` and the acceleration `a` commanded over the step that led to it (MCI).
+#[derive(Debug, Clone, Copy)]
+pub struct Step<'a> {
+    pub t: f64,
+    pub x: &'a Vector3<f64>,
+    pub xdot: &'a Vector3<f64>,
+    pub a: Vector3<f64>,
+    pub health: &'a Health,
+}
+
+impl Monitor {
+    /// Forgets the history (after a CAM, and whenever the monitor is disarmed).
+    pub fn reset(&mut self) {
+        self.history = History::default();
+    }
+
+    /// The checks that apply with `health` (besides the guidance's own speed and corridor rules).
+    pub fn applies(health: &Health) -> Vec<Check> {
+        let mut c = vec![Check::Predicted];
+        if health.source != 0 {
+            c.extend([Check::Covariance, Check::Jump]);
+        }
+        if health.vision.is_some() {
+            c.extend([Check::Blind, Check::Nis]);
+        }
+        c
+    }
+
+    /// Whether the monitor applies at estimated range `range`.
+    pub fn arms(cfg: &MonitorConfig, range: f64) -> bool {
+        range < cfg.kos
+    }
+
+    /// Applies the checks at one armed step; the first tripped one, with its values. `fas`, `corridor` and the
+    /// speed limit `v_limit` (cam_factor · v_max) are the guidance's.
+    pub fn check(&mut self, cfg: &MonitorConfig, fas: f64, corridor: f64, v_limit: f64, s: &Step) -> Option<Trip> {
+        let trip = self.history.check(cfg, fas, corridor, v_limit, s);
+        if let Some(t) = &trip {
+            self.trips += 1;
+            self.tripped = Some(t.check);
+        }
+        trip
+    }
+}
+
+impl History {
+    fn check(&mut self, cfg: &MonitorConfig, fas: f64, corridor: f64, v_limit: f64, s: &Step) -> Option<Trip> {
+        let range = s.x.norm();
+        let last = self.last.replace(Last { t: s.t, source: s.health.source, x: *s.x, xdot: *s.xdot });
+        let seen = *self.seen.get_or_insert(s.t);
+        let sigma = s.health.sigma;
+        // Predicted: the velocity held for `horizon` s; closest approach to the target within it.
+        let tc = (-s.x.dot(s.xdot) / s.xdot.norm_squared().max(f64::MIN_POSITIVE)).clamp(0.0, cfg.horizon);
+        let closest = (s.x + s.xdot * tc).norm();
+        let speed = s.xdot.norm();
+        if range > fas && closest < fas && speed > v_limit {
+            return Some(Trip {
+                check: Check::Predicted,
+                detail: format!(
+                    "range {range:.3} m, relative speed {speed:.4} m/s > {v_limit} m/s held for {tc:.1} s reaches \
+                     {closest:.3} m < fas = {fas} m (monitor.horizon = {} s)",
+                    cfg.horizon
+                ),
+            });
+        }
+        // Covariance: the 1σ position against the room the estimate has.
+        let room = (cfg.sigma_frac * range).max(corridor);
+        if s.health.source != 0 && !(cfg.sigmas * sigma.pos <= room) {
+            return Some(Trip {
+                check: Check::Covariance,
+                detail: format!(
+                    "{}σ position = {:.4} m > {room:.3} m (monitor.sigma_frac = {} of the range {range:.3} m, at \
+                     least the corridor {corridor} m)",
+                    cfg.sigmas,
+                    cfg.sigmas * sigma.pos,
+                    cfg.sigma_frac
+                ),
+            });
+        }
+        if let Some(v) = s.health.vision {
+            let seen = if v.used > 0 { seen.max(v.update_t) } else { seen };
+            self.seen = Some(seen);
+            if s.t - seen > cfg.blind_max {
+                return Some(Trip {
+                    check: Check::Blind,
+                    detail: format!(
+                        "no marker used for {:.1} s > monitor.blind_max = {} s (last update: {} used, {} gated by \
+                         the χ² test)",
+                        s.t - seen,
+                        cfg.blind_max,
+                        v.used,
+                        v.gated
+                    ),
+                });
+            }
+            if v.update_t > self.nis_t && v.nis_dof > 0 {
+                self.nis_t = v.update_t;
+                let per_dof = v.nis / v.nis_dof as f64;
+                self.nis_high = if per_dof > cfg.nis_max { self.nis_high + 1 } else { 0 };
+                if self.nis_high >= cfg.nis_count {
+                    return Some(Trip {
+                        check: Check::Nis,
+                        detail: format!(
+                            "NIS/dof > monitor.nis_max = {} in {} consecutive updates (last {per_dof:.3}, nis {:.3} \
+                             on {} dof)",
+                            cfg.nis_max, self.nis_high, v.nis, v.nis_dof
+                        ),
+                    });
+                }
+            }
+        }
+        let last = last.filter(|l| l.source == s.health.source && s.health.source != 0 && s.t > l.t)?;
+        let dt = s.t - last.t;
+        let x_pred = last.x + last.xdot * dt + s.a * (0.5 * dt * dt);
+        let v_pred = last.xdot + s.a * dt;
+        let (ex, ev) = ((s.x - x_pred).norm(), (s.xdot - v_pred).norm());
+        let (bx, bv) = (cfg.sigmas * sigma.pos + cfg.jump_floor[0], cfg.sigmas * sigma.vel + cfg.jump_floor[1]);
+        (!(ex <= bx && ev <= bv)).then(|| Trip {
+            check: Check::Jump,
+            detail: format!(
+                "over {dt} s the estimate moved {ex:.4} m, {ev:.5} m/s off the propagation with the known controls; \
+                 bounds {bx:.4} m, {bv:.5} m/s ({}σ + monitor.jump_x/_xdot)",
+                cfg.sigmas
+            ),
+        })
+    }
+}

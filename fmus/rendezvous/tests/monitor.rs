@@ -1,0 +1,253 @@
+//! The safety monitor on the estimate (`cislunar_rendezvous::monitor`; paper §5.1.2–5.1.3, fmus/guidance/readme.md
+//! §Safety monitor): each check trips on a constructed estimate history that violates it, with its criterion
+//! values, and not on the same history without the violation; and in closed loop a trust failure of the vision
+//! estimate in the final translation is a CAM flown on the fallback (radiometric) estimate, followed by the
+//! retreat and the safe hold outside the FAS.
+
+mod common;
+
+use cislunar::integrate::Dop853;
+use cislunar::plant::{idx, tolerances, Control, State};
+use cislunar_rendezvous::events::Reason;
+use cislunar_rendezvous::guidance::{Config, Guidance, Knowledge, Phase, PHASE_CAM, PHASE_SAFE_HOLD, SOURCE_VISION};
+use cislunar_rendezvous::monitor::{Check, Health, Monitor, MonitorConfig, Step, Trip, VisionHealth};
+use cislunar_rendezvous::recovery::Sigma;
+use nalgebra::{UnitQuaternion, Vector3};
+
+const FAS: f64 = 200.0;
+const CORRIDOR: f64 = 1.0;
+/// cam.factor · v_max of the defaults.
+const V_LIMIT: f64 = 0.15;
+
+/// A vision-like 1σ near HP3 (VisionNavigation at 200 m in the mission: about 0.2 m, 1e-4 m/s).
+const SIGMA: Sigma = Sigma { pos: 0.2, vel: 1e-4, att: 1e-3 };
+
+/// A healthy vision update at `t`: 25 markers used, none gated, NIS/dof 1.
+fn healthy(t: f64) -> VisionHealth {
+    VisionHealth { used: 25, gated: 0, nis: 100.0, nis_dof: 100, update_t: t }
+}
+
+/// The vision estimate of a chaser at `x0` moving at `v0` under the known acceleration `a` (exactly what the
+/// monitor's propagation predicts), sampled every second for `n` s; `vision(k)` and `sigma(k)` give its health at
+/// step k, `bump(k)` an extra velocity change the controls do not explain. Returns the first trip.
+fn run(
+    cfg: &MonitorConfig,
+    (x0, v0, a): (Vector3<f64>, Vector3<f64>, Vector3<f64>),
+    n: usize,
+    vision: impl Fn(usize) -> VisionHealth,
+    sigma: impl Fn(usize) -> Sigma,
+    bump: impl Fn(usize) -> Vector3<f64>,
+) -> Option<(usize, Trip)> {
+    let mut m = Monitor::default();
+    let (mut x, mut v) = (x0, v0);
+    for k in 0..n {
+        let t = k as f64;
+        if k > 0 {
+            x += v + a * 0.5;
+            v += a + bump(k);
+        }
+        let health = Health { source: SOURCE_VISION, vision: Some(vision(k)), sigma: sigma(k) };
+        let step = Step { t, x: &x, xdot: &v, a, health: &health };
+        if let Some(trip) = m.check(cfg, FAS, CORRIDOR, V_LIMIT, &step) {
+            assert_eq!((m.trips, m.tripped), (1, Some(trip.check)));
+            return Some((k, trip));
+        }
+    }
+    None
+}
+
+/// The nominal history: 260 m out, approaching at 5 cm/s while braking at 1e-4 m/s² (stops short of the FAS).
+fn nominal() -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+    let dir = Vector3::new(0.3, -0.4, 0.866).normalize();
+    (dir * 260.0, -dir * 0.05, dir * 1e-4)
+}
+
+fn clean(k: usize) -> VisionHealth {
+    healthy(k as f64)
+}
+
+fn no_bump(_: usize) -> Vector3<f64> {
+    Vector3::zeros()
+}
+
+#[test]
+fn the_nominal_history_trips_nothing() {
+    let cfg = MonitorConfig::default();
+    assert_eq!(run(&cfg, nominal(), 300, clean, |_| SIGMA, no_bump), None);
+}
+
+/// (a) Predicted: 0.2 m/s towards the target 220 m out reaches 196 m < 200 m within the 120 s look-ahead, faster
+/// than 0.15 m/s; the same speed 230 m out (206 m at 120 s) and 0.1 m/s at 205 m do not trip.
+#[test]
+fn a_fast_approach_predicted_into_the_fas_trips() {
+    let cfg = MonitorConfig::default();
+    let dir = Vector3::z();
+    let (_, trip) =
+        run(&cfg, (dir * 220.0, -dir * 0.2, Vector3::zeros()), 2, clean, |_| SIGMA, no_bump).expect("trips");
+    assert_eq!(trip.check, Check::Predicted);
+    assert!(
+        trip.detail.contains("0.2000 m/s > 0.15 m/s") && trip.detail.contains("196.000 m < fas"),
+        "{}",
+        trip.detail
+    );
+    assert_eq!(run(&cfg, (dir * 230.0, -dir * 0.2, Vector3::zeros()), 2, clean, |_| SIGMA, no_bump), None);
+    assert_eq!(run(&cfg, (dir * 205.0, -dir * 0.1, Vector3::zeros()), 2, clean, |_| SIGMA, no_bump), None);
+}
+
+/// (b) Blind: every marker gated from step 50 on trips once more than `blind_max` = 10 s have passed since the
+/// last update that used one (step 49): at step 60; a 10 s gap does not.
+#[test]
+fn all_markers_gated_longer_than_blind_max_trips() {
+    let cfg = MonitorConfig::default();
+    let gated = |from: usize, to: usize| {
+        move |k: usize| {
+            let v = healthy(k as f64);
+            if (from..to).contains(&k) {
+                VisionHealth { used: 0, gated: 25, ..v }
+            } else {
+                v
+            }
+        }
+    };
+    let (k, trip) = run(&cfg, nominal(), 300, gated(50, 300), |_| SIGMA, no_bump).expect("trips");
+    assert_eq!((k, trip.check), (60, Check::Blind));
+    assert!(
+        trip.detail.contains("11.0 s > monitor.blind_max = 10 s") && trip.detail.contains("25 gated"),
+        "{}",
+        trip.detail
+    );
+    assert_eq!(run(&cfg, nominal(), 300, gated(50, 60), |_| SIGMA, no_bump), None);
+    // No update at all (a camera dropout: the last update's counts stay): the update time stops.
+    let stale = |k: usize| if k >= 50 { healthy(49.0) } else { healthy(k as f64) };
+    let (k, trip) = run(&cfg, nominal(), 300, stale, |_| SIGMA, no_bump).expect("trips");
+    assert_eq!((k, trip.check), (60, Check::Blind));
+}
+
+/// (b) NIS: NIS/dof 5 > 4 in 10 consecutive updates trips at the 10th; 9 in a row, then a consistent one, do not.
+#[test]
+fn a_persistently_high_nis_trips() {
+    let cfg = MonitorConfig::default();
+    let high = |from: usize, to: usize| {
+        move |k: usize| {
+            let v = healthy(k as f64);
+            if (from..to).contains(&k) {
+                VisionHealth { nis: 500.0, ..v }
+            } else {
+                v
+            }
+        }
+    };
+    let (k, trip) = run(&cfg, nominal(), 300, high(100, 300), |_| SIGMA, no_bump).expect("trips");
+    assert_eq!((k, trip.check), (109, Check::Nis));
+    assert!(trip.detail.contains("10 consecutive updates (last 5.000"), "{}", trip.detail);
+    assert_eq!(run(&cfg, nominal(), 300, high(100, 109), |_| SIGMA, no_bump), None);
+    // The same high NIS repeated without a new update counts once.
+    let held = |k: usize| if k >= 100 { VisionHealth { nis: 500.0, ..healthy(100.0) } } else { healthy(k as f64) };
+    let cfg_long = MonitorConfig { blind_max: 1e3, ..cfg };
+    assert_eq!(run(&cfg_long, nominal(), 300, held, |_| SIGMA, no_bump), None);
+}
+
+/// (b) Covariance: 3σ must stay within half the range (260 m → 130 m): σ 45 m trips, 40 m does not; near the port
+/// the corridor radius (1 m) is the room: 3 × 0.34 m trips at 1.2 m, 3 × 0.3 m does not.
+#[test]
+fn a_covariance_over_its_bound_trips() {
+    let cfg = MonitorConfig::default();
+    let grow = |s: f64| move |k: usize| if k >= 20 { Sigma { pos: s, ..SIGMA } } else { SIGMA };
+    let (k, trip) = run(&cfg, nominal(), 100, clean, grow(45.0), no_bump).expect("trips");
+    assert_eq!((k, trip.check), (20, Check::Covariance));
+    assert!(trip.detail.contains("3σ position = 135.0000 m >"), "{}", trip.detail);
+    // A growing σ also loosens the consistency bound, so no other check trips on it.
+    assert_eq!(run(&cfg, nominal(), 100, clean, grow(40.0), no_bump), None);
+    let near = (Vector3::new(0.0, 0.0, 1.2), Vector3::new(0.0, 0.0, -1e-3), Vector3::zeros());
+    let sig = |s: f64| move |_| Sigma { pos: s, ..SIGMA };
+    assert_eq!(run(&cfg, near, 2, clean, sig(0.34), no_bump).map(|(_, t)| t.check), Some(Check::Covariance));
+    assert_eq!(run(&cfg, near, 2, clean, sig(0.3), no_bump), None);
+}
+
+/// (b) Consistency with the known controls: an unexplained velocity change of 2 cm/s in one step (a stuck thruster
+/// the filter follows) trips; the same change explained by the commanded acceleration does not (`nominal` brakes
+/// under its known `a` throughout); and half the bound (3σ + floor = 3e-4 + 5e-3 m/s) does not.
+#[test]
+fn an_estimate_jump_the_controls_do_not_explain_trips() {
+    let cfg = MonitorConfig::default();
+    let kick = |dv: f64| move |k: usize| if k == 40 { Vector3::new(dv, 0.0, 0.0) } else { Vector3::zeros() };
+    let (k, trip) = run(&cfg, nominal(), 100, clean, |_| SIGMA, kick(0.02)).expect("trips");
+    assert_eq!((k, trip.check), (40, Check::Jump));
+    assert!(trip.detail.contains("0.02000 m/s off the propagation"), "{}", trip.detail);
+    assert_eq!(run(&cfg, nominal(), 100, clean, |_| SIGMA, kick(0.5 * (3.0 * SIGMA.vel + 5e-3))), None);
+    let (x0, v0, _) = nominal();
+    assert_eq!(run(&cfg, (x0, v0, Vector3::new(0.02, 0.0, 0.0)), 100, clean, |_| SIGMA, no_bump), None);
+}
+
+#[test]
+fn bad_settings_are_refused_by_name() {
+    let d = MonitorConfig::default();
+    for (cfg, name) in [
+        (MonitorConfig { horizon: 0.0, ..d }, "monitor.horizon"),
+        (MonitorConfig { kos: f64::NAN, ..d }, "monitor.kos"),
+        (MonitorConfig { blind_max: -1.0, ..d }, "monitor.blind_max"),
+        (MonitorConfig { sigma_frac: 0.0, ..d }, "monitor.sigma_frac"),
+        (MonitorConfig { jump_floor: [0.0, f64::INFINITY], ..d }, "monitor.jump_xdot"),
+        (MonitorConfig { nis_count: 0, ..d }, "monitor.nis_count"),
+    ] {
+        let e = cfg.validate().unwrap_err().to_string();
+        assert!(e.starts_with(name), "{e}");
+        let e = Config { monitor: cfg, ..Config::default() }.validate().unwrap_err().to_string();
+        assert!(e.starts_with(name), "{e}");
+    }
+    assert!(MonitorConfig { kos: 0.0, jump_floor: [0.0, 0.0], ..d }.validate().is_ok(), "0 disables");
+}
+
+/// In closed loop on the plant (the truth is the vision estimate, as the other sequencer tests): the final
+/// translation from HP3; from 600 s on the camera is blind (no marker used). The monitor trips 10 s later with a CAM
+/// flown on the fallback estimate — a radiometric estimate 5 m off the truth —, the retreat ends in the safe hold
+/// outside the FAS, and no other CAM fires.
+#[test]
+fn a_blind_camera_in_the_final_translation_is_a_cam_on_the_fallback_then_the_safe_hold() {
+    let p = common::plant();
+    let cfg = Config { sequence: vec![Phase::Final], ..Config::default() };
+    let hp3 = cfg.docking.on_axis(cfg.fas);
+    let mut s = common::state(&p, cislunar::frames::body_to_lvlh(&hp3), Vector3::zeros(), UnitQuaternion::identity());
+    let mut g = Guidance::new(cfg.clone(), 0.0).unwrap();
+    let mut ode = Dop853::new(tolerances(1e-12, [1e-6, 1e-9, 1e-13, 1e-14]));
+    let (h, blind_from, t_end) = (1.0, 600.0, 600.0 + 20.0 + cfg.retry.tof + 120.0);
+    let (mut t, mut count, mut cam) = (0.0, 0, None);
+    let mut min_range_in_hold = f64::INFINITY;
+    loop {
+        let vision = if t < blind_from { healthy(t) } else { healthy(blind_from - 1.0) };
+        let health = Health { source: SOURCE_VISION, vision: Some(vision), sigma: Sigma::EXACT };
+        let mut fallback: State = s;
+        let off = fallback.fixed_rows::<3>(idx::X) + Vector3::new(3.0, 4.0, 0.0);
+        fallback.fixed_rows_mut::<3>(idx::X).copy_from(&off);
+        let k = Knowledge { precise: t < blind_from, sigma: Sigma::EXACT, health, fallback: Some(&fallback) };
+        let cmd = g.step_monitored(&p, t, &s, &k);
+        if cmd.dv_count != count {
+            count = cmd.dv_count;
+            if g.phase_id() == PHASE_CAM && cam.is_none() {
+                cam = Some((t, cmd.dv, fallback));
+            }
+            let v = s.fixed_rows::<3>(idx::XDOT) + cmd.dv;
+            s.fixed_rows_mut::<3>(idx::XDOT).copy_from(&v);
+        }
+        if g.phase_id() == PHASE_SAFE_HOLD {
+            min_range_in_hold = min_range_in_hold.min(s.fixed_rows::<3>(idx::X).norm());
+        }
+        if t >= t_end {
+            break;
+        }
+        s = p.propagate(&mut ode, t, &s, t + h, &Control::default(), &Control { a: cmd.a, alpha: cmd.alpha }).unwrap();
+        t += h;
+    }
+    let reasons: Vec<Reason> = g.events.iter().map(|e| e.reason).collect();
+    assert_eq!(reasons, vec![Reason::Monitor, Reason::SafeHold], "{:?}", g.events);
+    assert_eq!((g.monitor.trips, g.monitor.tripped), (1, Some(Check::Blind)));
+    let (t_cam, dv, on) = cam.expect("a CAM");
+    assert_eq!(t_cam, blind_from + 10.0, "10 s after the last used marker (monitor.blind_max)");
+    // The CAM is the fallback estimate's: −ẋ + cam.dv along its x̂ (x is 3, 4 m off the truth).
+    let x_fb = on.fixed_rows::<3>(idx::X).into_owned();
+    let want = -on.fixed_rows::<3>(idx::XDOT).into_owned() + x_fb.normalize() * cfg.cam_dv;
+    assert!((dv - want).norm() < 1e-15, "CAM Δv {dv:?}, on the fallback {want:?}");
+    assert!(g.events[0].x == x_fb, "the event records the estimate the CAM used");
+    assert_eq!(g.phase_id(), PHASE_SAFE_HOLD);
+    assert!(min_range_in_hold > cfg.fas, "safe hold {min_range_in_hold} m inside the FAS");
+}
