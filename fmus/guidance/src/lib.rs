@@ -3,9 +3,11 @@
 //! this folder's readme.md.
 //!
 //! - [`model`]: the FMU model (variables, inputs → commands).
+//! - [`monitor`]: the variables of the safety monitor (its settings, the navigation-health inputs, its outputs).
 //! - [`recovery`]: the variables of the safe hold, the retry and the docking gate.
 
 pub mod model;
+pub mod monitor;
 pub mod recovery;
 
 pub use model::GuidanceModel;

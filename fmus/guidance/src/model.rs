@@ -20,7 +20,8 @@ use cislunar::relative::{delta_omega, delta_q};
 use cislunar_fmu_params::craft::CraftParams;
 use cislunar_fmu_params::ephemeris_path;
 use cislunar_rendezvous::attitude_hold::AttitudeHold;
-use cislunar_rendezvous::guidance::{estimated_state, Config, Guidance, Phase};
+use cislunar_rendezvous::guidance::{estimated_state, Config, Guidance, Knowledge, Phase};
+use cislunar_rendezvous::monitor::Health;
 use cislunar_rendezvous::nlp::AttitudeForm;
 use cislunar_rendezvous::recovery::Sigma;
 use cislunar_rendezvous::transfer::parse_fractions;
@@ -94,6 +95,7 @@ struct Layout {
     tcm_count: Int,
     dv_commanded: Real,
     recovery: crate::recovery::Vars,
+    monitor: crate::monitor::Vars,
 }
 
 /// A struct of named fields of one type, built from and read as an array in field order.
@@ -425,6 +427,8 @@ fn build_table() -> (Layout, Vec<Variable>) {
                 "estimated attitude error angle of dq from the docking attitude (aligned), from the state used",
             ),
         ],
+        // Declared last: the value references of the variables above stay as they were.
+        monitor: crate::monitor::Vars::declare(&mut t),
     };
     (layout, t.finish())
 }
@@ -438,6 +442,16 @@ fn err(msg: String) -> FmuError {
 /// The guidance library's errors at the FMI boundary: fmi2Error with the error's message.
 fn guidance_err(e: GuidanceError) -> FmuError {
     FmuError::Error(e.to_string())
+}
+
+/// What [`GuidanceModel::inputs`] reads for a step: the 26-state planned from, whether it is precise enough for
+/// the final translation, its 1σ for the docking gate, its health for the safety monitor and the fallback.
+struct Read {
+    s: State,
+    precise: bool,
+    sigma: Sigma,
+    health: Health,
+    fallback: Option<State>,
 }
 
 /// A navigation source of the guidance (`nav.used`, `nav.source` 1 and 2).
@@ -613,6 +627,7 @@ impl GuidanceModel {
         };
         let v3 = |vrs: &[Real; 3]| Vector3::from(v.reals(vrs));
         let (retry, gate) = l.recovery.config(v)?;
+        let monitor = l.monitor.config(v)?;
         let cfg = Config {
             par: cislunar_rendezvous::control::Parametrisation {
                 poly_degree: n.poly_degree,
@@ -653,6 +668,7 @@ impl GuidanceModel {
             max_iter: n.max_iter,
             retry,
             gate,
+            monitor,
         };
         cfg.validate().map_err(guidance_err)?;
         Ok(cfg)
@@ -676,7 +692,7 @@ impl GuidanceModel {
     /// `cislunar_rendezvous::guidance`): the valid flag of the one source with `nav.source` 1 or 2, a valid
     /// vision estimate with the automatic handover 3; and the estimate's 1σ for the docking gate
     /// ([`crate::recovery::Vars::sigma`]). Handover and degraded-source messages are pushed to `events`.
-    fn inputs(&mut self, v: &Values, t: f64, events: &mut Vec<String>) -> Result<(State, bool, Sigma), FmuError> {
+    fn inputs(&mut self, v: &Values, t: f64, events: &mut Vec<String>) -> Result<Read, FmuError> {
         let l = &self.layout;
         let finite = |vrs: &[Real], name: &str| -> Result<Vec<f64>, FmuError> {
             let x: Vec<f64> = vrs.iter().map(|vr| v.real(*vr)).collect();
@@ -733,6 +749,12 @@ impl GuidanceModel {
                 next
             }
         };
+        let radiometric = |w_c: &Vector3<f64>| -> Result<State, FmuError> {
+            let x = Vector3::from_column_slice(&finite(&l.rad[0], "rad.x")?);
+            let xdot = Vector3::from_column_slice(&finite(&l.rad[1], "rad.xdot")?);
+            let q_c = unit(finite(&l.chaser_q, "chaser.q")?, "chaser.q")?;
+            Ok(radiometric_state(&target, &x, &xdot, &q_c, w_c))
+        };
         let state = match used {
             Source::Vision => {
                 let x = Vector3::from_column_slice(&finite(&l.vis[0], "vis.x")?);
@@ -741,14 +763,16 @@ impl GuidanceModel {
                 let dw = Vector3::from_column_slice(&finite(&l.vis_dw, "vis.dw")?);
                 estimated_state(&target, &x, &xdot, &dq, &dw)
             }
-            Source::Radiometric => {
-                let x = Vector3::from_column_slice(&finite(&l.rad[0], "rad.x")?);
-                let xdot = Vector3::from_column_slice(&finite(&l.rad[1], "rad.xdot")?);
-                let q_c = unit(finite(&l.chaser_q, "chaser.q")?, "chaser.q")?;
-                radiometric_state(&target, &x, &xdot, &q_c, &w_c)
-            }
+            Source::Radiometric => radiometric(&w_c)?,
         };
         let sigma = l.recovery.sigma(v, used == Source::Vision)?;
+        // The safety monitor's view of the estimate, and the radiometric estimate as the fallback of a CAM when the
+        // vision estimate is untrusted (when it is valid and finite).
+        let health = match used {
+            Source::Vision => Health { source: used as i32, vision: l.monitor.vision(v)?, sigma },
+            Source::Radiometric => Health { source: used as i32, vision: None, sigma: l.monitor.rad_sigma(v)? },
+        };
+        let fallback = (used == Source::Vision && rad_valid).then(|| radiometric(&w_c).ok()).flatten();
         // Every input read: commit the bookkeeping.
         self.rates = rates;
         if used != self.nav.used {
@@ -771,7 +795,8 @@ impl GuidanceModel {
             }
         }
         self.nav.was_degraded = !valid;
-        Ok((state, valid && (self.nav.mode != 3 || used == Source::Vision), sigma))
+        let precise = valid && (self.nav.mode != 3 || used == Source::Vision);
+        Ok(Read { s: state, precise, sigma, health, fallback })
     }
 
     fn write(&self, v: &mut Values, s: &State) {
@@ -802,6 +827,7 @@ impl GuidanceModel {
         v.set_real(l.handover_t, self.nav.handover_t);
         v.set_integer(l.degraded, self.nav.degraded);
         l.recovery.write(v, g);
+        l.monitor.write(v, g);
         if let Some(p) = &g.plan {
             v.set_integer(l.iterations, p.iterations as i32);
             v.set_real(l.cost, p.cost);
@@ -820,13 +846,15 @@ impl GuidanceModel {
 
     fn advance(&mut self, v: &mut Values, t: f64, ctx: &mut Context) -> Result<(), FmuError> {
         let mut events = Vec::new();
-        let (s, precise, sigma) = self.inputs(v, t, &mut events)?;
+        let r = self.inputs(v, t, &mut events)?;
         for e in &events {
             ctx.log_info(e);
         }
         let plant = self.plant.as_ref().expect("plant built at initialisation");
         let g = self.guidance.as_mut().expect("guidance built at initialisation");
-        g.step_with(plant, t, &s, precise, &sigma);
+        let k = Knowledge { precise: r.precise, sigma: r.sigma, health: r.health, fallback: r.fallback.as_ref() };
+        let s = r.s;
+        g.step_monitored(plant, t, &s, &k);
         for note in &g.log {
             if note.warning {
                 ctx.log_warning(&note.text);

@@ -138,6 +138,7 @@ pub fn event_reason(code: i32) -> String {
         7 => "retry of the final translation".into(),
         8 => "retry budget exhausted (safe hold kept)".into(),
         9 => "docking gate: estimate cannot meet the tolerance (CAM)".into(),
+        10 => "safety monitor on the estimate (CAM)".into(),
         c => format!("reason {c}"),
     }
 }
