@@ -768,9 +768,12 @@ impl GuidanceModel {
         let sigma = l.recovery.sigma(v, used == Source::Vision)?;
         // The safety monitor's view of the estimate, and the radiometric estimate as the fallback of a CAM when the
         // vision estimate is untrusted (when it is valid and finite).
+        // The vision filter's health is checked with either source: a camera lost in the final translation stays
+        // a reason for a CAM after the handover to the radiometric estimate.
+        let vision = l.monitor.vision(v)?;
         let health = match used {
-            Source::Vision => Health { source: used as i32, vision: l.monitor.vision(v)?, sigma },
-            Source::Radiometric => Health { source: used as i32, vision: None, sigma: l.monitor.rad_sigma(v)? },
+            Source::Vision => Health { source: used as i32, vision, sigma },
+            Source::Radiometric => Health { source: used as i32, vision, sigma: l.monitor.rad_sigma(v)? },
         };
         let fallback = (used == Source::Vision && rad_valid).then(|| radiometric(&w_c).ok()).flatten();
         // Every input read: commit the bookkeeping.

@@ -10,9 +10,9 @@
 //!
 //! - [`Check::Predicted`]: the current estimated relative velocity, held for `horizon` s, enters the FAS sphere
 //!   faster than `cam_factor · v_max` (the CAM's own speed rule, applied before the FAS instead of inside it);
-//! - [`Check::Blind`]: on the vision estimate, no marker used (all gated by the χ² test, or none valid) for
-//!   longer than `blind_max` s;
-//! - [`Check::Nis`]: on the vision estimate, the NIS per degree of freedom above `nis_max` for `nis_count`
+//! - [`Check::Blind`]: once the vision filter has run (its health is known, whichever estimate is planned from),
+//!   no marker used (all gated by the χ² test, or none valid, or no update) for longer than `blind_max` s;
+//! - [`Check::Nis`]: likewise, the vision NIS per degree of freedom above `nis_max` for `nis_count`
 //!   consecutive updates;
 //! - [`Check::Covariance`]: `sigmas` × the estimate's position 1σ (√trace P_xx) larger than `sigma_frac` × the
 //!   estimated range, or than the corridor radius, whichever is larger (the estimate could no longer tell the
@@ -138,7 +138,7 @@ pub struct VisionHealth {
 pub struct Health {
     /// Navigation source of the estimate (the jump check restarts when it changes): 1 vision, 2 radiometric.
     pub source: i32,
-    /// The vision filter's update, when the estimate is the vision one.
+    /// The vision filter's last update, once it has run (with either source).
     pub vision: Option<VisionHealth>,
     /// 1σ of the estimate (position √trace P_xx is what [`Check::Covariance`] reads; NaN: not known).
     pub sigma: Sigma,
