@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RendezvousGuidance"
-  guid="{d7ca113f-3fcf-8d92-b483-46f9e61dece2}"
+  guid="{4bc529b8-9055-8e8c-bdd6-c484a2de7705}"
   description="Energy-optimal 6-DOF direct guidance and control (SQP, FER4BP shooting), closed loop on navigation estimates, Colagrossi et al. 2021 sections 3 and 5.1"
   generationTool="cislunar-gnc fmi2 export layer 0.1.0"
   variableNamingConvention="structured">
@@ -937,7 +937,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="monitor.check" valueReference="219" description="last tripped monitor check: 0 none, 1 predicted FAS entry speed, 2 no marker used, 3 NIS persistently high, 4 covariance over its bound, 5 estimate inconsistent with the known controls" causality="output" variability="discrete">
+    <ScalarVariable name="monitor.check" valueReference="219" description="last tripped monitor check: 0 none, 1 predicted FAS entry speed, 2 markers not seen, 3 NIS persistently high, 4 covariance over its bound, 5 estimate inconsistent with the known controls" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>

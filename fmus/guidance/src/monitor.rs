@@ -102,7 +102,7 @@ impl Vars {
             trips: t.output_integer("monitor.trips", "safety-monitor trips so far (each a CAM, logged with its values)"),
             check: t.output_integer(
                 "monitor.check",
-                "last tripped monitor check: 0 none, 1 predicted FAS entry speed, 2 no marker used, 3 NIS persistently \
+                "last tripped monitor check: 0 none, 1 predicted FAS entry speed, 2 markers not seen, 3 NIS persistently \
                  high, 4 covariance over its bound, 5 estimate inconsistent with the known controls",
             ),
         }

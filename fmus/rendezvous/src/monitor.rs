@@ -11,7 +11,8 @@
 //! - [`Check::Predicted`]: the current estimated relative velocity, held for `horizon` s, enters the FAS sphere
 //!   faster than `cam_factor · v_max` (the CAM's own speed rule, applied before the FAS instead of inside it);
 //! - [`Check::Blind`]: once the vision filter has run (its health is known, whichever estimate is planned from),
-//!   no marker used (all gated by the χ² test, or none valid, or no update) for longer than `blind_max` s;
+//!   no update that saw the target — used a marker, and had fewer gated by the χ² test than used (a chaser off
+//!   its estimate has most markers gated, the rest pulling the estimate little) — for longer than `blind_max` s;
 //! - [`Check::Nis`]: likewise, the vision NIS per degree of freedom above `nis_max` for `nis_count`
 //!   consecutive updates;
 //! - [`Check::Covariance`]: `sigmas` × the estimate's position 1σ (√trace P_xx) larger than `sigma_frac` × the
@@ -163,7 +164,7 @@ impl Check {
     pub fn name(self) -> &'static str {
         match self {
             Self::Predicted => "predicted FAS entry speed",
-            Self::Blind => "no marker used",
+            Self::Blind => "markers not seen",
             Self::Nis => "NIS persistently high",
             Self::Covariance => "covariance over its bound",
             Self::Jump => "estimate inconsistent with the known controls",
@@ -196,7 +197,7 @@ struct Last {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 struct History {
     last: Option<Last>,
-    /// Time of the last vision update that used a marker (or of the first armed step), s.
+    /// Time of the last vision update that saw the target (or of the first armed step), s.
     seen: Option<f64>,
     /// Consecutive vision updates with NIS/dof > `nis_max`, and the time of the last one counted.
     nis_high: usize,
@@ -294,14 +295,16 @@ impl History {
             });
         }
         if let Some(v) = s.health.vision {
-            let seen = if v.used > 0 { seen.max(v.update_t) } else { seen };
+            // An update sees the target when it used markers and the χ² gate rejected fewer than it used.
+            let sees = v.used > 0 && v.gated < v.used;
+            let seen = if sees { seen.max(v.update_t) } else { seen };
             self.seen = Some(seen);
             if s.t - seen > cfg.blind_max {
                 return Some(Trip {
                     check: Check::Blind,
                     detail: format!(
-                        "no marker used for {:.1} s > monitor.blind_max = {} s (last update: {} used, {} gated by \
-                         the χ² test)",
+                        "no update with markers used and fewer gated for {:.1} s > monitor.blind_max = {} s (last \
+                         update: {} used, {} gated by the χ² test)",
                         s.t - seen,
                         cfg.blind_max,
                         v.used,

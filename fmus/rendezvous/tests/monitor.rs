@@ -117,6 +117,22 @@ fn all_markers_gated_longer_than_blind_max_trips() {
         trip.detail
     );
     assert_eq!(run(&cfg, nominal(), 300, gated(50, 60), |_| SIGMA, no_bump), None);
+    // Most markers gated (13 of 25): blind too; a few gated (12 of 25, fewer than the 13 used) is not.
+    let some = |n: i32| {
+        move |k: usize| {
+            let v = healthy(k as f64);
+            if k >= 50 {
+                VisionHealth { used: 25 - n, gated: n, ..v }
+            } else {
+                v
+            }
+        }
+    };
+    assert_eq!(
+        run(&cfg, nominal(), 300, some(13), |_| SIGMA, no_bump).map(|(k, t)| (k, t.check)),
+        Some((60, Check::Blind))
+    );
+    assert_eq!(run(&cfg, nominal(), 300, some(12), |_| SIGMA, no_bump), None);
     // No update at all (a camera dropout: the last update's counts stay): the update time stops.
     let stale = |k: usize| if k >= 50 { healthy(49.0) } else { healthy(k as f64) };
     let (k, trip) = run(&cfg, nominal(), 300, stale, |_| SIGMA, no_bump).expect("trips");
