@@ -158,7 +158,13 @@ pub fn text(out: &Path, first: &RunResult, s: &MissionSummary) -> String {
         s.threads,
         s.speed_up_over_real_time
     );
-    t += &format!("  run 0: {:?} at t = {:.0} s ({:.2} d)\n", first.end, first.t_end_s, first.t_end_s / 86_400.0);
+    t += &format!(
+        "  run {}: {:?} at t = {:.0} s ({:.2} d)\n",
+        first.run,
+        first.end,
+        first.t_end_s,
+        first.t_end_s / 86_400.0
+    );
     for u in &first.phases {
         t += &format!(
             "    {:<36} ΔV {:>9.4} m/s  TOF {:>8.2} h\n",
