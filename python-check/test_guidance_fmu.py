@@ -97,11 +97,13 @@ class Guidance:
         self.md = read_model_description(str(path))
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.inputs = [n for n, v in self.vars.items() if v.causality == "input"]
-        assert all(self.vars[n].type in ("Real", "Boolean") for n in self.inputs)
+        assert all(self.vars[n].type in ("Real", "Integer", "Boolean") for n in self.inputs)
         assert set(self.inputs) <= set(rec.header), sorted(set(self.inputs) - set(rec.header))
         self.real_in = [i for i, n in enumerate(self.inputs) if self.vars[n].type == "Real"]
+        self.int_in = [i for i, n in enumerate(self.inputs) if self.vars[n].type == "Integer"]
         self.bool_in = [i for i, n in enumerate(self.inputs) if self.vars[n].type == "Boolean"]
         self.real_in_vr = self.vr([self.inputs[i] for i in self.real_in])
+        self.int_in_vr = self.vr([self.inputs[i] for i in self.int_in])
         self.bool_in_vr = self.vr([self.inputs[i] for i in self.bool_in])
         self.real_out = [n for n in OUTPUTS if self.vars[n].type == "Real"]
         self.int_out = [n for n in OUTPUTS if self.vars[n].type == "Integer"]
@@ -136,8 +138,9 @@ class Guidance:
                 self.fmu.setString([v.valueReference], [str(x)])
 
     def set_inputs(self, x):
-        """All inputs, in `self.inputs` order (booleans recorded as 0/1)."""
+        """All inputs, in `self.inputs` order (integers and booleans recorded as numbers, booleans as 0/1)."""
         self.fmu.setReal(self.real_in_vr, [float(x[i]) for i in self.real_in])
+        self.fmu.setInteger(self.int_in_vr, [int(x[i]) for i in self.int_in])
         self.fmu.setBoolean(self.bool_in_vr, [bool(x[i]) for i in self.bool_in])
 
     def outputs(self) -> np.ndarray:
