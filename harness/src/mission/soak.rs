@@ -11,7 +11,6 @@ use super::judge::End;
 use super::{run_one, Res};
 use crate::campaign::{load_plan, target_attitude};
 use serde::Serialize;
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 /// Settings of `harness soak`.
@@ -132,16 +131,16 @@ pub fn soak(cfg: &SoakRun, fmu_dir: &Path, mut on_run: impl FnMut(&SoakRow)) -> 
 pub fn command(cfg: &SoakRun, fmu_dir: &Path, out: &Path, on_run: impl FnMut(&SoakRow)) -> Res<String> {
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let (rows, s) = soak(cfg, fmu_dir, on_run)?;
-    let mut csv = String::from("run,end,simulated_s,wall_s,rss_bytes\n");
+    let csv_path = out.join("soak.csv");
+    let csv_err = |e: csv::Error| format!("cannot write {}: {e}", csv_path.display());
+    let mut w = csv::Writer::from_path(&csv_path).map_err(csv_err)?;
     for r in &rows {
-        writeln!(csv, "{},{:?},{},{},{}", r.run, r.end, r.simulated_s, r.wall_s, r.rss_bytes).expect("string");
+        w.serialize(r).map_err(csv_err)?;
     }
-    let write = |name: &str, text: &str| {
-        let p = out.join(name);
-        std::fs::write(&p, text).map_err(|e| format!("cannot write {}: {e}", p.display()))
-    };
-    write("soak.csv", &csv)?;
-    write("soak.json", &serde_json::to_string_pretty(&s)?)?;
+    w.flush().map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
+    let json_path = out.join("soak.json");
+    std::fs::write(&json_path, serde_json::to_string_pretty(&s)?)
+        .map_err(|e| format!("cannot write {}: {e}", json_path.display()))?;
     let mib = |b: f64| b / 1048576.0;
     Ok(format!(
         "soak of {}: {} runs (seed {}) back to back in one process, {} docked, {:.1} simulated days in {:.0} s\n\
