@@ -6,6 +6,7 @@
 use super::read::{NS_SSC, NS_SSD, NS_SSV};
 use super::{kind_name, type_name, Ssd, Value, ANNOTATION, ANNOTATION_NS};
 use crate::master::Algorithm;
+use fmi2::xml::escape_attr;
 use std::fmt::Write;
 
 /// A written file: its name relative to the SSD's folder, and its text.
@@ -33,31 +34,13 @@ impl std::fmt::Display for WriteError {
 
 impl std::error::Error for WriteError {}
 
-/// Escapes text for an attribute value in double quotes.
-fn esc(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for ch in s.chars() {
-        match ch {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\n' => out.push_str("&#10;"),
-            '\t' => out.push_str("&#9;"),
-            '\r' => out.push_str("&#13;"),
-            c => out.push(c),
-        }
-    }
-    out
-}
-
 /// The value's type element name and its `value` text.
 fn value_text(v: &Value) -> (&'static str, String) {
     match v {
         Value::Real(x) => ("Real", format!("{x:?}")),
         Value::Integer(x) => ("Integer", x.to_string()),
         Value::Boolean(x) => ("Boolean", x.to_string()),
-        Value::String(x) => ("String", esc(x)),
+        Value::String(x) => ("String", escape_attr(x)),
     }
 }
 
@@ -71,16 +54,16 @@ pub fn write(ssd: &Ssd) -> Result<Vec<File>, WriteError> {
     let _ = writeln!(
         w,
         r#"<ssd:SystemStructureDescription xmlns:ssd="{NS_SSD}" xmlns:ssc="{NS_SSC}" version="1.0" name="{}" generationTool="cargo xtask ssp">"#,
-        esc(&ssd.name)
+        escape_attr(&ssd.name)
     );
-    let _ = writeln!(w, r#"  <ssd:System name="{}">"#, esc(&ssd.name));
+    let _ = writeln!(w, r#"  <ssd:System name="{}">"#, escape_attr(&ssd.name));
     let _ = writeln!(w, "    <ssd:Elements>");
     for c in &ssd.components {
         let _ = writeln!(
             w,
             r#"      <ssd:Component name="{}" type="application/x-fmu-sharedlibrary" source="{}">"#,
-            esc(&c.name),
-            esc(&c.source)
+            escape_attr(&c.name),
+            escape_attr(&c.source)
         );
         if !c.connectors.is_empty() {
             let _ = writeln!(w, "        <ssd:Connectors>");
@@ -89,13 +72,13 @@ pub fn write(ssd: &Ssd) -> Result<Vec<File>, WriteError> {
                 let kind = kind_name(k.kind).ok_or_else(|| bad(&format!("causality {} is no SSP kind", k.kind)))?;
                 let ty = type_name(k.ty).ok_or_else(|| bad("enumerations are not supported"))?;
                 let unit = match &k.unit {
-                    Some(u) if ty == "Real" => format!(r#" unit="{}""#, esc(u)),
+                    Some(u) if ty == "Real" => format!(r#" unit="{}""#, escape_attr(u)),
                     _ => String::new(),
                 };
                 let _ = writeln!(
                     w,
                     r#"          <ssd:Connector name="{}" kind="{kind}"><ssc:{ty}{unit}/></ssd:Connector>"#,
-                    esc(&k.name)
+                    escape_attr(&k.name)
                 );
             }
             let _ = writeln!(w, "        </ssd:Connectors>");
@@ -116,10 +99,10 @@ pub fn write(ssd: &Ssd) -> Result<Vec<File>, WriteError> {
             let _ = writeln!(
                 w,
                 r#"      <ssd:Connection startElement="{}" startConnector="{}" endElement="{}" endConnector="{}"/>"#,
-                esc(&k.from.0),
-                esc(&k.from.1),
-                esc(&k.to.0),
-                esc(&k.to.1)
+                escape_attr(&k.from.0),
+                escape_attr(&k.from.1),
+                escape_attr(&k.to.0),
+                escape_attr(&k.to.1)
             );
         }
         let _ = writeln!(w, "    </ssd:Connections>");
@@ -163,7 +146,7 @@ fn master_annotation(w: &mut String, ssd: &Ssd) {
         let _ = writeln!(
             w,
             r#"          <cg:Component name="{}" start="{:?}" every="{}"/>"#,
-            esc(&c.name),
+            escape_attr(&c.name),
             c.start,
             c.every
         );
@@ -178,11 +161,15 @@ fn parameter_set(name: &str, c: &super::Component) -> String {
     let mut s = String::new();
     let w = &mut s;
     let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
-    let _ = writeln!(w, r#"<ssv:ParameterSet xmlns:ssv="{NS_SSV}" version="1.0" name="{}">"#, esc(name));
+    let _ = writeln!(w, r#"<ssv:ParameterSet xmlns:ssv="{NS_SSV}" version="1.0" name="{}">"#, escape_attr(name));
     let _ = writeln!(w, "  <ssv:Parameters>");
     for p in &c.parameters {
         let (ty, v) = value_text(&p.value);
-        let _ = writeln!(w, r#"    <ssv:Parameter name="{}"><ssv:{ty} value="{v}"/></ssv:Parameter>"#, esc(&p.name));
+        let _ = writeln!(
+            w,
+            r#"    <ssv:Parameter name="{}"><ssv:{ty} value="{v}"/></ssv:Parameter>"#,
+            escape_attr(&p.name)
+        );
     }
     let _ = writeln!(w, "  </ssv:Parameters>");
     let _ = writeln!(w, "</ssv:ParameterSet>");
