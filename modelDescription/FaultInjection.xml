@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FaultInjection"
-  guid="{25ac42af-6cfb-8213-9bf9-653bdb73c4b1}"
+  guid="{e62abf8e-dcf8-8940-b8d1-738916374385}"
   description="Scheduled actuator, camera and ground-tracking faults inserted in the connections; exact pass-through when no fault is active"
   generationTool="cislunar-gnc fmi2 export layer 0.1.0"
   variableNamingConvention="structured">
@@ -53,259 +53,259 @@
       <Integer start="1"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="fault[1].kind" valueReference="1" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[1].kind" valueReference="1" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="tunable">
       <Integer start="0"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="fault[1].start" valueReference="2" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[1].start" valueReference="2" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="fault[1].duration" valueReference="3" description="length of the fault window (&gt;= 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[1].duration" valueReference="3" description="length of the fault window (&gt;= 0)" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="fault[1].magnitude" valueReference="4" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[1].magnitude" valueReference="4" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="fault[1].axis[1]" valueReference="5" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[1].axis[1]" valueReference="5" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="fault[1].axis[2]" valueReference="6" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[1].axis[2]" valueReference="6" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="fault[1].axis[3]" valueReference="7" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[1].axis[3]" valueReference="7" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="fault[1].select" valueReference="8" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[1].select" valueReference="8" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="tunable">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="fault[2].kind" valueReference="9" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[2].kind" valueReference="9" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="tunable">
       <Integer start="0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="fault[2].start" valueReference="10" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[2].start" valueReference="10" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="fault[2].duration" valueReference="11" description="length of the fault window (&gt;= 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[2].duration" valueReference="11" description="length of the fault window (&gt;= 0)" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="fault[2].magnitude" valueReference="12" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[2].magnitude" valueReference="12" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="fault[2].axis[1]" valueReference="13" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[2].axis[1]" valueReference="13" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="fault[2].axis[2]" valueReference="14" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[2].axis[2]" valueReference="14" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="fault[2].axis[3]" valueReference="15" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[2].axis[3]" valueReference="15" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="fault[2].select" valueReference="16" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[2].select" valueReference="16" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="tunable">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="fault[3].kind" valueReference="17" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[3].kind" valueReference="17" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="tunable">
       <Integer start="0"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="fault[3].start" valueReference="18" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[3].start" valueReference="18" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="fault[3].duration" valueReference="19" description="length of the fault window (&gt;= 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[3].duration" valueReference="19" description="length of the fault window (&gt;= 0)" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="fault[3].magnitude" valueReference="20" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[3].magnitude" valueReference="20" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="fault[3].axis[1]" valueReference="21" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[3].axis[1]" valueReference="21" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="fault[3].axis[2]" valueReference="22" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[3].axis[2]" valueReference="22" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="fault[3].axis[3]" valueReference="23" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[3].axis[3]" valueReference="23" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="fault[3].select" valueReference="24" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[3].select" valueReference="24" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="tunable">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="fault[4].kind" valueReference="25" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[4].kind" valueReference="25" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="tunable">
       <Integer start="0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="fault[4].start" valueReference="26" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[4].start" valueReference="26" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="fault[4].duration" valueReference="27" description="length of the fault window (&gt;= 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[4].duration" valueReference="27" description="length of the fault window (&gt;= 0)" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="fault[4].magnitude" valueReference="28" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[4].magnitude" valueReference="28" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="fault[4].axis[1]" valueReference="29" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[4].axis[1]" valueReference="29" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="fault[4].axis[2]" valueReference="30" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[4].axis[2]" valueReference="30" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="fault[4].axis[3]" valueReference="31" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[4].axis[3]" valueReference="31" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="fault[4].select" valueReference="32" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[4].select" valueReference="32" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="tunable">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="fault[5].kind" valueReference="33" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[5].kind" valueReference="33" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="tunable">
       <Integer start="0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="fault[5].start" valueReference="34" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[5].start" valueReference="34" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="fault[5].duration" valueReference="35" description="length of the fault window (&gt;= 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[5].duration" valueReference="35" description="length of the fault window (&gt;= 0)" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="fault[5].magnitude" valueReference="36" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[5].magnitude" valueReference="36" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="fault[5].axis[1]" valueReference="37" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[5].axis[1]" valueReference="37" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="fault[5].axis[2]" valueReference="38" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[5].axis[2]" valueReference="38" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="fault[5].axis[3]" valueReference="39" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[5].axis[3]" valueReference="39" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="fault[5].select" valueReference="40" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[5].select" valueReference="40" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="tunable">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="fault[6].kind" valueReference="41" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[6].kind" valueReference="41" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="tunable">
       <Integer start="0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="fault[6].start" valueReference="42" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[6].start" valueReference="42" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="fault[6].duration" valueReference="43" description="length of the fault window (&gt;= 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[6].duration" valueReference="43" description="length of the fault window (&gt;= 0)" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="fault[6].magnitude" valueReference="44" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[6].magnitude" valueReference="44" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="fault[6].axis[1]" valueReference="45" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[6].axis[1]" valueReference="45" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="fault[6].axis[2]" valueReference="46" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[6].axis[2]" valueReference="46" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="fault[6].axis[3]" valueReference="47" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[6].axis[3]" valueReference="47" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="fault[6].select" valueReference="48" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[6].select" valueReference="48" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="tunable">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="fault[7].kind" valueReference="49" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[7].kind" valueReference="49" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="tunable">
       <Integer start="0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="fault[7].start" valueReference="50" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[7].start" valueReference="50" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="fault[7].duration" valueReference="51" description="length of the fault window (&gt;= 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[7].duration" valueReference="51" description="length of the fault window (&gt;= 0)" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="fault[7].magnitude" valueReference="52" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[7].magnitude" valueReference="52" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="fault[7].axis[1]" valueReference="53" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[7].axis[1]" valueReference="53" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="fault[7].axis[2]" valueReference="54" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[7].axis[2]" valueReference="54" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="fault[7].axis[3]" valueReference="55" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[7].axis[3]" valueReference="55" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="fault[7].select" valueReference="56" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[7].select" valueReference="56" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="tunable">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="fault[8].kind" valueReference="57" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[8].kind" valueReference="57" description="fault kind: 0 none, 1 missed_burn, 2 burn_magnitude, 3 burn_pointing, 4 thruster_stuck_on, 5 thruster_stuck_off, 6 camera_dropout, 7 frozen_frame, 8 marker_outliers, 9 pixel_bias, 10 markers_occluded, 11 ground_loss, 12 ground_and_crosslink_loss" causality="parameter" variability="tunable">
       <Integer start="0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="fault[8].start" valueReference="58" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[8].start" valueReference="58" description="start of the fault window [start, start + duration), FMU time" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="fault[8].duration" valueReference="59" description="length of the fault window (&gt;= 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[8].duration" valueReference="59" description="length of the fault window (&gt;= 0)" causality="parameter" variability="tunable">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="fault[8].magnitude" valueReference="60" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[8].magnitude" valueReference="60" description="per kind: burn_magnitude relative error (1, scale 1 + magnitude); burn_pointing angle (rad); thruster_stuck_on acceleration (m/s2); marker_outliers, pixel_bias shift (px); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="fault[8].axis[1]" valueReference="61" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[8].axis[1]" valueReference="61" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="fault[8].axis[2]" valueReference="62" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[8].axis[2]" valueReference="62" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="fault[8].axis[3]" valueReference="63" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[8].axis[3]" valueReference="63" description="direction: burn_pointing rotation axis (its part perpendicular to the burn), thruster_stuck_on acceleration (MCI), pixel_bias (u, v, 0); else unused" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="fault[8].select" valueReference="64" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault[8].select" valueReference="64" description="fraction in [0, 1] of the valid markers (marker_outliers, markers_occluded) or of the 3 stations (ground_loss, ground_and_crosslink_loss) picked by a seeded draw" causality="parameter" variability="tunable">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 66 -->

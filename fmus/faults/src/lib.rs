@@ -362,7 +362,13 @@ fn build_table() -> (Layout, Vec<Variable>) {
                 ),
             }
         })
-        .collect();
+        .collect::<Vec<SlotVars>>();
+    for s in &slots {
+        t.tunable(s.kind).tunable(s.start).tunable(s.duration).tunable(s.magnitude).tunable(s.select);
+        for &a in &s.axis {
+            t.tunable(a);
+        }
+    }
     let cmd_in = CmdVars::declare_inputs(&mut t);
     let cam_in = CamVars::declare(&mut t, None);
     let gs_in = GroundVars::declare(&mut t, None);
@@ -388,6 +394,8 @@ fn mask(faults: &[Fault], f: impl Fn(&Fault) -> bool) -> u8 {
 pub struct FaultModel {
     #[serde(skip, default = "layout")]
     layout: Layout,
+    /// The slot parameters the schedule was built from ([`FaultModel::reschedule`]).
+    params: Vec<SlotParams>,
     faults: Vec<Fault>,
     seed: u64,
     /// Slots active at the last communication point.
@@ -397,7 +405,7 @@ pub struct FaultModel {
     /// Slots whose window passed without being active at any communication point (warned once).
     skipped: u8,
     latch: ImpulseLatch,
-    /// Last camera frame before a frozen-frame window (kept only when such a fault is scheduled).
+    /// Last camera frame before a frozen-frame window (the last frame while none is active).
     held: Option<Frame>,
     /// Per fault (same order as `faults`): the marker subset, drawn at its first active step with a valid marker.
     marker_picks: Vec<Option<Vec<Pick>>>,
@@ -406,6 +414,53 @@ pub struct FaultModel {
 }
 
 impl FaultModel {
+    /// Reads the slot parameters and rebuilds the schedule where they differ from the ones in use: at
+    /// initialisation every slot, in a step the slots the master re-set (the slot parameters are tunable, readme
+    /// §Tuning). A changed slot is a new fault: its activity, its marker subset and its station subset start afresh
+    /// (the station subset drawn now, as at initialisation); an unchanged slot keeps its state. Nothing of the
+    /// schedule is read outside this function, so a schedule set at initialisation and the same schedule set in a
+    /// step before its window give the same outputs.
+    fn reschedule(&mut self, v: &Values, ctx: &mut Context) -> Result<(), FmuError> {
+        let params: Vec<SlotParams> = self.layout.slots.iter().map(|s| s.read(v)).collect();
+        if params == self.params {
+            return Ok(());
+        }
+        let mut faults = Vec::new();
+        for (j, p) in params.iter().enumerate() {
+            if let Some(f) = schedule::validate(j + 1, p).map_err(|e| FmuError::Error(e.to_string()))? {
+                faults.push(f);
+            }
+        }
+        let changed = |slot: usize| self.params.get(slot - 1) != Some(&params[slot - 1]);
+        let mut marker_picks = Vec::with_capacity(faults.len());
+        let mut station_picks = Vec::with_capacity(faults.len());
+        for f in &faults {
+            let kept = self.faults.iter().position(|g| g.slot == f.slot).filter(|_| !changed(f.slot));
+            marker_picks.push(kept.and_then(|k| self.marker_picks[k].clone()));
+            station_picks.push(match kept {
+                Some(k) => self.station_picks[k],
+                None if f.kind.picks_stations() => {
+                    let lost = ground::pick_stations(f.select, self.seed, f.slot);
+                    let list: Vec<String> =
+                        (0..STATIONS).filter(|&k| lost[k]).map(|k| (k + 1).to_string()).collect();
+                    ctx.log_info(&format!(
+                        "fault[{}] ({}) loses station slots [{}]",
+                        f.slot,
+                        f.kind.name(),
+                        list.join(", ")
+                    ));
+                    lost
+                }
+                None => [false; STATIONS],
+            });
+        }
+        let fresh = (1..=SLOTS).filter(|&j| changed(j)).fold(0u8, |m, j| m | 1 << (j - 1));
+        (self.active, self.begun, self.skipped) = (self.active & !fresh, self.begun & !fresh, self.skipped & !fresh);
+        (self.faults, self.marker_picks, self.station_picks, self.params) =
+            (faults, marker_picks, station_picks, params);
+        Ok(())
+    }
+
     /// Recomputes every output for the communication point `te` (initialisation: 0; step t → t + h: t + h).
     fn advance(&mut self, v: &mut Values, te: f64, ctx: &mut Context) {
         let l = &self.layout;
@@ -456,7 +511,9 @@ impl FaultModel {
         // Camera path.
         let mut frame = l.cam_in.read(v);
         let freezing = now & mask(&self.faults, |f| f.kind == Kind::FrozenFrame) != 0;
-        if self.faults.iter().any(|f| f.kind == Kind::FrozenFrame) && (!freezing || self.held.is_none()) {
+        // Kept whether or not a frozen frame is scheduled, so that one scheduled later in a step (tuning) holds the
+        // same frame as one scheduled at initialisation.
+        if !freezing || self.held.is_none() {
             self.held = Some(frame.clone());
         }
         let seed = self.seed;
@@ -507,6 +564,7 @@ impl FmuModel for FaultModel {
     fn new(_resources: Option<std::path::PathBuf>) -> Self {
         Self {
             layout: layout(),
+            params: Vec::new(),
             faults: Vec::new(),
             seed: 0,
             active: 0,
@@ -522,44 +580,26 @@ impl FmuModel for FaultModel {
     fn initialize(&mut self, v: &mut Values, ctx: &mut Context) -> Result<(), FmuError> {
         let l = self.layout.clone();
         let seed = v.integer(l.seed);
-        let err = |e: schedule::ParamError| FmuError::Error(e.to_string());
         if seed < 0 {
-            return Err(err(schedule::ParamError::Seed(seed)));
-        }
-        let mut faults = Vec::new();
-        for (j, s) in l.slots.iter().enumerate() {
-            if let Some(f) = schedule::validate(j + 1, &s.read(v)).map_err(err)? {
-                faults.push(f);
-            }
+            return Err(FmuError::Error(schedule::ParamError::Seed(seed).to_string()));
         }
         self.seed = seed as u64;
-        self.station_picks =
-            faults
-                .iter()
-                .map(|f| {
-                    if f.kind.picks_stations() {
-                        ground::pick_stations(f.select, self.seed, f.slot)
-                    } else {
-                        [false; 3]
-                    }
-                })
-                .collect();
-        for (f, lost) in faults.iter().zip(&self.station_picks).filter(|(f, _)| f.kind.picks_stations()) {
-            let list: Vec<String> = (0..STATIONS).filter(|&k| lost[k]).map(|k| (k + 1).to_string()).collect();
-            ctx.log_info(&format!("fault[{}] ({}) loses station slots [{}]", f.slot, f.kind.name(), list.join(", ")));
-        }
-        self.marker_picks = vec![None; faults.len()];
-        self.faults = faults;
+        self.params = Vec::new();
+        self.faults = Vec::new();
+        self.marker_picks = Vec::new();
+        self.station_picks = Vec::new();
         self.active = 0;
         self.begun = 0;
         self.skipped = 0;
         self.latch = ImpulseLatch::new(v.integer(l.cmd_in.dv_count));
         self.held = None;
+        self.reschedule(v, ctx)?;
         self.advance(v, 0.0, ctx);
         Ok(())
     }
 
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64, ctx: &mut Context) -> Result<(), FmuError> {
+        self.reschedule(v, ctx)?;
         self.advance(v, t + h, ctx);
         Ok(())
     }

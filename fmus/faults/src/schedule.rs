@@ -102,7 +102,7 @@ impl Kind {
 }
 
 /// The raw parameters of one slot, as set by the master.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SlotParams {
     pub kind: i32,
     pub start: f64,

@@ -559,11 +559,6 @@ fn restored_state_replays_bit_identically() {
         .fault(4, Spec { magnitude: 0.02, axis: [0.0, 0.0, 1.0], ..spec(Kind::BurnPointing, 0.0, 9.0) });
     camera_frame(&mut s, 0.0);
     s.init().unwrap();
-    let drive = |s: &mut Sim, k: usize| {
-        camera_frame(s, k as f64);
-        s.cmd([1e-3 * k as f64, 2e-4, 0.0], [0.01 * k as f64, 0.0, 0.02], (k / 2) as i32);
-        s.step(1.0).unwrap();
-    };
     for k in 1..=3 {
         drive(&mut s, k);
     }
@@ -700,4 +695,78 @@ fn reference_result_regression() {
         &rows,
         |_, _| 1e-12,
     );
+}
+
+/// Sets a camera frame and a command for step `k` and steps 1 s.
+fn drive(s: &mut Sim, k: usize) {
+    camera_frame(s, k as f64);
+    s.cmd([1e-3 * k as f64, 2e-4, 0.0], [0.01 * k as f64, 0.0, 0.02], (k / 2) as i32);
+    s.step(1.0).unwrap();
+}
+
+/// Every fault kind's parameters, windows opening at 6 s (after the tuning at 4 s).
+fn tuned_schedule(s: &mut Sim) {
+    s.set_int("seed", 7);
+    s.fault(1, spec(Kind::MissedBurn, 6.0, 4.0))
+        .fault(2, Spec { magnitude: 3.0, select: 0.3, ..spec(Kind::MarkerOutliers, 6.0, 8.0) })
+        .fault(3, spec(Kind::FrozenFrame, 7.0, 2.0))
+        .fault(4, Spec { magnitude: 0.02, axis: [0.0, 0.0, 1.0], ..spec(Kind::BurnPointing, 6.0, 9.0) })
+        .fault(5, Spec { magnitude: 1e-3, axis: [1.0, 0.0, 0.0], ..spec(Kind::StuckOn, 8.0, 3.0) })
+        .fault(6, Spec { select: 0.67, ..spec(Kind::GroundLoss, 6.0, 5.0) })
+        .fault(7, Spec { select: 0.4, ..spec(Kind::MarkersOccluded, 9.0, 3.0) });
+}
+
+/// Every output, by its bits.
+fn outputs(s: &Sim) -> Vec<(String, String)> {
+    let vars = s.vars.iter().filter(|v| v.causality == Causality::Output);
+    vars.map(|v| (v.name.clone(), format!("{:?}", s.v.get(s.vr(&v.name)).unwrap()))).collect()
+}
+
+#[test]
+fn a_fault_tuned_before_its_window_equals_one_set_at_initialisation() {
+    // At initialisation: the schedule from the start.
+    let mut a = Sim::default();
+    tuned_schedule(&mut a);
+    camera_frame(&mut a, 0.0);
+    a.init().unwrap();
+    // No fault at initialisation, the same schedule set (tuned) after step 4, before any window opens.
+    let mut b = Sim::default();
+    b.set_int("seed", 7);
+    camera_frame(&mut b, 0.0);
+    b.init().unwrap();
+    let mut faulted = 0;
+    for k in 1..=16 {
+        if k == 5 {
+            tuned_schedule(&mut b);
+        }
+        drive(&mut a, k);
+        drive(&mut b, k);
+        assert_eq!(outputs(&a), outputs(&b), "step {k}");
+        faulted += usize::from(mismatch(&a).is_some());
+    }
+    assert_eq!(a.int("faults.started"), 7, "every tuned fault was active at some point");
+    assert!(faulted >= 8, "the faults changed the outputs at {faulted} steps only");
+}
+
+#[test]
+fn a_retuned_slot_is_a_new_fault_and_a_bad_tuning_fails_the_step() {
+    let mut s = Sim::default();
+    s.fault(1, spec(Kind::StuckOff, 1.0, 2.0));
+    s.init().unwrap();
+    s.cmd([1e-3, 0.0, 0.0], [0.0; 3], 0);
+    for _ in 0..3 {
+        s.step(1.0).unwrap();
+    }
+    assert_eq!((s.int("faults.started"), s.get("u.a[1]")), (1, 1e-3), "the window [1, 3) s has passed");
+    // Re-set to a window in the future: inactive until it opens, then active, and counted as begun again.
+    s.fault(1, spec(Kind::StuckOff, 5.0, 2.0));
+    s.step(1.0).unwrap();
+    assert_eq!((s.int("faults.started"), s.get("u.a[1]")), (0, 1e-3), "t = 4 s");
+    s.step(1.0).unwrap();
+    assert_eq!((s.int("faults.started"), s.get("u.a[1]")), (1, 0.0), "t = 5 s");
+    // An invalid tuning fails the step and names the variable.
+    s.set("fault[1].duration", -1.0);
+    let mut ctx = Context::new(None);
+    let e = s.m.do_step(&mut s.v, s.t, 1.0, &mut ctx).unwrap_err();
+    assert!(format!("{e:?}").contains("fault[1].duration = -1"), "{e:?}");
 }
