@@ -35,16 +35,21 @@
 //! FMUs run on system time: an FMU is set up with `fmi2SetupExperiment(startTime = t)` at the communication point
 //! t at which it joins (0, or its `"start"`, e.g. a filter started when its sensor sees the target), before any
 //! FMU steps from t, and is then stepped with system time. A step an FMU answers with fmi2Discard (or
-//! fmi2Pending) stops the run with [`MasterError::Step`]: the master does not roll back.
+//! fmi2Pending) stops the run with [`MasterError::Step`], unless the plan rolls back rejected steps
+//! ([`Plan::set_rollback`], docs/fmi.md §Step rejection): then the step is retried in halved sub-steps down to a
+//! floor. [`System::save`] and [`System::restore`] snapshot a running system ([`Snapshot`], docs/fmi.md §System
+//! snapshots).
 
 mod schedule;
+mod snapshot;
 pub mod ssp;
 
 pub use schedule::{Grid, GridError, Window};
+pub use snapshot::Snapshot;
 pub use ssp::{load_system, Ssd, SspError};
 
-use crate::fmi::{Causality, FmiError, Fmu, Instance, Status, VarType};
-use serde::Deserialize;
+use crate::fmi::{Causality, FmiError, Fmu, FmuState, Instance, Status, VarType};
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -66,8 +71,12 @@ pub enum MasterError {
     /// An SSD, SSV or SSP file is not a system the master runs, or a system does not fit its FMUs.
     Ssp(SspError),
     /// FMU `fmu` did not complete its step from system time `t` by `h` (fmi2Discard or fmi2Pending); `log` holds
-    /// its last log lines (the reason it gave).
-    Step { fmu: String, t: f64, h: f64, status: Status, log: Vec<String> },
+    /// its last log lines (the reason it gave). `floor`: the system's rollback floor ([`Plan::set_rollback`]), if
+    /// it rolls back rejected steps: then `h` is the last sub-step tried, and halving it again would go below it.
+    Step { fmu: String, t: f64, h: f64, status: Status, log: Vec<String>, floor: Option<f64> },
+    /// A system snapshot (`origin`: the bytes' source, or the plan's system file) cannot be read or does not fit
+    /// the system it is restored into ([`Snapshot`]).
+    Snapshot { origin: String, reason: String },
 }
 
 impl std::fmt::Display for MasterError {
@@ -83,9 +92,17 @@ impl std::fmt::Display for MasterError {
             MasterError::Ssp(e) => write!(f, "system file {e}"),
             MasterError::Fmu { fmu, t: Some(t), source } => write!(f, "FMU '{fmu}' at t = {t} s: {source}"),
             MasterError::Fmu { fmu, t: None, source } => write!(f, "FMU '{fmu}': {source}"),
-            MasterError::Step { fmu, t, h, status, log } => {
+            MasterError::Snapshot { origin, reason } => write!(f, "snapshot ({origin}): {reason}"),
+            MasterError::Step { fmu, t, h, status, log, floor } => {
                 write!(f, "FMU '{fmu}' returned {status} from fmi2DoStep at t = {t} s with h = {h} s")?;
-                write!(f, " (the master does not roll back a step; the run stops here)")?;
+                match floor {
+                    None => write!(f, " (this system does not roll back rejected steps; the run stops here)")?,
+                    Some(m) => write!(
+                        f,
+                        " (rolled back and retried with the step halved down to the floor min_step = {m} s; the run \
+                         stops here)"
+                    )?,
+                }
                 match log.is_empty() {
                     true => write!(f, "; the FMU logged nothing"),
                     false => write!(f, ". FMU log:\n  {}", log.join("\n  ")),
@@ -171,7 +188,7 @@ pub struct SystemSpec {
 }
 
 /// A scalar start value.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum Value {
     Real(f64),
     Integer(i32),
@@ -351,6 +368,8 @@ pub struct Plan {
     params: Vec<Vec<(String, u32, Value)>>,
     /// Per destination FMU: its incoming links.
     links: Vec<Vec<Link>>,
+    /// Step rejection with rollback: the smallest sub-step, s ([`Plan::set_rollback`]; `None`: off).
+    min_step: Option<f64>,
 }
 
 /// One member of a running system.
@@ -482,7 +501,26 @@ impl Plan {
             slot.0.push(va.value_reference);
             slot.1.push(vb.value_reference);
         }
-        Ok(Plan { spec: ssd, grid, starts, every, origin, names, fmus, params, links })
+        Ok(Plan { spec: ssd, grid, starts, every, origin, names, fmus, params, links, min_step: None })
+    }
+
+    /// Step rejection with rollback (docs/fmi.md §Step rejection): with `Some(min_step)`, a communication step
+    /// that an FMU answers with fmi2Discard is undone (every FMU stepping in it is set back to its FMU state at
+    /// the step's start) and retried as 2, 4, 8, … equal sub-steps, down to sub-steps of `min_step` s; `None`
+    /// (the default) stops the run at the first discarded step. An error naming `rollback.min_step` unless it
+    /// is finite and > 0.
+    pub fn set_rollback(&mut self, min_step: Option<f64>) -> Result<(), MasterError> {
+        if let Some(m) = min_step.filter(|m| !(m.is_finite() && *m > 0.0)) {
+            let reason = format!("{m} must be finite and > 0");
+            return Err(MasterError::Key { file: self.origin.clone(), key: "rollback.min_step".into(), reason });
+        }
+        self.min_step = min_step;
+        Ok(())
+    }
+
+    /// The rollback floor of [`Plan::set_rollback`].
+    pub fn rollback(&self) -> Option<f64> {
+        self.min_step
     }
 
     /// The fixed communication step, for a runner whose series are sampled at one step; an error naming
@@ -600,6 +638,11 @@ pub struct System<'p> {
     /// Per FMU: initialised.
     live: Vec<bool>,
     hook: Box<Hook<'p>>,
+    /// Per FMU: its FMU state at the start of the current communication step, kept (and overwritten in place)
+    /// only when the plan rolls back rejected steps; freed with the instance.
+    saved: Vec<Option<FmuState>>,
+    /// Step attempts rejected and retried with smaller sub-steps so far.
+    rejected: usize,
 }
 
 impl<'p> System<'p> {
@@ -627,7 +670,15 @@ impl<'p> System<'p> {
             parameters: vec![Vec::new(); plan.names.len()],
             live: vec![false; plan.names.len()],
             hook: Box::new(|_, _| Ok(Vec::new())),
+            saved: plan.names.iter().map(|_| None).collect(),
+            rejected: 0,
         })
+    }
+
+    /// Replaces the hook that sets extra parameters of the FMUs initialised from now on ([`System::initialize`]
+    /// sets it too): for a system restored from a snapshot ([`System::restore`]) instead of initialised.
+    pub fn set_hook(&mut self, hook: impl FnMut(usize, &mut [Member]) -> Result<Vec<(String, Value)>, FmiError> + 'p) {
+        self.hook = Box::new(hook);
     }
 
     /// Whether FMU `d` is initialised (its start time reached).
@@ -687,7 +738,7 @@ impl<'p> System<'p> {
         &mut self,
         hook: impl FnMut(usize, &mut [Member]) -> Result<Vec<(String, Value)>, FmiError> + 'p,
     ) -> Result<(), MasterError> {
-        self.hook = Box::new(hook);
+        self.set_hook(hook);
         (self.t, self.k) = (0.0, 0);
         for d in 0..self.members.len() {
             if self.plan.starts[d] == Some(0) {
@@ -701,7 +752,8 @@ impl<'p> System<'p> {
     /// nothing, at stop. The FMUs whose start point is t_k are initialised first, in order; an FMU with `"every":
     /// n` steps only when n points have passed since its last step (or at stop), from that point to t_k+1
     /// ([`Grid::span`]). Gauss-Seidel sets each FMU's inputs just before its step; Jacobi sets every stepping
-    /// FMU's inputs from the outputs at t_k, then steps them all.
+    /// FMU's inputs from the outputs at t_k, then steps them all. With rollback ([`Plan::set_rollback`]) a
+    /// discarded step is retried in sub-steps ([`System::rejections`] counts the retries).
     pub fn advance(&mut self) -> Result<bool, MasterError> {
         let (plan, k) = (self.plan, self.k);
         let last = plan.grid.steps();
@@ -716,20 +768,77 @@ impl<'p> System<'p> {
         let due: Vec<usize> = (0..self.members.len())
             .filter(|&d| self.live[d] && (k + 1 - self.since[d] >= plan.every[d] || k + 1 == last))
             .collect();
-        if plan.spec.algorithm == Algorithm::Jacobi {
-            for &d in &due {
-                self.pull_at(d)?;
-            }
-        }
-        for &d in &due {
-            if plan.spec.algorithm == Algorithm::GaussSeidel {
-                self.pull_at(d)?;
-            }
-            self.step(d, k + 1)?;
+        match plan.min_step {
+            None => self.sub_step(&due, 0, 1)?,
+            Some(min_step) => self.with_rollback(&due, min_step)?,
         }
         self.k = k + 1;
         self.t = plan.grid.t(self.k);
         Ok(true)
+    }
+
+    /// The communication step of the `due` FMUs from t_k, with rollback (docs/fmi.md §Step rejection): their FMU
+    /// states at t_k are saved, and while an FMU discards, all of them are set back to t_k and the step is
+    /// tried again as twice as many equal sub-steps, as long as the sub-step stays ≥ `min_step`.
+    fn with_rollback(&mut self, due: &[usize], min_step: f64) -> Result<(), MasterError> {
+        let t = self.t;
+        for &d in due {
+            let m = &mut self.members[d];
+            let ctx = |source: FmiError| MasterError::Fmu { fmu: m.name.clone(), t: Some(t), source };
+            match &mut self.saved[d] {
+                Some(s) => m.inst.update_fmu_state(s).map_err(ctx)?,
+                None => self.saved[d] = Some(m.inst.get_fmu_state().map_err(ctx)?),
+            }
+        }
+        let since = self.since.clone();
+        let h = self.plan.grid.span(self.k, self.k + 1);
+        let mut n = 1;
+        loop {
+            match (0..n).try_for_each(|j| self.sub_step(due, j, n)) {
+                Err(MasterError::Step { status: Status::Discard, fmu, t, h: hs, log, .. }) => {
+                    if h / ((2 * n) as f64) < min_step {
+                        let floor = Some(min_step);
+                        return Err(MasterError::Step { fmu, t, h: hs, status: Status::Discard, log, floor });
+                    }
+                }
+                done => return done,
+            }
+            for &d in due {
+                let m = &mut self.members[d];
+                let saved = self.saved[d].as_ref().expect("saved above");
+                m.inst.set_fmu_state(saved).map_err(|source| MasterError::Fmu {
+                    fmu: m.name.clone(),
+                    t: Some(t),
+                    source,
+                })?;
+            }
+            self.since.clone_from(&since);
+            self.rejected += 1;
+            n *= 2;
+        }
+    }
+
+    /// Sub-step `j` of `n` of the communication step from t_k of the `due` FMUs, by the system's algorithm
+    /// (`n` = 1: the whole step).
+    fn sub_step(&mut self, due: &[usize], j: usize, n: usize) -> Result<(), MasterError> {
+        let jacobi = self.plan.spec.algorithm == Algorithm::Jacobi;
+        if jacobi {
+            for &d in due {
+                self.pull_at(d)?;
+            }
+        }
+        for &d in due {
+            if !jacobi {
+                self.pull_at(d)?;
+            }
+            self.step(d, j, n)?;
+        }
+        Ok(())
+    }
+
+    /// Step attempts rejected (an FMU answered fmi2Discard) and retried with smaller sub-steps so far.
+    pub fn rejections(&self) -> usize {
+        self.rejected
     }
 
     /// [`System::pull`] before FMU `d`'s step, errors naming it and its step's start time.
@@ -738,10 +847,20 @@ impl<'p> System<'p> {
         self.pull(d).map_err(|source| MasterError::Fmu { fmu: self.plan.names[d].clone(), t: Some(t), source })
     }
 
-    /// Steps FMU `d` from its last point to point `to` (system time, [`Grid::span`]).
-    fn step(&mut self, d: usize, to: usize) -> Result<(), MasterError> {
-        let plan = self.plan;
-        let (t, h) = (plan.grid.t(self.since[d]), plan.grid.span(self.since[d], to));
+    /// Steps FMU `d` through sub-step `j` of `n` of the communication step from point k: from its own time to
+    /// t_k + (j + 1)·H/n, H = t_k+1 − t_k. With `n` = 1, from its last point to point k + 1 ([`Grid::span`]);
+    /// else sub-step j ≥ 1 is `fmi2DoStep(t_k + j·H/n, H/n)`, and sub-step 0 starts at the FMU's last point
+    /// (t_k, or earlier for an FMU with `"every"` > 1, whose step is then `span + H/n`).
+    fn step(&mut self, d: usize, j: usize, n: usize) -> Result<(), MasterError> {
+        let (plan, k, a) = (self.plan, self.k, self.since[d]);
+        let g = &plan.grid;
+        let hs = g.span(k, k + 1) / n as f64;
+        let (t, h) = match (n, j) {
+            (1, _) => (g.t(a), g.span(a, k + 1)),
+            (_, 0) if a < k => (g.t(a), g.span(a, k) + hs),
+            (_, 0) => (g.t(k), hs),
+            _ => (g.t(k) + j as f64 * hs, hs),
+        };
         let inst = &mut self.members[d].inst;
         let status = inst.do_step(t, h, true).map_err(|source| MasterError::Fmu {
             fmu: plan.names[d].clone(),
@@ -750,9 +869,11 @@ impl<'p> System<'p> {
         })?;
         if matches!(status, Status::Discard | Status::Pending) {
             let log = inst.take_log().iter().rev().take(5).rev().map(|r| r.to_string()).collect();
-            return Err(MasterError::Step { fmu: plan.names[d].clone(), t, h, status, log });
+            return Err(MasterError::Step { fmu: plan.names[d].clone(), t, h, status, log, floor: None });
         }
-        self.since[d] = to;
+        if j + 1 == n {
+            self.since[d] = k + 1;
+        }
         Ok(())
     }
 
