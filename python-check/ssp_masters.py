@@ -174,8 +174,10 @@ def libcosim_record(system: CampaignSsp, steps: int, step: float = 1.0,
     output (or only the `<component>.<variable>` of `columns`) after each step (rows 1…steps: libcosim initialises
     in its first step, so it has no row 0)."""
     from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
+    log_output_level(CosimLogLevel.ERROR)  # libcosim prints every FMU log message (trace level) otherwise
     ex = CosimExecution.from_ssp_file(str(system.dir), step_size=round(step * 1e9))
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
