@@ -20,6 +20,9 @@ from conftest import FMU_DIR, MISSING, REPO_ROOT
 
 SYSTEMS = REPO_ROOT / "harness" / "systems"
 STOP = 300.0
+# A connection of an SSD as the converter writes it: (startElement, startConnector, endElement, endConnector).
+CONNECTION = re.compile(r'<ssd:Connection startElement="([^"]+)" startConnector="([^"]+)" '
+                        r'endElement="([^"]+)" endConnector="([^"]+)"/>')
 
 
 def harness_bin() -> pathlib.Path:

@@ -22,18 +22,16 @@ Kind: independent (the toolbox's container runtime, a fourth co-simulation maste
 from __future__ import annotations
 
 import logging
-import re
 import shutil
 
 import pytest
 from fmpy import simulate_fmu
 
-from ssp_masters import STOP, CampaignSsp, Record, assert_equal_records, campaign_ssp, harness_record, outputs
+from ssp_masters import (CONNECTION, STOP, CampaignSsp, Record, assert_equal_records, campaign_ssp, harness_record,
+                         outputs)
 
 # Prefix of the container outputs: the container already names the variables of its links `<component>.<variable>`.
 OUT = "out."
-CONNECTION = re.compile(r'<ssd:Connection startElement="([^"]+)" startConnector="([^"]+)" '
-                        r'endElement="([^"]+)" endConnector="([^"]+)"/>')
 
 
 def build_container(system: CampaignSsp, sequential: bool) -> str:

@@ -28,13 +28,14 @@ pub enum Ssp {
         campaign_run: Option<(u64, usize)>,
     },
     /// Runs a system file (.ssp, .ssd or .json) and writes every output of every component, after
-    /// initialisation and after each communication step, as CSV (Reals in shortest round-trip form).
+    /// initialisation and after each communication step, as CSV (Reals in shortest round-trip form); without
+    /// `--csv`, records nothing and prints the wall time of the steps alone (for BENCHMARKS.md).
     Run {
         /// The system file.
         system: PathBuf,
         /// CSV file to write.
         #[arg(long)]
-        csv: PathBuf,
+        csv: Option<PathBuf>,
         /// Master algorithm, replacing the file's.
         #[arg(long, value_parser = ["gauss-seidel", "jacobi"])]
         algorithm: Option<String>,
@@ -54,7 +55,7 @@ pub fn main(what: Ssp, fmu_dir: &Path) -> ExitCode {
             println!("{} -> {}", json.display(), dir.display());
             Ok(())
         }),
-        Ssp::Run { system, csv, algorithm, stop } => run(&system, fmu_dir, &csv, algorithm.as_deref(), stop),
+        Ssp::Run { system, csv, algorithm, stop } => run(&system, fmu_dir, csv.as_deref(), algorithm.as_deref(), stop),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -91,7 +92,7 @@ fn export_run(json: &Path, fmu_dir: &Path, out: &Path, seed: u64, run: usize) ->
 fn run(
     system: &Path,
     fmu_dir: &Path,
-    csv: &Path,
+    csv: Option<&Path>,
     algorithm: Option<&str>,
     stop: Option<f64>,
 ) -> Result<(), Box<dyn std::error::Error>> {
@@ -105,9 +106,25 @@ fn run(
         ssd.stop = s;
     }
     let plan = Plan::build(ssd, fmus)?;
+    let Some(csv) = csv else {
+        return time_steps(&plan);
+    };
     let mut out = csv::Writer::from_path(csv).map_err(|e| format!("{}: {e}", csv.display()))?;
     record(&plan, &mut out)?;
     out.flush().map_err(|e| format!("{}: {e}", csv.display()))?;
+    Ok(())
+}
+
+/// Runs `plan` to its stop, recording nothing, and prints `steps <n> wall_s <s>`: the wall time of the
+/// communication steps alone (instantiation and initialisation excluded).
+fn time_steps(plan: &Plan) -> Result<(), Box<dyn std::error::Error>> {
+    let mut sys = System::instantiate(plan, "ssp")?;
+    sys.initialize(|_, _| Ok(Vec::new()))?;
+    let start = std::time::Instant::now();
+    while sys.advance()? {}
+    let wall = start.elapsed().as_secs_f64();
+    sys.terminate()?;
+    println!("steps {} wall_s {wall:.6}", sys.steps());
     Ok(())
 }
 
