@@ -201,3 +201,18 @@ def libcosim_record(system: CampaignSsp, steps: int, step: float = 1.0,
                 got[(slave, ty, vr)] = float(value) if ty == "Real" else int(value)
         rows.append([k * step] + [got[key] for key in order])
     return Record(header, rows)
+
+
+def require(module: str, install: str) -> None:
+    """Imports `module`, or skips the test with the reason printed — except under CI (`CI` set, as .ci/run runs),
+    which installs every master: there a master that cannot be imported fails the test."""
+    import importlib
+
+    try:
+        importlib.import_module(module)
+    except (ImportError, OSError) as e:  # OSError: a shared library of the package is missing (ecospy: libtbb)
+        reason = f"{module} cannot be imported ({e}): {install}"
+        print(reason)
+        if os.environ.get("CI"):
+            pytest.fail(f"{reason} — CI installs it (.ci/run)", pytrace=False)
+        pytest.skip(reason)

@@ -19,7 +19,8 @@ import shutil
 
 import pytest
 
-from ssp_masters import STOP, CampaignSsp, Record, assert_equal_records, campaign_ssp, harness_record, outputs
+from ssp_masters import (STOP, CampaignSsp, Record, assert_equal_records, campaign_ssp, harness_record, outputs,
+                         require)
 
 PARAMETER_SET = "run"
 
@@ -52,11 +53,7 @@ def ecos_record(system: CampaignSsp, steps: int, step: float = 1.0) -> Record:
 
 @pytest.mark.parametrize("name", ["nav", "approach"])
 def test_ecos_equals_the_harness_jacobi_run(name, tmp_path):
-    try:
-        import ecospy  # noqa: F401
-    except (ImportError, OSError) as e:  # pragma: no cover - depends on the venv and on libtbb12 (.ci/run)
-        print(f"ecospy cannot be imported ({e}): pip install -r python-check/requirements.txt; apt install libtbb12")
-        pytest.skip(f"ecospy cannot be imported: {e}")
+    require("ecospy", "pip install -r python-check/requirements.txt; apt install libtbb12")
 
     system = campaign_ssp(name, tmp_path)
     ours = harness_record(system)

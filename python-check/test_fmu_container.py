@@ -28,7 +28,7 @@ import pytest
 from fmpy import simulate_fmu
 
 from ssp_masters import (CONNECTION, STOP, CampaignSsp, Record, assert_equal_records, campaign_ssp, harness_record,
-                         outputs)
+                         outputs, require)
 
 # Prefix of the container outputs: the container already names the variables of its links `<component>.<variable>`.
 OUT = "out."
@@ -72,11 +72,7 @@ def container_record(fmu: str, system: CampaignSsp, steps: int) -> Record:
 @pytest.mark.parametrize("sequential", [True, False], ids=["sequential-gauss-seidel", "parallel-jacobi"])
 @pytest.mark.parametrize("name", ["nav", "approach"])
 def test_fmu_container_equals_the_harness_in_the_same_scheme(name, sequential, tmp_path):
-    try:
-        import fmu_manipulation_toolbox.assembly  # noqa: F401
-    except ImportError as e:  # pragma: no cover - depends on the venv
-        print(f"fmu-manipulation-toolbox is not installed ({e}): pip install -r python-check/requirements.txt")
-        pytest.skip(f"fmu-manipulation-toolbox is not installed: {e}")
+    require("fmu_manipulation_toolbox.assembly", "pip install -r python-check/requirements.txt")
 
     algorithm = "gauss-seidel" if sequential else "jacobi"
     system = campaign_ssp(name, tmp_path, algorithm=algorithm)

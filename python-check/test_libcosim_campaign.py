@@ -31,7 +31,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from conftest import FMU_DIR
-from ssp_masters import SYSTEMS, campaign_ssp, harness_bin, libcosim_record
+from ssp_masters import SYSTEMS, campaign_ssp, harness_bin, libcosim_record, require
 
 RUNS = 10
 STOP = 3800.0  # nav.json's stop: 200 m → 10 m at 5 cm/s
@@ -69,11 +69,7 @@ def harness_campaign(tmp_path) -> dict:
 
 
 def test_nav_campaign_accuracy_under_jacobi_through_libcosim_and_the_harness(tmp_path):
-    try:
-        import libcosimpy.CosimExecution  # noqa: F401
-    except ImportError as e:  # pragma: no cover - depends on the venv
-        print(f"libcosimpy is not installed ({e}): pip install -r python-check/requirements.txt")
-        pytest.skip(f"libcosimpy is not installed: {e}")
+    require("libcosimpy.CosimExecution", "pip install -r python-check/requirements.txt")
 
     start = time.perf_counter()
     e_rho, e_theta = [], []

@@ -15,7 +15,7 @@ from fmpy.ssp.ssd import read_ssd
 
 from conftest import REPO_ROOT
 from ssp_masters import (STOP, SYSTEMS, Record, assert_equal_records, campaign_ssp, harness_record,
-                         libcosim_record, pack)
+                         libcosim_record, pack, require)
 
 SSDS = sorted(SYSTEMS.glob("*/SystemStructure.ssd"))
 
@@ -44,11 +44,7 @@ def test_packed_ssp_archives_pass_fmpy_schema_validation():
 
 @pytest.mark.parametrize("name", ["nav", "approach"])
 def test_libcosim_equals_the_harness_jacobi_run(name, tmp_path):
-    try:
-        import libcosimpy.CosimExecution  # noqa: F401
-    except ImportError as e:  # pragma: no cover - depends on the venv
-        print(f"libcosimpy is not installed ({e}): pip install -r python-check/requirements.txt")
-        pytest.skip(f"libcosimpy is not installed: {e}")
+    require("libcosimpy.CosimExecution", "pip install -r python-check/requirements.txt")
 
     # Run 0 of seed 1 of the campaign, every component starting at 0 (ssp_masters.campaign_ssp), shortened to STOP;
     # the annotation asks our master for Jacobi, the scheme of libcosim's fixed-step algorithm.
