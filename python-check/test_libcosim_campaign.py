@@ -15,8 +15,8 @@ over t ≥ 300 s, as `harness campaign nav` summarises a point (harness/src/camp
 The approach does not dock through libcosim, for a reason of libcosim's (docs/ssp.md §Cross-master checks):
 approach.json starts the camera and the vision filter at 3600 s, libcosim has no per-component start time and
 refuses a slave added after the start (`add_slave: Precondition violated: !initialized_`), and in the variant
-where every component starts at 0 the vision filter, propagated without markers for an hour, returns fmi2Discard
-(NaN estimate) at 4658 s in every master. `test_harness_jacobi_approach_docks` checks the harness half.
+where every component starts at 0 the vision filter gates every marker from HP3 on and returns fmi2Discard (NaN
+estimate) at 4658 s, in the harness too. `test_harness_jacobi_approach_docks` checks the harness half.
 
 Kind: independent (libcosim, a second master; metrics computed here with scipy) and replay (harness campaign).
 """
