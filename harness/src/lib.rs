@@ -9,12 +9,15 @@
 //! - [`metrics`]: navigation-error and docking metrics from the plant's truth and the estimators' outputs.
 //! - [`system_lint`]: the flight-software boundary check of a system file (no plant output into navigation or
 //!   guidance inputs).
+//! - [`faults`]: the safety campaign, `harness campaign faults`: faults branched from the nominal mission's saved
+//!   FMU states.
 //! - [`mission`]: the main job, `harness run`: the whole rendezvous HP0 → docking in one co-simulation.
 //! - [`plot`], [`results`]: PNG figures and CSV result files.
 //! - [`report`]: the self-contained mission report, `report.html`.
 
 pub mod campaign;
 pub mod design;
+pub mod faults;
 pub mod fmi;
 pub mod guidance_nlp;
 pub mod master;

@@ -95,6 +95,33 @@ pub enum Campaign {
         #[arg(long)]
         shard: Option<Shard>,
     },
+    /// Safety campaign (issue 12; docs/faults.md): the fault matrix (missed HP2 braking, dead and stuck-on
+    /// thrusters, camera dropout, marker outliers, overburn) over the whole mission, each case branched from the
+    /// nominal run's saved FMU states and judged on the truth (contact, KOS, FAS, CAM). Results in
+    /// `<runs-dir>/<name>/`: cases.csv, summary.json, matrix.png.
+    Faults {
+        #[arg(long, default_value = "faults")]
+        name: String,
+        /// Master seed of the mission run the faults are injected into (run 0 of `harness run --seed`).
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Only the cases whose id contains this text (repeatable; default: the whole matrix).
+        #[arg(long = "case")]
+        cases: Vec<String>,
+        /// Also fly every case from t = 0 and check it equals its branch bit for bit (measures the speed-up).
+        #[arg(long)]
+        verify: bool,
+        /// Seconds added to the system file's stop time, so that a retry of the final translation after a CAM
+        /// (its retreat, hold and a new 1 h translation) can end before the stop.
+        #[arg(long, default_value_t = 10_800.0)]
+        extend: f64,
+        /// Worker threads (default: all cores). Results do not depend on it.
+        #[arg(long)]
+        threads: Option<usize>,
+        /// The mission system file (JSON); the FaultInjection instances are inserted into its connections.
+        #[arg(long, default_value_os_t = crate::mission::default_system_file())]
+        system: PathBuf,
+    },
     /// Merges the shard folders of one campaign (`--shard k/M` of `campaign approach|nav|radionav` or `design
     /// far-range`) into the outputs the local run writes: the same runs.csv, summary.json and figures, bit for
     /// bit (the wall time aside). Refuses missing or duplicate shards, shards of different seeds, runs, system
@@ -199,6 +226,13 @@ pub fn main(what: Campaign, fmu_dir: &Path, runs_dir: &Path) -> ExitCode {
                 None => radionav_command(&system, fmu_dir, &out, &cfg),
             };
             report(&name, r)
+        }
+        Campaign::Faults { name, seed, cases, verify, extend, threads: n, system } => {
+            if let Err(e) = threads(n) {
+                return report(&name, Err(e.into()));
+            }
+            let cfg = crate::faults::FaultCampaign { system_file: system, seed, only: cases, verify, extend_s: extend };
+            report(&name, crate::faults::command(&cfg, fmu_dir, &runs_dir.join(&name)))
         }
         Campaign::Merge { dirs, name } => report(&name, merge(&dirs, runs_dir, &name)),
     }

@@ -20,7 +20,7 @@ pub mod report;
 pub mod soak;
 
 use crate::campaign::{load_plan, progress_bar, start_run, target_attitude};
-use crate::master::Plan;
+use crate::master::{Plan, System};
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
 use judge::{End, RunResult};
 use rayon::prelude::*;
@@ -59,50 +59,117 @@ pub struct RunRecord {
 /// up, and ~2000 samples a run for the report's thin lines.
 const KEEP_EVERY: f64 = 10.0;
 
+/// What a run has recorded up to its current point: the samples (every point), the plant's impulse counter and
+/// last applied impulse per sample (for the ΔV split, [`judge::phase_use`]), the guidance's events, and the
+/// contact sample. A copy taken at a communication point together with the system's state there
+/// ([`crate::master::System::save`]) is everything a run needs to go on from that point ([`crate::faults`]).
+#[derive(Debug, Clone, Default)]
+pub struct Track {
+    pub samples: Vec<Sample>,
+    burns: Vec<(i32, f64)>,
+    pub events: Vec<PhaseEvent>,
+    seen_events: i32,
+    /// Index of the sample at which the guidance reported the final translation done (status 3).
+    pub contact: Option<usize>,
+}
+
+/// How [`Flight::fly`] returned.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Leg {
+    /// Contact, or the stop time: the run is over.
+    Over,
+    /// At the requested sample, before the step from it.
+    Paused,
+}
+
+/// The readings of one mission run: the [`Probe`] and the plant and guidance variables it does not cover.
+pub struct Flight {
+    probe: Probe,
+    burns_vrs: Vec<u32>,
+    applied_vrs: Vec<u32>,
+    fail_vrs: Vec<u32>,
+}
+
+impl Flight {
+    pub fn new(plan: &Plan, sys: &System) -> Res<Flight> {
+        let gui = plan.index("guidance")?;
+        let probe = Probe::new(sys, crate::campaign::approach::docking(plan, gui)?)?;
+        let dynamics = &plan.fmus[probe.dynamics];
+        Ok(Flight {
+            burns_vrs: dynamics.vrs(&["chaser.burns"])?,
+            applied_vrs: dynamics.vrs(&["chaser.dv_applied[1]", "chaser.dv_applied[2]", "chaser.dv_applied[3]"])?,
+            fail_vrs: plan.fmus[gui].vrs(&["solver.failures"])?,
+            probe,
+        })
+    }
+
+    /// Records the system's current point into `track`; `true` at contact.
+    fn record(&self, sys: &mut System, track: &mut Track) -> Res<bool> {
+        let (s, n_events) = self.probe.sample(sys)?;
+        let d = &mut sys.members[self.probe.dynamics].inst;
+        let b = d.get_integer(&self.burns_vrs)?[0];
+        let a = d.get_real(&self.applied_vrs)?;
+        track.burns.push((b, nalgebra::Vector3::new(a[0], a[1], a[2]).norm()));
+        if n_events != track.seen_events {
+            track.events.push(self.probe.event(sys)?);
+            track.seen_events = n_events;
+        }
+        let done = s.status == 3;
+        track.samples.push(s);
+        if done {
+            track.contact = Some(track.samples.len() - 1);
+        }
+        Ok(done)
+    }
+
+    /// Flies from the system's current point (recorded first unless `track` already ends with it) until contact,
+    /// the stop time, or sample index `pause` (then before the step from it); `bar` shows the time and phase.
+    pub fn fly(
+        &self,
+        sys: &mut System,
+        track: &mut Track,
+        pause: Option<usize>,
+        bar: Option<&ProgressBar>,
+    ) -> Res<Leg> {
+        loop {
+            if track.samples.last().map(|s| s.t) != Some(sys.t) && self.record(sys, track)? {
+                return Ok(Leg::Over);
+            }
+            if let Some(bar) = bar {
+                let s = track.samples.last().expect("recorded");
+                bar.set_position(s.t as u64);
+                bar.set_message(judge::phase_name(s.phase));
+            }
+            if pause == Some(track.samples.len() - 1) {
+                return Ok(Leg::Paused);
+            }
+            if !sys.advance()? {
+                return Ok(Leg::Over);
+            }
+        }
+    }
+
+    /// Ends run `run` (terminates the system) and judges it; `wall_s` is its wall time.
+    pub fn finish(&self, sys: &mut System, track: Track, run: usize, wall_s: f64) -> Res<RunRecord> {
+        let failures = sys.members[self.probe.guidance].inst.get_integer(&self.fail_vrs)?[0];
+        sys.terminate()?;
+        let Track { samples, burns, events, contact, .. } = track;
+        let result = judge::judge(run, &samples, &burns, contact, failures, wall_s);
+        Ok(RunRecord { samples, events, result })
+    }
+}
+
 /// Flies run `run`; `bar` (a single run) shows the simulated time and the current phase. A run flown alone (with
 /// `bar`) or run 0 keeps every sample; the others are decimated ([`KEEP_EVERY`]).
 pub fn run_one(plan: &Plan, q_t0: [f64; 4], seed: u64, run: usize, bar: Option<&ProgressBar>) -> Res<RunRecord> {
     let wall = std::time::Instant::now();
     let mut sys = start_run(plan, q_t0, seed, run)?;
-    let gui = plan.index("guidance")?;
-    let probe = Probe::new(&sys, crate::campaign::approach::docking(plan, gui)?)?;
-    let burns_vrs = plan.fmus[probe.dynamics].vrs(&["chaser.burns"])?;
-    let applied_vrs =
-        plan.fmus[probe.dynamics].vrs(&["chaser.dv_applied[1]", "chaser.dv_applied[2]", "chaser.dv_applied[3]"])?;
-    let fail_vrs = plan.fmus[gui].vrs(&["solver.failures"])?;
-    let mut samples = Vec::new();
-    let mut burns = Vec::new();
-    let mut events = Vec::new();
-    let mut seen_events = 0;
-    let mut contact = None;
-    loop {
-        let (s, n_events) = probe.sample(&mut sys)?;
-        let d = &mut sys.members[probe.dynamics].inst;
-        let b = d.get_integer(&burns_vrs)?[0];
-        let a = d.get_real(&applied_vrs)?;
-        burns.push((b, nalgebra::Vector3::new(a[0], a[1], a[2]).norm()));
-        if n_events != seen_events {
-            events.push(probe.event(&mut sys)?);
-            seen_events = n_events;
-        }
-        if let Some(bar) = bar {
-            bar.set_position(s.t as u64);
-            bar.set_message(judge::phase_name(s.phase));
-        }
-        let done = s.status == 3;
-        samples.push(s);
-        if done {
-            contact = Some(samples.len() - 1);
-            break;
-        }
-        if !sys.advance()? {
-            break;
-        }
-    }
-    let failures = sys.members[gui].inst.get_integer(&fail_vrs)?[0];
-    sys.terminate()?;
-    let result = judge::judge(run, &samples, &burns, contact, failures, wall.elapsed().as_secs_f64());
+    let flight = Flight::new(plan, &sys)?;
+    let mut track = Track::default();
+    flight.fly(&mut sys, &mut track, None, bar)?;
+    let mut record = flight.finish(&mut sys, track, run, wall.elapsed().as_secs_f64())?;
     if run != 0 && bar.is_none() {
+        let samples = &mut record.samples;
         let last = *samples.last().expect("samples");
         let grid = &plan.grid;
         let mut k = 0;
@@ -115,7 +182,7 @@ pub fn run_one(plan: &Plan, q_t0: [f64; 4], seed: u64, run: usize, bar: Option<&
             samples.push(last);
         }
     }
-    Ok(RunRecord { samples, events, result })
+    Ok(record)
 }
 
 /// Distribution of a criterion over the runs.

@@ -66,16 +66,16 @@ fn trace_row(s: &super::record::Sample) -> Vec<f64> {
     r
 }
 
-/// Writes `trace.csv`, `events.csv`, `runs.csv` and `summary.json`.
-pub fn write(out: &Path, records: &[RunRecord], summary: &MissionSummary) -> Res<()> {
+/// Writes `trace.csv` and `events.csv` of `r` into `out`, the samples from time `from` (s) on.
+pub fn write_trace(out: &Path, r: &RunRecord, from: f64) -> Res<()> {
     let mut w = CsvWriter::create(&out.join("trace.csv"), &TRACE)?;
-    for s in &records[0].samples {
+    for s in r.samples.iter().filter(|s| s.t >= from) {
         w.row(&trace_row(s))?;
     }
     w.finish()?;
     let mut w = csv::Writer::from_path(out.join("events.csv"))?;
     w.write_record(["t_s", "from", "to", "reason", "x_est_mci_m", "xdot_est_mci_mps", "x_true_mci_m"])?;
-    for e in &records[0].events {
+    for e in &r.events {
         let v = |x: [f64; 3]| format!("{:?} {:?} {:?}", x[0], x[1], x[2]);
         w.write_record([
             format!("{:?}", e.t),
@@ -88,6 +88,12 @@ pub fn write(out: &Path, records: &[RunRecord], summary: &MissionSummary) -> Res
         ])?;
     }
     w.flush()?;
+    Ok(())
+}
+
+/// Writes `trace.csv`, `events.csv` (run 0), `runs.csv`, `summary.json` and `report.html`.
+pub fn write(out: &Path, records: &[RunRecord], summary: &MissionSummary) -> Res<()> {
+    write_trace(out, &records[0], f64::NEG_INFINITY)?;
     let mut w = csv::Writer::from_path(out.join("runs.csv"))?;
     w.write_record([
         "run",
