@@ -441,8 +441,7 @@ impl FaultModel {
                 Some(k) => self.station_picks[k],
                 None if f.kind.picks_stations() => {
                     let lost = ground::pick_stations(f.select, self.seed, f.slot);
-                    let list: Vec<String> =
-                        (0..STATIONS).filter(|&k| lost[k]).map(|k| (k + 1).to_string()).collect();
+                    let list: Vec<String> = (0..STATIONS).filter(|&k| lost[k]).map(|k| (k + 1).to_string()).collect();
                     ctx.log_info(&format!(
                         "fault[{}] ({}) loses station slots [{}]",
                         f.slot,
