@@ -24,6 +24,8 @@ const FINAL_TRANSLATION: i32 = 3;
 /// The first communication point at which a fault acts, found on the nominal run.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub enum Trigger {
+    /// t = 0: an initial condition, flown from the start (no branch).
+    Start,
     /// The HP2 arrival: the point at which the guidance switches from the close range to the closing and
     /// commands the braking impulse.
     Hp2Arrival,
@@ -37,6 +39,7 @@ impl Trigger {
     /// Index of the sample at which the fault acts first, on the nominal `samples` (every communication point).
     pub fn find(self, samples: &[Sample]) -> Option<usize> {
         match self {
+            Trigger::Start => Some(0),
             Trigger::Hp2Arrival => {
                 (1..samples.len()).find(|&k| samples[k - 1].phase == CLOSE_RANGE && samples[k].phase == CLOSING)
             }
@@ -50,6 +53,7 @@ impl Trigger {
 
     pub fn label(self) -> String {
         match self {
+            Trigger::Start => "t = 0".into(),
             Trigger::Hp2Arrival => "HP2 arrival".into(),
             Trigger::IntoPhase { phase, after } => {
                 format!("{} + {after} s", crate::mission::judge::phase_name(phase))
@@ -80,23 +84,26 @@ impl Axis {
     }
 }
 
-/// One row of the matrix: a fault (slot 1 of the path's instance) at a trigger with a severity.
+/// What a case changes.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub enum Inject {
+    /// A fault in slot 1 of the path's FaultInjection instance: kind, window length (s), `magnitude` (kind
+    /// units: m/s², px, relative error), direction, `select` (fraction of markers).
+    Fault { path: FaultPath, kind: i32, duration: f64, magnitude: f64, axis: Axis, select: f64 },
+    /// The chaser's initial body rate, rad/s about each body axis (CislunarDynamics `chaser.att_init` = 1, attitude
+    /// `chaser.q0` aligned with the target's, `chaser.w0`).
+    InitialRate(f64),
+}
+
+/// One row of the matrix: what is injected, when, and how severe.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Case {
     /// Short unique id, e.g. `stuck_on_final_2e-3`.
     pub id: String,
     /// What the row is, for the report.
     pub what: &'static str,
-    pub path: FaultPath,
-    pub kind: i32,
     pub trigger: Trigger,
-    /// Window length, s.
-    pub duration: f64,
-    /// `fault[1].magnitude` (kind units: m/s², px, relative error).
-    pub magnitude: f64,
-    pub axis: Axis,
-    /// `fault[1].select` (fraction of markers).
-    pub select: f64,
+    pub inject: Inject,
     /// The severity in words, e.g. "2e-3 m/s² for 60 s".
     pub severity: String,
 }
@@ -107,17 +114,19 @@ const FOREVER: f64 = 1e7;
 /// The matrix (issue 12 acceptance 2): each fault kind at its fault times and severities.
 pub fn matrix() -> Vec<Case> {
     let mut cases = Vec::new();
-    let mut add = |id: String, what, path, kind, trigger, duration, magnitude, axis, select, severity: String| {
-        cases.push(Case { id, what, path, kind, trigger, duration, magnitude, axis, select, severity })
-    };
+    let mut fault =
+        |id: String, what, trigger, (path, kind): (FaultPath, i32), duration, magnitude, axis, select, severity| {
+            let inject = Inject::Fault { path, kind, duration, magnitude, axis, select };
+            cases.push(Case { id, what, trigger, inject, severity })
+        };
     use FaultPath::{Actuator, Camera};
     // Missed HP2 braking burn: the impulse commanded at the HP2 arrival is not applied (paper Fig. 8).
-    add(
+    let missed = (Actuator, kind::MISSED_BURN);
+    fault(
         "missed_hp2_braking".into(),
         "missed HP2 braking burn",
-        Actuator,
-        kind::MISSED_BURN,
         Trigger::Hp2Arrival,
+        missed,
         1.0,
         0.0,
         Axis::None,
@@ -125,18 +134,20 @@ pub fn matrix() -> Vec<Case> {
         "the arrival impulse".into(),
     );
     // Thrusters dead (the commanded acceleration never reaches the plant) in the final translation.
-    for (t, dur, sev) in [(600.0, FOREVER, "dead to the end"), (600.0, 300.0, "dead for 300 s")] {
-        add(
-            format!("thrusters_dead_final_{}", if dur == FOREVER { "end".to_string() } else { format!("{dur}s") }),
-            "thrusters dead in the final translation",
-            Actuator,
-            kind::STUCK_OFF,
-            Trigger::IntoPhase { phase: FINAL_TRANSLATION, after: t },
+    for (dur, id, sev) in [(FOREVER, "end", "dead to the end"), (300.0, "300s", "dead for 300 s")] {
+        let trigger = Trigger::IntoPhase { phase: FINAL_TRANSLATION, after: 600.0 };
+        let what = "thrusters dead in the final translation";
+        let sev = format!("{sev}, from 600 s into the phase");
+        fault(
+            format!("thrusters_dead_final_{id}"),
+            what,
+            trigger,
+            (Actuator, kind::STUCK_OFF),
             dur,
             0.0,
             Axis::None,
             1.0,
-            format!("{sev}, from {t} s into the phase"),
+            sev,
         );
     }
     // A thruster stuck on towards the target, in the closing and in the final translation, 60 s.
@@ -145,28 +156,20 @@ pub fn matrix() -> Vec<Case> {
         ("final", Trigger::PortRangeBelow { phase: FINAL_TRANSLATION, m: 100.0 }),
     ] {
         for a in [1e-3, 2e-3] {
-            add(
-                format!("stuck_on_{phase_id}_{a:e}"),
-                "thruster stuck on towards the target",
-                Actuator,
-                kind::STUCK_ON,
-                trigger,
-                60.0,
-                a,
-                Axis::TowardsTarget,
-                1.0,
-                format!("{a:e} m/s² for 60 s"),
-            );
+            let (what, sev) = ("thruster stuck on towards the target", format!("{a:e} m/s² for 60 s"));
+            let stuck = (Actuator, kind::STUCK_ON);
+            fault(format!("stuck_on_{phase_id}_{a:e}"), what, trigger, stuck, 60.0, a, Axis::TowardsTarget, 1.0, sev);
         }
     }
     // A camera dropout at 50 m, 60 s (the acceptance's) and 300 s.
     for dur in [60.0, 300.0] {
-        add(
+        let trigger = Trigger::PortRangeBelow { phase: FINAL_TRANSLATION, m: 50.0 };
+        let dropout = (Camera, kind::CAMERA_DROPOUT);
+        fault(
             format!("camera_dropout_50m_{dur}s"),
             "camera dropout",
-            Camera,
-            kind::CAMERA_DROPOUT,
-            Trigger::PortRangeBelow { phase: FINAL_TRANSLATION, m: 50.0 },
+            trigger,
+            dropout,
             dur,
             0.0,
             Axis::None,
@@ -176,33 +179,50 @@ pub fn matrix() -> Vec<Case> {
     }
     // 20 % of the markers outliers, over the final translation.
     for px in [10.0, 50.0] {
-        add(
+        let trigger = Trigger::IntoPhase { phase: FINAL_TRANSLATION, after: 0.0 };
+        let outliers = (Camera, kind::MARKER_OUTLIERS);
+        let sev = format!("{px} px shift, to the end");
+        fault(
             format!("marker_outliers_20pc_{px}px"),
             "20 % marker outliers",
-            Camera,
-            kind::MARKER_OUTLIERS,
-            Trigger::IntoPhase { phase: FINAL_TRANSLATION, after: 0.0 },
+            trigger,
+            outliers,
             FOREVER,
             px,
             Axis::None,
             0.2,
-            format!("{px} px shift, to the end"),
+            sev,
         );
     }
     // A 10 % overburn over the final translation (and 30 %).
     for e in [0.1, 0.3] {
-        add(
-            format!("overburn_final_{}pc", (e * 100.0f64).round()),
-            "overburn in the final translation",
-            Actuator,
-            kind::BURN_MAGNITUDE,
-            Trigger::IntoPhase { phase: FINAL_TRANSLATION, after: 0.0 },
+        let pc = (e * 100.0f64).round();
+        let trigger = Trigger::IntoPhase { phase: FINAL_TRANSLATION, after: 0.0 };
+        let what = "overburn in the final translation";
+        let over = (Actuator, kind::BURN_MAGNITUDE);
+        fault(
+            format!("overburn_final_{pc}pc"),
+            what,
+            trigger,
+            over,
             FOREVER,
             e,
             Axis::None,
             1.0,
-            format!("{} %, to the end", (e * 100.0f64).round()),
+            format!("{pc} %, to the end"),
         );
+    }
+    // Initial chaser rates at the P0 σ_ω of eq. (33) (σ_ω² = 0.1 (deg/s)², read as a variance: 5.52e-3 rad/s)
+    // about each body axis, at HP0.
+    let sigma_w = 0.1f64.sqrt().to_radians();
+    for (n, id) in [(1.0, "1sigma"), (3.0, "3sigma")] {
+        cases.push(Case {
+            id: format!("initial_rate_{id}"),
+            what: "initial chaser rate (P0 σ_ω)",
+            trigger: Trigger::Start,
+            inject: Inject::InitialRate(n * sigma_w),
+            severity: format!("{n} σ_ω = {:.2e} rad/s per axis", n * sigma_w),
+        });
     }
     cases
 }

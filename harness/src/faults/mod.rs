@@ -15,10 +15,10 @@ pub mod cases;
 pub mod system;
 pub mod verdict;
 
-use crate::campaign::{progress_bar, start_run, target_attitude};
+use crate::campaign::{progress_bar, start_run, target_attitude, vec_params};
 use crate::master::{Plan, Snapshot, SystemSpec, Value};
 use crate::mission::{Flight, Leg, RunRecord, Track};
-use cases::Case;
+use cases::{Case, Inject};
 use indicatif::ParallelProgressIterator;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -41,25 +41,38 @@ pub struct FaultCampaign {
     pub extend_s: f64,
 }
 
-/// The slot-1 parameters of `case` starting at `start` (s) with axis `axis` (MCI).
-fn fault_parameters(case: &Case, start: f64, axis: [f64; 3]) -> Vec<(String, Value)> {
-    let mut p = vec![
-        ("fault[1].kind".to_string(), Value::Integer(case.kind)),
-        ("fault[1].start".into(), Value::Real(start)),
-        ("fault[1].duration".into(), Value::Real(case.duration)),
-        ("fault[1].magnitude".into(), Value::Real(case.magnitude)),
-        ("fault[1].select".into(), Value::Real(case.select)),
-    ];
-    p.extend((0..3).map(|k| (format!("fault[1].axis[{}]", k + 1), Value::Real(axis[k]))));
-    p
+/// The parameters of `inject` set on its FMU for a fault acting from `start` (s): the slot-1 parameters with
+/// axis `axis` (MCI), or the chaser's initial attitude (the target's, `q_t0`) and rate.
+fn parameters(inject: &Inject, start: f64, axis: [f64; 3], q_t0: [f64; 4]) -> Vec<(String, Value)> {
+    match *inject {
+        Inject::Fault { kind, duration, magnitude, select, .. } => {
+            let mut p = vec![
+                ("fault[1].kind".to_string(), Value::Integer(kind)),
+                ("fault[1].start".into(), Value::Real(start)),
+                ("fault[1].duration".into(), Value::Real(duration)),
+                ("fault[1].magnitude".into(), Value::Real(magnitude)),
+                ("fault[1].select".into(), Value::Real(select)),
+            ];
+            p.extend(vec_params("fault[1].axis", &axis));
+            p
+        }
+        Inject::InitialRate(w) => {
+            let mut p = vec![("chaser.att_init".to_string(), Value::Integer(1))];
+            p.extend(vec_params("chaser.q0", &q_t0));
+            p.extend(vec_params("chaser.w0", &[w; 3]));
+            p
+        }
+    }
 }
 
-/// A case placed on the nominal run: the sample index at which the fault acts first and its parameters.
+/// A case placed on the nominal run: the sample index at which it acts first, the FMU it sets and the
+/// parameters.
 #[derive(Debug, Clone)]
 struct Placed {
     case: Case,
-    /// The fault acts from sample `at`; its branch starts from the state at sample `at − 1`.
+    /// The case acts from sample `at`; its branch starts from the state at sample `at − 1` (at 0: from t = 0).
     at: usize,
+    fmu: usize,
     parameters: Vec<(String, Value)>,
 }
 
@@ -72,10 +85,11 @@ pub struct CaseResult {
     pub trigger: String,
     pub fault_t_s: f64,
     pub verdict: Verdict,
-    /// Wall time of the branch (from the saved state), s, and of the run from t = 0 (`--verify`), s.
+    /// Wall time of the branch (from the saved state), s, and of the run from t = 0 (`--verify`; for a case at
+    /// t = 0, its one run), s.
     pub branch_wall_s: f64,
     pub from_start_wall_s: Option<f64>,
-    /// `--verify`: the branch's record equals the run from t = 0 bit for bit.
+    /// `--verify`: the branch's record equals the run from t = 0 bit for bit (none for a case at t = 0).
     pub bit_identical: Option<bool>,
 }
 
@@ -98,7 +112,9 @@ pub struct FaultSummary {
     pub branched_cost_s: f64,
     pub from_start_cost_s: Option<f64>,
     pub speed_up: Option<f64>,
+    /// `--verify`: the branched cases equal to their runs from t = 0, of `branched` cases.
     pub bit_identical: Option<usize>,
+    pub branched: usize,
     pub wall_s: f64,
     pub threads: usize,
     pub results: Vec<CaseResult>,
@@ -171,18 +187,23 @@ pub fn command(cfg: &FaultCampaign, fmu_dir: &Path, out: &Path) -> Res<String> {
     let placed: Vec<Placed> = cases
         .into_iter()
         .map(|case| {
-            let at = case.trigger.find(&nominal.samples).filter(|&k| k > 0).ok_or_else(|| {
+            let at = case.trigger.find(&nominal.samples).ok_or_else(|| {
                 format!("case {}: its fault time ({}) is not reached in the nominal run", case.id, case.trigger.label())
             })?;
-            let s = &nominal.samples[at];
-            let parameters = fault_parameters(&case, s.t, case.axis.at(&nominal.samples[at - 1]));
-            Ok(Placed { case, at, parameters })
+            let (fmu, axis) = match case.inject {
+                Inject::Fault { path, axis, .. } => {
+                    (plan.index(path.instance())?, axis.at(&nominal.samples[at.saturating_sub(1)]))
+                }
+                Inject::InitialRate(_) => (plan.index("dynamics")?, [0.0; 3]),
+            };
+            let parameters = parameters(&case.inject, nominal.samples[at].t, axis, q_t0);
+            Ok(Placed { case, at, fmu, parameters })
         })
-        .collect::<Result<_, String>>()?;
+        .collect::<Result<_, Box<dyn std::error::Error + Send + Sync>>>()?;
 
     // Nominal again, saving the state before each fault.
     let t1 = Instant::now();
-    let mut points: Vec<usize> = placed.iter().map(|p| p.at - 1).collect();
+    let mut points: Vec<usize> = placed.iter().filter(|p| p.at > 0).map(|p| p.at - 1).collect();
     points.sort_unstable();
     points.dedup();
     let mut sys = start_run(&plan, q_t0, seed, 0)?;
@@ -201,27 +222,29 @@ pub fn command(cfg: &FaultCampaign, fmu_dir: &Path, out: &Path) -> Res<String> {
     let nominal_wall_2 = t1.elapsed().as_secs_f64();
 
     // The branches.
-    let pb = progress_bar(placed.len() as u64 * if cfg.verify { 2 } else { 1 });
+    let pb = progress_bar(placed.len() as u64);
+    let from_start = |p: &Placed| -> Res<(RunRecord, f64)> {
+        let wall = Instant::now();
+        let mut plan = plan.clone();
+        for (name, v) in &p.parameters {
+            plan.set_parameter(p.fmu, name, v.clone())?;
+        }
+        let r = crate::mission::run_one(&plan, q_t0, seed, 0, None)?;
+        Ok((r, wall.elapsed().as_secs_f64()))
+    };
     let branch = |p: &Placed| -> Res<(RunRecord, f64)> {
+        if p.at == 0 {
+            return from_start(p);
+        }
         let wall = Instant::now();
         let (_, track, snap) = saved.iter().find(|(k, ..)| *k == p.at - 1).expect("a state saved per fault point");
         let mut sys = start_run(&plan, q_t0, seed, 0)?;
         sys.restore(snap)?;
-        tune(&mut sys, plan.index(p.case.path.instance())?, &p.parameters)?;
+        tune(&mut sys, p.fmu, &p.parameters)?;
         let flight = Flight::new(&plan, &sys)?;
         let mut track = track.clone();
         flight.fly(&mut sys, &mut track, None, None)?;
         let r = flight.finish(&mut sys, track, 0, wall.elapsed().as_secs_f64())?;
-        Ok((r, wall.elapsed().as_secs_f64()))
-    };
-    let from_start = |p: &Placed| -> Res<(RunRecord, f64)> {
-        let wall = Instant::now();
-        let mut plan = plan.clone();
-        let d = plan.index(p.case.path.instance())?;
-        for (name, v) in &p.parameters {
-            plan.set_parameter(d, name, v.clone())?;
-        }
-        let r = crate::mission::run_one(&plan, q_t0, seed, 0, None)?;
         Ok((r, wall.elapsed().as_secs_f64()))
     };
     let flown: Vec<Flown> = placed
@@ -229,7 +252,8 @@ pub fn command(cfg: &FaultCampaign, fmu_dir: &Path, out: &Path) -> Res<String> {
         .progress_with(pb.clone())
         .map(|p| {
             let (b, wb) = branch(p).map_err(|e| format!("case {} (branch): {e}", p.case.id))?;
-            let full = if cfg.verify {
+            // A case at t = 0 is flown from the start anyway: nothing to verify.
+            let full = if cfg.verify && p.at > 0 {
                 Some(from_start(p).map_err(|e| format!("case {} (from t = 0): {e}", p.case.id))?)
             } else {
                 None
@@ -253,7 +277,8 @@ pub fn command(cfg: &FaultCampaign, fmu_dir: &Path, out: &Path) -> Res<String> {
             fault_t_s: nominal.samples[p.at].t,
             verdict: verdict::judge(b, docked_centre),
             branch_wall_s: *wb,
-            from_start_wall_s: full.as_ref().map(|f| f.1),
+            // A case at t = 0 is its own run from the start.
+            from_start_wall_s: full.as_ref().map(|f| f.1).or((cfg.verify && p.at == 0).then_some(*wb)),
             bit_identical: identical,
         });
     }
@@ -273,6 +298,7 @@ pub fn command(cfg: &FaultCampaign, fmu_dir: &Path, out: &Path) -> Res<String> {
         from_start_cost_s: from_start_cost,
         speed_up: from_start_cost.map(|c| c / branched_cost),
         bit_identical: cfg.verify.then(|| results.iter().filter(|r| r.bit_identical == Some(true)).count()),
+        branched: placed.iter().filter(|p| p.at > 0).count(),
         wall_s: start.elapsed().as_secs_f64(),
         threads: rayon::current_num_threads(),
         results,
