@@ -5,7 +5,7 @@
 
 use harness::campaign;
 use harness::fmi::{Causality, FmiError, Fmu, VarType};
-use harness::master::{MasterError, Member, Plan, System, SystemSpec, Value};
+use harness::master::{ConnectionDelay, Delay, MasterError, Member, Plan, System, SystemSpec, Value};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::Command;
@@ -311,4 +311,38 @@ fn a_multi_rate_fmu_in_a_rejected_step_takes_the_sub_steps_of_its_last_base_step
         }
         assert_eq!(row.1[order_b], held.to_bits(), "t = {} s: b.x", row.0);
     }
+}
+
+/// docs/fmi.md §Connection delays: the report of the coupled pair (order b, a) states, and one step of each
+/// algorithm shows, which input holds the source's output at t + h and which at t.
+#[test]
+fn the_delay_report_says_which_input_sees_t_plus_h_and_the_master_does_so() {
+    for (algorithm, b_to_a) in [("gauss-seidel", Delay::EndOfStep), ("jacobi", Delay::StartOfStep)] {
+        let p = coupled(algorithm, 0.5, "", false);
+        let report = p.delay_report();
+        let lines: Vec<String> = report.iter().map(|c| c.to_string()).collect();
+        let expected = [
+            ConnectionDelay { from: "b.x".into(), to: "a.u".into(), delay: b_to_a },
+            ConnectionDelay { from: "a.x".into(), to: "b.u".into(), delay: Delay::StartOfStep },
+        ];
+        assert_eq!(report, expected, "{algorithm}: {lines:?}");
+        // One step: each input holds the value the report names (the FMUs' x at 0 differ from those at 0.5 s).
+        let mut sys = System::instantiate(&p, "d").unwrap();
+        sys.initialize(|_, _| Ok(Vec::new())).unwrap();
+        let (a, b) = (p.index("a").unwrap(), p.index("b").unwrap());
+        let (x, u) = (p.fmus[a].vr("x").unwrap(), p.fmus[a].vr("u").unwrap());
+        let x0 = [a, b].map(|d| sys.members[d].inst.get_real(&[x]).unwrap()[0]);
+        assert!(sys.advance().unwrap());
+        let x1 = [a, b].map(|d| sys.members[d].inst.get_real(&[x]).unwrap()[0]);
+        assert!(x0[0] != x1[0] && x0[1] != x1[1]);
+        for c in &expected {
+            let (src, dst) = if c.to == "a.u" { (1, a) } else { (0, b) };
+            let seen = sys.members[dst].inst.get_real(&[u]).unwrap()[0];
+            let want = if c.delay == Delay::EndOfStep { x1[src] } else { x0[src] };
+            assert_eq!(seen, want, "{algorithm}: {c}");
+        }
+    }
+    assert!(ConnectionDelay { from: "b.x".into(), to: "a.u".into(), delay: Delay::EndOfStep }
+        .to_string()
+        .contains("b.x -> a.u: t + h"));
 }

@@ -40,10 +40,12 @@
 //! floor. [`System::save`] and [`System::restore`] snapshot a running system ([`Snapshot`], docs/fmi.md §System
 //! snapshots).
 
+mod delay;
 mod schedule;
 mod snapshot;
 pub mod ssp;
 
+pub use delay::{ConnectionDelay, Delay};
 pub use schedule::{Grid, GridError, Window};
 pub use snapshot::Snapshot;
 pub use ssp::{load_system, Ssd, SspError};
