@@ -74,6 +74,13 @@ fn record(sys: &mut System) -> Vec<(f64, Vec<u64>)> {
     rows
 }
 
+/// The number of FMU states instance `m` holds (its debug form, the importer's registry of live states).
+fn states_held(m: &Member) -> usize {
+    let d = format!("{:?}", m.inst);
+    let n = d.split("states: ").nth(1).and_then(|r| r.split(|c: char| !c.is_ascii_digit()).next());
+    n.and_then(|n| n.parse().ok()).unwrap_or_else(|| panic!("no state count in {d}"))
+}
+
 /// A system of `plan` initialised with [`hook`] and advanced to `t1`.
 fn run_to<'p>(plan: &'p Plan, tag: &str, t1: f64) -> System<'p> {
     let mut sys = System::instantiate(plan, tag).unwrap();
@@ -101,6 +108,12 @@ fn a_restored_system_replays_its_run_bit_for_bit_here_and_in_another_system() {
         assert_eq!((a.t, a.is_started(navi)), (t1, t1 > 20.0), "t1 = {t1}");
         let again = record(&mut a);
         assert!(first == again, "t1 = {t1} s: the restored system's run differs from the first");
+        // Save and restore free every FMU state they make: the instances hold none.
+        assert!(
+            a.members.iter().all(|m| states_held(m) == 0),
+            "{:?}",
+            a.members.iter().map(|m| &m.inst).collect::<Vec<_>>()
+        );
         // Bytes into a fresh system of the same plan, never initialised, with the same hook for the late FMUs.
         let bytes = snap.to_bytes();
         let mut b = System::instantiate(&p, "b").unwrap();
@@ -219,6 +232,9 @@ fn run(plan: &Plan) -> (Vec<(f64, Vec<u64>)>, usize) {
     sys.initialize(|_, _| Ok(Vec::new())).unwrap();
     let rows = record(&mut sys);
     sys.terminate().unwrap();
+    // With rollback each instance keeps one state, overwritten at every step; without, none.
+    let kept = usize::from(plan.rollback().is_some());
+    assert!(sys.members.iter().all(|m| states_held(m) == kept), "FMU states are not reused");
     (rows, sys.rejections())
 }
 
