@@ -5,7 +5,7 @@
 
 use harness::campaign;
 use harness::fmi::{Causality, FmiError, Fmu, VarType};
-use harness::master::{ConnectionDelay, Delay, MasterError, Member, Plan, System, SystemSpec, Value};
+use harness::master::{ConnectionDelay, Delay, MasterError, Member, Plan, Snapshot, System, SystemSpec, Value};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::Command;
@@ -91,6 +91,12 @@ fn run_to<'p>(plan: &'p Plan, tag: &str, t1: f64) -> System<'p> {
     sys
 }
 
+/// A snapshot is plain data: it can go to other threads.
+const _: () = {
+    const fn plain<T: Send + Sync + Clone + 'static>() {}
+    plain::<Snapshot>()
+};
+
 #[test]
 fn a_restored_system_replays_its_run_bit_for_bit_here_and_in_another_system() {
     let p = nav(40.0, 20.0);
@@ -165,6 +171,18 @@ fn snapshots_of_another_plan_and_damaged_bytes_are_refused_with_the_reason() {
     let g = plan(&other_text.to_string());
     let s = System::instantiate(&g, "g").unwrap().restore_bytes(&bytes).unwrap_err().to_string();
     assert!(s.contains("point 5 at t = 5 s is not a point of this system's grid"), "{s}");
+    // The same FMUs with other start points: the camera, started at 0 in the snapshot at 5 s, starts at 10 s in
+    // `early`; and in `early`'s snapshot at 5 s it is not started, where `p` starts it at 0.
+    let early = nav(20.0, 10.0);
+    let s = System::instantiate(&early, "e").unwrap().restore_bytes(&bytes).unwrap_err().to_string();
+    assert!(
+        s.contains("FMU 'camera' is started in the snapshot at point 5, which does not fit its start point"),
+        "{s}"
+    );
+    let mut late = run_to(&early, "l", 5.0);
+    let s = System::instantiate(&p, "q").unwrap().restore(&late.save().unwrap()).unwrap_err().to_string();
+    assert!(s.contains("FMU 'camera' is not started in the snapshot at point 5"), "{s}");
+    late.terminate().unwrap();
     let s = b.restore_bytes(&bytes[..6]).unwrap_err().to_string();
     assert!(s.contains("snapshot (test.json): not a system snapshot"), "{s}");
     let s = b.restore_bytes(&bytes[..bytes.len() / 2]).unwrap_err().to_string();

@@ -104,8 +104,8 @@ impl System<'_> {
     }
 
     /// Puts the system back into snapshot `s`, taken from this system or another one of the same plan (same FMU
-    /// names and GUIDs in the same order, and `s`'s point on this plan's grid at the same time; else an error
-    /// naming the difference, before any FMU is touched). Per FMU:
+    /// names and GUIDs in the same order, `s`'s point on this plan's grid at the same time, each FMU started or
+    /// not as its start point allows; else an error naming the difference, before any FMU is touched). Per FMU:
     /// - started in `s`: `fmi2DeSerializeFMUstate`, `fmi2SetFMUstate`, `fmi2FreeFMUstate`; this works whatever
     ///   state the instance is in, also a fresh one that was never initialised (the FMI 2.0 state table allows
     ///   `fmi2SetFMUstate` from `instantiated` on, docs/fmi.md §FMU state);
@@ -160,10 +160,27 @@ impl System<'_> {
             return Err(bad(why));
         }
         let grid = &self.plan.grid;
-        let points = |k: usize| k <= grid.steps();
-        if !points(s.k) || grid.t(s.k).to_bits() != s.t.to_bits() || !s.since.iter().all(|&k| points(k)) {
+        if s.k > grid.steps() || grid.t(s.k).to_bits() != s.t.to_bits() {
             let why = format!("the snapshot's point {} at t = {} s is not a point of this system's grid", s.k, s.t);
             return Err(bad(why));
+        }
+        // Each FMU as the master leaves it at point k: started (at a point up to k, its own point not after k), or
+        // not yet started (starting at k or later).
+        for (d, state) in s.states.iter().enumerate() {
+            let start = self.plan.starts[d];
+            let fits = match state {
+                Some(_) => start.is_some_and(|p| p <= s.k) && s.since[d] <= s.k,
+                None => start.is_none_or(|p| p >= s.k),
+            };
+            if !fits {
+                let (name, now) = (&self.plan.names[d], if state.is_some() { "started" } else { "not started" });
+                let why = format!(
+                    "FMU '{name}' is {now} in the snapshot at point {}, which does not fit its start point {start:?} \
+                     or its own point {}",
+                    s.k, s.since[d]
+                );
+                return Err(bad(why));
+            }
         }
         Ok(())
     }
