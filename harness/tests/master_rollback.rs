@@ -380,3 +380,16 @@ fn the_delay_report_says_which_input_sees_t_plus_h_and_the_master_does_so() {
         .to_string()
         .contains("b.x -> a.u: t + h"));
 }
+
+/// Rollback on, no FMU refusing: the states saved every step change nothing, the nav run is the run without.
+#[test]
+fn rollback_without_a_refusal_leaves_the_nav_run_unchanged() {
+    let off = nav(40.0, 20.0);
+    let mut on = off.clone();
+    on.set_rollback(Some(0.125)).unwrap();
+    let mut a = run_to(&off, "off", 0.0);
+    let mut b = run_to(&on, "on", 0.0);
+    assert!(record(&mut a) == record(&mut b), "saving FMU states every step changed the run");
+    assert_eq!((a.rejections(), b.rejections()), (0, 0));
+    assert!(b.members.iter().all(|m| states_held(m) == 1) && a.members.iter().all(|m| states_held(m) == 0));
+}
