@@ -200,8 +200,8 @@ fn snapshots_of_another_plan_and_damaged_bytes_are_refused_with_the_reason() {
 }
 
 /// Builds the test FMU crate harness/testfmus/dahlquist with its exports, in a target directory of its own (so the
-/// build does not wait for the one running this test), and packs `Dahlquist.fmu`: its checked-in
-/// modelDescription.xml (kept current by the crate's own test) and the library.
+/// build does not wait for the one running this test; about 30 s the first time), and packs `Dahlquist.fmu`: its
+/// checked-in modelDescription.xml (kept current by the crate's own test) and the library.
 fn dahlquist_fmu() -> PathBuf {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
     FMU.get_or_init(|| {

@@ -28,7 +28,7 @@ impl std::fmt::Display for ConnectionDelay {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let when = match self.delay {
             Delay::EndOfStep => "t + h (the source steps first)",
-            Delay::StartOfStep => "t",
+            Delay::StartOfStep => "t (the value at the step's start)",
         };
         write!(f, "{} -> {}: {when}", self.from, self.to)
     }
