@@ -5,7 +5,7 @@
 
 use harness::campaign;
 use harness::fmi::{Causality, FmiError, Fmu, VarType};
-use harness::master::{MasterError, Member, Plan, System, SystemSpec, Value};
+use harness::master::{ConnectionDelay, Delay, MasterError, Member, Plan, Snapshot, System, SystemSpec, Value};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::Command;
@@ -74,6 +74,13 @@ fn record(sys: &mut System) -> Vec<(f64, Vec<u64>)> {
     rows
 }
 
+/// The number of FMU states instance `m` holds (its debug form, the importer's registry of live states).
+fn states_held(m: &Member) -> usize {
+    let d = format!("{:?}", m.inst);
+    let n = d.split("states: ").nth(1).and_then(|r| r.split(|c: char| !c.is_ascii_digit()).next());
+    n.and_then(|n| n.parse().ok()).unwrap_or_else(|| panic!("no state count in {d}"))
+}
+
 /// A system of `plan` initialised with [`hook`] and advanced to `t1`.
 fn run_to<'p>(plan: &'p Plan, tag: &str, t1: f64) -> System<'p> {
     let mut sys = System::instantiate(plan, tag).unwrap();
@@ -83,6 +90,12 @@ fn run_to<'p>(plan: &'p Plan, tag: &str, t1: f64) -> System<'p> {
     }
     sys
 }
+
+/// A snapshot is plain data: it can go to other threads.
+const _: () = {
+    const fn plain<T: Send + Sync + Clone + 'static>() {}
+    plain::<Snapshot>()
+};
 
 #[test]
 fn a_restored_system_replays_its_run_bit_for_bit_here_and_in_another_system() {
@@ -101,6 +114,12 @@ fn a_restored_system_replays_its_run_bit_for_bit_here_and_in_another_system() {
         assert_eq!((a.t, a.is_started(navi)), (t1, t1 > 20.0), "t1 = {t1}");
         let again = record(&mut a);
         assert!(first == again, "t1 = {t1} s: the restored system's run differs from the first");
+        // Save and restore free every FMU state they make: the instances hold none.
+        assert!(
+            a.members.iter().all(|m| states_held(m) == 0),
+            "{:?}",
+            a.members.iter().map(|m| &m.inst).collect::<Vec<_>>()
+        );
         // Bytes into a fresh system of the same plan, never initialised, with the same hook for the late FMUs.
         let bytes = snap.to_bytes();
         let mut b = System::instantiate(&p, "b").unwrap();
@@ -152,6 +171,18 @@ fn snapshots_of_another_plan_and_damaged_bytes_are_refused_with_the_reason() {
     let g = plan(&other_text.to_string());
     let s = System::instantiate(&g, "g").unwrap().restore_bytes(&bytes).unwrap_err().to_string();
     assert!(s.contains("point 5 at t = 5 s is not a point of this system's grid"), "{s}");
+    // The same FMUs with other start points: the camera, started at 0 in the snapshot at 5 s, starts at 10 s in
+    // `early`; and in `early`'s snapshot at 5 s it is not started, where `p` starts it at 0.
+    let early = nav(20.0, 10.0);
+    let s = System::instantiate(&early, "e").unwrap().restore_bytes(&bytes).unwrap_err().to_string();
+    assert!(
+        s.contains("FMU 'camera' is started in the snapshot at point 5, which does not fit its start point"),
+        "{s}"
+    );
+    let mut late = run_to(&early, "l", 5.0);
+    let s = System::instantiate(&p, "q").unwrap().restore(&late.save().unwrap()).unwrap_err().to_string();
+    assert!(s.contains("FMU 'camera' is not started in the snapshot at point 5"), "{s}");
+    late.terminate().unwrap();
     let s = b.restore_bytes(&bytes[..6]).unwrap_err().to_string();
     assert!(s.contains("snapshot (test.json): not a system snapshot"), "{s}");
     let s = b.restore_bytes(&bytes[..bytes.len() / 2]).unwrap_err().to_string();
@@ -169,8 +200,8 @@ fn snapshots_of_another_plan_and_damaged_bytes_are_refused_with_the_reason() {
 }
 
 /// Builds the test FMU crate harness/testfmus/dahlquist with its exports, in a target directory of its own (so the
-/// build does not wait for the one running this test), and packs `Dahlquist.fmu`: its checked-in
-/// modelDescription.xml (kept current by the crate's own test) and the library.
+/// build does not wait for the one running this test; about 30 s the first time), and packs `Dahlquist.fmu`: its
+/// checked-in modelDescription.xml (kept current by the crate's own test) and the library.
 fn dahlquist_fmu() -> PathBuf {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
     FMU.get_or_init(|| {
@@ -219,6 +250,9 @@ fn run(plan: &Plan) -> (Vec<(f64, Vec<u64>)>, usize) {
     sys.initialize(|_, _| Ok(Vec::new())).unwrap();
     let rows = record(&mut sys);
     sys.terminate().unwrap();
+    // With rollback each instance keeps one state, overwritten at every step; without, none.
+    let kept = usize::from(plan.rollback().is_some());
+    assert!(sys.members.iter().all(|m| states_held(m) == kept), "FMU states are not reused");
     (rows, sys.rejections())
 }
 
@@ -311,4 +345,51 @@ fn a_multi_rate_fmu_in_a_rejected_step_takes_the_sub_steps_of_its_last_base_step
         }
         assert_eq!(row.1[order_b], held.to_bits(), "t = {} s: b.x", row.0);
     }
+}
+
+/// docs/fmi.md §Connection delays: the report of the coupled pair (order b, a) states, and one step of each
+/// algorithm shows, which input holds the source's output at t + h and which at t.
+#[test]
+fn the_delay_report_says_which_input_sees_t_plus_h_and_the_master_does_so() {
+    for (algorithm, b_to_a) in [("gauss-seidel", Delay::EndOfStep), ("jacobi", Delay::StartOfStep)] {
+        let p = coupled(algorithm, 0.5, "", false);
+        let report = p.delay_report();
+        let lines: Vec<String> = report.iter().map(|c| c.to_string()).collect();
+        let expected = [
+            ConnectionDelay { from: "b.x".into(), to: "a.u".into(), delay: b_to_a },
+            ConnectionDelay { from: "a.x".into(), to: "b.u".into(), delay: Delay::StartOfStep },
+        ];
+        assert_eq!(report, expected, "{algorithm}: {lines:?}");
+        // One step: each input holds the value the report names (the FMUs' x at 0 differ from those at 0.5 s).
+        let mut sys = System::instantiate(&p, "d").unwrap();
+        sys.initialize(|_, _| Ok(Vec::new())).unwrap();
+        let (a, b) = (p.index("a").unwrap(), p.index("b").unwrap());
+        let (x, u) = (p.fmus[a].vr("x").unwrap(), p.fmus[a].vr("u").unwrap());
+        let x0 = [a, b].map(|d| sys.members[d].inst.get_real(&[x]).unwrap()[0]);
+        assert!(sys.advance().unwrap());
+        let x1 = [a, b].map(|d| sys.members[d].inst.get_real(&[x]).unwrap()[0]);
+        assert!(x0[0] != x1[0] && x0[1] != x1[1]);
+        for c in &expected {
+            let (src, dst) = if c.to == "a.u" { (1, a) } else { (0, b) };
+            let seen = sys.members[dst].inst.get_real(&[u]).unwrap()[0];
+            let want = if c.delay == Delay::EndOfStep { x1[src] } else { x0[src] };
+            assert_eq!(seen, want, "{algorithm}: {c}");
+        }
+    }
+    assert!(ConnectionDelay { from: "b.x".into(), to: "a.u".into(), delay: Delay::EndOfStep }
+        .to_string()
+        .contains("b.x -> a.u: t + h"));
+}
+
+/// Rollback on, no FMU refusing: the states saved every step change nothing, the nav run is the run without.
+#[test]
+fn rollback_without_a_refusal_leaves_the_nav_run_unchanged() {
+    let off = nav(40.0, 20.0);
+    let mut on = off.clone();
+    on.set_rollback(Some(0.125)).unwrap();
+    let mut a = run_to(&off, "off", 0.0);
+    let mut b = run_to(&on, "on", 0.0);
+    assert!(record(&mut a) == record(&mut b), "saving FMU states every step changed the run");
+    assert_eq!((a.rejections(), b.rejections()), (0, 0));
+    assert!(b.members.iter().all(|m| states_held(m) == 1) && a.members.iter().all(|m| states_held(m) == 0));
 }
