@@ -42,6 +42,14 @@ pub enum Ssp {
         /// Stop time (s), replacing the file's.
         #[arg(long)]
         stop: Option<f64>,
+        /// Step rejection (docs/fmi.md §Step rejection): a step an FMU discards is retried from every FMU's saved
+        /// state in halved sub-steps, down to this floor (s).
+        #[arg(long, value_name = "MIN_STEP")]
+        rollback: Option<f64>,
+        /// Print, per connection, whether the destination sees the source's value from t or from t + h under the
+        /// system's algorithm and order (docs/fmi.md §Connection delays), then run.
+        #[arg(long)]
+        delay_report: bool,
     },
 }
 
@@ -55,7 +63,10 @@ pub fn main(what: Ssp, fmu_dir: &Path) -> ExitCode {
             println!("{} -> {}", json.display(), dir.display());
             Ok(())
         }),
-        Ssp::Run { system, csv, algorithm, stop } => run(&system, fmu_dir, csv.as_deref(), algorithm.as_deref(), stop),
+        Ssp::Run { system, csv, algorithm, stop, rollback, delay_report } => {
+            let opts = RunOptions { algorithm: algorithm.as_deref(), stop, rollback, delay_report };
+            run(&system, fmu_dir, csv.as_deref(), &opts)
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -89,23 +100,31 @@ fn export_run(json: &Path, fmu_dir: &Path, out: &Path, seed: u64, run: usize) ->
     Ok(dir)
 }
 
-fn run(
-    system: &Path,
-    fmu_dir: &Path,
-    csv: Option<&Path>,
-    algorithm: Option<&str>,
+/// What `harness ssp run` replaces or adds to the system file.
+struct RunOptions<'a> {
+    algorithm: Option<&'a str>,
     stop: Option<f64>,
-) -> Result<(), Box<dyn std::error::Error>> {
+    rollback: Option<f64>,
+    delay_report: bool,
+}
+
+fn run(system: &Path, fmu_dir: &Path, csv: Option<&Path>, o: &RunOptions) -> Result<(), Box<dyn std::error::Error>> {
     let (mut ssd, fmus) = load_system(system, fmu_dir)?;
-    match algorithm {
+    match o.algorithm {
         Some("jacobi") => ssd.algorithm = Algorithm::Jacobi,
         Some(_) => ssd.algorithm = Algorithm::GaussSeidel,
         None => {}
     }
-    if let Some(s) = stop {
+    if let Some(s) = o.stop {
         ssd.stop = s;
     }
-    let plan = Plan::build(ssd, fmus)?;
+    let mut plan = Plan::build(ssd, fmus)?;
+    plan.set_rollback(o.rollback)?;
+    if o.delay_report {
+        for c in plan.delay_report() {
+            println!("{c}");
+        }
+    }
     let Some(csv) = csv else {
         return time_steps(&plan);
     };
