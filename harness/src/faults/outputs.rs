@@ -103,10 +103,15 @@ fn matrix(path: &Path, s: &FaultSummary) -> Res<()> {
             let x = label_w + cell_w * j as i32;
             let colour = if r.verdict.pass { RGBColor(170, 220, 170) } else { RGBColor(240, 150, 150) };
             root.draw(&Rectangle::new([(x, y), (x + cell_w - 4, y + cell_h - 4)], colour.filled()))?;
-            let status = match (r.verdict.pass, r.verdict.cam_t_s) {
-                (true, Some(_)) => "pass: CAM, safe",
-                (true, None) => "pass: docked",
-                (false, _) => "FAIL",
+            let docked = r.verdict.end == crate::mission::judge::End::Docked;
+            let status = match (r.verdict.pass, r.verdict.cam_t_s, docked) {
+                (true, Some(_), true) => "pass: CAM, then docked".to_string(),
+                (true, Some(_), false) => "pass: CAM, ends safe".to_string(),
+                (true, None, _) => "pass: docked".to_string(),
+                (false, ..) => {
+                    let first = r.verdict.reasons.split(';').next().unwrap_or_default();
+                    format!("FAIL: {}", first.chars().take(36).collect::<String>())
+                }
             };
             root.draw(&Text::new(r.severity.clone(), (x + 6, y + 6), ("sans-serif", 13)))?;
             root.draw(&Text::new(format!("at {}", r.trigger), (x + 6, y + 24), ("sans-serif", 13)))?;
