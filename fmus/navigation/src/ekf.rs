@@ -216,7 +216,7 @@ impl FilterModel {
     }
 
     /// Propagates estimate and covariance over `dt`: [`Self::propagate`], then `P = Φ P Φᵀ + Q` with white-noise
-    /// (velocity and rate random walk) Q.
+    /// (velocity and rate random walk) Q, then [`bound_attitude_variance`].
     pub fn predict(&self, e: &mut Estimate, ob: &Onboard, dt: f64) {
         let phi = self.propagate(e, ob, dt);
         let mut q = Mat12::zeros();
@@ -229,7 +229,7 @@ impl FilterModel {
             }
         }
         let p = phi * e.p * phi.transpose() + q;
-        e.p = (p + p.transpose()) * 0.5;
+        e.p = bound_attitude_variance((p + p.transpose()) * 0.5);
     }
 
     /// Predicted measurement of marker `i` and its 4×12 Jacobian, or `None` if the marker is predicted behind
@@ -325,6 +325,23 @@ impl FilterModel {
     }
 }
 
+/// Caps the variance of each attitude-error angle θ_i at π² (an attitude error is at most π about any axis, so a
+/// larger variance means nothing and, grown without bound over a long coast, overflows): row and column i are
+/// scaled by π/σ_i, a congruence D P D with a positive diagonal D, so P stays symmetric positive semi-definite
+/// and the correlations are kept. A P within the bound is returned unchanged, bit for bit.
+pub fn bound_attitude_variance(mut p: Mat12) -> Mat12 {
+    const MAX: f64 = std::f64::consts::PI * std::f64::consts::PI;
+    for i in ITH..ITH + 3 {
+        let var = p[(i, i)];
+        if var > MAX {
+            let s = (MAX / var).sqrt();
+            p.row_mut(i).scale_mut(s);
+            p.column_mut(i).scale_mut(s);
+        }
+    }
+    p
+}
+
 impl Estimate {
     /// Error state e = truth ⊖ estimate: [x − x̂, ẋ − ẋ̂, θ with δq = δq̂ ⊗ exp(θ/2), δω − δω̂].
     pub fn error(&self, x: &Vector3<f64>, v: &Vector3<f64>, dq: &UnitQuaternion<f64>, dw: &Vector3<f64>) -> Vec12 {
@@ -338,12 +355,12 @@ impl Estimate {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use cislunar::attitude::{euler_rate, from_xyzw, quaternion_rate, to_xyzw};
     use cislunar::constants::{GM_EARTH, GM_MOON};
 
-    fn model() -> FilterModel {
+    pub(crate) fn model() -> FilterModel {
         let i_c = Matrix3::new(3.75e4, 120.0, -80.0, 120.0, 3.2e4, 40.0, -80.0, 40.0, 1.5e4);
         let i_t = Matrix3::from_diagonal(&Vector3::new(1.39e6, 1.2e6, 1.07e5));
         FilterModel {

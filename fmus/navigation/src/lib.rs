@@ -2,6 +2,7 @@
 //! FMI 2.0 Co-Simulation model. The filter is [`ekf`]; the camera geometry and the marker set come from
 //! [`cislunar_vision`] with the same parameters as the StereoCamera FMU. Interface in this folder's readme.md.
 
+pub mod acquire;
 pub mod ekf;
 
 use cislunar::constants::DEFAULT_EPOCH;
@@ -70,6 +71,10 @@ struct Layout {
     dropped_late: Int,
     dropped_future: Int,
     repeated: Int,
+    reacq_frames: Int,
+    reacq_fraction: Real,
+    reacq_sigma: [Real; 2],
+    reacq_count: Int,
 }
 
 /// Eq. (33) as printed, read as variances: σ_ρ² = 1 m², σ_ρ̇² = 0.1 (m/s)², σ_q² = 1e-5, σ_ω² = 0.1 (deg/s)².
@@ -259,6 +264,38 @@ fn build_table() -> (Layout, Vec<Variable>) {
         "meas.repeated",
         "steps since the start whose measurement tag was the one already seen (a held sample, not used again)",
     );
+    let reacq_frames = t.param_integer(
+        "reacq.frames",
+        3,
+        "re-acquire from one stereo frame after this many consecutive frames with at least reacq.gated_fraction of \
+         the markers gated (readme: Acquisition and re-acquisition)",
+    );
+    let reacq_fraction = t.param_real(
+        "reacq.gated_fraction",
+        0.8,
+        None,
+        "a frame with at least 3 valid markers counts as gated when this fraction or more of them is gated",
+    );
+    let reacq_sigma = [
+        t.param_real(
+            "reacq.sigma_x",
+            20.0,
+            Some("m"),
+            "covariance bound: with the position 1-sigma sqrt(trace P_xx) above it, the next frame of at least 3 \
+             markers re-acquires instead of updating",
+        ),
+        t.param_real(
+            "reacq.sigma_theta",
+            0.35,
+            Some("rad"),
+            "covariance bound: with the attitude 1-sigma sqrt(trace P_thth) above it, the next frame of at least 3 \
+             markers re-acquires instead of updating",
+        ),
+    ];
+    let reacq_count = t.output_integer(
+        "reacq.count",
+        "pose fixes from one stereo frame (acquisitions and re-acquisitions) since the start",
+    );
     (
         Layout {
             rig,
@@ -308,6 +345,10 @@ fn build_table() -> (Layout, Vec<Variable>) {
             dropped_late,
             dropped_future,
             repeated,
+            reacq_frames,
+            reacq_fraction,
+            reacq_sigma,
+            reacq_count,
         },
         t.finish(),
     )
@@ -403,6 +444,106 @@ pub struct NavigationModel {
     valid_age: f64,
     valid_sigma: f64,
     valid_sigma_v: f64,
+    /// The acquisition rule and its state (readme §Acquisition and re-acquisition).
+    reacq: Reacq,
+}
+
+/// The acquisition and re-acquisition rule (readme §Acquisition and re-acquisition): when to replace the estimate
+/// by a pose fix from one stereo frame ([`acquire::fix`]), and the fixes made.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+struct Reacq {
+    /// `reacq.frames`, `reacq.gated_fraction`, `reacq.sigma_x` (m), `reacq.sigma_theta` (rad).
+    frames: u32,
+    fraction: f64,
+    sigma_x: f64,
+    sigma_theta: f64,
+    /// The P0 variances of ẋ and δω: the least variance a fix leaves on the propagated velocity and rate.
+    var0_v: Vector3<f64>,
+    var0_w: Vector3<f64>,
+    /// Consecutive gated frames, and the fixes made since the start.
+    gated_frames: u32,
+    count: u32,
+}
+
+/// Why the estimate is replaced by a fix.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Cause {
+    /// No update has accepted a marker yet and this frame is gated.
+    NotLocked,
+    /// This many consecutive frames gated.
+    Gated(u32),
+    /// The position or attitude 1σ beyond its bound.
+    Covariance { sigma_x: f64, sigma_theta: f64 },
+}
+
+impl std::fmt::Display for Cause {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Cause::NotLocked => write!(f, "not locked: no marker accepted yet and this frame gated"),
+            Cause::Gated(n) => write!(f, "{n} consecutive frames gated (reacq.frames, reacq.gated_fraction)"),
+            Cause::Covariance { sigma_x, sigma_theta } => write!(
+                f,
+                "covariance bound: position 1-sigma {sigma_x:.3e} m, attitude 1-sigma {sigma_theta:.3e} rad \
+                 (reacq.sigma_x, reacq.sigma_theta)"
+            ),
+        }
+    }
+}
+
+/// Sum of the three diagonal entries of the block starting at `i0`.
+fn trace3(p: &Mat12, i0: usize) -> f64 {
+    (0..3).map(|k| p[(i0 + k, i0 + k)]).sum::<f64>().max(0.0)
+}
+
+impl Reacq {
+    /// The covariance bound, checked before an update with at least [`acquire::MIN_MARKERS`] valid markers.
+    fn beyond_bound(&self, p: &Mat12) -> Option<Cause> {
+        let (sigma_x, sigma_theta) = (trace3(p, IX).sqrt(), trace3(p, ITH).sqrt());
+        (sigma_x > self.sigma_x || sigma_theta > self.sigma_theta).then_some(Cause::Covariance { sigma_x, sigma_theta })
+    }
+
+    /// After an update of a frame with `valid` valid markers: counts a gated frame (at least
+    /// [`acquire::MIN_MARKERS`] valid and at least `fraction` of those seen gated; any other frame with markers
+    /// seen resets the count) and says whether to re-acquire.
+    fn after_update(&mut self, rep: &UpdateReport, valid: usize, locked: bool) -> Option<Cause> {
+        let seen = rep.used + rep.gated;
+        if valid < acquire::MIN_MARKERS || seen == 0 {
+            return None;
+        }
+        if (rep.gated as f64) < self.fraction * seen as f64 {
+            self.gated_frames = 0;
+            return None;
+        }
+        self.gated_frames = self.gated_frames.saturating_add(1);
+        if !locked {
+            Some(Cause::NotLocked)
+        } else if self.gated_frames >= self.frames {
+            Some(Cause::Gated(self.gated_frames))
+        } else {
+            None
+        }
+    }
+
+    /// Replaces the pose of `est` by the fix: x and δq from it, P over (x, θ) its covariance; ẋ and δω stay as
+    /// propagated with their variances raised to at least P0 and no correlations.
+    fn reset(&mut self, est: &mut Estimate, f: &acquire::Fix) {
+        const SEL: [usize; 6] = [IX, IX + 1, IX + 2, ITH, ITH + 1, ITH + 2];
+        let mut p = Mat12::zeros();
+        for i in 0..6 {
+            for j in 0..6 {
+                p[(SEL[i], SEL[j])] = f.p[(i, j)];
+            }
+        }
+        for k in 0..3 {
+            p[(IV + k, IV + k)] = est.p[(IV + k, IV + k)].max(self.var0_v[k]);
+            p[(IW + k, IW + k)] = est.p[(IW + k, IW + k)].max(self.var0_w[k]);
+        }
+        est.x = f.x;
+        est.dq = f.dq;
+        est.p = p;
+        self.gated_frames = 0;
+        self.count = self.count.saturating_add(1);
+    }
 }
 
 fn error(msg: String) -> FmuError {
@@ -499,6 +640,7 @@ impl NavigationModel {
         v.set_integer(l.dropped_late, late);
         v.set_integer(l.dropped_future, future);
         v.set_integer(l.repeated, repeated);
+        v.set_integer(l.reacq_count, self.reacq.count.min(i32::MAX as u32) as i32);
     }
 
     /// The validity rule (readme §Validity and covariance outputs): a measurement update (≥ 1 marker accepted)
@@ -566,12 +708,49 @@ impl NavigationModel {
         Ok(Some(k))
     }
 
-    /// Updates the kept instant `k` with the measurement `z` and predicts again from it to the filter time with
-    /// the kept onboard inputs and impulses; returns the current estimate.
-    fn update_at(&mut self, model: &FilterModel, k: i64, z: &[Option<[f64; 4]>]) -> Estimate {
+    /// Updates the kept instant `k` with the measurement `z` — or replaces its pose by a fix from `z` when the
+    /// acquisition rule says so (readme §Acquisition and re-acquisition) — and predicts again from it to the
+    /// filter time with the kept onboard inputs and impulses; returns the current estimate.
+    fn update_at(&mut self, model: &FilterModel, k: i64, z: &[Option<[f64; 4]>], ctx: &mut Context) -> Estimate {
         let first = (k - self.kept[0].k) as usize;
         let mut est = self.kept[first].est.clone();
-        self.report = model.update(&mut est, &self.kept[first].q_c, z);
+        let q_c = self.kept[first].q_c;
+        let considered = z.len().min(model.markers.len());
+        let valid = z[..considered].iter().filter(|zi| zi.is_some_and(|p| p.iter().all(|c| c.is_finite()))).count();
+        let bound = if valid >= acquire::MIN_MARKERS { self.reacq.beyond_bound(&est.p) } else { None };
+        if bound.is_none() {
+            self.report = model.update(&mut est, &q_c, z);
+        }
+        let cause = bound.or_else(|| self.reacq.after_update(&self.report, valid, self.accepted_t >= 0.0));
+        if let Some(cause) = cause {
+            match acquire::fix(model, &q_c, z) {
+                Some(f) => {
+                    self.reacq.reset(&mut est, &f);
+                    self.report = UpdateReport {
+                        used: f.used,
+                        gated: f.rejected,
+                        invalid: considered - valid,
+                        nis: f.chi2,
+                        dof: 4 * f.used - 6,
+                    };
+                    ctx.log_warning(&format!(
+                        "re-acquisition {} at t = {} s ({cause}): estimate replaced by the pose fix of this stereo \
+                         frame from {} markers ({} left out), 1-sigma {:.3e} m, {:.3e} rad; xdot and dw kept as \
+                         propagated; counted in reacq.count",
+                        self.reacq.count,
+                        self.kept[first].t,
+                        f.used,
+                        f.rejected,
+                        trace3(&est.p, IX).sqrt(),
+                        trace3(&est.p, ITH).sqrt()
+                    ));
+                }
+                // No fix (too few or collinear markers): the covariance-bound case updates as usual, the others
+                // coast on the update just made.
+                None if bound.is_some() => self.report = model.update(&mut est, &q_c, z),
+                None => {}
+            }
+        }
         self.kept[first].est = est.clone();
         for j in first + 1..self.kept.len() {
             let prev = &self.kept[j - 1];
@@ -657,6 +836,7 @@ impl FmuModel for NavigationModel {
             valid_age: 5.0,
             valid_sigma: 2.0,
             valid_sigma_v: 0.01,
+            reacq: Reacq::default(),
         }
     }
 
@@ -703,6 +883,16 @@ impl FmuModel for NavigationModel {
                  instants; must be < {MAX_KEPT_INSTANTS} / rate"
             )));
         }
+        let reacq_frames = v.integer(l.reacq_frames);
+        if reacq_frames < 1 {
+            return Err(error(format!("reacq.frames = {reacq_frames}: must be >= 1")));
+        }
+        let reacq_fraction = v.real(l.reacq_fraction);
+        if !(reacq_fraction > 0.0 && reacq_fraction <= 1.0) {
+            return Err(error(format!("reacq.gated_fraction = {reacq_fraction}: must be in (0, 1]")));
+        }
+        let reacq_sigma_x = positive(l.reacq_sigma[0], "reacq.sigma_x")?;
+        let reacq_sigma_theta = positive(l.reacq_sigma[1], "reacq.sigma_theta")?;
         let t0 = v.real(l.time);
         let q_c0 = quaternion(v, &l.chaser_q, "chaser.q").map_err(|e| match e {
             FmuError::Discard(m) | FmuError::Error(m) => error(m),
@@ -758,6 +948,17 @@ impl FmuModel for NavigationModel {
         self.valid_age = valid_age;
         self.valid_sigma = valid_sigma;
         self.valid_sigma_v = valid_sigma_v;
+        let diag = |i0: usize| Vector3::from_fn(|k, _| p[(i0 + k, i0 + k)]);
+        self.reacq = Reacq {
+            frames: reacq_frames as u32,
+            fraction: reacq_fraction,
+            sigma_x: reacq_sigma_x,
+            sigma_theta: reacq_sigma_theta,
+            var0_v: diag(IV),
+            var0_w: diag(IW),
+            gated_frames: 0,
+            count: 0,
+        };
         l.rig.write_markers(v, &self.model.as_ref().expect("set").markers);
         self.write(v);
         Ok(())
@@ -798,7 +999,7 @@ impl FmuModel for NavigationModel {
             Ok(Some(k)) => {
                 self.check_markers(v, ctx)?;
                 let z = self.measurement(v, model.markers.len());
-                est = self.update_at(&model, k, &z);
+                est = self.update_at(&model, k, &z, ctx);
             }
             Ok(None) => {}
             Err(why) => self.count_drop(why, tag, ctx),

@@ -118,6 +118,21 @@ impl StereoRig {
         [self.c[0] + f * x / z, self.c[1] + f * y / z, self.c[0] + f * (x + self.baseline) / z, self.c[1] + f * y / z]
     }
 
+    /// The inverse of [`Self::pixels`] and of the mounting: the chaser-body point ρ_C seen at `z`. Depth from the
+    /// disparity, z = f b / (u_R − u_L) (eqs. 26–29: u_R − u_L = f b / z), then x = (u_L − c_u) z / f and
+    /// y = (v̄ − c_v) z / f with v̄ the mean of v_L and v_R (equal without noise). `None` unless the disparity is
+    /// positive and finite (a point in front of the rig).
+    pub fn triangulate(&self, z: &Pixels) -> Option<Vector3<f64>> {
+        let disparity = z[2] - z[0];
+        let depth = self.f_px * self.baseline / disparity;
+        if !(disparity > 0.0 && depth.is_finite() && z.iter().all(|c| c.is_finite())) {
+            return None;
+        }
+        let v = 0.5 * (z[1] + z[3]);
+        let k = Vector3::new((z[0] - self.c[0]) * depth / self.f_px, (v - self.c[1]) * depth / self.f_px, depth);
+        Some(self.mount_r + self.mount_q * k)
+    }
+
     /// Is a camera-frame point visible: in front of both cameras (z > 0) and, with `fov_limit`, inside both images?
     pub fn visible(&self, k: &Vector3<f64>, z: &Pixels) -> bool {
         if !(k[2] > 0.0) {
@@ -248,6 +263,20 @@ mod tests {
         let rho_c = r.mount_r + r.mount_q * Vector3::new(0.0, 0.0, 30.0);
         let z = r.measure(&rho_c).unwrap();
         assert!((z[0] - 1024.0).abs() < 1e-9 && (z[1] - 1024.0).abs() < 1e-9, "{z:?}");
+    }
+
+    #[test]
+    fn triangulation_inverts_the_projection() {
+        let r = rig();
+        for rho in [Vector3::new(0.7, -0.9, 25.0), Vector3::new(-1.5, 2.0, 60.0), Vector3::new(0.2, 0.1, 4.0)] {
+            let z = r.pixels(&r.to_camera(&rho));
+            let back = r.triangulate(&z).unwrap();
+            assert!((back - rho).norm() < 1e-12 * rho.norm(), "{rho:?} -> {back:?}");
+        }
+        // Zero or negative disparity: no point in front of the rig.
+        assert!(r.triangulate(&[1000.0, 1000.0, 1000.0, 1000.0]).is_none());
+        assert!(r.triangulate(&[1000.0, 1000.0, 990.0, 1000.0]).is_none());
+        assert!(r.triangulate(&[1000.0, f64::NAN, 1010.0, 1000.0]).is_none());
     }
 
     #[test]
