@@ -12,11 +12,13 @@ over t ≥ 300 s, as `harness campaign nav` summarises a point (harness/src/camp
 - through the harness: `harness campaign nav --runs RUNS` of the same system under Jacobi gives the same two
   figures (its own metric code, nalgebra) to 1e-9 relative, and so meets the same bounds.
 
-The approach does not dock through libcosim, for a reason of libcosim's (docs/ssp.md §Cross-master checks):
-approach.json starts the camera and the vision filter at 3600 s, libcosim has no per-component start time and
-refuses a slave added after the start (`add_slave: Precondition violated: !initialized_`), and in the variant
-where every component starts at 0 the vision filter gates every marker from HP3 on and returns fmi2Discard (NaN
-estimate) at 4658 s, in the harness too. `test_harness_jacobi_approach_docks` checks the harness half.
+The approach through libcosim: approach.json starts the camera and the vision filter at 3600 s, libcosim has no
+per-component start time and refuses a slave added after the start (`add_slave: Precondition violated:
+!initialized_`), so libcosim runs the variant where every component starts at 0 (docs/ssp.md §Cross-master checks).
+There the vision filter coasts from t = 0 with the target out of the camera's view until HP3; it acquires from the
+first stereo frame by its pose fix (fmus/navigation/readme.md §Acquisition and re-acquisition) and the approach
+docks: `test_libcosim_all_at_0_approach_docks`. `test_harness_jacobi_approach_docks` checks the harness with the
+start times of approach.json.
 
 Kind: independent (libcosim, a second master; metrics computed here with scipy) and replay (harness campaign).
 """
@@ -29,6 +31,8 @@ import time
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
+
+from fmpy import read_model_description
 
 from conftest import FMU_DIR
 from ssp_masters import SYSTEMS, campaign_ssp, harness_bin, libcosim_record, require
@@ -116,3 +120,55 @@ def test_harness_jacobi_approach_docks(tmp_path):
     print(f"harness campaign approach (Jacobi): {summary['docked']} of {summary['runs']} runs docked, "
           f"failures {summary['failures']}")
     assert summary["runs"] == APPROACH_RUNS and summary["docked"] == APPROACH_RUNS, summary["failures"]
+
+
+APPROACH_STOP = 9000  # approach.json's stop
+DOCK_COLUMNS = ([f"dynamics.{n}[{i}]" for n, k in (("rel.x", 3), ("rel.xdot", 3), ("rel.dq", 4), ("target.q", 4),
+                                                    ("target.w", 3), ("chaser.q", 4), ("chaser.w", 3))
+                 for i in range(1, k + 1)]
+                + ["guidance.status", "guidance.phase", "navigation.reacq.count", "navigation.valid"])
+
+
+def vector(record, row: int, name: str, n: int) -> np.ndarray:
+    return np.array([record.column(f"{name}[{i}]")[row] for i in range(1, n + 1)])
+
+
+def docking_errors(system, record, row: int) -> tuple[float, float, float]:
+    """Port-to-port position (m) and velocity (m/s) and the attitude angle (deg) at `row`, as the harness computes
+    them (cislunar/src/docking.rs, `Docking::error`: |x + A_C p_C − A_T p_T|, |ẋ + A_C(ω_C × p_C) − A_T(ω_T × p_T)|;
+    the rotation angle of rel.dq), with the ports of the guidance's parameters (its .ssv, else its start values)."""
+    md = read_model_description(str(system.source("guidance")))
+    start = {v.name: v.start for v in md.modelVariables}
+    start.update(system.parameters("guidance"))
+    port = {n: np.array([float(start[f"dock.{n}[{i}]"]) for i in (1, 2, 3)]) for n in ("port_target", "port_chaser")}
+    a_t = Rotation.from_quat(vector(record, row, "dynamics.target.q", 4))
+    a_c = Rotation.from_quat(vector(record, row, "dynamics.chaser.q", 4))
+    w_t, w_c = vector(record, row, "dynamics.target.w", 3), vector(record, row, "dynamics.chaser.w", 3)
+    x, xdot = vector(record, row, "dynamics.rel.x", 3), vector(record, row, "dynamics.rel.xdot", 3)
+    pos = x + a_c.apply(port["port_chaser"]) - a_t.apply(port["port_target"])
+    vel = xdot + a_c.apply(np.cross(w_c, port["port_chaser"])) - a_t.apply(np.cross(w_t, port["port_target"]))
+    att = np.degrees(Rotation.from_quat(vector(record, row, "dynamics.rel.dq", 4)).magnitude())
+    return float(np.linalg.norm(pos)), float(np.linalg.norm(vel)), float(att)
+
+
+def test_libcosim_all_at_0_approach_docks(tmp_path):
+    """Issue 11 acceptance 2 for the approach through libcosim (Jacobi, every component starting at 0): the guidance
+    reports contact (status 3) and the docking errors at that step meet the campaign's criteria
+    (harness/src/campaign/approach.rs: < 5 cm, < 1 cm/s, < 0.5°); the vision filter needed its acquisition from the
+    stereo measurement to get there (reacq.count ≥ 1: it coasted from t = 0 with the target out of view)."""
+    require("libcosimpy.CosimExecution", "pip install -r python-check/requirements.txt")
+    start = time.perf_counter()
+    system = campaign_ssp("approach", tmp_path, stop=float(APPROACH_STOP), run=0)
+    record = libcosim_record(system, APPROACH_STOP, columns=DOCK_COLUMNS)
+    wall = time.perf_counter() - start
+    status = record.column("guidance.status")
+    contact = next((k for k, s in enumerate(status) if s == 3), None)
+    reacq = record.column("navigation.reacq.count")
+    print(f"libcosim approach, all components at 0, {APPROACH_STOP} steps ({wall:.1f} s wall): contact at "
+          f"{None if contact is None else record.rows[contact][0]} s, reacq.count {reacq[-1]}, "
+          f"phases {sorted(set(record.column('guidance.phase')))}")
+    assert contact is not None, f"no contact: last status {status[-1]}, phase {record.column('guidance.phase')[-1]}"
+    pos, vel, att = docking_errors(system, record, contact)
+    print(f"docking errors: {pos * 1e3:.2f} mm, {vel * 1e3:.3f} mm/s, {att:.4f} deg")
+    assert pos < 0.05 and vel < 0.01 and att < 0.5
+    assert reacq[contact] >= 1

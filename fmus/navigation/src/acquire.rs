@@ -94,7 +94,7 @@ pub fn fix(model: &FilterModel, q_c: &UnitQuaternion<f64>, z: &[Option<[f64; 4]>
 }
 
 /// At least [`MIN_MARKERS`] of the map points `ids`, not collinear: the second singular value of their centred
-/// coordinates is above 1e-3 of the first (docs: a rotation about the line through collinear points is not
+/// coordinates is above 1e-3 of the first (a rotation about the line through collinear points is not
 /// observable).
 fn spread(model: &FilterModel, ids: &[usize]) -> bool {
     if ids.len() < MIN_MARKERS {

@@ -1,6 +1,7 @@
 //! VisionNavigation: the 13-state vision-based relative navigation EKF of paper §4 (eqs. 12–14, 25–30) as an
 //! FMI 2.0 Co-Simulation model. The filter is [`ekf`]; the camera geometry and the marker set come from
-//! [`cislunar_vision`] with the same parameters as the StereoCamera FMU. Interface in this folder's readme.md.
+//! [`cislunar_vision`] with the same parameters as the StereoCamera FMU; [`acquire`] is the pose fix from one
+//! stereo frame that (re-)acquires a filter that is not locked. Interface in this folder's readme.md.
 
 pub mod acquire;
 pub mod ekf;
@@ -211,7 +212,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
         t.output_reals("sigma.dw", Some("rad/s"), "1-sigma of dw_C"),
     ];
     let nis = t.output_real("nis", None, "normalised innovation squared of the last update");
-    let nis_dof = t.output_integer("nis.dof", "degrees of freedom of nis (4 per used marker)");
+    let nis_dof = t.output_integer("nis.dof", "degrees of freedom of nis (4 per used marker; 4 per used marker - 6 on a re-acquisition frame)");
     let used = t.output_integer("markers.used", "markers used in the last update");
     let gated = t.output_integer("markers.gated", "markers rejected by the chi-square gate in the last update");
     let invalid = t.output_integer("markers.invalid", "markers not valid or not finite in the last measurement");

@@ -82,9 +82,14 @@ fn measure(truth: &Truth, t: f64, rng: &mut ChaCha8Rng) -> Vec<Option<[f64; 4]>>
 
 /// A filter started 1 m / 0.1 m/s / 0.5° off the truth.
 fn started(truth: &Truth) -> Sim {
+    started_off(truth, Vector3::new(0.8, -0.6, 0.5), UnitQuaternion::from_euler_angles(0.005, -0.004, 0.006))
+}
+
+/// A filter started `dx` and the rotation `dq_off` off the truth in position and attitude, 0.1 m/s in velocity.
+fn started_off(truth: &Truth, dx: Vector3<f64>, dq_off: UnitQuaternion<f64>) -> Sim {
     let mut s = Sim::default();
-    let x0 = truth.x(0.0) + Vector3::new(0.8, -0.6, 0.5);
-    let dq = (truth.q_t.inverse() * truth.q_c) * UnitQuaternion::from_euler_angles(0.005, -0.004, 0.006);
+    let x0 = truth.x(0.0) + dx;
+    let dq = (truth.q_t.inverse() * truth.q_c) * dq_off;
     s.set_vec("init.x", x0.as_slice()).set_vec("init.xdot", (truth.v + Vector3::new(0.1, -0.05, 0.08)).as_slice());
     s.set_vec("init.dq", dq.as_ref().coords.as_slice());
     s.init().unwrap();
@@ -188,6 +193,7 @@ fn converges_and_is_consistent_on_a_closing_approach() {
     let mean = nees / n as f64;
     assert!(mean.is_finite() && mean > 0.0, "mean NEES {mean}");
     assert!(all_finite(&s));
+    assert_eq!(s.int("reacq.count"), 0, "a locked filter whose markers pass the gate never re-acquires");
 }
 
 /// Wilson–Hilferty χ² quantile k (1 − 2/(9k) + z √(2/(9k)))³ for the standard normal quantile z (relative error
@@ -273,6 +279,116 @@ fn predicts_through_a_30_s_outage_and_recovers() {
     }
     let rho_after = errors(&s, &truth, 160.0).0;
     assert!(rho_after < 2.0 * rho_before.max(0.05), "e_rho {rho_after} after recovery vs {rho_before} before");
+    assert!(all_finite(&s));
+    assert_eq!(s.int("reacq.count"), 0, "an outage within the covariance bound is recovered by the filter itself");
+}
+
+/// |x − x̂| and the attitude error angle are within `k` times the filter's 1σ √(trace P_xx), √(trace P_θθ).
+fn within_sigma(s: &Sim, truth: &Truth, t: f64, k: f64) -> bool {
+    let p = covariance(s);
+    let (rho, theta) = errors(s, truth, t);
+    rho <= k * (p[(0, 0)] + p[(1, 1)] + p[(2, 2)]).sqrt() && theta <= k * (p[(6, 6)] + p[(7, 7)] + p[(8, 8)]).sqrt()
+}
+
+/// readme §Acquisition and re-acquisition, "not locked": a filter started 50 m and 10° off (its P0, eq. 33, says
+/// 1.7 m and 0.6°) gates every marker of its first frame, so it acquires from that frame (warning naming the
+/// cause), lands within 4σ of the truth, and then converges to the issue-4 accuracy (paper §5.2.6: e_ρ < 0.1 m,
+/// e_θ < 0.2°) by 300 s with no further fix.
+#[test]
+fn a_filter_started_50_m_and_10_deg_off_acquires_and_converges() {
+    let truth = Truth::new();
+    let off = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), 10f64.to_radians());
+    let mut s = started_off(&truth, Vector3::new(30.0, -40.0, 0.0), off);
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    for k in 1..=300 {
+        let t = k as f64;
+        let z = measure(&truth, t, &mut rng);
+        s.feed(&truth, t, &z);
+        let (r, log) = step_logged(&mut s, 1.0);
+        r.unwrap();
+        if k == 1 {
+            assert_eq!(s.int("reacq.count"), 1);
+            assert!(log.iter().any(|(_, m)| m.contains("re-acquisition 1") && m.contains("not locked")), "{log:?}");
+            assert!(within_sigma(&s, &truth, t, 4.0), "fix errors {:?}", errors(&s, &truth, t));
+            assert!(!s.bool("valid"), "the velocity keeps its P0 variance after a fix");
+        }
+    }
+    let (rho, theta) = errors(&s, &truth, 300.0);
+    assert!(rho < 0.1 && theta < 0.2f64.to_radians(), "e_rho {rho} m, e_theta {} deg", theta.to_degrees());
+    assert_eq!((s.int("reacq.count"), s.int("markers.used")), (1, 25));
+    assert!(s.bool("valid"));
+}
+
+/// readme §Acquisition and re-acquisition, gated frames: a converged filter sees the target jump 4 m sideways
+/// (an unknown push, as a stuck thruster gives). It gates every marker for `reacq.frames` = 3 frames, then
+/// re-acquires from the third (warning naming the cause) and converges on the displaced truth again.
+#[test]
+fn all_markers_gated_for_reacq_frames_frames_re_acquires() {
+    let truth = Truth::new();
+    let mut s = started(&truth);
+    let mut rng = ChaCha8Rng::seed_from_u64(22);
+    for k in 1..=100 {
+        let z = measure(&truth, k as f64, &mut rng);
+        s.feed(&truth, k as f64, &z);
+        s.step(1.0).unwrap();
+    }
+    let side = truth.q_c * Vector3::x() * 4.0;
+    let pushed = Truth { q_c: truth.q_c, q_t: truth.q_t, x0: truth.x0 + side, v: truth.v };
+    for k in 101..=400 {
+        let t = k as f64;
+        let z = measure(&pushed, t, &mut rng);
+        s.feed(&pushed, t, &z);
+        let (r, log) = step_logged(&mut s, 1.0);
+        r.unwrap();
+        match k {
+            101 | 102 => {
+                assert_eq!((s.int("markers.gated"), s.int("reacq.count")), (25, 0), "t = {k}");
+                assert!(errors(&s, &pushed, t).0 > 3.0, "still coasting at t = {k}");
+            }
+            103 => {
+                assert_eq!(s.int("reacq.count"), 1);
+                let named = |m: &String| m.contains("3 consecutive frames gated");
+                assert!(log.iter().any(|(_, m)| named(m)), "{log:?}");
+                assert!(within_sigma(&s, &pushed, t, 4.0), "fix errors {:?}", errors(&s, &pushed, t));
+            }
+            _ => {}
+        }
+    }
+    let (rho, theta) = errors(&s, &pushed, 400.0);
+    assert!(rho < 0.1 && theta < 0.2f64.to_radians(), "e_rho {rho} m, e_theta {} deg", theta.to_degrees());
+    assert_eq!((s.int("reacq.count"), s.int("markers.used")), (1, 25));
+}
+
+/// readme §Covariance bound: 10 000 s of coasting without markers, the chaser turning at about 1 mrad/s:
+/// every output stays finite, each attitude-error σ ≤ π, the position σ finite and growing; the first frame
+/// afterwards re-acquires on the covariance bound and lands within 4σ of the truth.
+#[test]
+fn coasting_10000_s_stays_finite_and_bounded_then_re_acquires() {
+    let truth = Truth { v: Vector3::zeros(), ..Truth::new() };
+    let mut s = started(&truth);
+    s.set_vec("chaser.w", &[1e-3, -5e-4, 8e-4]);
+    let mut sigma_x = 0.0;
+    for k in 1..=10_000 {
+        s.feed(&truth, k as f64, &[None; 25]);
+        s.step(1.0).unwrap();
+        if k % 1000 == 0 {
+            assert!(all_finite(&s), "t = {k}");
+            let th = s.get_vec::<3>("sigma.theta");
+            assert!(th.iter().all(|&x| x <= std::f64::consts::PI * (1.0 + 1e-12)), "t = {k}: sigma.theta {th:?}");
+            let sx = s.get_vec::<3>("sigma.x").iter().map(|x| x * x).sum::<f64>().sqrt();
+            assert!(sx.is_finite() && sx > sigma_x, "t = {k}: sigma_x {sx} after {sigma_x}");
+            sigma_x = sx;
+        }
+    }
+    assert!(covariance(&s).cholesky().is_some(), "P stays positive definite");
+    let mut rng = ChaCha8Rng::seed_from_u64(23);
+    let z = measure(&truth, 10_001.0, &mut rng);
+    s.feed(&truth, 10_001.0, &z);
+    let (r, log) = step_logged(&mut s, 1.0);
+    r.unwrap();
+    assert_eq!(s.int("reacq.count"), 1);
+    assert!(log.iter().any(|(_, m)| m.contains("covariance bound")), "{log:?}");
+    assert!(within_sigma(&s, &truth, 10_001.0, 4.0), "fix errors {:?}", errors(&s, &truth, 10_001.0));
     assert!(all_finite(&s));
 }
 
@@ -462,6 +578,13 @@ fn bad_parameters_are_rejected_with_the_variable_named() {
         s.set_vec("init.dq", &[0.0; 4]);
     })
     .contains("init.dq"));
+    assert!(Sim::init_error(|s| int(s, "reacq.frames", 0)).contains("reacq.frames"));
+    for (name, x) in [("reacq.gated_fraction", 1.5), ("reacq.sigma_x", 0.0), ("reacq.sigma_theta", f64::NAN)] {
+        assert!(Sim::init_error(|s| {
+            s.set(name, x);
+        })
+        .contains(name));
+    }
     let dir = std::env::temp_dir().join(format!("nav-markers-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let bad = dir.join("bad.txt");
