@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="VisionNavigation"
-  guid="{acad4cc4-f6ce-8af6-9fc9-ecffb94982f2}"
+  guid="{0ef11a4d-7fb8-8c4f-93c1-77fb64fb0200}"
   description="13-state EKF of the chaser-target relative pose from stereo marker pixels (multiplicative attitude error), Colagrossi et al. 2021 section 4"
   generationTool="cislunar-gnc fmi2 export layer 0.1.0"
   variableNamingConvention="structured">
@@ -2614,7 +2614,7 @@
       <Real/>
     </ScalarVariable>
     <!-- index 631 -->
-    <ScalarVariable name="nis.dof" valueReference="630" description="degrees of freedom of nis (4 per used marker)" causality="output" variability="discrete">
+    <ScalarVariable name="nis.dof" valueReference="630" description="degrees of freedom of nis (4 per used marker; 4 per used marker - 6 on a re-acquisition frame)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
     <!-- index 632 -->
