@@ -212,7 +212,10 @@ fn build_table() -> (Layout, Vec<Variable>) {
         t.output_reals("sigma.dw", Some("rad/s"), "1-sigma of dw_C"),
     ];
     let nis = t.output_real("nis", None, "normalised innovation squared of the last update");
-    let nis_dof = t.output_integer("nis.dof", "degrees of freedom of nis (4 per used marker; 4 per used marker - 6 on a re-acquisition frame)");
+    let nis_dof = t.output_integer(
+        "nis.dof",
+        "degrees of freedom of nis (4 per used marker; 4 per used marker - 6 on a re-acquisition frame)",
+    );
     let used = t.output_integer("markers.used", "markers used in the last update");
     let gated = t.output_integer("markers.gated", "markers rejected by the chi-square gate in the last update");
     let invalid = t.output_integer("markers.invalid", "markers not valid or not finite in the last measurement");

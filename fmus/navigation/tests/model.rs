@@ -380,6 +380,9 @@ fn coasting_10000_s_stays_finite_and_bounded_then_re_acquires() {
             sigma_x = sx;
         }
     }
+    // Without the cap the attitude variance grows past π² in this coast (it reaches the cap within 1000 s).
+    let th = s.get_vec::<3>("sigma.theta");
+    assert!(th.iter().all(|&x| x >= std::f64::consts::PI * (1.0 - 1e-12)), "the cap binds: sigma.theta {th:?}");
     assert!(covariance(&s).cholesky().is_some(), "P stays positive definite");
     let mut rng = ChaCha8Rng::seed_from_u64(23);
     let z = measure(&truth, 10_001.0, &mut rng);
