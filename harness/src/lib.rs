@@ -2,7 +2,8 @@
 //!
 //! - [`fmi`]: a thin FMI 2.0 Co-Simulation importer (load an `.fmu`, instantiate, step,
 //!   get/set values and FMU states, collect the FMU's log).
-//! - [`master`]: the fixed-step Gauss-Seidel co-simulation master, configured by a JSON system file.
+//! - [`master`]: the co-simulation master (Gauss-Seidel or Jacobi, multi-rate, communication-step schedule,
+//!   system snapshots, step rejection with rollback), running SSP 1.0 system files (JSON only as a converter input).
 //! - [`campaign`]: Monte Carlo campaigns through the master (navigation §5.2.6–5.2.8, closed-loop approach §5.1.3).
 //! - [`design`]: the mission-design chain (§2.3–2.4, §5.1.1–5.1.2) on the `cislunar` library.
 //! - [`guidance_nlp`]: one guidance NLP (§3.1) solved on its own.
