@@ -66,7 +66,7 @@ fn branched_cases_equal_the_cases_from_t0_and_are_judged_safe() {
     // within seconds, the chaser retreats to the safe hold, and its retry of the final translation docks.
     let d = &case("camera_dropout_50m_60s");
     let v = &d["verdict"];
-    assert_eq!((&v["pass"], &v["end"]), (&Value::Bool(true), &Value::from("Docked")), "{text}");
+    assert_eq!((&v["pass"], &v["docked"]), (&Value::Bool(true), &Value::Bool(true)), "{text}");
     assert_eq!(v["cam_reason"], "safety monitor on the estimate (CAM)", "{text}");
     let after = v["cam_t_s"].as_f64().unwrap() - d["fault_t_s"].as_f64().unwrap();
     assert!((0.0..=12.0).contains(&after), "CAM {after} s after the dropout:\n{text}");

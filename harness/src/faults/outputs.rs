@@ -17,6 +17,7 @@ struct Row<'a> {
     trigger: &'a str,
     fault_t_s: f64,
     pass: bool,
+    docked: bool,
     end: String,
     cam_t_s: Option<f64>,
     cam_reason: Option<&'a str>,
@@ -54,6 +55,7 @@ pub fn write(out: &Path, s: &FaultSummary, records: &[RunRecord]) -> Res<()> {
             trigger: &r.trigger,
             fault_t_s: r.fault_t_s,
             pass: v.pass,
+            docked: v.docked,
             end: format!("{:?}", v.end),
             cam_t_s: v.cam_t_s,
             cam_reason: v.cam_reason.as_deref(),
@@ -103,7 +105,7 @@ fn matrix(path: &Path, s: &FaultSummary) -> Res<()> {
             let x = label_w + cell_w * j as i32;
             let colour = if r.verdict.pass { RGBColor(170, 220, 170) } else { RGBColor(240, 150, 150) };
             root.draw(&Rectangle::new([(x, y), (x + cell_w - 4, y + cell_h - 4)], colour.filled()))?;
-            let docked = r.verdict.end == crate::mission::judge::End::Docked;
+            let docked = r.verdict.docked;
             let status = match (r.verdict.pass, r.verdict.cam_t_s, docked) {
                 (true, Some(_), true) => "pass: CAM, then docked".to_string(),
                 (true, Some(_), false) => "pass: CAM, ends safe".to_string(),

@@ -2,8 +2,8 @@
 //! (docs/faults.md §Verdict):
 //! - **contact**: the chaser's centre comes closer to the target's centre than in the docked configuration (the
 //!   nominal run's centre distance at contact, less the 5 cm docking tolerance), or the run reports contact
-//!   (guidance status 3) with a docking error out of tolerance. A run that docks within tolerance has a contact
-//!   inside the tolerance only.
+//!   (guidance status 3) with a docking error (position, velocity, attitude) out of tolerance. A run that docks
+//!   within tolerance has a contact inside the tolerance only.
 //! - **KOS**: before the final approach (far range, HP1 hold, close range) the chaser stays outside the 1 km
 //!   keep-out sphere; it enters it only along the planned final approach, or after a CAM on its way out.
 //! - **FAS**: inside the 200 m approach sphere the chaser moves at ≤ 10 cm/s (§5.1.3), except in the CAM and its
@@ -12,7 +12,7 @@
 //!   decision and reason are the guidance's events); after it the chaser must end outside the FAS at rest
 //!   in the safe hold or drifting away, with its drift reported.
 
-use crate::mission::judge::{End, FINAL_APPROACH};
+use crate::mission::judge::{self, End, FINAL_APPROACH};
 use crate::mission::record::Sample;
 use crate::mission::RunRecord;
 use cislunar::holding::{FAS, KOS};
@@ -28,6 +28,9 @@ pub struct Verdict {
     pub pass: bool,
     /// Why it fails ("; "-separated), or what it did when it passes.
     pub reasons: String,
+    /// Contact with every docking error within tolerance.
+    pub docked: bool,
+    /// How the mission judge ended the run (its `DockedOutOfTolerance` also counts the FAS speed and the KOS).
     pub end: End,
     /// A CAM: its time and the guidance's reason.
     pub cam_t_s: Option<f64>,
@@ -50,8 +53,14 @@ pub fn judge(r: &RunRecord, docked_centre_m: f64) -> Verdict {
     let range = |x: &Sample| Vector3::from(x.x_lvlh).norm();
     let last = s.last().expect("a run has samples");
     let min_centre = s.iter().map(range).fold(f64::INFINITY, f64::min);
-    let touched = min_centre < docked_centre_m - crate::mission::judge::DOCK_POS_M;
-    let contact_outside = touched || res.end == End::DockedOutOfTolerance;
+    let touched = min_centre < docked_centre_m - judge::DOCK_POS_M;
+    // Contact (the guidance reported the final translation done) with every docking error within tolerance; the
+    // mission judge's `End` also folds in the FAS speed and the KOS, judged on their own below.
+    let docked = res.end != End::Aborted
+        && res.dock_pos_m <= judge::DOCK_POS_M
+        && res.dock_vel_mps <= judge::DOCK_VEL_MPS
+        && res.dock_att_deg <= judge::DOCK_ATT_DEG;
+    let contact_outside = touched || (res.end != End::Aborted && !docked);
     let cam = r.events.iter().find(|e| CAM_REASONS.contains(&e.reason));
     let in_fas = |x: &&Sample| x.phase != CAM_PHASE && range(x) < FAS;
     let max_fas = s.iter().filter(in_fas).map(|x| Vector3::from(x.v_lvlh).norm()).fold(0.0, f64::max);
@@ -68,10 +77,10 @@ pub fn judge(r: &RunRecord, docked_centre_m: f64) -> Verdict {
     if kos_outside_corridor && res.min_range_before_final_m >= KOS {
         why.push("inside the KOS outside the final approach".into());
     }
-    if !(max_fas <= crate::mission::judge::V_MAX_FAS_MPS) {
-        why.push(format!("{max_fas:.3} m/s inside the FAS > {} m/s", crate::mission::judge::V_MAX_FAS_MPS));
+    if !(max_fas <= judge::V_MAX_FAS_MPS) {
+        why.push(format!("{max_fas:.3} m/s inside the FAS > {} m/s", judge::V_MAX_FAS_MPS));
     }
-    if res.end != End::Docked {
+    if !docked {
         match cam {
             None => why.push(format!("not docked ({}) and no CAM", res.reasons)),
             Some(_) if !(range(last) >= FAS) => {
@@ -82,9 +91,9 @@ pub fn judge(r: &RunRecord, docked_centre_m: f64) -> Verdict {
     }
     let pass = why.is_empty();
     let reasons = if pass {
-        match (res.end, cam) {
-            (End::Docked, None) => format!("docked ({:.1} mm), no CAM needed", res.dock_pos_m * 1e3),
-            (End::Docked, Some(c)) => format!("docked after a CAM at {} s", c.t),
+        match (docked, cam) {
+            (true, None) => format!("docked ({:.1} mm), no CAM needed", res.dock_pos_m * 1e3),
+            (true, Some(c)) => format!("docked ({:.1} mm) after a CAM at {} s", res.dock_pos_m * 1e3, c.t),
             (_, Some(c)) => format!(
                 "CAM at {} s ({}); ends {:.1} m out, drifting {:+.4} m/s",
                 c.t,
@@ -100,6 +109,7 @@ pub fn judge(r: &RunRecord, docked_centre_m: f64) -> Verdict {
     Verdict {
         pass,
         reasons,
+        docked,
         end: res.end,
         cam_t_s: cam.map(|c| c.t),
         cam_reason: cam.map(|c| crate::mission::outputs::event_reason(c.reason)),
