@@ -772,8 +772,10 @@ impl GuidanceModel {
         // a reason for a CAM after the handover to the radiometric estimate.
         let vision = l.monitor.vision(v)?;
         let health = match used {
-            Source::Vision => Health { source: used as i32, vision, sigma },
-            Source::Radiometric => Health { source: used as i32, vision, sigma: l.monitor.rad_sigma(v)? },
+            Source::Vision => Health { source: used as i32, vision, radio: None, sigma },
+            Source::Radiometric => {
+                Health { source: used as i32, vision, radio: Some(l.monitor.radio(v)?), sigma: l.monitor.rad_sigma(v)? }
+            }
         };
         let fallback = (used == Source::Vision && rad_valid).then(|| radiometric(&w_c).ok()).flatten();
         // Every input read: commit the bookkeeping.

@@ -1,9 +1,9 @@
 //! The variables of the safety monitor ([`cislunar_rendezvous::monitor`]; readme §Safety monitor): the
 //! `monitor.*` parameters, the navigation-health inputs it checks (VisionNavigation's marker counts, NIS and
-//! update time; RadiometricNavigation's 1σ) and the `monitor.*` outputs.
+//! update time; RadiometricNavigation's 1σ, NIS and rejected measurements) and the `monitor.*` outputs.
 
 use cislunar_rendezvous::guidance::Guidance;
-use cislunar_rendezvous::monitor::{Check, MonitorConfig, VisionHealth, REAL_NAMES};
+use cislunar_rendezvous::monitor::{Check, MonitorConfig, RadioHealth, VisionHealth, REAL_NAMES};
 use cislunar_rendezvous::recovery::Sigma;
 use fmi2::{Bool, FmuError, Int, Real, TableBuilder, Values};
 
@@ -19,6 +19,9 @@ pub struct Vars {
     vis_reals: [Real; 2],
     /// `rad.sigma_x`, `rad.sigma_xdot`.
     rad_sigma: [[Real; 3]; 2],
+    /// `rad.nis`; `rad.nis_dof`, `rad.meas_rejected`.
+    rad_nis: Real,
+    rad_counts: [Int; 2],
     armed: Bool,
     trips: Int,
     check: Int,
@@ -30,7 +33,8 @@ const REAL_DESCRIPTIONS: [&str; 8] = [
     "look-ahead of the predicted check: the estimated velocity held this long must not enter the FAS faster than \
      cam.factor * v_max",
     "vision estimate untrusted when no marker was used (all gated, or none valid) for longer than this",
-    "an update counts as inconsistent when the vision NIS per degree of freedom exceeds this",
+    "an update counts as inconsistent when the vision NIS per degree of freedom exceeds this (a radiometric step: \
+     when its NIS per degree of freedom exceeds this or a measurement was rejected)",
     "sigma multiple of the covariance and the consistency checks",
     "covariance check: monitor.sigmas times the position 1-sigma must stay within this fraction of the estimated \
      range (or the corridor radius, whichever is larger)",
@@ -43,6 +47,8 @@ const REAL_DESCRIPTIONS: [&str; 8] = [
 const COUNT_NAMES: [&str; 3] = ["vis.markers_used", "vis.markers_gated", "vis.nis_dof"];
 const REAL_INPUT_NAMES: [&str; 2] = ["vis.nis", "vis.update_t"];
 const RAD_SIGMA_NAMES: [&str; 2] = ["rad.sigma_x", "rad.sigma_xdot"];
+const RAD_NIS_NAME: &str = "rad.nis";
+const RAD_COUNT_NAMES: [&str; 2] = ["rad.nis_dof", "rad.meas_rejected"];
 
 impl Vars {
     pub fn declare(t: &mut TableBuilder) -> Self {
@@ -53,7 +59,8 @@ impl Vars {
         let nis_count = t.param_integer(
             "monitor.nis_count",
             d.nis_count as i32,
-            "consecutive inconsistent vision updates (NIS per dof over monitor.nis_max) that make the estimate untrusted",
+            "consecutive inconsistent vision updates (NIS per dof over monitor.nis_max), or radiometric steps with \
+             measurements, that make the estimate untrusted",
         );
         t.with_min(nis_count, 1.0);
         let vis_counts = [
@@ -92,18 +99,35 @@ impl Vars {
                 "1-sigma of the radiometric estimate of xdot (RadiometricNavigation sigma.xdot; 0 = exact)",
             ),
         ];
+        let rad_nis = t.input_real(
+            RAD_NIS_NAME,
+            0.0,
+            None,
+            "NIS of the radiometric measurements used in the last step (RadiometricNavigation nis)",
+        );
+        let rad_counts = [
+            t.input_integer(RAD_COUNT_NAMES[0], 0, "degrees of freedom of rad.nis (RadiometricNavigation nis.dof)"),
+            t.input_integer(
+                RAD_COUNT_NAMES[1],
+                0,
+                "radiometric measurements rejected in the last step (RadiometricNavigation meas.rejected)",
+            ),
+        ];
         Self {
             reals,
             nis_count,
             vis_counts,
             vis_reals,
             rad_sigma,
+            rad_nis,
+            rad_counts,
             armed: t.output_boolean("monitor.armed", "the safety monitor was armed at the last step (inside monitor.kos)"),
             trips: t.output_integer("monitor.trips", "safety-monitor trips so far (each a CAM, logged with its values)"),
             check: t.output_integer(
                 "monitor.check",
                 "last tripped monitor check: 0 none, 1 predicted FAS entry speed, 2 markers not seen, 3 NIS persistently \
-                 high, 4 covariance over its bound, 5 estimate inconsistent with the known controls",
+                 high, 4 covariance over its bound, 5 estimate inconsistent with the known controls, 6 radiometric \
+                 measurements inconsistent",
             ),
         }
     }
@@ -145,6 +169,18 @@ impl Vars {
         Ok(Sigma { pos: norms[0], vel: norms[1], att: f64::NAN })
     }
 
+    /// The radiometric filter's last step (`rad.nis`, `rad.nis_dof`, `rad.meas_rejected`).
+    pub fn radio(&self, v: &Values) -> Result<RadioHealth, FmuError> {
+        let nis = v.real(self.rad_nis);
+        if !nis.is_finite() {
+            return Err(FmuError::Discard(format!(
+                "input {RAD_NIS_NAME} = {nis}: must be finite; holding the last command"
+            )));
+        }
+        let [nis_dof, rejected] = self.rad_counts.map(|c| v.integer(c));
+        Ok(RadioHealth { nis, nis_dof, rejected })
+    }
+
     pub fn write(&self, v: &mut Values, g: &Guidance) {
         v.set_boolean(self.armed, g.monitor.armed);
         v.set_integer(self.trips, g.monitor.trips as i32);
@@ -160,5 +196,6 @@ fn check_id(c: Check) -> i32 {
         Check::Nis => 3,
         Check::Covariance => 4,
         Check::Jump => 5,
+        Check::Ranging => 6,
     }
 }

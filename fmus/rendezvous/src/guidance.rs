@@ -412,6 +412,8 @@ pub fn shift(par: &Parametrisation, p: &[f64], sigma0: f64, tf_new: f64) -> Vec<
 
 /// [`crate::monitor::Health::source`] of the vision estimate.
 pub const SOURCE_VISION: i32 = 1;
+/// [`crate::monitor::Health::source`] of the radiometric estimate.
+pub const SOURCE_RADIOMETRIC: i32 = 2;
 
 /// What the guidance knows about the estimate it plans from at a step.
 #[derive(Debug, Clone, Copy)]

@@ -15,6 +15,11 @@
 //!   its estimate has most markers gated, the rest pulling the estimate little) — for longer than `blind_max` s;
 //! - [`Check::Nis`]: likewise, the vision NIS per degree of freedom above `nis_max` for `nis_count`
 //!   consecutive updates;
+//! - [`Check::Ranging`]: with the radiometric estimate planned from, the radiometric filter's measurements are not
+//!   consistent with it in `nis_count` consecutive steps that had measurements: a measurement rejected by its χ²
+//!   gate, or the NIS per degree of freedom of those used above `nis_max`. The cross-link range measures the
+//!   relative range directly (fmus/radionav/readme.md), so an estimate off by many σ — e.g. after a thrust the
+//!   navigation does not know of — is gated there at every sample;
 //! - [`Check::Covariance`]: `sigmas` × the estimate's position 1σ (√trace P_xx) larger than `sigma_frac` × the
 //!   estimated range, or than the corridor radius, whichever is larger (the estimate could no longer tell the
 //!   side of the target the chaser is on, or whether it is in the corridor);
@@ -134,6 +139,28 @@ pub struct VisionHealth {
     pub update_t: f64,
 }
 
+/// The radiometric filter's last step as the guidance sees it (RadiometricNavigation outputs).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RadioHealth {
+    /// `nis` and `nis.dof` of the measurements used in the last step.
+    pub nis: f64,
+    pub nis_dof: i32,
+    /// `meas.rejected`: measurements rejected in the last step.
+    pub rejected: i32,
+}
+
+impl RadioHealth {
+    /// The step had measurements (used or rejected).
+    fn measured(&self) -> bool {
+        self.nis_dof > 0 || self.rejected > 0
+    }
+
+    /// The step's measurements are not consistent with the estimate.
+    fn inconsistent(&self, nis_max: f64) -> bool {
+        self.rejected > 0 || (self.nis_dof > 0 && self.nis / self.nis_dof as f64 > nis_max)
+    }
+}
+
 /// What the navigation says about the estimate the guidance plans from.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Health {
@@ -141,13 +168,15 @@ pub struct Health {
     pub source: i32,
     /// The vision filter's last update, once it has run (with either source).
     pub vision: Option<VisionHealth>,
+    /// The radiometric filter's last step, when the radiometric estimate is planned from.
+    pub radio: Option<RadioHealth>,
     /// 1σ of the estimate (position √trace P_xx is what [`Check::Covariance`] reads; NaN: not known).
     pub sigma: Sigma,
 }
 
 impl Health {
     /// No navigation health known: only the trajectory checks apply (the truth-fed loops of the tests).
-    pub const UNKNOWN: Health = Health { source: 0, vision: None, sigma: Sigma::UNKNOWN };
+    pub const UNKNOWN: Health = Health { source: 0, vision: None, radio: None, sigma: Sigma::UNKNOWN };
 }
 
 /// A monitor check.
@@ -156,6 +185,7 @@ pub enum Check {
     Predicted,
     Blind,
     Nis,
+    Ranging,
     Covariance,
     Jump,
 }
@@ -166,6 +196,7 @@ impl Check {
             Self::Predicted => "predicted FAS entry speed",
             Self::Blind => "markers not seen",
             Self::Nis => "NIS persistently high",
+            Self::Ranging => "radiometric measurements inconsistent",
             Self::Covariance => "covariance over its bound",
             Self::Jump => "estimate inconsistent with the known controls",
         }
@@ -202,6 +233,8 @@ struct History {
     /// Consecutive vision updates with NIS/dof > `nis_max`, and the time of the last one counted.
     nis_high: usize,
     nis_t: f64,
+    /// Consecutive radiometric steps with measurements inconsistent with the estimate.
+    rad_bad: usize,
 }
 
 /// The monitor (part of the guidance state): its history, whether it is armed, and its trips.
@@ -239,6 +272,9 @@ impl Monitor {
         }
         if health.vision.is_some() {
             c.extend([Check::Blind, Check::Nis]);
+        }
+        if health.radio.is_some() {
+            c.push(Check::Ranging);
         }
         c
     }
@@ -326,6 +362,19 @@ impl History {
                         ),
                     });
                 }
+            }
+        }
+        if let Some(r) = s.health.radio.filter(RadioHealth::measured) {
+            self.rad_bad = if r.inconsistent(cfg.nis_max) { self.rad_bad + 1 } else { 0 };
+            if self.rad_bad >= cfg.nis_count {
+                return Some(Trip {
+                    check: Check::Ranging,
+                    detail: format!(
+                        "radiometric measurements rejected or NIS/dof > monitor.nis_max = {} in {} consecutive steps \
+                         (last: {} rejected, nis {:.3} on {} dof)",
+                        cfg.nis_max, self.rad_bad, r.rejected, r.nis, r.nis_dof
+                    ),
+                });
             }
         }
         let last = last.filter(|l| l.source == s.health.source && s.health.source != 0 && s.t > l.t)?;

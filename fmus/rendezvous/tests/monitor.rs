@@ -9,8 +9,10 @@ mod common;
 use cislunar::integrate::Dop853;
 use cislunar::plant::{idx, tolerances, Control, State};
 use cislunar_rendezvous::events::Reason;
-use cislunar_rendezvous::guidance::{Config, Guidance, Knowledge, Phase, PHASE_CAM, PHASE_SAFE_HOLD, SOURCE_VISION};
-use cislunar_rendezvous::monitor::{Check, Health, Monitor, MonitorConfig, Step, Trip, VisionHealth};
+use cislunar_rendezvous::guidance::{
+    Config, Guidance, Knowledge, Phase, PHASE_CAM, PHASE_SAFE_HOLD, SOURCE_RADIOMETRIC, SOURCE_VISION,
+};
+use cislunar_rendezvous::monitor::{Check, Health, Monitor, MonitorConfig, RadioHealth, Step, Trip, VisionHealth};
 use cislunar_rendezvous::recovery::Sigma;
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -46,7 +48,7 @@ fn run(
             x += v + a * 0.5;
             v += a + bump(k);
         }
-        let health = Health { source: SOURCE_VISION, vision: Some(vision(k)), sigma: sigma(k) };
+        let health = Health { source: SOURCE_VISION, vision: Some(vision(k)), radio: None, sigma: sigma(k) };
         let step = Step { t, x: &x, xdot: &v, a, health: &health };
         if let Some(trip) = m.check(cfg, FAS, CORRIDOR, V_LIMIT, &step) {
             assert_eq!((m.trips, m.tripped), (1, Some(trip.check)));
@@ -195,6 +197,55 @@ fn an_estimate_jump_the_controls_do_not_explain_trips() {
     assert_eq!(run(&cfg, (x0, v0, Vector3::new(0.02, 0.0, 0.0)), 100, clean, |_| SIGMA, no_bump), None);
 }
 
+/// The radiometric estimate of a closing 500 m out at 5 cm/s (exactly as propagated, 1σ 1 m and 1 mm/s), planned
+/// from for `n` s, with the radiometric filter's step `radio(k)`. Returns the first trip.
+fn run_radiometric(n: usize, radio: impl Fn(usize) -> RadioHealth) -> Option<(usize, Trip)> {
+    let cfg = MonitorConfig::default();
+    let sigma = Sigma { pos: 1.0, vel: 1e-3, att: f64::NAN };
+    let dir = Vector3::new(0.3, -0.4, 0.866).normalize();
+    let mut m = Monitor::default();
+    (0..n).find_map(|k| {
+        let (x, v) = (dir * (500.0 - 0.05 * k as f64), -dir * 0.05);
+        let health = Health { source: SOURCE_RADIOMETRIC, vision: None, radio: Some(radio(k)), sigma };
+        let step = Step { t: k as f64, x: &x, xdot: &v, a: Vector3::zeros(), health: &health };
+        m.check(&cfg, FAS, CORRIDOR, V_LIMIT, &step).map(|trip| (k, trip))
+    })
+}
+
+/// A consistent radiometric step: 6 measurements used, NIS/dof 1, none rejected.
+const RADIO_OK: RadioHealth = RadioHealth { nis: 6.0, nis_dof: 6, rejected: 0 };
+
+/// (b) Radiometric measurements: a measurement rejected by the χ² gate (the cross-link range of an estimate many σ
+/// off) in 10 consecutive steps with measurements trips at the 10th; 9 in a row, then a consistent step, do not;
+/// steps without measurements neither count nor reset; NIS/dof 5 > 4 trips as a rejection does, 3 does not; and
+/// the check applies only with the radiometric health known.
+#[test]
+fn radiometric_measurements_inconsistent_with_the_estimate_trip() {
+    let rejected = RadioHealth { rejected: 1, nis: 5.0, nis_dof: 5, ..RADIO_OK };
+    let (k, trip) = run_radiometric(300, |k| if k >= 100 { rejected } else { RADIO_OK }).expect("trips");
+    assert_eq!((k, trip.check), (109, Check::Ranging));
+    assert!(trip.detail.contains("in 10 consecutive steps (last: 1 rejected"), "{}", trip.detail);
+    assert_eq!(run_radiometric(300, |k| if (100..109).contains(&k) { rejected } else { RADIO_OK }), None);
+    let silent = RadioHealth { nis: 0.0, nis_dof: 0, rejected: 0 };
+    let every_other = |k: usize| {
+        if k < 100 {
+            RADIO_OK
+        } else if k % 2 == 0 {
+            rejected
+        } else {
+            silent
+        }
+    };
+    assert_eq!(run_radiometric(300, every_other).map(|(k, t)| (k, t.check)), Some((118, Check::Ranging)));
+    let nis =
+        |per_dof: f64| move |k: usize| if k >= 100 { RadioHealth { nis: 6.0 * per_dof, ..RADIO_OK } } else { RADIO_OK };
+    assert_eq!(run_radiometric(300, nis(5.0)).map(|(k, t)| (k, t.check)), Some((109, Check::Ranging)));
+    assert_eq!(run_radiometric(300, nis(3.0)), None);
+    let radiometric = Health { source: SOURCE_RADIOMETRIC, vision: None, radio: Some(RADIO_OK), sigma: SIGMA };
+    assert!(Monitor::applies(&radiometric).contains(&Check::Ranging));
+    assert!(!Monitor::applies(&Health { radio: None, ..radiometric }).contains(&Check::Ranging));
+}
+
 #[test]
 fn bad_settings_are_refused_by_name() {
     let d = MonitorConfig::default();
@@ -231,7 +282,7 @@ fn a_blind_camera_in_the_final_translation_is_a_cam_on_the_fallback_then_the_saf
     let mut min_range_in_hold = f64::INFINITY;
     loop {
         let vision = if t < blind_from { healthy(t) } else { healthy(blind_from - 1.0) };
-        let health = Health { source: SOURCE_VISION, vision: Some(vision), sigma: Sigma::EXACT };
+        let health = Health { source: SOURCE_VISION, vision: Some(vision), radio: None, sigma: Sigma::EXACT };
         let mut fallback: State = s;
         let off = fallback.fixed_rows::<3>(idx::X) + Vector3::new(3.0, 4.0, 0.0);
         fallback.fixed_rows_mut::<3>(idx::X).copy_from(&off);
