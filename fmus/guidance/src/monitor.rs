@@ -12,7 +12,8 @@ use fmi2::{Bool, FmuError, Int, Real, TableBuilder, Values};
 pub struct Vars {
     /// The real settings, in the order of [`REAL_NAMES`].
     reals: [Real; 8],
-    nis_count: Int,
+    /// `monitor.nis_count`, `monitor.rad_count`.
+    counts: [Int; 2],
     /// `vis.markers_used`, `vis.markers_gated`, `vis.nis_dof`.
     vis_counts: [Int; 3],
     /// `vis.nis`, `vis.update_t`.
@@ -59,10 +60,18 @@ impl Vars {
         let nis_count = t.param_integer(
             "monitor.nis_count",
             d.nis_count as i32,
-            "consecutive inconsistent vision updates (NIS per dof over monitor.nis_max), or radiometric steps with \
-             measurements, that make the estimate untrusted",
+            "consecutive inconsistent vision updates (NIS per dof over monitor.nis_max) that make the estimate untrusted",
         );
-        t.with_min(nis_count, 1.0);
+        let rad_count = t.param_integer(
+            "monitor.rad_count",
+            d.rad_count as i32,
+            "consecutive radiometric steps with measurements, each with one rejected or NIS per dof over \
+             monitor.nis_max, that make the radiometric estimate untrusted",
+        );
+        let counts = [nis_count, rad_count];
+        for c in counts {
+            t.with_min(c, 1.0);
+        }
         let vis_counts = [
             t.input_integer(
                 COUNT_NAMES[0],
@@ -115,7 +124,7 @@ impl Vars {
         ];
         Self {
             reals,
-            nis_count,
+            counts,
             vis_counts,
             vis_reals,
             rad_sigma,
@@ -134,9 +143,12 @@ impl Vars {
 
     /// The monitor settings (checked with the rest of the configuration, `Config::validate`).
     pub fn config(&self, v: &Values) -> Result<MonitorConfig, FmuError> {
-        let n = v.integer(self.nis_count);
-        let n = usize::try_from(n).map_err(|_| FmuError::Error(format!("monitor.nis_count = {n}: must be ≥ 1")))?;
-        Ok(MonitorConfig::from_reals(v.reals(&self.reals), n))
+        let mut counts = [0; 2];
+        for ((c, vr), name) in counts.iter_mut().zip(self.counts).zip(["monitor.nis_count", "monitor.rad_count"]) {
+            let n = v.integer(vr);
+            *c = usize::try_from(n).map_err(|_| FmuError::Error(format!("{name} = {n}: must be ≥ 1")))?;
+        }
+        Ok(MonitorConfig::from_reals(v.reals(&self.reals), counts))
     }
 
     /// The vision filter's health (`vis.markers_*`, `vis.nis*`, `vis.update_t`); none while `vis.update_t` < 0

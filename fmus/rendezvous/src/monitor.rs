@@ -16,10 +16,12 @@
 //! - [`Check::Nis`]: likewise, the vision NIS per degree of freedom above `nis_max` for `nis_count`
 //!   consecutive updates;
 //! - [`Check::Ranging`]: with the radiometric estimate planned from, the radiometric filter's measurements are not
-//!   consistent with it in `nis_count` consecutive steps that had measurements: a measurement rejected by its χ²
+//!   consistent with it in `rad_count` consecutive steps that had measurements: a measurement rejected by its χ²
 //!   gate, or the NIS per degree of freedom of those used above `nis_max`. The cross-link range measures the
 //!   relative range directly (fmus/radionav/readme.md), so an estimate off by many σ — e.g. after a thrust the
-//!   navigation does not know of — is gated there at every sample;
+//!   navigation does not know of — is gated there at every sample. The tracking is sampled every 60 s
+//!   (GroundStations `interval`), hence a count of its own (3 samples, 2–3 min after the estimate goes off;
+//!   a consistent filter rejects a scalar measurement at its 99.9 % gate once in a thousand);
 //! - [`Check::Covariance`]: `sigmas` × the estimate's position 1σ (√trace P_xx) larger than `sigma_frac` × the
 //!   estimated range, or than the corridor radius, whichever is larger (the estimate could no longer tell the
 //!   side of the target the chaser is on, or whether it is in the corridor);
@@ -55,6 +57,8 @@ pub struct MonitorConfig {
     pub nis_max: f64,
     /// Consecutive inconsistent updates that trip [`Check::Nis`].
     pub nis_count: usize,
+    /// Consecutive inconsistent radiometric steps that trip [`Check::Ranging`].
+    pub rad_count: usize,
     /// σ multiple of [`Check::Covariance`] and [`Check::Jump`].
     pub sigmas: f64,
     /// Fraction of the estimated range the `sigmas`-σ position may reach ([`Check::Covariance`]).
@@ -71,6 +75,7 @@ impl Default for MonitorConfig {
             blind_max: 10.0,
             nis_max: 4.0,
             nis_count: 10,
+            rad_count: 3,
             sigmas: 3.0,
             sigma_frac: 0.5,
             jump_floor: [0.05, 5e-3],
@@ -97,12 +102,12 @@ impl MonitorConfig {
         [self.kos, self.horizon, self.blind_max, self.nis_max, self.sigmas, self.sigma_frac, jx, jv]
     }
 
-    /// The settings from the reals in the order of [`REAL_NAMES`] and `nis_count`.
+    /// The settings from the reals in the order of [`REAL_NAMES`] and the counts `nis_count`, `rad_count`.
     pub fn from_reals(
         [kos, horizon, blind_max, nis_max, sigmas, sigma_frac, jx, jv]: [f64; 8],
-        nis_count: usize,
+        [nis_count, rad_count]: [usize; 2],
     ) -> Self {
-        Self { kos, horizon, blind_max, nis_max, nis_count, sigmas, sigma_frac, jump_floor: [jx, jv] }
+        Self { kos, horizon, blind_max, nis_max, nis_count, rad_count, sigmas, sigma_frac, jump_floor: [jx, jv] }
     }
 
     /// Checks the settings; the error names the parameter.
@@ -119,8 +124,10 @@ impl MonitorConfig {
                 });
             }
         }
-        if self.nis_count == 0 {
-            return Err(GuidanceError::parameter("monitor.nis_count", self.nis_count, "must be ≥ 1"));
+        for (name, n) in [("monitor.nis_count", self.nis_count), ("monitor.rad_count", self.rad_count)] {
+            if n == 0 {
+                return Err(GuidanceError::parameter(name, n, "must be ≥ 1"));
+            }
         }
         Ok(())
     }
@@ -366,7 +373,7 @@ impl History {
         }
         if let Some(r) = s.health.radio.filter(RadioHealth::measured) {
             self.rad_bad = if r.inconsistent(cfg.nis_max) { self.rad_bad + 1 } else { 0 };
-            if self.rad_bad >= cfg.nis_count {
+            if self.rad_bad >= cfg.rad_count {
                 return Some(Trip {
                     check: Check::Ranging,
                     detail: format!(

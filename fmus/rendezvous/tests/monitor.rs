@@ -216,16 +216,17 @@ fn run_radiometric(n: usize, radio: impl Fn(usize) -> RadioHealth) -> Option<(us
 const RADIO_OK: RadioHealth = RadioHealth { nis: 6.0, nis_dof: 6, rejected: 0 };
 
 /// (b) Radiometric measurements: a measurement rejected by the χ² gate (the cross-link range of an estimate many σ
-/// off) in 10 consecutive steps with measurements trips at the 10th; 9 in a row, then a consistent step, do not;
+/// off) in `rad_count` = 3 consecutive steps with measurements trips at the 3rd; 2 in a row, then a consistent step,
+/// do not;
 /// steps without measurements neither count nor reset; NIS/dof 5 > 4 trips as a rejection does, 3 does not; and
 /// the check applies only with the radiometric health known.
 #[test]
 fn radiometric_measurements_inconsistent_with_the_estimate_trip() {
     let rejected = RadioHealth { rejected: 1, nis: 5.0, nis_dof: 5, ..RADIO_OK };
     let (k, trip) = run_radiometric(300, |k| if k >= 100 { rejected } else { RADIO_OK }).expect("trips");
-    assert_eq!((k, trip.check), (109, Check::Ranging));
-    assert!(trip.detail.contains("in 10 consecutive steps (last: 1 rejected"), "{}", trip.detail);
-    assert_eq!(run_radiometric(300, |k| if (100..109).contains(&k) { rejected } else { RADIO_OK }), None);
+    assert_eq!((k, trip.check), (102, Check::Ranging));
+    assert!(trip.detail.contains("in 3 consecutive steps (last: 1 rejected"), "{}", trip.detail);
+    assert_eq!(run_radiometric(300, |k| if (100..102).contains(&k) { rejected } else { RADIO_OK }), None);
     let silent = RadioHealth { nis: 0.0, nis_dof: 0, rejected: 0 };
     let every_other = |k: usize| {
         if k < 100 {
@@ -236,10 +237,10 @@ fn radiometric_measurements_inconsistent_with_the_estimate_trip() {
             silent
         }
     };
-    assert_eq!(run_radiometric(300, every_other).map(|(k, t)| (k, t.check)), Some((118, Check::Ranging)));
+    assert_eq!(run_radiometric(300, every_other).map(|(k, t)| (k, t.check)), Some((104, Check::Ranging)));
     let nis =
         |per_dof: f64| move |k: usize| if k >= 100 { RadioHealth { nis: 6.0 * per_dof, ..RADIO_OK } } else { RADIO_OK };
-    assert_eq!(run_radiometric(300, nis(5.0)).map(|(k, t)| (k, t.check)), Some((109, Check::Ranging)));
+    assert_eq!(run_radiometric(300, nis(5.0)).map(|(k, t)| (k, t.check)), Some((102, Check::Ranging)));
     assert_eq!(run_radiometric(300, nis(3.0)), None);
     let radiometric = Health { source: SOURCE_RADIOMETRIC, vision: None, radio: Some(RADIO_OK), sigma: SIGMA };
     assert!(Monitor::applies(&radiometric).contains(&Check::Ranging));
@@ -256,6 +257,7 @@ fn bad_settings_are_refused_by_name() {
         (MonitorConfig { sigma_frac: 0.0, ..d }, "monitor.sigma_frac"),
         (MonitorConfig { jump_floor: [0.0, f64::INFINITY], ..d }, "monitor.jump_xdot"),
         (MonitorConfig { nis_count: 0, ..d }, "monitor.nis_count"),
+        (MonitorConfig { rad_count: 0, ..d }, "monitor.rad_count"),
     ] {
         let e = cfg.validate().unwrap_err().to_string();
         assert!(e.starts_with(name), "{e}");
