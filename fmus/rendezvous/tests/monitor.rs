@@ -222,7 +222,7 @@ const RADIO_OK: RadioHealth = RadioHealth { nis: 6.0, nis_dof: 6, rejected: 0 };
 /// the check applies only with the radiometric health known.
 #[test]
 fn radiometric_measurements_inconsistent_with_the_estimate_trip() {
-    let rejected = RadioHealth { rejected: 1, nis: 5.0, nis_dof: 5, ..RADIO_OK };
+    let rejected = RadioHealth { rejected: 1, nis: 5.0, nis_dof: 5 };
     let (k, trip) = run_radiometric(300, |k| if k >= 100 { rejected } else { RADIO_OK }).expect("trips");
     assert_eq!((k, trip.check), (102, Check::Ranging));
     assert!(trip.detail.contains("in 3 consecutive steps (last: 1 rejected"), "{}", trip.detail);
@@ -231,7 +231,7 @@ fn radiometric_measurements_inconsistent_with_the_estimate_trip() {
     let every_other = |k: usize| {
         if k < 100 {
             RADIO_OK
-        } else if k % 2 == 0 {
+        } else if k.is_multiple_of(2) {
             rejected
         } else {
             silent
