@@ -17,9 +17,9 @@ per-component start time and refuses a slave added after the start (`add_slave: 
 !initialized_`), so libcosim runs the variant where every component starts at 0 (docs/ssp.md §Cross-master checks).
 There the vision filter coasts from t = 0 with the target out of the camera's view until HP3; it acquires from the
 first stereo frame by its pose fix (fmus/navigation/readme.md §Acquisition and re-acquisition) and stays finite
-(`test_libcosim_all_at_0_vision_filter_acquires_and_stays_finite`); the approach does not dock there for a reason
-of the guidance's: its safety monitor trips on the blind vision filter inside the KOS at 11 s
-(`test_libcosim_all_at_0_approach_docks`, an expected failure). `test_harness_jacobi_approach_docks` checks the
+(`test_libcosim_all_at_0_vision_filter_acquires_and_stays_finite`), and the approach docks there
+(`test_libcosim_all_at_0_approach_docks`): the guidance's "markers not seen" check applies once the vision
+filter has seen the target. `test_harness_jacobi_approach_docks` checks the
 harness with the start times of approach.json.
 
 Kind: independent (libcosim, a second master; metrics computed here with scipy) and replay (harness campaign).
@@ -193,10 +193,6 @@ def test_libcosim_all_at_0_vision_filter_acquires_and_stays_finite(all_at_0_appr
     assert e_rho[t > APPROACH_STOP - 1000].max() < 0.5
 
 
-@pytest.mark.xfail(strict=True, reason="RendezvousGuidance's safety monitor (fmus/rendezvous/src/monitor.rs, "
-                   "Check::Blind) sees the vision filter running blind inside the 1 km KOS from t = 0 in this "
-                   "variant (the camera looks away during the closing) and commands a CAM at 11 s; the retry budget "
-                   "is exhausted at 1811 s and the chaser holds (phase 9) to the end")
 def test_libcosim_all_at_0_approach_docks(all_at_0_approach):
     """Issue 11 acceptance 2 for the approach through libcosim (Jacobi, every component starting at 0): the guidance
     reports contact (status 3) and the docking errors at that step meet the campaign's criteria

@@ -10,8 +10,9 @@
 //!
 //! - [`Check::Predicted`]: the current estimated relative velocity, held for `horizon` s, enters the FAS sphere
 //!   faster than `cam_factor · v_max` (the CAM's own speed rule, applied before the FAS instead of inside it);
-//! - [`Check::Blind`]: once the vision filter has run (its health is known, whichever estimate is planned from),
-//!   no update that saw the target — used a marker, and had fewer gated by the χ² test than used (a chaser off
+//! - [`Check::Blind`]: once the vision filter has seen the target (an armed step's update saw it, see below;
+//!   a filter that runs but has never seen it — the camera still pointed away — is not blind but not yet
+//!   acquired; whichever estimate is planned from), no update that saw the target — used a marker, and had fewer gated by the χ² test than used (a chaser off
 //!   its estimate has most markers gated, the rest pulling the estimate little) — for longer than `blind_max` s;
 //! - [`Check::Nis`]: likewise, the vision NIS per degree of freedom above `nis_max` for `nis_count`
 //!   consecutive updates;
@@ -146,6 +147,14 @@ pub struct VisionHealth {
     pub update_t: f64,
 }
 
+impl VisionHealth {
+    /// The update saw the target: it used markers and the χ² gate rejected fewer than it used (a chaser off its
+    /// estimate has most markers gated, the rest pulling the estimate little).
+    pub fn sees(&self) -> bool {
+        self.used > 0 && self.gated < self.used
+    }
+}
+
 /// The radiometric filter's last step as the guidance sees it (RadiometricNavigation outputs).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RadioHealth {
@@ -253,6 +262,9 @@ pub struct Monitor {
     /// Checks tripped so far, and the last one.
     pub trips: usize,
     pub tripped: Option<Check>,
+    /// The vision filter has seen the target at an armed step ([`VisionHealth::sees`]); [`Check::Blind`] applies
+    /// from then on. Kept over [`Monitor::reset`].
+    pub acquired: bool,
 }
 
 /// The estimate at `t` and the acceleration `a` commanded over the step that led to it (MCI).
@@ -294,7 +306,8 @@ impl Monitor {
     /// Applies the checks at one armed step; the first tripped one, with its values. `fas`, `corridor` and the
     /// speed limit `v_limit` (cam_factor · v_max) are the guidance's.
     pub fn check(&mut self, cfg: &MonitorConfig, fas: f64, corridor: f64, v_limit: f64, s: &Step) -> Option<Trip> {
-        let trip = self.history.check(cfg, fas, corridor, v_limit, s);
+        self.acquired |= s.health.vision.is_some_and(|v| v.sees());
+        let trip = self.history.check(cfg, fas, corridor, v_limit, self.acquired, s);
         if let Some(t) = &trip {
             self.trips += 1;
             self.tripped = Some(t.check);
@@ -304,7 +317,16 @@ impl Monitor {
 }
 
 impl History {
-    fn check(&mut self, cfg: &MonitorConfig, fas: f64, corridor: f64, v_limit: f64, s: &Step) -> Option<Trip> {
+    /// `acquired`: [`Monitor::acquired`].
+    fn check(
+        &mut self,
+        cfg: &MonitorConfig,
+        fas: f64,
+        corridor: f64,
+        v_limit: f64,
+        acquired: bool,
+        s: &Step,
+    ) -> Option<Trip> {
         let range = s.x.norm();
         let last = self.last.replace(Last { t: s.t, source: s.health.source, x: *s.x, xdot: *s.xdot });
         let seen = *self.seen.get_or_insert(s.t);
@@ -338,11 +360,9 @@ impl History {
             });
         }
         if let Some(v) = s.health.vision {
-            // An update sees the target when it used markers and the χ² gate rejected fewer than it used.
-            let sees = v.used > 0 && v.gated < v.used;
-            let seen = if sees { seen.max(v.update_t) } else { seen };
+            let seen = if v.sees() { seen.max(v.update_t) } else { seen };
             self.seen = Some(seen);
-            if s.t - seen > cfg.blind_max {
+            if acquired && s.t - seen > cfg.blind_max {
                 return Some(Trip {
                     check: Check::Blind,
                     detail: format!(

@@ -141,6 +141,19 @@ fn all_markers_gated_longer_than_blind_max_trips() {
     assert_eq!((k, trip.check), (60, Check::Blind));
 }
 
+/// (b) Blind applies once the vision filter has seen the target: a filter running with its camera still
+/// pointed away (updates that use no marker, as with every component started at once, docs/ssp.md) is not yet
+/// acquired and trips nothing; once it has seen the target at step 100, losing it trips 11 s later, at step 111.
+#[test]
+fn blind_applies_once_the_vision_filter_has_seen_the_target() {
+    let cfg = MonitorConfig::default();
+    let not_yet = |k: usize| VisionHealth { used: 0, gated: 0, ..healthy(k as f64) };
+    assert_eq!(run(&cfg, nominal(), 300, not_yet, |_| SIGMA, no_bump), None);
+    let once = |k: usize| if k == 100 { healthy(k as f64) } else { not_yet(k) };
+    let (k, trip) = run(&cfg, nominal(), 300, once, |_| SIGMA, no_bump).expect("trips");
+    assert_eq!((k, trip.check), (111, Check::Blind), "{}", trip.detail);
+}
+
 /// (b) NIS: NIS/dof 5 > 4 in 10 consecutive updates trips at the 10th; 9 in a row, then a consistent one, do not.
 #[test]
 fn a_persistently_high_nis_trips() {
