@@ -1,5 +1,7 @@
 //! harness: the Rust FMI 2.0 master of cislunar-gnc and its command line.
 //!
+//! - [`fmi`] and [`master`] are the co-simulation engine, the crate `cosim` (harness/engine, its README.md),
+//!   re-exported here:
 //! - [`fmi`]: a thin FMI 2.0 Co-Simulation importer (load an `.fmu`, instantiate, step,
 //!   get/set values and FMU states, collect the FMU's log).
 //! - [`master`]: the co-simulation master (Gauss-Seidel or Jacobi, multi-rate, communication-step schedule,
@@ -8,6 +10,7 @@
 //! - [`design`]: the mission-design chain (§2.3–2.4, §5.1.1–5.1.2) on the `cislunar` library.
 //! - [`guidance_nlp`]: one guidance NLP (§3.1) solved on its own.
 //! - [`metrics`]: navigation-error and docking metrics from the plant's truth and the estimators' outputs.
+//! - [`ssp_cli`]: `harness ssp write|run` (SSP files from JSON systems, with a campaign run's parameters).
 //! - [`system_lint`]: the flight-software boundary check of a system file (no plant output into navigation or
 //!   guidance inputs).
 //! - [`faults`]: the safety campaign, `harness campaign faults`: faults branched from the nominal mission's saved
@@ -19,12 +22,13 @@
 pub mod campaign;
 pub mod design;
 pub mod faults;
-pub mod fmi;
 pub mod guidance_nlp;
-pub mod master;
 pub mod metrics;
 pub mod mission;
 pub mod plot;
 pub mod report;
 pub mod results;
+pub mod ssp_cli;
 pub mod system_lint;
+
+pub use cosim::{fmi, master};

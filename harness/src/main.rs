@@ -44,7 +44,7 @@ enum Command {
     /// SSP 1.0 system files (docs/ssp.md): write them from JSON, run any system file recording every output.
     Ssp {
         #[command(subcommand)]
-        what: harness::master::ssp::cli::Ssp,
+        what: harness::ssp_cli::Ssp,
     },
 }
 
@@ -60,7 +60,7 @@ fn main() -> ExitCode {
         Command::Campaign { what } => harness::campaign::cli::main(what, &cli.fmu_dir, &cli.runs_dir),
         Command::Run(args) => run(args, &cli.fmu_dir, &cli.runs_dir),
         Command::Soak(args) => soak(args, &cli.fmu_dir, &cli.runs_dir),
-        Command::Ssp { what } => harness::master::ssp::cli::main(what, &cli.fmu_dir),
+        Command::Ssp { what } => harness::ssp_cli::main(what, &cli.fmu_dir),
     }
 }
 

@@ -6,9 +6,7 @@
 use harness::campaign;
 use harness::fmi::{Causality, FmiError, Fmu, VarType};
 use harness::master::{ConnectionDelay, Delay, MasterError, Member, Plan, Snapshot, System, SystemSpec, Value};
-use std::io::Write;
 use std::path::PathBuf;
-use std::process::Command;
 use std::sync::OnceLock;
 
 fn fmu_dir() -> PathBuf {
@@ -199,33 +197,10 @@ fn snapshots_of_another_plan_and_damaged_bytes_are_refused_with_the_reason() {
     assert!(s.contains("fmi2DeSerializeFMUstate") && s.contains("checksum"), "{s}");
 }
 
-/// Builds the test FMU crate harness/testfmus/dahlquist with its exports, in a target directory of its own (so the
-/// build does not wait for the one running this test; about 30 s the first time), and packs `Dahlquist.fmu`: its
-/// checked-in modelDescription.xml (kept current by the crate's own test) and the library.
+/// The Dahlquist test FMU (harness/testfmus/dahlquist, built and packed once per test run).
 fn dahlquist_fmu() -> PathBuf {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
-    FMU.get_or_init(|| {
-        let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-        let target = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("testfmus");
-        let status = Command::new(env!("CARGO"))
-            .args(["build", "--lib", "-p", "dahlquist-testfmu", "--features", "export"])
-            .env("CARGO_TARGET_DIR", &target)
-            .current_dir(&root)
-            .status()
-            .expect("cargo runs");
-        assert!(status.success(), "building the Dahlquist test FMU failed");
-        let so = std::fs::read(target.join("debug/libdahlquist_testfmu.so")).unwrap();
-        let md = std::fs::read(root.join("harness/testfmus/dahlquist/modelDescription.xml")).unwrap();
-        let path = target.join("Dahlquist.fmu");
-        let mut z = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
-        for (name, data) in [("modelDescription.xml", md), ("binaries/linux64/Dahlquist.so", so)] {
-            z.start_file(name, zip::write::SimpleFileOptions::default()).unwrap();
-            z.write_all(&data).unwrap();
-        }
-        z.finish().unwrap();
-        path
-    })
-    .clone()
+    FMU.get_or_init(|| testfmu_pack::dahlquist(&PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("testfmus"))).clone()
 }
 
 /// Two Dahlquist FMUs coupled both ways (a' = −0.5·a + b, b' = −3·b + a; with `b_to_a_only`, b' = −3·b), `b`

@@ -643,7 +643,7 @@ fn pack_ssp(jsons: &[PathBuf]) -> Result<()> {
         }
         let ssd = String::from_utf8_lossy(&entries.iter().find(|e| e.0 == "SystemStructure.ssd").ok_or("no SSD")?.1)
             .into_owned();
-        // The SSD names its FMUs `source="resources/<File>.fmu"` (harness/src/master/ssp/write.rs).
+        // The SSD names its FMUs `source="resources/<File>.fmu"` (harness/engine/src/master/ssp/write.rs).
         for source in ssd.split("source=\"resources/").skip(1).filter_map(|r| r.split('"').next()) {
             let fmu = fmu_dir.join(source);
             let data = std::fs::read(&fmu).map_err(|e| format!("ssp: {name}: {}: {e}", fmu.display()))?;

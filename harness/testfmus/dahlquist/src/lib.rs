@@ -1,5 +1,5 @@
 //! Dahlquist: a test-only FMU (not a product FMU, not in `cargo xtask fmus`) for the harness master's step
-//! rejection (docs/fmi.md §Step rejection; harness/tests/master_rollback.rs packs it).
+//! rejection (docs/fmi.md §Step rejection; the crate testfmu-pack, harness/testfmus/pack, builds and packs it).
 //!
 //! It integrates x' = −k·x + u with the input u held over the step, exactly:
 //! x(t + h) = x(t)·e^(−k·h) + u·(1 − e^(−k·h))/k. It refuses (fmi2Discard, the layer rolls back) every step

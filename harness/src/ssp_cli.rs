@@ -1,9 +1,9 @@
 //! `harness ssp`: writes SSP files from JSON system files, and runs any system file, recording every output
 //! (docs/ssp.md §Command line).
 
-use super::{export, write_files};
 use crate::campaign;
 use crate::fmi::{Causality, VarType};
+use crate::master::ssp::{export, write_files};
 use crate::master::{load_system, Algorithm, MasterError, Plan, System};
 use std::error::Error;
 use std::io::Write;

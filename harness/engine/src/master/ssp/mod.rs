@@ -8,7 +8,6 @@
 //! multiple and start time) is kept in one `ssc:Annotation` of type [`ANNOTATION`] on the `ssd:System`, which
 //! other tools ignore.
 
-pub mod cli;
 pub mod convert;
 pub mod read;
 pub mod write;
