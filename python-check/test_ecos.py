@@ -7,22 +7,19 @@ transferred after the previous step, i.e. Jacobi) and in the harness under Jacob
 is equal, bit for bit, after every step.
 
 ecos applies one named parameter set at initialisation (`init(start, parameter_set)`) and collects the .ssv files'
-`ssv:ParameterSet`s by their `name`. The converter names each component's set after its component, so the ecos copy
-of the system names them all `run` and applies `run`: every component gets its own file's parameters.
+`ssv:ParameterSet`s by their `name`. The converter names every component's set `initialValues`, so ecos loads our
+.ssp as written and `init(0, "initialValues")` gives every component its own file's parameters.
 
 Kind: independent (ecos, a third co-simulation master; the harness run as a program).
 """
 from __future__ import annotations
-
-import re
-import shutil
 
 import pytest
 
 from ssp_masters import (STOP, CampaignSsp, Record, assert_equal_records, campaign_ssp, harness_record, outputs,
                          require)
 
-PARAMETER_SET = "run"
+PARAMETER_SET = "initialValues"
 
 
 def ecos_record(system: CampaignSsp, steps: int, step: float = 1.0) -> Record:
@@ -30,12 +27,7 @@ def ecos_record(system: CampaignSsp, steps: int, step: float = 1.0) -> Record:
     each step."""
     from ecospy import EcosSimulation
 
-    copy = system.dir.with_name("ecos")
-    shutil.copytree(system.dir, copy)
-    for ssv in copy.glob("*.ssv"):
-        text = ssv.read_text()
-        ssv.write_text(re.sub(r'(<ssv:ParameterSet [^>]*name=")[^"]*"', rf'\g<1>{PARAMETER_SET}"', text, count=1))
-    sim = EcosSimulation(ssp_path=str(copy), step_size=step)
+    sim = EcosSimulation(ssp_path=str(system.dir), step_size=step)
     get = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": lambda i: int(sim.get_bool(i))}
     wanted = [(get[ty], f"{c}::{v}") for c, v, ty, _ in outputs(system)]
     try:

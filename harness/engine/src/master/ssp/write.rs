@@ -88,7 +88,7 @@ pub fn write(ssd: &Ssd) -> Result<Vec<File>, WriteError> {
             let _ = writeln!(w, "        <ssd:ParameterBindings>");
             let _ = writeln!(w, r#"          <ssd:ParameterBinding source="{ssv}"/>"#);
             let _ = writeln!(w, "        </ssd:ParameterBindings>");
-            files.push((ssv, parameter_set(&c.name, c)));
+            files.push((ssv, parameter_set(c)));
         }
         let _ = writeln!(w, "      </ssd:Component>");
     }
@@ -156,12 +156,17 @@ fn master_annotation(w: &mut String, ssd: &Ssd) {
     let _ = writeln!(w, "    </ssd:Annotations>");
 }
 
-/// The `ssv:ParameterSet` of one component.
-fn parameter_set(name: &str, c: &super::Component) -> String {
+/// The name of every `ssv:ParameterSet` written: one name for the whole system, so that a master that applies
+/// the sets of one name (ecos: `init(start, "initialValues")`, its default) applies every component's
+/// (docs/ssp.md §What the converter writes).
+pub const PARAMETER_SET: &str = "initialValues";
+
+/// The `ssv:ParameterSet` of one component, named [`PARAMETER_SET`].
+fn parameter_set(c: &super::Component) -> String {
     let mut s = String::new();
     let w = &mut s;
     let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
-    let _ = writeln!(w, r#"<ssv:ParameterSet xmlns:ssv="{NS_SSV}" version="1.0" name="{}">"#, escape_attr(name));
+    let _ = writeln!(w, r#"<ssv:ParameterSet xmlns:ssv="{NS_SSV}" version="1.0" name="{PARAMETER_SET}">"#);
     let _ = writeln!(w, "  <ssv:Parameters>");
     for p in &c.parameters {
         let (ty, v) = value_text(&p.value);
