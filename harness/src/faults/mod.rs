@@ -133,12 +133,7 @@ pub fn record_bytes(r: &RunRecord) -> Res<Vec<u8>> {
 fn tune(sys: &mut crate::master::System, d: usize, parameters: &[(String, Value)]) -> Res<()> {
     let m = &mut sys.members[d];
     for (name, v) in parameters {
-        let vr = m.fmu.vr(name)?;
-        match v {
-            Value::Real(x) => m.inst.set_real(&[vr], &[*x])?,
-            Value::Integer(i) => m.inst.set_integer(&[vr], &[*i])?,
-            _ => unreachable!("fault slots are Real and Integer"),
-        }
+        crate::master::set_value(&mut m.inst, m.fmu.vr(name)?, v)?;
     }
     Ok(())
 }

@@ -330,7 +330,8 @@ fn typed(ty: VarType, v: &serde_json::Value) -> Option<Value> {
     }
 }
 
-fn set_value(inst: &mut Instance, vr: u32, v: &Value) -> Result<(), FmiError> {
+/// Sets one scalar value `v` at value reference `vr` of `inst`, by its type.
+pub fn set_value(inst: &mut Instance, vr: u32, v: &Value) -> Result<(), FmiError> {
     match v {
         Value::Real(x) => inst.set_real(&[vr], &[*x]),
         Value::Integer(x) => inst.set_integer(&[vr], &[*x]),
