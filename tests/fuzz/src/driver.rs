@@ -1,6 +1,6 @@
 //! Process isolation: cases run in a worker child (`fmi-fuzz worker`) that reports each case on stdout; the
-//! supervisor here catches a crash (the child dies) or a hang (no report within the case timeout, then the
-//! child is killed), regenerates the case from its seed, shrinks it with replays in fresh children
+//! supervisor here catches a crash (the child dies) or a hang (no report within the case's CPU-time limit, or
+//! within its wall-clock backstop, then the child is killed), regenerates the case from its seed, shrinks it with replays in fresh children
 //! (`fmi-fuzz replay`), and writes the shrunk sequence as a JSON reproducer.
 
 use std::collections::BTreeMap;
@@ -20,7 +20,7 @@ use crate::target::Target;
 pub enum FailureKind {
     /// The child died (signal or abnormal exit): a crash or abort in the FMU.
     Crash(String),
-    /// No answer within the case timeout.
+    /// No answer within the case's CPU-time limit or its wall-clock backstop ([`CaseLimit`]).
     Hang,
     /// The oracle's verdict, with the name of the failing call.
     Violation(String),
@@ -58,11 +58,63 @@ pub struct Plan {
     pub budget: Duration,
     /// …or after this many cases per FMU.
     pub max_cases: Option<u64>,
-    pub case_timeout: Duration,
+    pub case_limit: CaseLimit,
     /// Cases per worker child before a fresh one is started.
     pub batch: u64,
     /// Where reproducers go.
     pub out_dir: PathBuf,
+}
+
+/// How long a case may go without a report before it counts as a hang.
+///
+/// The limit is on the child's CPU time (user + system), because on a shared machine a starved child can spend
+/// minutes of wall time on a few seconds of work: two earlier runs reported such slow-but-bounded solves as hangs
+/// (BENCHMARKS.md §FMI API fuzzing). The wall-clock backstop catches a child that blocks without using the CPU
+/// (a deadlock, a sleep).
+#[derive(Clone, Copy, Debug)]
+pub struct CaseLimit {
+    pub cpu: Duration,
+    pub wall: Duration,
+}
+
+impl CaseLimit {
+    /// `cpu` of CPU time, with a backstop of 20 × `cpu` of wall time.
+    pub fn cpu(cpu: Duration) -> CaseLimit {
+        CaseLimit { cpu, wall: cpu * 20 }
+    }
+}
+
+impl std::fmt::Display for CaseLimit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "no answer within {:?} of CPU time or {:?} of wall time", self.cpu, self.wall)
+    }
+}
+
+/// CPU time (user + system) that process `pid` has used, from `/proc/<pid>/stat` (proc(5): fields 14 and 15, in
+/// clock ticks); `None` once the process is gone.
+fn cpu_time(pid: u32) -> Option<Duration> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    // The command name (field 2) is in parentheses and may contain spaces: count fields after the last ')'.
+    let rest = &stat[stat.rfind(')')? + 1..];
+    let mut f = rest.split_whitespace().skip(11);
+    let ticks = f.next()?.parse::<u64>().ok()? + f.next()?.parse::<u64>().ok()?;
+    Some(Duration::from_secs_f64(ticks as f64 / clock_ticks_per_second()))
+}
+
+/// `sysconf(_SC_CLK_TCK)`: the unit of the times in `/proc/<pid>/stat`. Declared here rather than pulling in the
+/// `libc` crate for one call; `_SC_CLK_TCK` is 2 in glibc's `<bits/confname.h>`.
+fn clock_ticks_per_second() -> f64 {
+    unsafe extern "C" {
+        fn sysconf(name: std::ffi::c_int) -> std::ffi::c_long;
+    }
+    const SC_CLK_TCK: std::ffi::c_int = 2;
+    // SAFETY: sysconf has no preconditions; it returns -1 for an unknown name.
+    let t = unsafe { sysconf(SC_CLK_TCK) };
+    if t > 0 {
+        t as f64
+    } else {
+        100.0
+    }
 }
 
 /// Runs the plan: FMUs in turn, one batch each, until the budget or the case count is used up.
@@ -141,9 +193,10 @@ fn spawn(exe: &Path, args: &[String]) -> Result<Child, String> {
         .map_err(|e| format!("cannot start {}: {e}", exe.display()))
 }
 
-/// The stdout lines of `child`, each within `timeout` of the previous one; `Err(())` on a timeout (the child is
-/// then killed).
-fn lines_with_timeout(child: &mut Child, timeout: Duration, mut on_line: impl FnMut(&str) -> bool) -> Result<(), ()> {
+/// The stdout lines of `child`, each within `limit` of the previous one; `Err(())` when the limit is passed (the
+/// child is then killed).
+fn lines_within(child: &mut Child, limit: CaseLimit, mut on_line: impl FnMut(&str) -> bool) -> Result<(), ()> {
+    const POLL: Duration = Duration::from_millis(500);
     let out = child.stdout.take().expect("piped");
     let (tx, rx) = mpsc::channel();
     let reader = std::thread::spawn(move || {
@@ -154,17 +207,24 @@ fn lines_with_timeout(child: &mut Child, timeout: Duration, mut on_line: impl Fn
             }
         }
     });
+    let pid = child.id();
+    let mark = || (Instant::now(), cpu_time(pid).unwrap_or_default());
+    let (mut wall0, mut cpu0) = mark();
     let r = loop {
-        match rx.recv_timeout(timeout) {
+        match rx.recv_timeout(POLL) {
             Ok(l) => {
                 if !on_line(&l) {
                     break Ok(());
                 }
+                (wall0, cpu0) = mark();
             }
             Err(mpsc::RecvTimeoutError::Disconnected) => break Ok(()),
             Err(mpsc::RecvTimeoutError::Timeout) => {
-                let _ = child.kill();
-                break Err(());
+                let cpu = cpu_time(pid).map_or(Duration::ZERO, |c| c.saturating_sub(cpu0));
+                if cpu > limit.cpu || wall0.elapsed() > limit.wall {
+                    let _ = child.kill();
+                    break Err(());
+                }
             }
         }
     };
@@ -192,7 +252,7 @@ fn run_batch(plan: &Plan, fmu: &Path, first: u64, count: u64, budget: Duration) 
     ];
     let mut child = spawn(&plan.exe, &args)?;
     let (mut done, mut calls, mut failure) = (0u64, 0u64, None);
-    let timed_out = lines_with_timeout(&mut child, plan.case_timeout, |l| match parse_report(l) {
+    let timed_out = lines_within(&mut child, plan.case_limit, |l| match parse_report(l) {
         Some(Report::Ok(case, c)) if case == first + done => {
             done += 1;
             calls += c;
@@ -211,11 +271,7 @@ fn run_batch(plan: &Plan, fmu: &Path, first: u64, count: u64, budget: Duration) 
         return Ok((done, calls, failure));
     }
     if timed_out {
-        return Ok((
-            done,
-            calls,
-            Some((current, FailureKind::Hang, format!("no answer within {:?}", plan.case_timeout))),
-        ));
+        return Ok((done, calls, Some((current, FailureKind::Hang, plan.case_limit.to_string()))));
     }
     let status = child.wait().map_err(|e| e.to_string())?;
     if done < count && !status.success() {
@@ -239,7 +295,7 @@ fn replay_kind(plan: &Plan, fmu: &Path, calls: &[Call]) -> Result<Option<(Failur
     ];
     let mut child = spawn(&plan.exe, &args)?;
     let mut verdict = None;
-    let hung = lines_with_timeout(&mut child, plan.case_timeout, |l| {
+    let hung = lines_within(&mut child, plan.case_limit, |l| {
         if let Some(Report::Fail(_, _, name, msg)) = parse_report(l) {
             verdict = Some((FailureKind::Violation(name), msg));
         }
@@ -248,7 +304,7 @@ fn replay_kind(plan: &Plan, fmu: &Path, calls: &[Call]) -> Result<Option<(Failur
     .is_err();
     let _ = std::fs::remove_file(&file);
     if hung {
-        return Ok(Some((FailureKind::Hang, format!("no answer within {:?}", plan.case_timeout))));
+        return Ok(Some((FailureKind::Hang, plan.case_limit.to_string())));
     }
     if verdict.is_some() {
         return Ok(verdict);
@@ -378,5 +434,29 @@ pub fn replay(fmu: &Path, file: &Path) -> Result<bool, String> {
             println!("fail 0 {} {}\t{}", ex.calls, v.call, v.to_string().replace('\n', " "));
             Ok(false)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The CPU time read from /proc grows by about the CPU work done, and not by sleeping.
+    #[test]
+    fn cpu_time_counts_work_and_not_sleep() {
+        let me = std::process::id();
+        let t0 = cpu_time(me).expect("own /proc/<pid>/stat");
+        std::thread::sleep(Duration::from_millis(300));
+        let slept = cpu_time(me).unwrap() - t0;
+        let spin = Instant::now();
+        let mut x = 0u64;
+        while spin.elapsed() < Duration::from_millis(400) {
+            x = std::hint::black_box(x.wrapping_mul(6364136223846793005).wrapping_add(1));
+        }
+        let worked = cpu_time(me).unwrap() - t0 - slept;
+        assert!(slept < Duration::from_millis(100), "sleeping 300 ms used {slept:?} of CPU");
+        // On a loaded machine the spinning thread gets less than the whole 400 ms.
+        assert!(worked > Duration::from_millis(50) && worked < Duration::from_millis(500), "{worked:?}");
+        assert_eq!(cpu_time(u32::MAX), None);
     }
 }

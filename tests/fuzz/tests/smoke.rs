@@ -6,7 +6,7 @@ mod common;
 
 use std::time::Duration;
 
-use cislunar_fmi_fuzz::driver::{run, Plan};
+use cislunar_fmi_fuzz::driver::{run, CaseLimit, Plan};
 
 #[test]
 fn fixed_seed_smoke_run_over_every_fmu_finds_nothing() {
@@ -18,7 +18,7 @@ fn fixed_seed_smoke_run_over_every_fmu_finds_nothing() {
         seed: 20261218,
         budget: Duration::from_secs(50),
         max_cases: Some(8),
-        case_timeout: Duration::from_secs(30),
+        case_limit: CaseLimit::cpu(Duration::from_secs(30)),
         batch: 8,
         out_dir: out_dir.clone(),
     };

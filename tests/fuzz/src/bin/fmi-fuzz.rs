@@ -1,7 +1,8 @@
 //! `fmi-fuzz`: drives the packed FMUs through their FMI 2.0 C API (docs/fmi.md §Fuzzing and soak).
 //!
 //! - `fmi-fuzz run [--fmu-dir DIR] [--fmu ID] [--minutes M] [--cases N] [--seed S] [--case-timeout SECS]
-//!   [--out DIR]`: generated call sequences until the time or case budget is used; prints cases, calls and
+//!   [--out DIR]`: generated call sequences until the time or case budget is used (a case that uses more than
+//!   `--case-timeout` CPU-seconds, default 120, or 20 × that of wall time, without a report is a hang); prints cases, calls and
 //!   failures per FMU (exit code 1 if any failed), reproducers in `--out` (default `target/fuzz`);
 //! - `fmi-fuzz replay --fmu FILE.fmu --file CASE.json`: one reproducer;
 //! - `fmi-fuzz case --fmu FILE.fmu --seed S --case I`: prints the generated case as a reproducer;
@@ -103,7 +104,7 @@ fn run(o: &Opts) -> Result<ExitCode, String> {
         seed,
         budget: Duration::from_secs_f64(minutes * 60.0),
         max_cases: o.get("cases").map(|_| o.num("cases", 0)).transpose()?,
-        case_timeout: Duration::from_secs_f64(o.num("case-timeout", 120.0)?),
+        case_limit: driver::CaseLimit::cpu(Duration::from_secs_f64(o.num("case-timeout", 120.0)?)),
         batch: 200,
         out_dir: o.get("out").map_or_else(|| workspace_root().join("target/fuzz"), PathBuf::from),
     };
