@@ -26,6 +26,7 @@ pub mod guidance_nlp;
 pub mod metrics;
 pub mod mission;
 pub mod plot;
+pub mod process;
 pub mod report;
 pub mod results;
 pub mod ssp_cli;

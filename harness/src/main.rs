@@ -138,6 +138,10 @@ struct SoakArgs {
     /// Runs before the memory reference point (at least 1, below --runs).
     #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u64).range(1..))]
     warmup: u64,
+    /// Wall-time budget in hours: no run is started after it (e.g. `--hours 24 --runs 1000000` for a 24 h soak);
+    /// --runs still caps the count.
+    #[arg(long)]
+    hours: Option<f64>,
 }
 
 fn soak(a: SoakArgs, fmu_dir: &std::path::Path, runs_dir: &std::path::Path) -> ExitCode {
@@ -146,14 +150,16 @@ fn soak(a: SoakArgs, fmu_dir: &std::path::Path, runs_dir: &std::path::Path) -> E
         runs: a.runs as usize,
         seed: a.seed,
         warmup: a.warmup as usize,
+        budget_s: a.hours.map(|h| h * 3600.0),
     };
     let out = runs_dir.join(&a.name);
     let progress = |r: &harness::mission::soak::SoakRow| {
         eprintln!(
-            "soak: run {} {:?} in {:.2} s, resident {:.1} MiB",
+            "soak: run {} {:?} in {:.2} s ({:.2} CPU-s), resident {:.1} MiB",
             r.run,
             r.end,
             r.wall_s,
+            r.cpu_s,
             r.rss_bytes as f64 / 1048576.0
         )
     };

@@ -30,11 +30,20 @@ fn four_approaches_back_to_back_keep_memory_flat() {
     let dir = runs.path().join("s");
     let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("soak.json")).unwrap()).unwrap();
     let csv = std::fs::read_to_string(dir.join("soak.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no {name} in {csv}"));
     let rows: Vec<Vec<&str>> = csv.lines().skip(1).map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len(), 4, "{csv}");
-    assert!(rows.iter().all(|r| r[1] == "Docked"), "{csv}");
+    assert!(rows.iter().all(|r| r[col("end")] == "Docked"), "{csv}");
     assert_eq!(s["docked"], 4, "{s}");
-    let rss = |i: usize| rows[i][4].parse::<i64>().unwrap();
+    let rss = |i: usize| rows[i][col("rss_bytes")].parse::<i64>().unwrap();
+    // One thread flies the runs: each run's CPU time is positive and at most its wall time (plus the 10 ms tick).
+    let num = |i: usize, name: &str| rows[i][col(name)].parse::<f64>().unwrap();
+    for i in 0..4 {
+        assert!(num(i, "cpu_s") > 0.0 && num(i, "cpu_s") <= num(i, "wall_s") + 0.02, "run {i}:\n{csv}");
+    }
+    let cpu_mean = (num(2, "cpu_s") + num(3, "cpu_s")) / 2.0;
+    assert!((s["cpu_mean_s"].as_f64().unwrap() - cpu_mean).abs() < 1e-9, "{s}\n{csv}");
     assert_eq!(s["rss_after_warmup_bytes"].as_i64().unwrap(), rss(1), "{s}\n{csv}");
     assert_eq!(s["rss_last_bytes"].as_i64().unwrap(), rss(3), "{s}\n{csv}");
     let growth = rss(3) - rss(1);

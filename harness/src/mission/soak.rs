@@ -10,6 +10,7 @@
 use super::judge::End;
 use super::{run_one, Res};
 use crate::campaign::{load_plan, target_attitude};
+use crate::process::{cpu_time, resident_bytes};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
@@ -22,6 +23,9 @@ pub struct SoakRun {
     /// Runs flown before the reference point of the memory growth, at least 1 (the allocator's arenas and the FMUs'
     /// first-use caches fill in them); the growth is measured from the end of run `warmup − 1`.
     pub warmup: usize,
+    /// Wall-time budget: no run is started after this long (`None`: fly all `runs`), s. A run stopped so is still
+    /// flown to its end; the soak needs more than `warmup` runs to report a growth.
+    pub budget_s: Option<f64>,
 }
 
 /// One row of `soak.csv`.
@@ -31,6 +35,9 @@ pub struct SoakRow {
     pub end: End,
     pub simulated_s: f64,
     pub wall_s: f64,
+    /// CPU time (user + system) of the process over the run, s: the slowdown measure that does not depend on how
+    /// much of a core a loaded machine gave the soak.
+    pub cpu_s: f64,
     /// Resident memory of the process after the run (its record dropped), bytes.
     pub rss_bytes: u64,
 }
@@ -55,18 +62,9 @@ pub struct SoakSummary {
     /// run wall time over the same runs: no slowdown is a slope that is small against the mean.
     pub wall_slope_s_per_run: f64,
     pub wall_mean_s: f64,
-}
-
-/// Resident memory of this process, bytes (`VmRSS` of `/proc/self/status`, in kB).
-pub fn resident_bytes() -> Result<u64, String> {
-    let status = std::fs::read_to_string("/proc/self/status").map_err(|e| format!("/proc/self/status: {e}"))?;
-    status
-        .lines()
-        .find_map(|l| l.strip_prefix("VmRSS:"))
-        .and_then(|v| v.trim().strip_suffix("kB"))
-        .and_then(|kb| kb.trim().parse::<u64>().ok())
-        .map(|kb| kb * 1024)
-        .ok_or_else(|| "/proc/self/status: no VmRSS line in kB".to_string())
+    /// The same of the run CPU time.
+    pub cpu_slope_s_per_run: f64,
+    pub cpu_mean_s: f64,
 }
 
 /// Least-squares slope of `y` against its index.
@@ -93,26 +91,43 @@ pub fn soak(cfg: &SoakRun, fmu_dir: &Path, mut on_run: impl FnMut(&SoakRow)) -> 
     let plan = load_plan(&cfg.system_file, fmu_dir)?;
     let q_t0 = target_attitude(&plan)?;
     let mut rows = Vec::with_capacity(cfg.runs);
+    let me = std::process::id();
+    let cpu_now = || cpu_time(me).map(|d| d.as_secs_f64()).ok_or("soak: cannot read /proc/self/stat");
     for run in 0..cfg.runs {
+        if cfg.budget_s.is_some_and(|b| start.elapsed().as_secs_f64() >= b) {
+            break;
+        }
+        let cpu0 = cpu_now()?;
         let result = run_one(&plan, q_t0, cfg.seed, run, None).map_err(|e| format!("run {run}: {e}"))?.result;
         let row = SoakRow {
             run,
             end: result.end,
             simulated_s: result.t_end_s,
             wall_s: result.wall_s,
+            cpu_s: cpu_now()? - cpu0,
             rss_bytes: resident_bytes()?,
         };
         on_run(&row);
         rows.push(row);
     }
+    if rows.len() <= cfg.warmup {
+        return Err(format!(
+            "soak: the wall-time budget ended after {} runs, not more than --warmup {}",
+            rows.len(),
+            cfg.warmup
+        )
+        .into());
+    }
     let after = &rows[cfg.warmup..];
     let walls: Vec<f64> = after.iter().map(|r| r.wall_s).collect();
+    let cpus: Vec<f64> = after.iter().map(|r| r.cpu_s).collect();
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
     let reference = rows[cfg.warmup - 1].rss_bytes;
     let last = rows[rows.len() - 1].rss_bytes;
     let summary = SoakSummary {
         system_file: cfg.system_file.display().to_string(),
         seed: cfg.seed,
-        runs: cfg.runs,
+        runs: rows.len(),
         warmup: cfg.warmup,
         docked: rows.iter().filter(|r| r.end == End::Docked).count(),
         simulated_s: rows.iter().map(|r| r.simulated_s).sum(),
@@ -122,7 +137,9 @@ pub fn soak(cfg: &SoakRun, fmu_dir: &Path, mut on_run: impl FnMut(&SoakRow)) -> 
         rss_max_bytes: rows.iter().map(|r| r.rss_bytes).max().unwrap_or(0),
         rss_growth_bytes: last as i64 - reference as i64,
         wall_slope_s_per_run: slope(&walls),
-        wall_mean_s: walls.iter().sum::<f64>() / walls.len() as f64,
+        wall_mean_s: mean(&walls),
+        cpu_slope_s_per_run: slope(&cpus),
+        cpu_mean_s: mean(&cpus),
     };
     Ok((rows, summary))
 }
@@ -145,7 +162,8 @@ pub fn command(cfg: &SoakRun, fmu_dir: &Path, out: &Path, on_run: impl FnMut(&So
     Ok(format!(
         "soak of {}: {} runs (seed {}) back to back in one process, {} docked, {:.1} simulated days in {:.0} s\n\
          resident memory after run {}: {:.1} MiB; after the last run: {:.1} MiB (growth {:+.3} MiB); max {:.1} MiB\n\
-         run wall time after the warm-up: mean {:.2} s, trend {:+.4} s per run\n\
+         run wall time after the warm-up: mean {:.2} s, trend {:+.4} s per run; CPU time: mean {:.2} s, trend \
+         {:+.4} s per run\n\
          written: {}",
         s.system_file,
         s.runs,
@@ -160,6 +178,8 @@ pub fn command(cfg: &SoakRun, fmu_dir: &Path, out: &Path, on_run: impl FnMut(&So
         mib(s.rss_max_bytes as f64),
         s.wall_mean_s,
         s.wall_slope_s_per_run,
+        s.cpu_mean_s,
+        s.cpu_slope_s_per_run,
         out.display()
     ))
 }
@@ -174,14 +194,5 @@ mod tests {
         assert!((slope(&line) - 0.125).abs() < 1e-15);
         assert_eq!(slope(&[3.0; 5]), 0.0);
         assert!(slope(&[1.0]).is_nan());
-    }
-
-    #[test]
-    fn resident_memory_grows_when_memory_is_touched() {
-        let before = resident_bytes().unwrap();
-        let block = std::hint::black_box(vec![1u8; 64 << 20]);
-        let during = resident_bytes().unwrap();
-        assert!(during >= before + (60 << 20), "{before} → {during}");
-        drop(block);
     }
 }

@@ -10,6 +10,8 @@ use std::process::{Child, Command, Stdio};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
+use harness::process::cpu_time;
+
 use crate::call::Call;
 use crate::exec::Exec;
 use crate::gen::generate;
@@ -87,33 +89,6 @@ impl CaseLimit {
 impl std::fmt::Display for CaseLimit {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "no answer within {:?} of CPU time or {:?} of wall time", self.cpu, self.wall)
-    }
-}
-
-/// CPU time (user + system) that process `pid` has used, from `/proc/<pid>/stat` (proc(5): fields 14 and 15, in
-/// clock ticks); `None` once the process is gone.
-fn cpu_time(pid: u32) -> Option<Duration> {
-    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
-    // The command name (field 2) is in parentheses and may contain spaces: count fields after the last ')'.
-    let rest = &stat[stat.rfind(')')? + 1..];
-    let mut f = rest.split_whitespace().skip(11);
-    let ticks = f.next()?.parse::<u64>().ok()? + f.next()?.parse::<u64>().ok()?;
-    Some(Duration::from_secs_f64(ticks as f64 / clock_ticks_per_second()))
-}
-
-/// `sysconf(_SC_CLK_TCK)`: the unit of the times in `/proc/<pid>/stat`. Declared here rather than pulling in the
-/// `libc` crate for one call; `_SC_CLK_TCK` is 2 in glibc's `<bits/confname.h>`.
-fn clock_ticks_per_second() -> f64 {
-    unsafe extern "C" {
-        fn sysconf(name: std::ffi::c_int) -> std::ffi::c_long;
-    }
-    const SC_CLK_TCK: std::ffi::c_int = 2;
-    // SAFETY: sysconf has no preconditions; it returns -1 for an unknown name.
-    let t = unsafe { sysconf(SC_CLK_TCK) };
-    if t > 0 {
-        t as f64
-    } else {
-        100.0
     }
 }
 
@@ -434,29 +409,5 @@ pub fn replay(fmu: &Path, file: &Path) -> Result<bool, String> {
             println!("fail 0 {} {}\t{}", ex.calls, v.call, v.to_string().replace('\n', " "));
             Ok(false)
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The CPU time read from /proc grows by about the CPU work done, and not by sleeping.
-    #[test]
-    fn cpu_time_counts_work_and_not_sleep() {
-        let me = std::process::id();
-        let t0 = cpu_time(me).expect("own /proc/<pid>/stat");
-        std::thread::sleep(Duration::from_millis(300));
-        let slept = cpu_time(me).unwrap() - t0;
-        let spin = Instant::now();
-        let mut x = 0u64;
-        while spin.elapsed() < Duration::from_millis(400) {
-            x = std::hint::black_box(x.wrapping_mul(6364136223846793005).wrapping_add(1));
-        }
-        let worked = cpu_time(me).unwrap() - t0 - slept;
-        assert!(slept < Duration::from_millis(100), "sleeping 300 ms used {slept:?} of CPU");
-        // On a loaded machine the spinning thread gets less than the whole 400 ms.
-        assert!(worked > Duration::from_millis(50) && worked < Duration::from_millis(500), "{worked:?}");
-        assert_eq!(cpu_time(u32::MAX), None);
     }
 }
