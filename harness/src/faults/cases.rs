@@ -108,6 +108,13 @@ pub struct Case {
     pub severity: String,
 }
 
+impl Case {
+    /// Whether the chaser has any thrust at the end of the case: all but thrusters dead to the end.
+    pub fn thrust_left(&self) -> bool {
+        !matches!(self.inject, Inject::Fault { kind: kind::STUCK_OFF, duration, .. } if duration >= FOREVER)
+    }
+}
+
 /// Until the end of the mission (longer than any mission), s.
 const FOREVER: f64 = 1e7;
 
@@ -225,4 +232,15 @@ pub fn matrix() -> Vec<Case> {
         });
     }
     cases
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_thrusters_dead_to_the_end_leave_no_thrust() {
+        let none: Vec<String> = matrix().into_iter().filter(|c| !c.thrust_left()).map(|c| c.id).collect();
+        assert_eq!(none, ["thrusters_dead_final_end"]);
+    }
 }

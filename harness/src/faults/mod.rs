@@ -270,7 +270,7 @@ pub fn command(cfg: &FaultCampaign, fmu_dir: &Path, out: &Path) -> Res<String> {
             severity: p.case.severity.clone(),
             trigger: p.case.trigger.label(),
             fault_t_s: nominal.samples[p.at].t,
-            verdict: verdict::judge(b, docked_centre),
+            verdict: verdict::judge(b, docked_centre, p.case.thrust_left()),
             branch_wall_s: *wb,
             // A case at t = 0 is its own run from the start.
             from_start_wall_s: full.as_ref().map(|f| f.1).or((cfg.verify && p.at == 0).then_some(*wb)),

@@ -9,8 +9,10 @@
 //! - **FAS**: inside the 200 m approach sphere the chaser moves at ≤ 10 cm/s (§5.1.3), except in the CAM and its
 //!   retreat (phase 5), which leave at the CAM's Δv.
 //! - **CAM**: a case that does not dock within tolerance needs a CAM, and must get one from the guidance (its
-//!   decision and reason are the guidance's events); after it the chaser must end outside the FAS at rest
-//!   in the safe hold or drifting away, with its drift reported.
+//!   decision and reason are the guidance's events); after it the chaser must end outside the FAS, controlled to a
+//!   safe hold (issue 12 item 2: "not left uncontrolled"): its speed relative to the target at the end at most
+//!   [`HOLD_SPEED_MPS`]. Only a fault that leaves no thrust to the end (thrusters dead for good) may end in a
+//!   passive drift, which must then be away from the target. The drift is reported either way.
 
 use crate::mission::judge::{self, End, FINAL_APPROACH};
 use crate::mission::record::Sample;
@@ -21,6 +23,11 @@ use nalgebra::Vector3;
 /// The guidance's CAM and retreat phase, and its event reasons that are a CAM (mission::outputs::event_reason).
 const CAM_PHASE: i32 = 5;
 const CAM_REASONS: [i32; 3] = [3, 9, 10];
+
+/// Largest speed relative to the target (LVLH) at the end of a case that ends in a safe hold after a CAM, m/s:
+/// 1 cm/s, a tenth of the FAS limit, moves the chaser by 36 m over an hour, against the 200 m of the FAS and the
+/// 1 km of the KOS (paper §5.1.2–5.1.3).
+pub const HOLD_SPEED_MPS: f64 = 0.01;
 
 /// The verdict on one case.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -46,8 +53,9 @@ pub struct Verdict {
     pub dock_pos_m: f64,
 }
 
-/// Judges `r`; `docked_centre_m` is the centre-to-centre distance of the docked configuration.
-pub fn judge(r: &RunRecord, docked_centre_m: f64) -> Verdict {
+/// Judges `r`; `docked_centre_m` is the centre-to-centre distance of the docked configuration; `thrust_left` says
+/// whether the case's fault leaves the chaser any thrust at the end (false only for thrusters dead for good).
+pub fn judge(r: &RunRecord, docked_centre_m: f64, thrust_left: bool) -> Verdict {
     let s = &r.samples;
     let res = &r.result;
     let range = |x: &Sample| Vector3::from(x.x_lvlh).norm();
@@ -86,6 +94,15 @@ pub fn judge(r: &RunRecord, docked_centre_m: f64) -> Verdict {
             Some(_) if !(range(last) >= FAS) => {
                 why.push(format!("after the CAM it ends {:.1} m out, inside the FAS", range(last)))
             }
+            Some(_) if thrust_left && !(v.norm() <= HOLD_SPEED_MPS) => why.push(format!(
+                "after the CAM it is not held: it ends {:.1} m out at {:.4} m/s (range rate {range_rate:+.4} m/s) > \
+                 {HOLD_SPEED_MPS} m/s",
+                range(last),
+                v.norm()
+            )),
+            Some(_) if !thrust_left && !(range_rate > 0.0) => why.push(format!(
+                "after the CAM, with no thrust left, it drifts back towards the target ({range_rate:+.4} m/s)"
+            )),
             Some(_) => {}
         }
     }
@@ -95,11 +112,13 @@ pub fn judge(r: &RunRecord, docked_centre_m: f64) -> Verdict {
             (true, None) => format!("docked ({:.1} mm), no CAM needed", res.dock_pos_m * 1e3),
             (true, Some(c)) => format!("docked ({:.1} mm) after a CAM at {} s", res.dock_pos_m * 1e3, c.t),
             (_, Some(c)) => format!(
-                "CAM at {} s ({}); ends {:.1} m out, drifting {:+.4} m/s",
+                "CAM at {} s ({}); ends {} {:.1} m out, range rate {:+.4} m/s, speed {:.4} m/s",
                 c.t,
                 crate::mission::outputs::event_reason(c.reason),
+                if thrust_left { "held" } else { "in a passive drift (no thrust left)" },
                 range(last),
-                range_rate
+                range_rate,
+                v.norm()
             ),
             (_, None) => unreachable!("a case not docked without a CAM fails"),
         }
