@@ -28,7 +28,12 @@
 //!   side of the target the chaser is on, or whether it is in the corridor);
 //! - [`Check::Jump`]: the estimate's change over one step differs from the propagation of the last estimate
 //!   with the known controls (the commanded `u.a` held over the step) by more
-//!   than `jump_sigmas` × its 1σ plus the floor `jump_floor` (position m, velocity m/s). The propagation is
+//!   than `jump_sigmas` × its 1σ plus the floor `jump_floor` (position m, velocity m/s). The 1σ is the larger of
+//!   the last step's and this step's: a filter update moves the estimate by up to the prior uncertainty, which
+//!   the update itself then shrinks. With this step's σ alone, the radiometric filter's first tracking sample
+//!   after the HP2 arrival impulse — whose 0.5 % execution error the filter had added to its covariance, 7 mm/s
+//!   1σ — tripped the check on a legitimate correction of the 8 mm/s velocity error against a post-update 1σ of
+//!   1.2 mm/s (the mission's run 6 of seed 1: a CAM 60 s after HP2; it docks with the larger σ). The propagation is
 //!   ballistic, x + ẋ Δt + ½ a Δt²: the differential gravity neglected (≈ 2 μ/r³ |x| ≈ 3e-7 m/s² at 1 km from
 //!   the target on the NRHO) moves the estimate by far less than the floor over a 1 s step. The guidance's
 //!   impulses in the armed phases are the arrival impulse at HP2, already in the state the monitor records, and
@@ -238,6 +243,8 @@ struct Last {
     source: i32,
     x: Vector3<f64>,
     xdot: Vector3<f64>,
+    /// 1σ of that estimate (position, velocity).
+    sigma: [f64; 2],
 }
 
 /// The monitor's memory of the armed steps (restarted when it disarms and after a CAM).
@@ -328,9 +335,15 @@ impl History {
         s: &Step,
     ) -> Option<Trip> {
         let range = s.x.norm();
-        let last = self.last.replace(Last { t: s.t, source: s.health.source, x: *s.x, xdot: *s.xdot });
-        let seen = *self.seen.get_or_insert(s.t);
         let sigma = s.health.sigma;
+        let last = self.last.replace(Last {
+            t: s.t,
+            source: s.health.source,
+            x: *s.x,
+            xdot: *s.xdot,
+            sigma: [sigma.pos, sigma.vel],
+        });
+        let seen = *self.seen.get_or_insert(s.t);
         // Predicted: the velocity held for `horizon` s; closest approach to the target within it.
         let tc = (-s.x.dot(s.xdot) / s.xdot.norm_squared().max(f64::MIN_POSITIVE)).clamp(0.0, cfg.horizon);
         let closest = (s.x + s.xdot * tc).norm();
@@ -409,7 +422,8 @@ impl History {
         let x_pred = last.x + last.xdot * dt + s.a * (0.5 * dt * dt);
         let v_pred = last.xdot + s.a * dt;
         let (ex, ev) = ((s.x - x_pred).norm(), (s.xdot - v_pred).norm());
-        let (bx, bv) = (cfg.sigmas * sigma.pos + cfg.jump_floor[0], cfg.sigmas * sigma.vel + cfg.jump_floor[1]);
+        let (sp, sv) = (sigma.pos.max(last.sigma[0]), sigma.vel.max(last.sigma[1]));
+        let (bx, bv) = (cfg.sigmas * sp + cfg.jump_floor[0], cfg.sigmas * sv + cfg.jump_floor[1]);
         (!(ex <= bx && ev <= bv)).then(|| Trip {
             check: Check::Jump,
             detail: format!(

@@ -210,6 +210,23 @@ fn an_estimate_jump_the_controls_do_not_explain_trips() {
     assert_eq!(run(&cfg, (x0, v0, Vector3::new(0.02, 0.0, 0.0)), 100, clean, |_| SIGMA, no_bump), None);
 }
 
+/// A filter update moves the estimate by up to its prior uncertainty and then shrinks it: a correction of
+/// 9.5 mm/s at the step where the velocity 1σ falls from 7 mm/s to 1.2 mm/s (the radiometric filter's first tracking
+/// sample after the HP2 arrival impulse, mission run 6 of seed 1) is inside 3 × the prior 1σ + the floor, so it
+/// does not trip, although it is outside 3 × the posterior's; a correction of 3 × 7 mm/s + the floor + 1 mm/s
+/// at the same step trips.
+#[test]
+fn a_correction_within_the_prior_sigma_does_not_trip_the_jump_check() {
+    let cfg = MonitorConfig::default();
+    let (prior, post) = (Sigma { pos: 0.31, vel: 7e-3, att: 0.0 }, Sigma { pos: 0.31, vel: 1.2e-3, att: 0.0 });
+    let sigma = move |k: usize| if k < 40 { prior } else { post };
+    let kick = |dv: f64| move |k: usize| if k == 40 { Vector3::new(dv, 0.0, 0.0) } else { Vector3::zeros() };
+    assert!(9.5e-3 > 3.0 * post.vel + 5e-3);
+    assert_eq!(run(&cfg, nominal(), 100, clean, sigma, kick(9.5e-3)), None);
+    let (k, trip) = run(&cfg, nominal(), 100, clean, sigma, kick(3.0 * prior.vel + 5e-3 + 1e-3)).expect("trips");
+    assert_eq!((k, trip.check), (40, Check::Jump), "{}", trip.detail);
+}
+
 /// The radiometric estimate of a closing 500 m out at 5 cm/s (exactly as propagated, 1σ 1 m and 1 mm/s), planned
 /// from for `n` s, with the radiometric filter's step `radio(k)`. Returns the first trip.
 fn run_radiometric(n: usize, radio: impl Fn(usize) -> RadioHealth) -> Option<(usize, Trip)> {
