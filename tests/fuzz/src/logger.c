@@ -2,6 +2,10 @@
  * Variadic fmi2CallbackLogger of the FMI API fuzzer (stable Rust cannot define a C-variadic function).
  * It formats the printf-style message and hands it to the Rust sink `fuzz_log_sink` (src/exec.rs), which
  * checks what the FMU passed (a non-NULL category, a valid status) and counts the message.
+ *
+ * Not the importer's shim (harness/engine/src/fmi/logger.c), on purpose: that one drops a record whose
+ * componentEnvironment is NULL and turns a NULL message into "", which is right for an importer and hides
+ * exactly the FMU faults this oracle must see. Here everything reaches the sink as the FMU passed it.
  */
 #include <stdarg.h>
 #include <stdio.h>

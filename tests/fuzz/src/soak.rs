@@ -49,7 +49,7 @@ pub fn cycle_reloading(t: &Target) -> Result<(), String> {
     // SAFETY: a copy of the FMU's own library.
     let lib = unsafe { libloading::Library::new(&copy) }.map_err(|e| format!("dlopen: {e}"))?;
     // SAFETY: the table is dropped before `lib`.
-    let api = unsafe { crate::target::Api::load(&lib) }?;
+    let api = unsafe { crate::target::Api::load(&lib, &copy) }.map_err(|e| e.to_string())?;
     let r = cycle_with(t, &api);
     lib.close().map_err(|e| format!("dlclose: {e}"))?;
     r

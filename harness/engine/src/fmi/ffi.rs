@@ -1,5 +1,6 @@
 //! Raw FMI 2.0 C types (from `fmi2TypesPlatform.h` / `fmi2FunctionTypes.h`, "default" platform)
-//! and the table of all 34 Co-Simulation entry points, resolved once at load time.
+//! and the table of all 34 Co-Simulation entry points, resolved once at load time. Public for tools that must call
+//! the C API past the [`super::Instance`] wrapper (the workspace's FMI fuzzer, tests/fuzz).
 
 use std::ffi::{c_char, c_void};
 

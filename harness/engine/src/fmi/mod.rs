@@ -25,7 +25,7 @@
 //! is dropped, whatever the drop order.
 
 mod elf;
-mod ffi;
+pub mod ffi;
 mod instance;
 mod model_description;
 mod refusal;
