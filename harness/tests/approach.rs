@@ -2,14 +2,10 @@
 //! 7200 s: both dock within the issue-5 tolerances, the summary counts agree with the per-run table, and 1, 2, 3
 //! and 8 threads give bit-identical results (the 1-thread run is the reference). Slow (minutes in release).
 
-use harness::campaign::approach::{self, ApproachCampaign};
-use std::path::{Path, PathBuf};
+mod common;
 
-fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
-    assert!(d.join("RendezvousGuidance.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
-    d
-}
+use harness::campaign::approach::{self, ApproachCampaign};
+use std::path::Path;
 
 /// summary.json without the fields that depend on the machine (wall time, threads).
 fn summary(dir: &Path) -> serde_json::Value {
@@ -28,7 +24,9 @@ fn two_runs_dock_and_are_bit_identical_on_1_2_3_and_8_threads() {
     let go = |threads: usize| {
         let out = tmp.path().join(format!("t{threads}"));
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-        pool.install(|| approach::approach_command(&approach::default_system_file(), &fmu_dir(), &out, &cfg).unwrap());
+        pool.install(|| {
+            approach::approach_command(&approach::default_system_file(), &common::fmu_dir(), &out, &cfg).unwrap()
+        });
         out
     };
     let a = go(1);

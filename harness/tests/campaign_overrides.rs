@@ -3,15 +3,11 @@
 //! sets per run may not be set in the file. Short: navigation runs of 30 s and one closed-loop approach run per
 //! system file, on the built FMUs (target/fmu, `cargo xtask fmus`).
 
+mod common;
+
 use harness::campaign::approach::{self, ApproachCampaign};
 use harness::campaign::{self, NavCampaign, Point, Sweep};
 use std::path::{Path, PathBuf};
-
-fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
-    assert!(d.join("VisionNavigation.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
-    d
-}
 
 const CFG: NavCampaign = NavCampaign { runs: 2, seed: 3, duration: Some(30.0), record: None };
 
@@ -32,7 +28,7 @@ fn edited_copy(file: &Path, dir: &Path, edit: impl Fn(&str) -> String) -> PathBu
 fn sigma_pix_of_the_system_file_changes_the_result() {
     let tmp = tempfile::tempdir().unwrap();
     let file = edited(tmp.path(), |t| t.replace("\"sigma_pix\": 1.0", "\"sigma_pix\": 2.5"));
-    let go = |f: &Path| campaign::run(f, &fmu_dir(), &CFG, &[Point::default()]).unwrap().remove(0);
+    let go = |f: &Path| campaign::run(f, &common::fmu_dir(), &CFG, &[Point::default()]).unwrap().remove(0);
     let (default, edited) = (go(&campaign::default_system_file()), go(&file));
     assert_eq!((default.point.sigma_pix, edited.point.sigma_pix), (1.0, 2.5));
     assert_ne!(default.curves, edited.curves, "sigma_pix 2.5 in the system file gave the default result");
@@ -46,7 +42,8 @@ fn sweep_points_are_overrides_recorded_in_the_summary() {
     let tmp = tempfile::tempdir().unwrap();
     let cfg = NavCampaign { runs: 1, duration: Some(5.0), ..CFG };
     let out = tmp.path().join("sigma");
-    campaign::nav_command(&campaign::default_system_file(), &fmu_dir(), &out, &cfg, Some(Sweep::Sigma)).unwrap();
+    campaign::nav_command(&campaign::default_system_file(), &common::fmu_dir(), &out, &cfg, Some(Sweep::Sigma))
+        .unwrap();
     let s: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     let points = s["points"].as_array().unwrap();
@@ -67,7 +64,7 @@ fn sweep_points_are_overrides_recorded_in_the_summary() {
 #[test]
 fn conflicts_with_the_system_file_are_errors() {
     let tmp = tempfile::tempdir().unwrap();
-    let run = |f: &Path| campaign::run(f, &fmu_dir(), &CFG, &[Point::default()]).unwrap_err().to_string();
+    let run = |f: &Path| campaign::run(f, &common::fmu_dir(), &CFG, &[Point::default()]).unwrap_err().to_string();
     // A seed the campaign draws per run.
     let seeded = edited(tmp.path(), |t| t.replacen("\"rate\": 1.0", "\"rate\": 1.0, \"markers.seed\": 5", 1));
     let e = run(&seeded);
@@ -87,7 +84,7 @@ fn approach_takes_sigma_pix_from_the_system_file() {
     let cfg = ApproachCampaign { runs: 1, seed: 1, record: None };
     let go = |f: &Path, name: &str| {
         let out = tmp.path().join(name);
-        approach::approach_command(f, &fmu_dir(), &out, &cfg).unwrap();
+        approach::approach_command(f, &common::fmu_dir(), &out, &cfg).unwrap();
         let s: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
         (std::fs::read_to_string(out.join("runs.csv")).unwrap(), s)

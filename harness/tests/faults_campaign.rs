@@ -3,23 +3,19 @@
 //! for bit; and two cases of the matrix are judged as the guidance's safety design says (paper §5.1.3: a CAM "in
 //! time if any failure occurs"). Slow (about two minutes in release on 2 cores; needs `cargo xtask fmus`).
 
+mod common;
+
 use harness::master::{Plan, SystemSpec};
 use serde_json::Value;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
-
-fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
-    assert!(d.join("FaultInjection.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
-    d
-}
 
 #[test]
 fn the_mission_with_fault_instances_and_no_fault_is_the_mission_bit_for_bit() {
     let file = harness::mission::default_system_file();
-    let plain =
-        Plan::new(SystemSpec::load(&file).unwrap(), "mission.json", file.parent().unwrap(), &fmu_dir()).unwrap();
-    let faulted = harness::faults::fault_plan(&file, &fmu_dir(), 0.0).unwrap();
+    let plain = Plan::new(SystemSpec::load(&file).unwrap(), "mission.json", file.parent().unwrap(), &common::fmu_dir())
+        .unwrap();
+    let faulted = harness::faults::fault_plan(&file, &common::fmu_dir(), 0.0).unwrap();
     assert_eq!(faulted.names.len(), plain.names.len() + 3, "{:?}", faulted.names);
     let fly = |plan: &Plan| {
         let q = harness::campaign::target_attitude(plan).unwrap();
@@ -44,7 +40,7 @@ fn branched_cases_equal_the_cases_from_t0_and_are_judged_safe() {
         .arg("--runs-dir")
         .arg(tmp.path())
         .arg("--fmu-dir")
-        .arg(fmu_dir())
+        .arg(common::fmu_dir())
         .output()
         .unwrap();
     let text = String::from_utf8_lossy(&out.stdout);

@@ -3,20 +3,16 @@
 //! fingerprints and the parameters that must agree, instead of silently producing a wrong estimate. On the built
 //! FMUs (target/fmu, `cargo xtask fmus`).
 
+mod common;
+
 use harness::campaign::{self, NavCampaign, Point};
 use harness::master::{MasterError, Plan, System, SystemSpec};
-use std::path::PathBuf;
-
-fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
-    assert!(d.join("VisionNavigation.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
-    d
-}
 
 /// nav.json's plan with `edit` applied to its text.
 fn plan(edit: impl Fn(&str) -> String) -> Plan {
     let text = edit(&std::fs::read_to_string(campaign::default_system_file()).unwrap());
-    Plan::new(SystemSpec::parse(&text, "nav.json").unwrap(), "nav.json", &fmu_dir(), &fmu_dir()).unwrap()
+    Plan::new(SystemSpec::parse(&text, "nav.json").unwrap(), "nav.json", &common::fmu_dir(), &common::fmu_dir())
+        .unwrap()
 }
 
 /// Initialises the system (no campaign hook: the system file's parameters and the FMU defaults) and runs `steps`
@@ -78,6 +74,6 @@ fn a_navigation_with_another_markers_count_stops_the_run() {
 fn the_campaign_sets_one_seed_for_both_and_passes_the_check() {
     // The campaign gives camera and navigation the same per-run markers.seed: the check passes on every run.
     let cfg = NavCampaign { runs: 2, seed: 9, duration: Some(5.0), record: None };
-    let s = campaign::run(&campaign::default_system_file(), &fmu_dir(), &cfg, &[Point::default()]).unwrap();
+    let s = campaign::run(&campaign::default_system_file(), &common::fmu_dir(), &cfg, &[Point::default()]).unwrap();
     assert_eq!(s[0].steps, 5);
 }

@@ -2,15 +2,11 @@
 //! FMUs (target/fmu, `cargo xtask fmus`): VisionNavigation uses the camera's samples at their time tags
 //! (docs/fmi.md §Master algorithms, §Time axis, §Time tags and latency).
 
+mod common;
+
 use harness::campaign::{self, NavCampaign, Point, PointSummary};
 use harness::master::{Plan, SystemSpec};
 use std::path::{Path, PathBuf};
-
-fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
-    assert!(d.join("VisionNavigation.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
-    d
-}
 
 /// nav.json with `edit` applied to its JSON, written into `dir`.
 fn variant(dir: &Path, edit: impl FnOnce(&mut serde_json::Value)) -> PathBuf {
@@ -49,7 +45,7 @@ fn nav_under_jacobi_meets_the_paper_bound_and_uses_every_sample() {
     let dir = tempfile::tempdir().unwrap();
     let file = variant(dir.path(), jacobi);
     let cfg = NavCampaign { runs: 50, seed: 11, duration: Some(400.0), record: None };
-    let s = &campaign::run(&file, &fmu_dir(), &cfg, &[Point::default()]).unwrap()[0];
+    let s = &campaign::run(&file, &common::fmu_dir(), &cfg, &[Point::default()]).unwrap()[0];
     for (i, (rho, theta)) in means_after(s, 300).into_iter().enumerate() {
         assert!(rho < 0.1 && theta < 0.2, "t = {} s: mean e_rho {rho} m, mean e_theta {theta} deg", 300 + i);
     }
@@ -81,7 +77,7 @@ fn a_filter_started_before_its_camera_uses_its_measurements() {
             j["fmus"]["navigation"]["start"] = 100.0.into();
         });
         let spec = SystemSpec::load(&file).unwrap();
-        let plan = Plan::new(spec, "variant", dir.path(), &fmu_dir()).unwrap();
+        let plan = Plan::new(spec, "variant", dir.path(), &common::fmu_dir()).unwrap();
         let q_t0 = campaign::target_attitude(&plan).unwrap();
         let mut sys = campaign::start_run(&plan, q_t0, 3, 0).unwrap();
         let nav = plan.index("navigation").unwrap();
@@ -113,7 +109,7 @@ fn camera_samples(edit: impl FnOnce(&mut serde_json::Value)) -> Vec<(f64, Vec<u6
         j["fmus"]["camera"]["parameters"]["sigma_pix"] = 0.0.into();
         edit(j);
     });
-    let plan = Plan::new(SystemSpec::load(&file).unwrap(), "variant", dir.path(), &fmu_dir()).unwrap();
+    let plan = Plan::new(SystemSpec::load(&file).unwrap(), "variant", dir.path(), &common::fmu_dir()).unwrap();
     let q_t0 = campaign::target_attitude(&plan).unwrap();
     let mut sys = campaign::start_run(&plan, q_t0, 3, 0).unwrap();
     let cam = plan.index("camera").unwrap();

@@ -3,21 +3,17 @@
 //! another system of the same plan (FMUs started after the snapshot are reset and started again), and a snapshot
 //! of another plan or damaged bytes are refused with the reason.
 
+mod common;
+
 use harness::campaign;
 use harness::fmi::{Causality, FmiError, Fmu, VarType};
 use harness::master::{ConnectionDelay, Delay, MasterError, Member, Plan, Snapshot, System, SystemSpec, Value};
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
-    assert!(d.join("VisionNavigation.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
-    d
-}
-
 fn plan(text: &str) -> Plan {
     let spec = SystemSpec::parse(text, "test.json").unwrap_or_else(|e| panic!("{e}"));
-    Plan::new(spec, "test.json", &fmu_dir(), &fmu_dir()).unwrap_or_else(|e| panic!("{e}"))
+    Plan::new(spec, "test.json", &common::fmu_dir(), &common::fmu_dir()).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// nav.json up to `stop`, with the camera and the filter joining at `start` s.

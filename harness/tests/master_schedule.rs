@@ -3,20 +3,16 @@
 //! two-window schedule and a step multiple step the FMU exactly as the same calls made by hand, outputs of a
 //! decimated FMU hold between its steps, and a discarded step stops the run naming the FMU, the time and the step.
 
+mod common;
+
 use harness::campaign::{self, NavCampaign, Point};
 use harness::fmi::{Causality, Fmu, Status, VarType};
 use harness::master::{MasterError, Plan, System, SystemSpec};
 use std::path::PathBuf;
 
-fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
-    assert!(d.join("VisionNavigation.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
-    d
-}
-
 fn plan(text: &str) -> Plan {
     let spec = SystemSpec::parse(text, "test.json").unwrap_or_else(|e| panic!("{e}"));
-    Plan::new(spec, "test.json", &fmu_dir(), &fmu_dir()).unwrap_or_else(|e| panic!("{e}"))
+    Plan::new(spec, "test.json", &common::fmu_dir(), &common::fmu_dir()).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// nav.json's text with its stop time replaced by `stop` and its `"step": 1.0` by `step` (a `"step"` or
@@ -83,7 +79,7 @@ fn dynamics(stop: f64, step: &str, every: usize) -> String {
 /// The dynamics FMU driven by hand through `steps` (t, h) from 0 to `stop`: the bits of its Real outputs after
 /// each step.
 fn dynamics_by_hand(stop: f64, steps: &[(f64, f64)]) -> Vec<Vec<u64>> {
-    let fmu = Fmu::load(&fmu_dir().join("CislunarDynamics.fmu")).unwrap();
+    let fmu = Fmu::load(&common::fmu_dir().join("CislunarDynamics.fmu")).unwrap();
     let mut inst = fmu.instantiate("by_hand", false).unwrap();
     inst.setup_experiment(None, 0.0, Some(stop)).unwrap();
     inst.enter_initialization_mode().unwrap();
@@ -180,12 +176,12 @@ fn a_discarded_step_stops_the_run_naming_the_fmu_the_time_and_the_step() {
 #[test]
 fn a_duration_off_the_grid_and_a_schedule_in_a_fixed_step_campaign_are_errors() {
     let cfg = NavCampaign { runs: 1, seed: 1, duration: Some(40.5), record: None };
-    let e = campaign::run(&campaign::default_system_file(), &fmu_dir(), &cfg, &[Point::default()]).unwrap_err();
+    let e = campaign::run(&campaign::default_system_file(), &common::fmu_dir(), &cfg, &[Point::default()]).unwrap_err();
     let s = e.to_string();
     assert!(s.contains("nav.json: step: the window from 0 to stop (40.5) is 40.5 s long, not a whole number"), "{s}");
     let file = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("nav_scheduled.json");
     std::fs::write(&file, nav(3800.0, r#""schedule": [{"from": 0, "step": 1}, {"from": 100, "step": 2}]"#)).unwrap();
     let cfg = NavCampaign { duration: Some(10.0), ..cfg };
-    let s = campaign::run(&file, &fmu_dir(), &cfg, &[Point::default()]).unwrap_err().to_string();
+    let s = campaign::run(&file, &common::fmu_dir(), &cfg, &[Point::default()]).unwrap_err().to_string();
     assert!(s.contains("nav_scheduled.json: schedule: this runner samples its series at one fixed"), "{s}");
 }

@@ -5,14 +5,10 @@
 //! closing 0.81 m/s, final translation 0.16 m/s) or an explanation in the phase table, and every report figure and
 //! table present.
 
+mod common;
+
 use std::path::PathBuf;
 use std::process::Command;
-
-fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
-    assert!(d.join("RendezvousGuidance.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
-    d
-}
 
 /// `harness run <args>` with the results in `runs` and the built FMUs.
 fn harness_run(args: &[&str], runs: &std::path::Path) -> std::process::Output {
@@ -22,7 +18,7 @@ fn harness_run(args: &[&str], runs: &std::path::Path) -> std::process::Output {
         .arg("--runs-dir")
         .arg(runs)
         .arg("--fmu-dir")
-        .arg(fmu_dir())
+        .arg(common::fmu_dir())
         .output()
         .unwrap()
 }

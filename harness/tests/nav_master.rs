@@ -1,15 +1,10 @@
 //! The Gauss-Seidel master and the navigation campaign on the built FMUs (target/fmu, `cargo xtask fmus`):
 //! determinism across thread counts, and system-file errors that name the file, the key and the reason.
 
+mod common;
+
 use harness::campaign::{self, NavCampaign, Point};
 use harness::master::{Plan, SystemSpec};
-use std::path::PathBuf;
-
-fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
-    assert!(d.join("VisionNavigation.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
-    d
-}
 
 #[test]
 fn campaign_is_bit_identical_on_one_and_two_threads() {
@@ -17,7 +12,7 @@ fn campaign_is_bit_identical_on_one_and_two_threads() {
     let points = [Point::default()];
     let go = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-        pool.install(|| campaign::run(&campaign::default_system_file(), &fmu_dir(), &cfg, &points).unwrap())
+        pool.install(|| campaign::run(&campaign::default_system_file(), &common::fmu_dir(), &cfg, &points).unwrap())
     };
     let (a, b) = (go(1), go(2));
     let bits = |s: &[campaign::PointSummary]| s[0].curves.iter().flat_map(|c| c.map(f64::to_bits)).collect::<Vec<_>>();
@@ -35,7 +30,7 @@ fn campaign_is_bit_identical_on_one_and_two_threads() {
 #[test]
 fn converged_errors_meet_the_paper_bound_after_300_s() {
     let cfg = NavCampaign { runs: 50, seed: 11, duration: Some(400.0), record: None };
-    let s = &campaign::run(&campaign::default_system_file(), &fmu_dir(), &cfg, &[Point::default()]).unwrap()[0];
+    let s = &campaign::run(&campaign::default_system_file(), &common::fmu_dir(), &cfg, &[Point::default()]).unwrap()[0];
     assert_eq!(s.steps, 400);
     let runs = s.series.len() as f64;
     let mean_at = |f: &dyn Fn(&campaign::RunSeries) -> f64| s.series.iter().map(f).sum::<f64>() / runs;
@@ -63,7 +58,7 @@ fn converged_errors_meet_the_paper_bound_after_300_s() {
 fn bad_connections_are_reported_with_file_key_and_reason() {
     let text = std::fs::read_to_string(campaign::default_system_file()).unwrap();
     let plan = |t: &str| {
-        Plan::new(SystemSpec::parse(t, "nav.json").unwrap(), "nav.json", &fmu_dir(), &fmu_dir())
+        Plan::new(SystemSpec::parse(t, "nav.json").unwrap(), "nav.json", &common::fmu_dir(), &common::fmu_dir())
             .err()
             .map(|e| e.to_string())
     };

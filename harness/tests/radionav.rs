@@ -6,22 +6,16 @@
 //! asserted: in the 50-run campaign it is 87 % at HP2 but 70 % at 100 km, where the filter turns conservative on
 //! the relative state after about two days (an open finding). Slow (minutes in release).
 
-use harness::campaign::radionav::{self, RadionavCampaign};
-use std::path::PathBuf;
+mod common;
 
-fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
-    for f in ["CislunarDynamics.fmu", "GroundStations.fmu", "RadiometricNavigation.fmu"] {
-        assert!(d.join(f).is_file(), "{} lacks {f}: run `cargo xtask fmus`", d.display());
-    }
-    d
-}
+use harness::campaign::radionav::{self, RadionavCampaign};
 
 #[test]
 fn fifty_runs_over_three_days_are_consistent_and_meet_the_hp2_design_values() {
     let tmp = tempfile::tempdir().unwrap();
     let cfg = RadionavCampaign { runs: 50, seed: 1, duration: None };
-    let text = radionav::radionav_command(&radionav::default_system_file(), &fmu_dir(), tmp.path(), &cfg).unwrap();
+    let text =
+        radionav::radionav_command(&radionav::default_system_file(), &common::fmu_dir(), tmp.path(), &cfg).unwrap();
     println!("{text}");
     let s: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(tmp.path().join("summary.json")).unwrap()).unwrap();

@@ -5,20 +5,16 @@
 //! mismatched and corrupt shards with an error naming the shard. Slow (minutes in release: 20 approach runs
 //! twice, on approach.json cut at 3700 s).
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
-    assert!(d.join("RendezvousGuidance.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
-    d
-}
 
 /// Runs `harness --runs-dir runs <args>`; its stdout, or its stderr as the error.
 fn harness(runs: &Path, args: &[&str]) -> Result<String, String> {
     let out = Command::new(env!("CARGO_BIN_EXE_harness"))
         .arg("--fmu-dir")
-        .arg(fmu_dir())
+        .arg(common::fmu_dir())
         .arg("--runs-dir")
         .arg(runs)
         .args(args)

@@ -2,6 +2,8 @@
 //! bit-identical runs; bad SSDs are refused by name; the checked-in harness/systems/<name>/ files are current.
 //! On the built FMUs (`cargo xtask fmus`).
 
+mod common;
+
 use harness::fmi::{Causality, VarType};
 use harness::master::ssp::{files_of_json, write};
 use harness::master::{load_system, Algorithm, MasterError, Plan, Ssd, SspError, System};
@@ -9,12 +11,6 @@ use std::path::{Path, PathBuf};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn fmu_dir() -> PathBuf {
-    let d = root().join("../target/fmu");
-    assert!(d.join("VisionNavigation.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
-    d
 }
 
 /// nav.json with `algorithm` and a 60 s stop, written into `dir`.
@@ -92,12 +88,12 @@ fn nav_from_json_and_from_its_ssd_run_bit_identically() {
     for (alg, algorithm) in [("gauss-seidel", Algorithm::GaussSeidel), ("jacobi", Algorithm::Jacobi)] {
         let dir = tempfile::tempdir().unwrap();
         let json = nav_variant(dir.path(), alg);
-        let (from_json, fmus) = load_system(&json, &fmu_dir()).unwrap();
+        let (from_json, fmus) = load_system(&json, &common::fmu_dir()).unwrap();
         assert_eq!(from_json.algorithm, algorithm);
         let ssd_dir = dir.path().join("ssd");
         std::fs::create_dir(&ssd_dir).unwrap();
         let ssd_path = write_into(&from_json, &ssd_dir);
-        let (from_ssd, ssd_fmus) = load_system(&ssd_path, &fmu_dir()).unwrap();
+        let (from_ssd, ssd_fmus) = load_system(&ssd_path, &common::fmu_dir()).unwrap();
         assert_eq!(meaning(&from_json), meaning(&from_ssd), "{alg}");
         // nav.json's camera → navigation wiring alone is 320 + 1 scalar connections (the `*` patterns expanded).
         assert!(from_ssd.connections.len() > 321, "{alg}: {} connections", from_ssd.connections.len());
@@ -110,7 +106,7 @@ fn nav_from_json_and_from_its_ssd_run_bit_identically() {
         // A different algorithm gives a different run: the comparison sees the algorithm the file carries.
         if algorithm == Algorithm::Jacobi {
             let gs = Plan::build(
-                load_system(&nav_variant(dir.path(), "gauss-seidel"), &fmu_dir()).unwrap().0,
+                load_system(&nav_variant(dir.path(), "gauss-seidel"), &common::fmu_dir()).unwrap().0,
                 a.fmus.clone(),
             );
             assert!(run(&gs.unwrap()) != ra, "Gauss-Seidel and Jacobi runs are equal");
@@ -123,7 +119,7 @@ fn nav_from_json_and_from_its_ssd_run_bit_identically() {
 fn an_ssp_archive_loads_as_its_ssd() {
     let dir = tempfile::tempdir().unwrap();
     let json = nav_variant(dir.path(), "jacobi");
-    let (ssd, _) = load_system(&json, &fmu_dir()).unwrap();
+    let (ssd, _) = load_system(&json, &common::fmu_dir()).unwrap();
     let ssp = dir.path().join("nav.ssp");
     let mut zip = zip::ZipWriter::new(std::fs::File::create(&ssp).unwrap());
     let opts = zip::write::SimpleFileOptions::default();
@@ -132,7 +128,7 @@ fn an_ssp_archive_loads_as_its_ssd() {
         std::io::Write::write_all(&mut zip, text.as_bytes()).unwrap();
     }
     for c in &ssd.components {
-        let fmu = fmu_dir().join(Path::new(&c.source).file_name().unwrap());
+        let fmu = common::fmu_dir().join(Path::new(&c.source).file_name().unwrap());
         zip.start_file(c.source.clone(), opts).unwrap();
         std::io::Write::write_all(&mut zip, &std::fs::read(fmu).unwrap()).unwrap();
     }
@@ -147,14 +143,15 @@ fn an_ssp_archive_loads_as_its_ssd() {
 /// The error of loading the nav SSD with `edit` applied to its `file` (SystemStructure.ssd or a .ssv).
 fn refused(file: &str, edit: impl Fn(&str) -> String) -> (MasterError, String) {
     let dir = tempfile::tempdir().unwrap();
-    let (ssd, _) = load_system(&nav_variant(dir.path(), "jacobi"), &fmu_dir()).unwrap();
+    let (ssd, _) = load_system(&nav_variant(dir.path(), "jacobi"), &common::fmu_dir()).unwrap();
     let path = write_into(&ssd, dir.path());
     let target = dir.path().join(file);
     let text = std::fs::read_to_string(&target).unwrap();
     let edited = edit(&text);
     assert_ne!(edited, text, "the edit of {file} changed nothing");
     std::fs::write(&target, edited).unwrap();
-    let e = load_system(&path, &fmu_dir()).and_then(|(s, f)| Plan::build(s, f)).err().expect("loaded a bad SSD");
+    let e =
+        load_system(&path, &common::fmu_dir()).and_then(|(s, f)| Plan::build(s, f)).err().expect("loaded a bad SSD");
     let msg = e.to_string();
     (e, msg)
 }
@@ -228,7 +225,7 @@ fn checked_in_ssp_files_are_current() {
     assert!(jsons.len() >= 4, "{jsons:?}");
     for json in jsons {
         let dir = systems.join(json.file_stem().unwrap());
-        let files = files_of_json(&json, &fmu_dir()).unwrap_or_else(|e| panic!("{}: {e}", json.display()));
+        let files = files_of_json(&json, &common::fmu_dir()).unwrap_or_else(|e| panic!("{}: {e}", json.display()));
         let mut names: Vec<String> = files.iter().map(|f| f.0.clone()).collect();
         names.sort();
         let mut present: Vec<String> = std::fs::read_dir(&dir)

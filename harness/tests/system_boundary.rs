@@ -5,16 +5,12 @@
 //! with one connection put back on the plant, and `nav.json` (the vision chain on AttitudeSensors and
 //! RadiometricNavigation) is checked against the paper's navigation bounds.
 
+mod common;
+
 use harness::campaign::{self, NavCampaign, Point};
 
 use harness::system_lint::check_file;
 use std::path::PathBuf;
-
-fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
-    assert!(d.join("RadiometricNavigation.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
-    d
-}
 
 #[test]
 fn no_system_file_connects_a_plant_output_to_flight_software() {
@@ -28,7 +24,7 @@ fn no_system_file_connects_a_plant_output_to_flight_software() {
     assert!(files.len() >= 3, "system files in {}: {files:?}", dir.display());
     let mut broken = Vec::new();
     for f in &files {
-        let found = check_file(f, &fmu_dir()).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        let found = check_file(f, &common::fmu_dir()).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
         broken.extend(found.into_iter().map(|v| format!("{}: {v}", f.display())));
     }
     assert!(broken.is_empty(), "flight software wired to the plant:\n{}", broken.join("\n"));
@@ -46,7 +42,7 @@ fn the_check_finds_a_plant_connection_put_back_into_approach_json() {
     std::fs::create_dir_all(&tmp).unwrap();
     let f = tmp.join("approach_on_truth.json");
     std::fs::write(&f, text.replace(wired, r#"{ "from": "dynamics.rel.x", "to": "guidance.rad.x" }"#)).unwrap();
-    let found = check_file(&f, &fmu_dir()).unwrap();
+    let found = check_file(&f, &common::fmu_dir()).unwrap();
     std::fs::remove_dir_all(&tmp).unwrap();
     assert!(
         found.len() == 1 && found[0].from == "dynamics.rel.x" && found[0].to == "guidance.rad.x",
@@ -60,7 +56,7 @@ fn vision_navigation_on_the_sensor_chain_meets_the_paper_bounds() {
     // AttitudeSensors and the target position from RadiometricNavigation instead of the plant (4 runs, 200 m → 10 m).
     let f = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("systems/nav.json");
     let cfg = NavCampaign { runs: 4, seed: 1, duration: None, record: None };
-    let s = campaign::run(&f, &fmu_dir(), &cfg, &[Point::default()]).unwrap();
+    let s = campaign::run(&f, &common::fmu_dir(), &cfg, &[Point::default()]).unwrap();
     let p = &s[0];
     eprintln!(
         "nav on sensors: mean e_rho(t >= 300 s) {:.4} m (max {:.4}), mean e_theta {:.4} deg (max {:.4}), NEES in band {:.3}",

@@ -4,20 +4,15 @@
 //! far-range design Monte Carlo (`design far-range`) on a small run count. The reference of each comparison is
 //! the single-threaded result.
 
+mod common;
+
 use harness::campaign::{self, NavCampaign, Point};
 use harness::design::{
     self,
     far_range::{FarRange, Hp0Phase},
 };
-use std::path::PathBuf;
 
 const THREADS: [usize; 4] = [1, 2, 3, 8];
-
-fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
-    assert!(d.join("VisionNavigation.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
-    d
-}
 
 fn pool(threads: usize) -> rayon::ThreadPool {
     rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap()
@@ -41,7 +36,8 @@ fn nav_campaign_is_bit_identical_on_1_2_3_and_8_threads() {
     let cfg = NavCampaign { runs: 5, seed: 11, duration: Some(20.0), record: None };
     let points = [Point::default()];
     let go = |threads: usize| {
-        pool(threads).install(|| campaign::run(&campaign::default_system_file(), &fmu_dir(), &cfg, &points).unwrap())
+        pool(threads)
+            .install(|| campaign::run(&campaign::default_system_file(), &common::fmu_dir(), &cfg, &points).unwrap())
     };
     let curve_bits =
         |s: &[campaign::PointSummary]| s[0].curves.iter().flat_map(|c| c.map(f64::to_bits)).collect::<Vec<_>>();
