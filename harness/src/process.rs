@@ -1,6 +1,6 @@
-//! What this process, or a child of it, has used: resident memory and CPU time, from Linux's `/proc` (proc(5)).
-//! The soak (`harness soak`) reads both after each run; the FMI fuzzer (tests/fuzz) limits a worker child's case by
-//! its CPU time.
+//! What this process, or a child of it, has used: resident memory and CPU time, from Linux's `/proc` (proc(5)),
+//! and the heap in use, from glibc's allocator. The soak (`harness soak`) reads all three after each run; the FMI
+//! fuzzer (tests/fuzz) limits a worker child's case by its CPU time.
 
 use std::time::Duration;
 
@@ -14,6 +14,33 @@ pub fn resident_bytes() -> Result<u64, String> {
         .and_then(|kb| kb.trim().parse::<u64>().ok())
         .map(|kb| kb * 1024)
         .ok_or_else(|| "/proc/self/status: no VmRSS line in kB".to_string())
+}
+
+/// Bytes of heap this process has allocated and not freed: glibc's `mallinfo2()` (malloc(3), glibc ≥ 2.33),
+/// `uordblks` (in use in the arenas, summed over all of them) + `hblkhd` (in chunks of their own `mmap`). The FMU
+/// libraries allocate through the same `malloc` (a Rust cdylib uses the system allocator), so a leak anywhere in
+/// the process shows here, to the byte, while the resident size also moves with what the allocator keeps or
+/// returns. Declared here rather than pulling in the `libc` crate for one call.
+pub fn heap_in_use_bytes() -> u64 {
+    #[repr(C)]
+    struct Mallinfo2 {
+        arena: usize,
+        ordblks: usize,
+        smblks: usize,
+        hblks: usize,
+        hblkhd: usize,
+        usmblks: usize,
+        fsmblks: usize,
+        uordblks: usize,
+        fordblks: usize,
+        keepcost: usize,
+    }
+    unsafe extern "C" {
+        fn mallinfo2() -> Mallinfo2;
+    }
+    // SAFETY: mallinfo2 has no preconditions and returns its struct by value.
+    let m = unsafe { mallinfo2() };
+    (m.uordblks + m.hblkhd) as u64
 }
 
 /// CPU time (user + system) that process `pid` has used, from `/proc/<pid>/stat` (proc(5): fields 14 and 15, in
@@ -65,6 +92,18 @@ mod tests {
         // On a loaded machine the spinning thread gets less than the whole 400 ms.
         assert!(worked > Duration::from_millis(50) && worked < Duration::from_millis(500), "{worked:?}");
         assert_eq!(cpu_time(u32::MAX), None);
+    }
+
+    #[test]
+    fn heap_in_use_counts_an_allocation_until_it_is_freed() {
+        let before = heap_in_use_bytes();
+        let block = std::hint::black_box(vec![1u8; 8 << 20]);
+        let during = heap_in_use_bytes();
+        drop(block);
+        let after = heap_in_use_bytes();
+        // Other test threads allocate too: only this block's 8 MiB is asserted, to 1 MiB.
+        assert!(during >= before + (7 << 20), "{before} → {during}");
+        assert!(after + (7 << 20) <= during, "{during} → {after}");
     }
 
     #[test]

@@ -49,6 +49,10 @@ fn four_approaches_back_to_back_keep_memory_flat() {
     let growth = rss(3) - rss(1);
     assert_eq!(s["rss_growth_bytes"].as_i64().unwrap(), growth);
     assert!(growth < 1 << 20, "resident memory grew by {growth} bytes over runs 2–3:\n{csv}");
+    // The heap in use (mallinfo2), to the byte: what a leak would add, without the allocator's caching.
+    let heap = |i: usize| rows[i][col("heap_bytes")].parse::<i64>().unwrap();
+    assert_eq!(s["heap_last_bytes"].as_i64().unwrap(), heap(3), "{s}\n{csv}");
+    assert!(heap(1) > 0 && heap(3) - heap(1) < 1 << 20, "heap in use grew over runs 2–3:\n{csv}");
 }
 
 #[test]

@@ -10,7 +10,7 @@
 use super::judge::End;
 use super::{run_one, Res};
 use crate::campaign::{load_plan, target_attitude};
-use crate::process::{cpu_time, resident_bytes};
+use crate::process::{cpu_time, heap_in_use_bytes, resident_bytes};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
@@ -40,6 +40,8 @@ pub struct SoakRow {
     pub cpu_s: f64,
     /// Resident memory of the process after the run (its record dropped), bytes.
     pub rss_bytes: u64,
+    /// Heap in use after the run (`mallinfo2`, [`heap_in_use_bytes`]), bytes: a leak to the byte.
+    pub heap_bytes: u64,
 }
 
 /// `soak.json`.
@@ -58,6 +60,12 @@ pub struct SoakSummary {
     pub rss_max_bytes: u64,
     /// `rss_last_bytes − rss_after_warmup_bytes` (negative when memory was returned).
     pub rss_growth_bytes: i64,
+    /// Heap in use after the last warm-up run and after the last run, bytes, and the least-squares slope of the heap
+    /// in use against the run index after the warm-up, bytes per run: the leak per run, which times the runs of a day
+    /// is what a 24 h soak would grow by.
+    pub heap_after_warmup_bytes: u64,
+    pub heap_last_bytes: u64,
+    pub heap_slope_bytes_per_run: f64,
     /// Least-squares slope of the run wall time against the run index after the warm-up, s per run, and the mean
     /// run wall time over the same runs: no slowdown is a slope that is small against the mean.
     pub wall_slope_s_per_run: f64,
@@ -106,6 +114,7 @@ pub fn soak(cfg: &SoakRun, fmu_dir: &Path, mut on_run: impl FnMut(&SoakRow)) -> 
             wall_s: result.wall_s,
             cpu_s: cpu_now()? - cpu0,
             rss_bytes: resident_bytes()?,
+            heap_bytes: heap_in_use_bytes(),
         };
         on_run(&row);
         rows.push(row);
@@ -136,6 +145,9 @@ pub fn soak(cfg: &SoakRun, fmu_dir: &Path, mut on_run: impl FnMut(&SoakRow)) -> 
         rss_last_bytes: last,
         rss_max_bytes: rows.iter().map(|r| r.rss_bytes).max().unwrap_or(0),
         rss_growth_bytes: last as i64 - reference as i64,
+        heap_after_warmup_bytes: rows[cfg.warmup - 1].heap_bytes,
+        heap_last_bytes: rows[rows.len() - 1].heap_bytes,
+        heap_slope_bytes_per_run: slope(&after.iter().map(|r| r.heap_bytes as f64).collect::<Vec<_>>()),
         wall_slope_s_per_run: slope(&walls),
         wall_mean_s: mean(&walls),
         cpu_slope_s_per_run: slope(&cpus),
@@ -162,6 +174,7 @@ pub fn command(cfg: &SoakRun, fmu_dir: &Path, out: &Path, on_run: impl FnMut(&So
     Ok(format!(
         "soak of {}: {} runs (seed {}) back to back in one process, {} docked, {:.1} simulated days in {:.0} s\n\
          resident memory after run {}: {:.1} MiB; after the last run: {:.1} MiB (growth {:+.3} MiB); max {:.1} MiB\n\
+         heap in use after run {}: {} B; after the last run: {} B; trend {:+.1} B per run\n\
          run wall time after the warm-up: mean {:.2} s, trend {:+.4} s per run; CPU time: mean {:.2} s, trend \
          {:+.4} s per run\n\
          written: {}",
@@ -176,6 +189,10 @@ pub fn command(cfg: &SoakRun, fmu_dir: &Path, out: &Path, on_run: impl FnMut(&So
         mib(s.rss_last_bytes as f64),
         mib(s.rss_growth_bytes as f64),
         mib(s.rss_max_bytes as f64),
+        s.warmup - 1,
+        s.heap_after_warmup_bytes,
+        s.heap_last_bytes,
+        s.heap_slope_bytes_per_run,
         s.wall_mean_s,
         s.wall_slope_s_per_run,
         s.cpu_mean_s,
