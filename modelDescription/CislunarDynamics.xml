@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="CislunarDynamics"
-  guid="{502c4066-d36c-868b-bf2a-360cc09a17a4}"
+  guid="{7e09c47a-1b4c-8419-82a5-b68397385898}"
   description="6-DOF coupled orbit-attitude dynamics of a target on a lunar NRHO and a chaser (CR3BP, ER3BP, FER4BP with SRP and gravity gradient), Colagrossi et al. 2021 section 2"
   generationTool="cislunar-gnc fmi2 export layer 0.1.0"
   variableNamingConvention="structured">
@@ -703,47 +703,59 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="chaser.burns" valueReference="159" description="number of chaser impulses applied (counter changes with a nonzero u.dv)" causality="output" variability="discrete">
-      <Integer/>
+    <ScalarVariable name="chaser.f_ng[1]" valueReference="159" description="chaser non-gravitational acceleration, mean over the last step, MCI: u.a as applied plus the step&apos;s impulse / h plus SRP (trapezoidal); what an accelerometer senses (readme section Accelerometer truth)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="target.acs.torque[1]" valueReference="160" description="target attitude control torque J alpha_acs, body axes (0 when target.acs.mode = 0)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chaser.f_ng[2]" valueReference="160" description="chaser non-gravitational acceleration, mean over the last step, MCI: u.a as applied plus the step&apos;s impulse / h plus SRP (trapezoidal); what an accelerometer senses (readme section Accelerometer truth)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="target.acs.torque[2]" valueReference="161" description="target attitude control torque J alpha_acs, body axes (0 when target.acs.mode = 0)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chaser.f_ng[3]" valueReference="161" description="chaser non-gravitational acceleration, mean over the last step, MCI: u.a as applied plus the step&apos;s impulse / h plus SRP (trapezoidal); what an accelerometer senses (readme section Accelerometer truth)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="target.acs.torque[3]" valueReference="162" description="target attitude control torque J alpha_acs, body axes (0 when target.acs.mode = 0)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="chaser.burns" valueReference="162" description="number of chaser impulses applied (counter changes with a nonzero u.dv)" causality="output" variability="discrete">
+      <Integer/>
     </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="target.acs.h_total" valueReference="163" description="angular momentum used by the target attitude control: integral of |J alpha_acs| (trapezoidal over steps)" causality="output" variability="continuous">
-      <Real unit="N.m.s"/>
+    <ScalarVariable name="target.acs.torque[1]" valueReference="163" description="target attitude control torque J alpha_acs, body axes (0 when target.acs.mode = 0)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="earth.r[1]" valueReference="164" description="Earth position relative to the Moon, MCI, as used by the model" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="target.acs.torque[2]" valueReference="164" description="target attitude control torque J alpha_acs, body axes (0 when target.acs.mode = 0)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="earth.r[2]" valueReference="165" description="Earth position relative to the Moon, MCI, as used by the model" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="target.acs.torque[3]" valueReference="165" description="target attitude control torque J alpha_acs, body axes (0 when target.acs.mode = 0)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="earth.r[3]" valueReference="166" description="Earth position relative to the Moon, MCI, as used by the model" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="target.acs.h_total" valueReference="166" description="angular momentum used by the target attitude control: integral of |J alpha_acs| (trapezoidal over steps)" causality="output" variability="continuous">
+      <Real unit="N.m.s"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="sun.r[1]" valueReference="167" description="Sun position relative to the Moon, MCI (from the ephemeris)" causality="output" variability="continuous">
+    <ScalarVariable name="earth.r[1]" valueReference="167" description="Earth position relative to the Moon, MCI, as used by the model" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="sun.r[2]" valueReference="168" description="Sun position relative to the Moon, MCI (from the ephemeris)" causality="output" variability="continuous">
+    <ScalarVariable name="earth.r[2]" valueReference="168" description="Earth position relative to the Moon, MCI, as used by the model" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="sun.r[3]" valueReference="169" description="Sun position relative to the Moon, MCI (from the ephemeris)" causality="output" variability="continuous">
+    <ScalarVariable name="earth.r[3]" valueReference="169" description="Earth position relative to the Moon, MCI, as used by the model" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 171 -->
+    <ScalarVariable name="sun.r[1]" valueReference="170" description="Sun position relative to the Moon, MCI (from the ephemeris)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="sun.r[2]" valueReference="171" description="Sun position relative to the Moon, MCI (from the ephemeris)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="sun.r[3]" valueReference="172" description="Sun position relative to the Moon, MCI (from the ephemeris)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
@@ -818,6 +830,9 @@
       <Unknown index="168" dependencies="" dependenciesKind=""/>
       <Unknown index="169" dependencies="" dependenciesKind=""/>
       <Unknown index="170" dependencies="" dependenciesKind=""/>
+      <Unknown index="171" dependencies="" dependenciesKind=""/>
+      <Unknown index="172" dependencies="" dependenciesKind=""/>
+      <Unknown index="173" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -889,6 +904,9 @@
       <Unknown index="168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="169" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="171" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

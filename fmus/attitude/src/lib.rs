@@ -1,9 +1,10 @@
 //! AttitudeSensors: the chaser's star tracker and gyro with a multiplicative EKF, and the target's attitude
 //! telemetry over the cross-link, as an FMI 2.0 Co-Simulation model (issue 9, item 3). A sensor: it sees the
-//! truth (CislunarDynamics `chaser.q`, `chaser.w`, `target.q`, `target.w`) and gives the flight software
-//! estimates only. Models in [`gyro`], [`star_tracker`], [`mekf`], [`telemetry`]; equations, noise sources
-//! and sampling rules in this folder's readme.md.
+//! truth (CislunarDynamics `chaser.q`, `chaser.w`, `chaser.f_ng`, `target.q`, `target.w`) and gives the flight
+//! software measurements and estimates only. Models in [`gyro`], [`accel`], [`star_tracker`], [`mekf`],
+//! [`telemetry`]; equations, noise sources and sampling rules in this folder's readme.md.
 
+pub mod accel;
 pub mod gyro;
 pub mod mekf;
 pub mod star_tracker;
@@ -15,6 +16,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+use accel::{Accelerometer, G0};
 use gyro::{Gyro, GyroNoise};
 use mekf::{rotation_vector, Mekf};
 use star_tracker::StarTracker;
@@ -45,6 +47,8 @@ struct Layout {
     gyro_arw: Real,
     gyro_rrw: Real,
     gyro_bias0: [Real; 3],
+    accel_bias: [Real; 3],
+    accel_vrw: Real,
     sigma_bias0: Real,
     max_sigma: Real,
     tlm_rate: Real,
@@ -54,6 +58,7 @@ struct Layout {
     chaser_w: [Real; 3],
     target_q: [Real; 4],
     target_w: [Real; 3],
+    f_ng: [Real; 3],
     q_est: [Real; 4],
     w_est: [Real; 3],
     chaser_valid: Bool,
@@ -61,6 +66,9 @@ struct Layout {
     bias_est: [Real; 3],
     sigma_bias: [Real; 3],
     gyro_w: [Real; 3],
+    imu_f: [Real; 3],
+    imu_t: Real,
+    imu_dt: Real,
     st_t: Real,
     st_q: [Real; 4],
     st_valid: Bool,
@@ -78,7 +86,8 @@ fn build_table() -> (Layout, Vec<Variable>) {
     let noise_stream = t.param_integer(
         "noise.stream",
         0,
-        "ChaCha8 stream (one per Monte Carlo run); gyro, star tracker and telemetry use 4 stream + 0, 1, 2",
+        "ChaCha8 stream (one per Monte Carlo run); gyro, star tracker, telemetry and accelerometer use 4 stream + 0, 1, \
+         2, 3",
     );
     let st_boresight =
         t.param_reals("st.boresight", [0.0, 0.0, -1.0], Some("1"), "star tracker boresight, chaser body axes");
@@ -107,6 +116,18 @@ fn build_table() -> (Layout, Vec<Variable>) {
         Some("rad/s"),
         "true gyro bias at t = 0, chaser body axes",
     );
+    let accel_bias = t.param_reals(
+        "accel.bias",
+        [30e-6 * G0, -30e-6 * G0, 15e-6 * G0],
+        Some("m/s2"),
+        "accelerometer constant bias, chaser body axes (30 ug class: navigation grade, Groves 2013 section 4.4)",
+    );
+    let accel_vrw = t.param_real(
+        "accel.vrw",
+        0.03 / 60.0,
+        None,
+        "accelerometer velocity random walk, m/s/sqrt(s) (0.03 m/s/sqrt(h): navigation grade, Groves 2013 section 4.4)",
+    );
     let sigma_bias0 = t.param_real(
         "filter.sigma_bias0",
         3.0 * DEG_PER_HOUR,
@@ -132,6 +153,12 @@ fn build_table() -> (Layout, Vec<Variable>) {
     let chaser_w = t.input_reals("chaser.w", [0.0; 3], Some("rad/s"), "truth chaser body rate, chaser axes");
     let target_q = t.input_reals("target.q", [0.0, 0.0, 0.0, 1.0], None, "truth target attitude q_IT, scalar last");
     let target_w = t.input_reals("target.w", [0.0; 3], Some("rad/s"), "truth target body rate, target axes");
+    let f_ng = t.input_reals(
+        "chaser.f_ng",
+        [0.0; 3],
+        Some("m/s2"),
+        "truth chaser non-gravitational acceleration, mean over the step, MCI (CislunarDynamics chaser.f_ng)",
+    );
     let q_est = t.output_reals("chaser.q_est", None, "MEKF chaser attitude q_IC, scalar last");
     let w_est =
         t.output_reals("chaser.w_est", Some("rad/s"), "bias-corrected gyro rate, mean over the last step, chaser axes");
@@ -141,6 +168,13 @@ fn build_table() -> (Layout, Vec<Variable>) {
     let bias_est = t.output_reals("gyro.bias_est", Some("rad/s"), "MEKF gyro bias estimate, chaser axes");
     let sigma_bias = t.output_reals("sigma.bias", Some("rad/s"), "MEKF 1 sigma gyro bias error per chaser axis");
     let gyro_w = t.output_reals("gyro.w", Some("rad/s"), "raw gyro mean rate over the last step, chaser axes");
+    let imu_f = t.output_reals(
+        "imu.f",
+        Some("m/s2"),
+        "accelerometer: measured specific force, mean over the interval imu.t - imu.dt .. imu.t, chaser axes",
+    );
+    let imu_t = t.output_real("imu.t", Some("s"), "end of the interval of imu.f (-1 before the first)");
+    let imu_dt = t.output_real("imu.dt", Some("s"), "length of the interval of imu.f (0 before the first)");
     let st_t = t.output_real("st.t", Some("s"), "time tag of the last star tracker sample (-1 before the first)");
     let st_q = t.output_reals("st.q", None, "raw star tracker attitude q_IC of the last valid sample, scalar last");
     let st_valid = t.output_boolean("st.valid", "the last star tracker sample gave an attitude");
@@ -160,6 +194,10 @@ fn build_table() -> (Layout, Vec<Variable>) {
     for &o in st_q.iter().chain([&st_t]) {
         t.feedthrough(o, &chaser_in);
     }
+    let imu_in: Vec<ValueRef> = chaser_in.iter().copied().chain(f_ng.iter().map(|h| h.vr())).collect();
+    for &o in imu_f.iter().chain([&imu_t, &imu_dt]) {
+        t.feedthrough(o, &imu_in);
+    }
     t.feedthrough(chaser_valid, &chaser_in).feedthrough(st_valid, &chaser_in).feedthrough(chaser_bad, &chaser_in);
     for &o in q_tlm.iter().chain(&w_tlm).chain([&tlm_t]) {
         t.feedthrough(o, &target_in);
@@ -177,6 +215,8 @@ fn build_table() -> (Layout, Vec<Variable>) {
             gyro_arw,
             gyro_rrw,
             gyro_bias0,
+            accel_bias,
+            accel_vrw,
             sigma_bias0,
             max_sigma,
             tlm_rate,
@@ -186,6 +226,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
             chaser_w,
             target_q,
             target_w,
+            f_ng,
             q_est,
             w_est,
             chaser_valid,
@@ -193,6 +234,9 @@ fn build_table() -> (Layout, Vec<Variable>) {
             bias_est,
             sigma_bias,
             gyro_w,
+            imu_f,
+            imu_t,
+            imu_dt,
             st_t,
             st_q,
             st_valid,
@@ -279,6 +323,7 @@ struct Config {
     st_rate: f64,
     st_max_rate: f64,
     noise: GyroNoise,
+    accel: Accelerometer,
     sigma_bias0: f64,
     max_sigma: f64,
     tlm_rate: f64,
@@ -295,6 +340,10 @@ impl Config {
         if let Some(k) = bias0.iter().position(|c| !c.is_finite()) {
             return Err(FmuError::Error(format!("gyro.bias0[{}] = {}: must be finite", k + 1, bias0[k])));
         }
+        let accel_bias = Vector3::from(v.reals(&l.accel_bias));
+        if let Some(k) = accel_bias.iter().position(|c| !c.is_finite()) {
+            return Err(FmuError::Error(format!("accel.bias[{}] = {} m/s2: must be finite", k + 1, accel_bias[k])));
+        }
         let st = StarTracker::new(
             &b,
             real_param(v, l.st_sigma_cross, "st.sigma_cross", true)?,
@@ -308,6 +357,7 @@ impl Config {
                 arw: real_param(v, l.gyro_arw, "gyro.arw", false)?,
                 rrw: real_param(v, l.gyro_rrw, "gyro.rrw", false)?,
             },
+            accel: Accelerometer { bias: accel_bias, vrw: real_param(v, l.accel_vrw, "accel.vrw", false)? },
             sigma_bias0: real_param(v, l.sigma_bias0, "filter.sigma_bias0", false)?,
             max_sigma: real_param(v, l.max_sigma, "filter.max_sigma", true)?,
             tlm_rate: real_param(v, l.tlm_rate, "tlm.rate", true)?,
@@ -329,6 +379,14 @@ struct StSample {
     valid: bool,
 }
 
+/// Last accelerometer sample: the mean specific force over (t − dt, t], chaser axes.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct ImuSample {
+    t: f64,
+    dt: f64,
+    f: Vector3<f64>,
+}
+
 /// Last telemetry frame.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 struct Frame {
@@ -348,12 +406,14 @@ pub struct AttitudeModel {
     rng_gyro: ChaCha8Rng,
     rng_st: ChaCha8Rng,
     rng_tlm: ChaCha8Rng,
+    rng_acc: ChaCha8Rng,
     gyro: Gyro,
     filter: Option<Mekf>,
     /// Time and truth attitude of the last valid chaser input sample (the gyro integrates from there).
     truth: Option<(f64, UnitQuaternion<f64>)>,
     /// Last raw gyro mean rate.
     w_meas: Vector3<f64>,
+    imu: ImuSample,
     /// Whether the chaser input of the last step was usable.
     chaser_ok: bool,
     st_k: i64,
@@ -386,6 +446,8 @@ impl AttitudeModel {
         let st_due = sample_due(t1, cfg.st_rate, &mut self.st_k);
         // Three draws per due sample, usable or not, so the stream does not depend on validity.
         let st_err = st_due.then(|| cfg.st.draw_error(&mut self.rng_st));
+        // Likewise three accelerometer draws per step.
+        let acc_noise = accel::draw(&mut self.rng_acc);
         let (q, w) = match attitude_input(v, &l.chaser_q, &l.chaser_w, ["chaser.q", "chaser.w"]) {
             Ok(x) => x,
             Err(e) => {
@@ -395,7 +457,7 @@ impl AttitudeModel {
                     self.st.t = t1;
                     self.st.valid = false;
                 }
-                ctx.log_warning(&format!("t = {t1} s: {e}; gyro and star tracker sample ignored"));
+                ctx.log_warning(&format!("t = {t1} s: {e}; gyro, accelerometer and star tracker sample ignored"));
                 return;
             }
         };
@@ -404,6 +466,16 @@ impl AttitudeModel {
             Some((t0, q0)) => {
                 let dt = t1 - t0;
                 self.w_meas = self.gyro.sample(&rotation_vector(&(q0.inverse() * q)), dt, &mut self.rng_gyro);
+                // The mean force in body axes at the mid-interval attitude.
+                match finite(v, &l.f_ng, "chaser.f_ng") {
+                    Ok(f) => {
+                        let f = cfg.accel.measure(&f.into(), &q0.slerp(&q, 0.5), dt, &acc_noise);
+                        self.imu = ImuSample { t: t1, dt, f };
+                    }
+                    Err(e) => {
+                        ctx.log_warning(&format!("t = {t1} s: {e}; accelerometer sample ignored"));
+                    }
+                }
                 if let Some(f) = self.filter.as_mut() {
                     f.propagate(&self.w_meas, dt, &cfg.noise);
                 }
@@ -487,6 +559,9 @@ impl AttitudeModel {
         v.set_reals(&l.bias_est, bias.into());
         v.set_reals(&l.sigma_bias, sig_b.into());
         v.set_reals(&l.gyro_w, self.w_meas.into());
+        v.set_reals(&l.imu_f, self.imu.f.into());
+        v.set_real(l.imu_t, self.imu.t);
+        v.set_real(l.imu_dt, self.imu.dt);
         v.set_real(l.st_t, self.st.t);
         v.set_reals(&l.st_q, cislunar::attitude::to_xyzw(&self.st.q).into());
         v.set_boolean(l.st_valid, self.st.valid);
@@ -528,10 +603,12 @@ impl FmuModel for AttitudeModel {
             rng_gyro: generator(0, 0, 0),
             rng_st: generator(0, 0, 1),
             rng_tlm: generator(0, 0, 2),
+            rng_acc: generator(0, 0, 3),
             gyro: Gyro { noise: GyroNoise { arw: 0.0, rrw: 0.0 }, bias: Vector3::zeros() },
             filter: None,
             truth: None,
             w_meas: Vector3::zeros(),
+            imu: ImuSample { t: -1.0, dt: 0.0, f: Vector3::zeros() },
             chaser_ok: false,
             st_k: -1,
             st: none.clone(),
@@ -555,6 +632,7 @@ impl FmuModel for AttitudeModel {
             rng_gyro: generator(seed, stream, 0),
             rng_st: generator(seed, stream, 1),
             rng_tlm: generator(seed, stream, 2),
+            rng_acc: generator(seed, stream, 3),
             gyro: Gyro { noise: cfg.noise, bias: bias0 },
             cfg: Some(cfg),
             ..fresh

@@ -83,6 +83,7 @@ struct Layout {
     h_ctrl: [Real; 3],
     h_ctrl_total: Real,
     dv_applied: [Real; 3],
+    f_ng: [Real; 3],
     burns: Int,
     acs_torque: [Real; 3],
     acs_h_total: Real,
@@ -301,6 +302,12 @@ fn build_table() -> (Layout, Vec<Variable>) {
             Some("m/s"),
             "last nonzero impulse applied, with its execution errors, MCI axes",
         ),
+        f_ng: t.output_reals(
+            "chaser.f_ng",
+            Some("m/s2"),
+            "chaser non-gravitational acceleration, mean over the last step, MCI: u.a as applied plus the step's \
+             impulse / h plus SRP (trapezoidal); what an accelerometer senses (readme section Accelerometer truth)",
+        ),
         burns: t
             .output_integer("chaser.burns", "number of chaser impulses applied (counter changes with a nonzero u.dv)"),
         acs_torque: t.output_reals(
@@ -341,6 +348,8 @@ pub struct DynamicsModel {
     exec: Execution,
     burns: i32,
     dv_applied: Vector3<f64>,
+    /// `chaser.f_ng`: the chaser's mean non-gravitational acceleration over the last step, MCI.
+    f_ng: Vector3<f64>,
     acs_h_total: f64,
 }
 
@@ -498,6 +507,14 @@ impl DynamicsModel {
         p.target_acs_alpha(t, &self.state, u_t).map_or_else(Vector3::zeros, |a| p.target.inertia * a)
     }
 
+    /// The chaser's SRP acceleration in the current state at time `t` (MCI; zero when the model has none).
+    fn chaser_srp(&self, t: f64) -> Vector3<f64> {
+        let p = self.plant.as_ref().expect("plant built at initialisation");
+        let s = &self.state;
+        let r_c = s.fixed_rows::<3>(idx::R_T) + s.fixed_rows::<3>(idx::X);
+        p.srp(&r_c, &p.chaser, &p.bodies(t))
+    }
+
     fn write_outputs(&self, v: &mut Values, t: f64) {
         let (l, p, s) = (&self.layout, self.plant.as_ref().expect("plant built at initialisation"), &self.state);
         let [u_t, _] = self.controls(v);
@@ -539,6 +556,7 @@ impl DynamicsModel {
         v.set_reals(&l.h_ctrl, self.h_ctrl.into());
         v.set_real(l.h_ctrl_total, self.h_ctrl_total);
         v.set_reals(&l.dv_applied, self.dv_applied.into());
+        v.set_reals(&l.f_ng, self.f_ng.into());
         v.set_integer(l.burns, self.burns);
         v.set_reals(&l.acs_torque, self.acs_torque(t, &u_t).into());
         v.set_real(l.acs_h_total, self.acs_h_total);
@@ -571,6 +589,7 @@ impl FmuModel for DynamicsModel {
             exec: Execution::new(0.0, 0.0, 0, 0),
             burns: 0,
             dv_applied: Vector3::zeros(),
+            f_ng: Vector3::zeros(),
             acs_h_total: 0.0,
         }
     }
@@ -587,6 +606,7 @@ impl FmuModel for DynamicsModel {
         self.h_ctrl_total = 0.0;
         self.burns = 0;
         self.dv_applied = Vector3::zeros();
+        self.f_ng = Vector3::zeros();
         self.acs_h_total = 0.0;
         self.plant = Some(plant);
         self.write_outputs(v, 0.0);
@@ -595,6 +615,7 @@ impl FmuModel for DynamicsModel {
 
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _ctx: &mut Context) -> Result<(), FmuError> {
         let l = self.layout;
+        let mut dv_chaser = Vector3::zeros();
         for (k, c) in l.crafts.iter().enumerate() {
             let count = v.integer(c.u_dv_count);
             if count != self.dv_count[k] {
@@ -611,6 +632,7 @@ impl FmuModel for DynamicsModel {
                 } else {
                     let dv = self.exec.apply(&commanded);
                     add(idx::XDOT, dv);
+                    dv_chaser = dv;
                     if commanded != Vector3::zeros() {
                         self.burns += 1;
                         self.dv_applied = dv;
@@ -624,10 +646,12 @@ impl FmuModel for DynamicsModel {
         let [u_t, u_c] = self.controls(v);
         let torque0 = self.acs_torque(t, &u_t).norm();
         let plant = self.plant.as_ref().expect("plant built at initialisation");
+        let srp0 = self.chaser_srp(t);
         let ode = self.ode.as_mut().expect("integrator built at initialisation");
         self.state = plant
             .propagate(ode, t, &self.state, t + h, &u_t, &u_c)
             .map_err(|e| FmuError::Discard(format!("step from t = {t} s by h = {h} s failed: {e}")))?;
+        self.f_ng = u_c.a + dv_chaser / h + (srp0 + self.chaser_srp(t + h)) * 0.5;
         self.dv_total[TARGET] += u_t.a.norm() * h;
         self.dv_total[CHASER] += u_c.a.norm() * h;
         let dh = plant.chaser.inertia * u_c.alpha * h;

@@ -21,7 +21,7 @@ use cislunar_fmu_params::craft::CraftParams;
 use cislunar_fmu_params::ephemeris_path;
 use cislunar_rendezvous::attitude_hold::AttitudeHold;
 use cislunar_rendezvous::guidance::{estimated_state, Config, Guidance, Knowledge, Phase};
-use cislunar_rendezvous::monitor::Health;
+use cislunar_rendezvous::monitor::{Health, ImuSample};
 use cislunar_rendezvous::nlp::AttitudeForm;
 use cislunar_rendezvous::recovery::Sigma;
 use cislunar_rendezvous::transfer::parse_fractions;
@@ -771,11 +771,23 @@ impl GuidanceModel {
         // The vision filter's health is checked with either source: a camera lost in the final translation stays
         // a reason for a CAM after the handover to the radiometric estimate.
         let vision = l.monitor.vision(v)?;
-        let health = match used {
-            Source::Vision => Health { source: used as i32, vision, radio: None, sigma },
-            Source::Radiometric => {
-                Health { source: used as i32, vision, radio: Some(l.monitor.radio(v)?), sigma: l.monitor.rad_sigma(v)? }
+        // The accelerometer sample, rotated to MCI with the estimated chaser attitude (AttitudeSensors chaser.q_est).
+        let imu = match l.monitor.imu(v)? {
+            Some(m) => {
+                let q_c = from_xyzw(&unit(finite(&l.chaser_q, "chaser.q")?, "chaser.q")?);
+                Some(ImuSample { f: q_c * m.f, ..m })
             }
+            None => None,
+        };
+        let health = match used {
+            Source::Vision => Health { source: used as i32, vision, radio: None, sigma, imu },
+            Source::Radiometric => Health {
+                source: used as i32,
+                vision,
+                radio: Some(l.monitor.radio(v)?),
+                sigma: l.monitor.rad_sigma(v)?,
+                imu,
+            },
         };
         let fallback = (used == Source::Vision && rad_valid).then(|| radiometric(&w_c).ok()).flatten();
         // Every input read: commit the bookkeeping.

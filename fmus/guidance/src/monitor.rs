@@ -1,9 +1,11 @@
 //! The variables of the safety monitor ([`cislunar_rendezvous::monitor`]; readme §Safety monitor): the
 //! `monitor.*` parameters, the navigation-health inputs it checks (VisionNavigation's marker counts, NIS and
-//! update time; RadiometricNavigation's 1σ, NIS and rejected measurements) and the `monitor.*` outputs.
+//! update time; RadiometricNavigation's 1σ, NIS and rejected measurements; AttitudeSensors' accelerometer
+//! sample) and the `monitor.*` outputs.
 
 use cislunar_rendezvous::guidance::Guidance;
-use cislunar_rendezvous::monitor::{Check, MonitorConfig, RadioHealth, VisionHealth, REAL_NAMES};
+use cislunar_rendezvous::monitor::{Check, ImuSample, MonitorConfig, RadioHealth, VisionHealth, COUNT_NAMES, REAL_NAMES};
+use nalgebra::Vector3;
 use cislunar_rendezvous::recovery::Sigma;
 use fmi2::{Bool, FmuError, Int, Real, TableBuilder, Values};
 
@@ -11,9 +13,9 @@ use fmi2::{Bool, FmuError, Int, Real, TableBuilder, Values};
 #[derive(Debug, Clone)]
 pub struct Vars {
     /// The real settings, in the order of [`REAL_NAMES`].
-    reals: [Real; 8],
-    /// `monitor.nis_count`, `monitor.rad_count`.
-    counts: [Int; 2],
+    reals: [Real; 10],
+    /// The count settings, in the order of [`COUNT_NAMES`].
+    counts: [Int; 3],
     /// `vis.markers_used`, `vis.markers_gated`, `vis.nis_dof`.
     vis_counts: [Int; 3],
     /// `vis.nis`, `vis.update_t`.
@@ -23,13 +25,16 @@ pub struct Vars {
     /// `rad.nis`; `rad.nis_dof`, `rad.meas_rejected`.
     rad_nis: Real,
     rad_counts: [Int; 2],
+    /// `imu.f`; `imu.t`, `imu.dt`.
+    imu_f: [Real; 3],
+    imu_times: [Real; 2],
     armed: Bool,
     trips: Int,
     check: Int,
 }
 
 /// Descriptions of the real settings, in the order of [`REAL_NAMES`].
-const REAL_DESCRIPTIONS: [&str; 8] = [
+const REAL_DESCRIPTIONS: [&str; 10] = [
     "the safety monitor is armed when the estimated range |x| is below this (paper 5.1.2: the 1 km KOS; 0: never)",
     "look-ahead of the predicted check: the estimated velocity held this long must not enter the FAS faster than \
      cam.factor * v_max",
@@ -42,14 +47,19 @@ const REAL_DESCRIPTIONS: [&str; 8] = [
     "consistency check: floor added to monitor.sigmas times the position 1-sigma on the one-step change of the \
      estimate against its propagation with the commanded u.a",
     "consistency check: the same floor on the velocity change",
+    "thrust check: the accelerometer's measured minus the commanded acceleration, mean over monitor.thrust_count \
+     steps, must stay within this of its baseline (the mean over the earlier armed steps)",
+    "thrust check: applies once its baseline covers at least this long",
 ];
 
 /// Names of the navigation-health inputs, in the order of the fields of [`Vars`].
-const COUNT_NAMES: [&str; 3] = ["vis.markers_used", "vis.markers_gated", "vis.nis_dof"];
+const VIS_COUNT_NAMES: [&str; 3] = ["vis.markers_used", "vis.markers_gated", "vis.nis_dof"];
 const REAL_INPUT_NAMES: [&str; 2] = ["vis.nis", "vis.update_t"];
 const RAD_SIGMA_NAMES: [&str; 2] = ["rad.sigma_x", "rad.sigma_xdot"];
 const RAD_NIS_NAME: &str = "rad.nis";
 const RAD_COUNT_NAMES: [&str; 2] = ["rad.nis_dof", "rad.meas_rejected"];
+const IMU_F_NAME: &str = "imu.f";
+const IMU_TIME_NAMES: [&str; 2] = ["imu.t", "imu.dt"];
 
 impl Vars {
     pub fn declare(t: &mut TableBuilder) -> Self {
@@ -68,22 +78,27 @@ impl Vars {
             "consecutive radiometric steps with measurements, each with one rejected or NIS per dof over \
              monitor.nis_max, that make the radiometric estimate untrusted",
         );
-        let counts = [nis_count, rad_count];
+        let thrust_count = t.param_integer(
+            "monitor.thrust_count",
+            d.thrust_count as i32,
+            "usable steps (the accelerometer interval is the step, no impulse in it) averaged by the thrust check",
+        );
+        let counts = [nis_count, rad_count, thrust_count];
         for c in counts {
             t.with_min(c, 1.0);
         }
         let vis_counts = [
             t.input_integer(
-                COUNT_NAMES[0],
+                VIS_COUNT_NAMES[0],
                 0,
                 "markers used in the last vision update (VisionNavigation markers.used)",
             ),
             t.input_integer(
-                COUNT_NAMES[1],
+                VIS_COUNT_NAMES[1],
                 0,
                 "markers rejected by the chi-square gate in the last vision update (VisionNavigation markers.gated)",
             ),
-            t.input_integer(COUNT_NAMES[2], 0, "degrees of freedom of vis.nis (VisionNavigation nis.dof)"),
+            t.input_integer(VIS_COUNT_NAMES[2], 0, "degrees of freedom of vis.nis (VisionNavigation nis.dof)"),
         ];
         let vis_reals = [
             t.input_real(REAL_INPUT_NAMES[0], 0.0, None, "NIS of the last vision update (VisionNavigation nis)"),
@@ -122,6 +137,21 @@ impl Vars {
                 "radiometric measurements rejected in the last step (RadiometricNavigation meas.rejected)",
             ),
         ];
+        let imu_f = t.input_reals(
+            IMU_F_NAME,
+            [0.0; 3],
+            Some("m/s2"),
+            "measured specific force, mean over imu.t - imu.dt .. imu.t, chaser axes (AttitudeSensors imu.f)",
+        );
+        let imu_times = [
+            t.input_real(
+                IMU_TIME_NAMES[0],
+                -1.0,
+                Some("s"),
+                "end of the interval of imu.f (AttitudeSensors imu.t; -1: none, the thrust check does not apply)",
+            ),
+            t.input_real(IMU_TIME_NAMES[1], 0.0, Some("s"), "length of the interval of imu.f (AttitudeSensors imu.dt)"),
+        ];
         Self {
             reals,
             counts,
@@ -130,21 +160,23 @@ impl Vars {
             rad_sigma,
             rad_nis,
             rad_counts,
+            imu_f,
+            imu_times,
             armed: t.output_boolean("monitor.armed", "the safety monitor was armed at the last step (inside monitor.kos)"),
             trips: t.output_integer("monitor.trips", "safety-monitor trips so far (each a CAM, logged with its values)"),
             check: t.output_integer(
                 "monitor.check",
                 "last tripped monitor check: 0 none, 1 predicted FAS entry speed, 2 markers not seen, 3 NIS persistently \
                  high, 4 covariance over its bound, 5 estimate inconsistent with the known controls, 6 radiometric \
-                 measurements inconsistent",
+                 measurements inconsistent, 7 measured acceleration off the commanded one",
             ),
         }
     }
 
     /// The monitor settings (checked with the rest of the configuration, `Config::validate`).
     pub fn config(&self, v: &Values) -> Result<MonitorConfig, FmuError> {
-        let mut counts = [0; 2];
-        for ((c, vr), name) in counts.iter_mut().zip(self.counts).zip(["monitor.nis_count", "monitor.rad_count"]) {
+        let mut counts = [0; 3];
+        for ((c, vr), name) in counts.iter_mut().zip(self.counts).zip(COUNT_NAMES) {
             let n = v.integer(vr);
             *c = usize::try_from(n).map_err(|_| FmuError::Error(format!("{name} = {n}: must be ≥ 1")))?;
         }
@@ -193,6 +225,26 @@ impl Vars {
         Ok(RadioHealth { nis, nis_dof, rejected })
     }
 
+    /// The accelerometer sample (`imu.*`), its force still in chaser axes; none while `imu.t` < 0 (no sample
+    /// yet, or the inputs not connected).
+    pub fn imu(&self, v: &Values) -> Result<Option<ImuSample>, FmuError> {
+        let f = v.reals(&self.imu_f);
+        if let Some(k) = f.iter().position(|c| !c.is_finite()) {
+            return Err(FmuError::Discard(format!(
+                "input {IMU_F_NAME}[{}] = {}: must be finite; holding the last command",
+                k + 1,
+                f[k]
+            )));
+        }
+        let [t, dt] = v.reals(&self.imu_times);
+        for (x, name) in [t, dt].into_iter().zip(IMU_TIME_NAMES) {
+            if !x.is_finite() {
+                return Err(FmuError::Discard(format!("input {name} = {x}: must be finite; holding the last command")));
+            }
+        }
+        Ok((t >= 0.0).then(|| ImuSample { f: Vector3::from(f), t, dt }))
+    }
+
     pub fn write(&self, v: &mut Values, g: &Guidance) {
         v.set_boolean(self.armed, g.monitor.armed);
         v.set_integer(self.trips, g.monitor.trips as i32);
@@ -209,5 +261,6 @@ fn check_id(c: Check) -> i32 {
         Check::Covariance => 4,
         Check::Jump => 5,
         Check::Ranging => 6,
+        Check::Thrust => 7,
     }
 }

@@ -613,8 +613,9 @@ impl Guidance {
     pub fn step_monitored(&mut self, plant: &Plant, t: f64, s: &State, k: &Knowledge) -> Command {
         let precise = k.precise;
         self.log.clear();
-        // The acceleration held since the last step, which the monitor's consistency check propagates.
-        let a_held = self.cmd.a;
+        // The commands held since the last step: the monitor's consistency check propagates the acceleration, and
+        // its thrust check compares it (and the impulse counter) with the accelerometer.
+        let held = self.cmd;
         if let Some(t0) = self.last_t {
             self.dv_continuous += self.cmd.a.norm() * (t - t0).max(0.0);
         }
@@ -639,7 +640,7 @@ impl Guidance {
         let s = &after;
         if self.phase_end().is_some_and(|e| t >= e - 1e-9) {
             if self.cfg.sequence.get(self.stage + 1) == Some(&Phase::Final) && !precise {
-                return self.hold(plant, t, s, k, a_held);
+                return self.hold(plant, t, s, k, &held);
             }
             let from = self.phase_id();
             let (reason, detail) = match self.hold_since.take() {
@@ -673,7 +674,7 @@ impl Guidance {
             }
             _ => {}
         }
-        if self.safety(t, s, phase, k, a_held) || (phase == Phase::Final && self.dock_gate(t, s, &k.sigma)) {
+        if self.safety(t, s, phase, k, &held) || (phase == Phase::Final && self.dock_gate(t, s, &k.sigma)) {
             return self.cmd;
         }
         let end = self.phase_end().unwrap_or(t);
@@ -688,7 +689,7 @@ impl Guidance {
 
     /// One step of the HP3 hold: the closing problem over the rolling `hold_horizon`, re-solved every `replan`
     /// s; a CAM after `hold_max` s.
-    fn hold(&mut self, plant: &Plant, t: f64, s: &State, k: &Knowledge, a_held: Vector3<f64>) -> Command {
+    fn hold(&mut self, plant: &Plant, t: f64, s: &State, k: &Knowledge, held: &Command) -> Command {
         if self.hold_since.is_none() {
             let from = self.phase_id();
             self.hold_since = Some(t);
@@ -706,7 +707,7 @@ impl Guidance {
             self.collision_avoidance(t, s, Reason::HoldTimeout, why);
             return self.cmd;
         }
-        if self.safety(t, s, Phase::Closing, k, a_held) {
+        if self.safety(t, s, Phase::Closing, k, held) {
             return self.cmd;
         }
         if self.replan_due(t) {
@@ -789,11 +790,11 @@ impl Guidance {
     }
 
     /// CAM triggers: the safety monitor from the KOS inwards ([`Guidance::monitor`]), then the speed and
-    /// corridor rules inside the FAS; returns true when a CAM was commanded. `a_held` is the acceleration
-    /// commanded over the last step.
-    fn safety(&mut self, t: f64, s: &State, phase: Phase, k: &Knowledge, a_held: Vector3<f64>) -> bool {
+    /// corridor rules inside the FAS; returns true when a CAM was commanded. `held` are the commands held
+    /// over the last step.
+    fn safety(&mut self, t: f64, s: &State, phase: Phase, k: &Knowledge, held: &Command) -> bool {
         let x: Vector3<f64> = s.fixed_rows::<3>(idx::X).into_owned();
-        if self.monitor(t, s, k, a_held) {
+        if self.monitor(t, s, k, held) {
             return true;
         }
         if x.norm() > self.cfg.fas && phase != Phase::Final {
@@ -828,7 +829,7 @@ impl Guidance {
     /// The safety monitor ([`crate::monitor`]) when the estimated range is inside `monitor.kos`; returns true when
     /// it tripped and a CAM was commanded: on the fallback estimate (`k.fallback`, the radiometric one) when the
     /// vision estimate failed a trust check, else on the estimate.
-    fn monitor(&mut self, t: f64, s: &State, k: &Knowledge, a_held: Vector3<f64>) -> bool {
+    fn monitor(&mut self, t: f64, s: &State, k: &Knowledge, held: &Command) -> bool {
         let x: Vector3<f64> = s.fixed_rows::<3>(idx::X).into_owned();
         let xdot: Vector3<f64> = s.fixed_rows::<3>(idx::XDOT).into_owned();
         let range = x.norm();
@@ -845,7 +846,7 @@ impl Guidance {
                 checks.join(", ")
             ));
         }
-        let step = Step { t, x: &x, xdot: &xdot, a: a_held, health: &k.health };
+        let step = Step { t, x: &x, xdot: &xdot, a: held.a, impulses: held.dv_count, health: &k.health };
         let limit = self.cfg.cam_factor * self.cfg.v_max;
         let Some(trip) = self.monitor.check(&self.cfg.monitor, self.cfg.fas, self.cfg.corridor, limit, &step) else {
             return false;

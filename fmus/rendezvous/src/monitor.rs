@@ -26,6 +26,15 @@
 //! - [`Check::Covariance`]: `sigmas` × the estimate's position 1σ (√trace P_xx) larger than `sigma_frac` × the
 //!   estimated range, or than the corridor radius, whichever is larger (the estimate could no longer tell the
 //!   side of the target the chaser is on, or whether it is in the corridor);
+//! - [`Check::Thrust`]: the chaser's accelerometer ([`ImuSample`], AttitudeSensors `imu.f` rotated to MCI with
+//!   the estimated attitude) disagrees with the commanded acceleration: the residual r = f − a (measured minus
+//!   the `u.a` held over the step), averaged over the last `thrust_count` usable steps, differs from its
+//!   baseline — the mean residual of the earlier armed steps, at least `thrust_base` s of them, which absorbs
+//!   the accelerometer's constant bias — by more than `thrust_tol` (thruster FDIR as on ATV; a thruster stuck on
+//!   shows in seconds, long before the camera sees the unplanned motion along its line of sight). A step is
+//!   usable when the sample's interval is that step, (last step, t], and the plant applied no impulse in it (the
+//!   guidance's impulse counter held over it differs from the one held over the step before: the arrival
+//!   impulse, a TCM; after a CAM the monitor starts afresh, so the step after is not used either);
 //! - [`Check::Jump`]: the estimate's change over one step differs from the propagation of the last estimate
 //!   with the known controls (the commanded `u.a` held over the step) by more
 //!   than `jump_sigmas` × its 1σ plus the floor `jump_floor` (position m, velocity m/s). The propagation is
@@ -41,6 +50,7 @@ use crate::error::GuidanceError;
 use crate::recovery::Sigma;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
+use std::collections::VecDeque;
 
 /// Keep-out sphere radius of the paper (§5.1.2), m.
 pub const KOS_RADIUS: f64 = 1000.0;
@@ -66,6 +76,12 @@ pub struct MonitorConfig {
     pub sigma_frac: f64,
     /// Floors of [`Check::Jump`]: position m, velocity m/s.
     pub jump_floor: [f64; 2],
+    /// [`Check::Thrust`]: tolerance on the window mean of the accelerometer residual against its baseline, m/s².
+    pub thrust_tol: f64,
+    /// [`Check::Thrust`]: usable steps averaged in the window.
+    pub thrust_count: usize,
+    /// [`Check::Thrust`]: the baseline must cover at least this long before the check applies, s.
+    pub thrust_base: f64,
 }
 
 impl Default for MonitorConfig {
@@ -80,12 +96,17 @@ impl Default for MonitorConfig {
             sigmas: 3.0,
             sigma_frac: 0.5,
             jump_floor: [0.05, 5e-3],
+            // Sized on the AttitudeSensors defaults (readme §Safety monitor, check 7): a 10 s window mean has
+            // 5e-4/√10 = 1.6e-4 m/s² noise per axis, so 8e-4 m/s² is 5σ of it.
+            thrust_tol: 8e-4,
+            thrust_count: 10,
+            thrust_base: 120.0,
         }
     }
 }
 
 /// Parameter names and units of the real settings, in the order of [`MonitorConfig::reals`].
-pub const REAL_NAMES: [(&str, &str); 8] = [
+pub const REAL_NAMES: [(&str, &str); 10] = [
     ("monitor.kos", "m"),
     ("monitor.horizon", "s"),
     ("monitor.blind_max", "s"),
@@ -94,21 +115,45 @@ pub const REAL_NAMES: [(&str, &str); 8] = [
     ("monitor.sigma_frac", ""),
     ("monitor.jump_x", "m"),
     ("monitor.jump_xdot", "m/s"),
+    ("monitor.thrust_tol", "m/s2"),
+    ("monitor.thrust_base", "s"),
 ];
+
+/// Names of the count settings, in the order of [`MonitorConfig::counts`].
+pub const COUNT_NAMES: [&str; 3] = ["monitor.nis_count", "monitor.rad_count", "monitor.thrust_count"];
 
 impl MonitorConfig {
     /// The real settings, in the order of [`REAL_NAMES`].
-    pub fn reals(&self) -> [f64; 8] {
+    pub fn reals(&self) -> [f64; 10] {
         let [jx, jv] = self.jump_floor;
-        [self.kos, self.horizon, self.blind_max, self.nis_max, self.sigmas, self.sigma_frac, jx, jv]
+        let (tol, base) = (self.thrust_tol, self.thrust_base);
+        [self.kos, self.horizon, self.blind_max, self.nis_max, self.sigmas, self.sigma_frac, jx, jv, tol, base]
     }
 
-    /// The settings from the reals in the order of [`REAL_NAMES`] and the counts `nis_count`, `rad_count`.
+    /// The counts, in the order of [`COUNT_NAMES`].
+    pub fn counts(&self) -> [usize; 3] {
+        [self.nis_count, self.rad_count, self.thrust_count]
+    }
+
+    /// The settings from the reals in the order of [`REAL_NAMES`] and the counts in that of [`COUNT_NAMES`].
     pub fn from_reals(
-        [kos, horizon, blind_max, nis_max, sigmas, sigma_frac, jx, jv]: [f64; 8],
-        [nis_count, rad_count]: [usize; 2],
+        [kos, horizon, blind_max, nis_max, sigmas, sigma_frac, jx, jv, thrust_tol, thrust_base]: [f64; 10],
+        [nis_count, rad_count, thrust_count]: [usize; 3],
     ) -> Self {
-        Self { kos, horizon, blind_max, nis_max, nis_count, rad_count, sigmas, sigma_frac, jump_floor: [jx, jv] }
+        Self {
+            kos,
+            horizon,
+            blind_max,
+            nis_max,
+            nis_count,
+            rad_count,
+            sigmas,
+            sigma_frac,
+            jump_floor: [jx, jv],
+            thrust_tol,
+            thrust_count,
+            thrust_base,
+        }
     }
 
     /// Checks the settings; the error names the parameter.
@@ -125,7 +170,7 @@ impl MonitorConfig {
                 });
             }
         }
-        for (name, n) in [("monitor.nis_count", self.nis_count), ("monitor.rad_count", self.rad_count)] {
+        for (name, n) in COUNT_NAMES.into_iter().zip(self.counts()) {
             if n == 0 {
                 return Err(GuidanceError::parameter(name, n, "must be ≥ 1"));
             }
@@ -177,6 +222,17 @@ impl RadioHealth {
     }
 }
 
+/// The chaser accelerometer's last sample as the guidance sees it (AttitudeSensors `imu.*`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ImuSample {
+    /// Measured specific force, mean over the interval (t − dt, t], rotated to MCI with the estimated attitude,
+    /// m/s².
+    pub f: Vector3<f64>,
+    /// End and length of the interval, s.
+    pub t: f64,
+    pub dt: f64,
+}
+
 /// What the navigation says about the estimate the guidance plans from.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Health {
@@ -188,11 +244,13 @@ pub struct Health {
     pub radio: Option<RadioHealth>,
     /// 1σ of the estimate (position √trace P_xx is what [`Check::Covariance`] reads; NaN: not known).
     pub sigma: Sigma,
+    /// The accelerometer's last sample, when its inputs are connected ([`Check::Thrust`]).
+    pub imu: Option<ImuSample>,
 }
 
 impl Health {
     /// No navigation health known: only the trajectory checks apply (the truth-fed loops of the tests).
-    pub const UNKNOWN: Health = Health { source: 0, vision: None, radio: None, sigma: Sigma::UNKNOWN };
+    pub const UNKNOWN: Health = Health { source: 0, vision: None, radio: None, sigma: Sigma::UNKNOWN, imu: None };
 }
 
 /// A monitor check.
@@ -204,6 +262,7 @@ pub enum Check {
     Ranging,
     Covariance,
     Jump,
+    Thrust,
 }
 
 impl Check {
@@ -215,12 +274,14 @@ impl Check {
             Self::Ranging => "radiometric measurements inconsistent",
             Self::Covariance => "covariance over its bound",
             Self::Jump => "estimate inconsistent with the known controls",
+            Self::Thrust => "measured acceleration off the commanded one",
         }
     }
 
-    /// The check is on the estimate's trustworthiness (not on the trajectory).
+    /// The check is on the estimate's trustworthiness (not on the trajectory or the actuators: a thrust fault
+    /// leaves the estimate the CAM flies on as good as it was).
     pub fn is_trust(self) -> bool {
-        !matches!(self, Self::Predicted)
+        !matches!(self, Self::Predicted | Self::Thrust)
     }
 }
 
@@ -240,8 +301,38 @@ struct Last {
     xdot: Vector3<f64>,
 }
 
+/// The accelerometer residuals of [`Check::Thrust`]: the window of the last usable steps and the baseline of the
+/// earlier ones, each as (∫ r dt, ∫ dt).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+struct Residuals {
+    window: VecDeque<(Vector3<f64>, f64)>,
+    base: (Vector3<f64>, f64),
+    /// The guidance's impulse counter held over the last armed step.
+    impulses: Option<i32>,
+}
+
+impl Residuals {
+    /// Adds the residual `r` of a usable step of length `dt`; the oldest leaves the window of `count` steps for
+    /// the baseline.
+    fn push(&mut self, r: Vector3<f64>, dt: f64, count: usize) {
+        self.window.push_back((r * dt, dt));
+        while self.window.len() > count {
+            let (dv, dt) = self.window.pop_front().expect("not empty");
+            self.base = (self.base.0 + dv, self.base.1 + dt);
+        }
+    }
+
+    /// The window mean minus the baseline mean, m/s², once the window holds `count` steps and the baseline
+    /// `base_min` s.
+    fn offset(&self, count: usize, base_min: f64) -> Option<Vector3<f64>> {
+        let (dv, dt) = self.window.iter().fold((Vector3::zeros(), 0.0), |(v, t), (dv, dt)| (v + dv, t + dt));
+        (self.window.len() == count && self.base.1 >= base_min && self.base.1 > 0.0)
+            .then(|| dv / dt - self.base.0 / self.base.1)
+    }
+}
+
 /// The monitor's memory of the armed steps (restarted when it disarms and after a CAM).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 struct History {
     last: Option<Last>,
     /// Time of the last vision update that saw the target (or of the first armed step), s.
@@ -251,10 +342,11 @@ struct History {
     nis_t: f64,
     /// Consecutive radiometric steps with measurements inconsistent with the estimate.
     rad_bad: usize,
+    thrust: Residuals,
 }
 
 /// The monitor (part of the guidance state): its history, whether it is armed, and its trips.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Monitor {
     history: History,
     /// Armed at the last step (logged when it arms and disarms).
@@ -267,13 +359,15 @@ pub struct Monitor {
     pub acquired: bool,
 }
 
-/// The estimate at `t` and the acceleration `a` commanded over the step that led to it (MCI).
+/// The estimate at `t`, the acceleration `a` commanded over the step that led to it (MCI) and the guidance's
+/// impulse counter `impulses` held over that step.
 #[derive(Debug, Clone, Copy)]
 pub struct Step<'a> {
     pub t: f64,
     pub x: &'a Vector3<f64>,
     pub xdot: &'a Vector3<f64>,
     pub a: Vector3<f64>,
+    pub impulses: i32,
     pub health: &'a Health,
 }
 
@@ -294,6 +388,9 @@ impl Monitor {
         }
         if health.radio.is_some() {
             c.push(Check::Ranging);
+        }
+        if health.imu.is_some() {
+            c.push(Check::Thrust);
         }
         c
     }
@@ -328,6 +425,7 @@ impl History {
         s: &Step,
     ) -> Option<Trip> {
         let range = s.x.norm();
+        let thrust = self.thrust(cfg, self.last.map(|l| l.t), s);
         let last = self.last.replace(Last { t: s.t, source: s.health.source, x: *s.x, xdot: *s.xdot });
         let seen = *self.seen.get_or_insert(s.t);
         let sigma = s.health.sigma;
@@ -404,6 +502,9 @@ impl History {
                 });
             }
         }
+        if thrust.is_some() {
+            return thrust;
+        }
         let last = last.filter(|l| l.source == s.health.source && s.health.source != 0 && s.t > l.t)?;
         let dt = s.t - last.t;
         let x_pred = last.x + last.xdot * dt + s.a * (0.5 * dt * dt);
@@ -416,6 +517,41 @@ impl History {
                 "over {dt} s the estimate moved {ex:.4} m, {ev:.5} m/s off the propagation with the known controls; \
                  bounds {bx:.4} m, {bv:.5} m/s ({}σ + monitor.jump_x/_xdot)",
                 cfg.sigmas
+            ),
+        })
+    }
+
+    /// [`Check::Thrust`] at step `s`, the last armed step at `last_t`: adds the step's residual when it is usable,
+    /// then compares the window with the baseline.
+    fn thrust(&mut self, cfg: &MonitorConfig, last_t: Option<f64>, s: &Step) -> Option<Trip> {
+        let impulse = self.thrust.impulses.replace(s.impulses) != Some(s.impulses);
+        let imu = s.health.imu?;
+        let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * (1.0 + a.abs());
+        let interval = last_t.is_some_and(|t0| same(imu.t, s.t) && same(imu.t - imu.dt, t0));
+        if impulse || !interval {
+            return None;
+        }
+        self.thrust.push(imu.f - s.a, imu.dt, cfg.thrust_count);
+        let d = self.thrust.offset(cfg.thrust_count, cfg.thrust_base)?;
+        (!(d.norm() <= cfg.thrust_tol)).then(|| Trip {
+            check: Check::Thrust,
+            detail: format!(
+                "measured minus commanded acceleration, mean over the last {} steps, is {:.3e} m/s² off its \
+                 baseline over {:.0} s (offset MCI [{:.3e}, {:.3e}, {:.3e}] m/s²; last step: measured [{:.3e}, \
+                 {:.3e}, {:.3e}], commanded [{:.3e}, {:.3e}, {:.3e}] m/s²) > monitor.thrust_tol = {} m/s²",
+                cfg.thrust_count,
+                d.norm(),
+                self.thrust.base.1,
+                d[0],
+                d[1],
+                d[2],
+                imu.f[0],
+                imu.f[1],
+                imu.f[2],
+                s.a[0],
+                s.a[1],
+                s.a[2],
+                cfg.thrust_tol
             ),
         })
     }
