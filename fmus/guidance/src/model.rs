@@ -771,12 +771,9 @@ impl GuidanceModel {
         // The vision filter's health is checked with either source: a camera lost in the final translation stays
         // a reason for a CAM after the handover to the radiometric estimate.
         let vision = l.monitor.vision(v)?;
-        // The accelerometer sample, rotated to MCI with the estimated chaser attitude (AttitudeSensors chaser.q_est).
+        // The accelerometer sample, with the estimated chaser attitude (AttitudeSensors chaser.q_est).
         let imu = match l.monitor.imu(v)? {
-            Some(m) => {
-                let q_c = from_xyzw(&unit(finite(&l.chaser_q, "chaser.q")?, "chaser.q")?);
-                Some(ImuSample { f: q_c * m.f, ..m })
-            }
+            Some(m) => Some(ImuSample { q: from_xyzw(&unit(finite(&l.chaser_q, "chaser.q")?, "chaser.q")?), ..m }),
             None => None,
         };
         let health = match used {

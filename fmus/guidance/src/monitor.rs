@@ -5,7 +5,7 @@
 
 use cislunar_rendezvous::guidance::Guidance;
 use cislunar_rendezvous::monitor::{Check, ImuSample, MonitorConfig, RadioHealth, VisionHealth, COUNT_NAMES, REAL_NAMES};
-use nalgebra::Vector3;
+use nalgebra::{UnitQuaternion, Vector3};
 use cislunar_rendezvous::recovery::Sigma;
 use fmi2::{Bool, FmuError, Int, Real, TableBuilder, Values};
 
@@ -225,8 +225,8 @@ impl Vars {
         Ok(RadioHealth { nis, nis_dof, rejected })
     }
 
-    /// The accelerometer sample (`imu.*`), its force still in chaser axes; none while `imu.t` < 0 (no sample
-    /// yet, or the inputs not connected).
+    /// The accelerometer sample (`imu.*`), its attitude still the identity (the caller sets the estimated one);
+    /// none while `imu.t` < 0 (no sample yet, or the inputs not connected).
     pub fn imu(&self, v: &Values) -> Result<Option<ImuSample>, FmuError> {
         let f = v.reals(&self.imu_f);
         if let Some(k) = f.iter().position(|c| !c.is_finite()) {
@@ -242,7 +242,7 @@ impl Vars {
                 return Err(FmuError::Discard(format!("input {name} = {x}: must be finite; holding the last command")));
             }
         }
-        Ok((t >= 0.0).then(|| ImuSample { f: Vector3::from(f), t, dt }))
+        Ok((t >= 0.0).then(|| ImuSample { f: Vector3::from(f), q: UnitQuaternion::identity(), t, dt }))
     }
 
     pub fn write(&self, v: &mut Values, g: &Guidance) {

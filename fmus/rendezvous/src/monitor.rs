@@ -26,9 +26,10 @@
 //! - [`Check::Covariance`]: `sigmas` × the estimate's position 1σ (√trace P_xx) larger than `sigma_frac` × the
 //!   estimated range, or than the corridor radius, whichever is larger (the estimate could no longer tell the
 //!   side of the target the chaser is on, or whether it is in the corridor);
-//! - [`Check::Thrust`]: the chaser's accelerometer ([`ImuSample`], AttitudeSensors `imu.f` rotated to MCI with
-//!   the estimated attitude) disagrees with the commanded acceleration: the residual r = f − a (measured minus
-//!   the `u.a` held over the step), averaged over the last `thrust_count` usable steps, differs from its
+//! - [`Check::Thrust`]: the chaser's accelerometer ([`ImuSample`], AttitudeSensors `imu.f`) disagrees with the
+//!   commanded acceleration: the residual r = f − C_BI a (measured minus the `u.a` held over the step, turned
+//!   into chaser axes with the estimated attitude: the axes in which the bias, and a stuck thruster, are
+//!   constant while the chaser turns with its LVLH attitude), averaged over the last `thrust_count` usable steps, differs from its
 //!   baseline — the mean residual of the earlier armed steps, at least `thrust_base` s of them, which absorbs
 //!   the accelerometer's constant bias — by more than `thrust_tol` (thruster FDIR as on ATV; a thruster stuck on
 //!   shows in seconds, long before the camera sees the unplanned motion along its line of sight). A step is
@@ -48,7 +49,7 @@
 
 use crate::error::GuidanceError;
 use crate::recovery::Sigma;
-use nalgebra::Vector3;
+use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 
@@ -225,9 +226,11 @@ impl RadioHealth {
 /// The chaser accelerometer's last sample as the guidance sees it (AttitudeSensors `imu.*`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ImuSample {
-    /// Measured specific force, mean over the interval (t − dt, t], rotated to MCI with the estimated attitude,
-    /// m/s².
+    /// Measured specific force, mean over the interval (t − dt, t], chaser body axes, m/s².
     pub f: Vector3<f64>,
+    /// The estimated chaser attitude q_IB at `t` (AttitudeSensors `chaser.q_est`), which turns the commanded
+    /// acceleration (MCI) into body axes.
+    pub q: UnitQuaternion<f64>,
     /// End and length of the interval, s.
     pub t: f64,
     pub dt: f64,
@@ -531,14 +534,16 @@ impl History {
         if impulse || !interval {
             return None;
         }
-        self.thrust.push(imu.f - s.a, imu.dt, cfg.thrust_count);
+        let commanded = imu.q.inverse() * s.a;
+        self.thrust.push(imu.f - commanded, imu.dt, cfg.thrust_count);
         let d = self.thrust.offset(cfg.thrust_count, cfg.thrust_base)?;
         (!(d.norm() <= cfg.thrust_tol)).then(|| Trip {
             check: Check::Thrust,
             detail: format!(
                 "measured minus commanded acceleration, mean over the last {} steps, is {:.3e} m/s² off its \
-                 baseline over {:.0} s (offset MCI [{:.3e}, {:.3e}, {:.3e}] m/s²; last step: measured [{:.3e}, \
-                 {:.3e}, {:.3e}], commanded [{:.3e}, {:.3e}, {:.3e}] m/s²) > monitor.thrust_tol = {} m/s²",
+                 baseline over {:.0} s (offset [{:.3e}, {:.3e}, {:.3e}] m/s²; last step: measured [{:.3e}, \
+                 {:.3e}, {:.3e}], commanded [{:.3e}, {:.3e}, {:.3e}] m/s²; chaser axes) > monitor.thrust_tol = {} \
+                 m/s²",
                 cfg.thrust_count,
                 d.norm(),
                 self.thrust.base.1,
@@ -548,9 +553,9 @@ impl History {
                 imu.f[0],
                 imu.f[1],
                 imu.f[2],
-                s.a[0],
-                s.a[1],
-                s.a[2],
+                commanded[0],
+                commanded[1],
+                commanded[2],
                 cfg.thrust_tol
             ),
         })

@@ -6,7 +6,7 @@
 
 use cislunar_rendezvous::monitor::{Check, Health, ImuSample, Monitor, MonitorConfig, Step, Trip, COUNT_NAMES};
 use cislunar_rendezvous::recovery::Sigma;
-use nalgebra::Vector3;
+use nalgebra::{UnitQuaternion, Vector3};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
@@ -20,10 +20,11 @@ const G0: f64 = 9.806_65;
 const BIAS: Vector3<f64> = Vector3::new(30e-6 * G0, -30e-6 * G0, 15e-6 * G0);
 const SIGMA_1S: f64 = 0.03 / 60.0;
 
-/// One step of the flight: the accelerometer reads `f`, the guidance commanded `a` and held its impulse counter
-/// `impulses`; the sample's interval ends at `imu_t`.
+/// One step of the flight: the accelerometer reads `f` (body axes) with the chaser at attitude `q`, the guidance
+/// commanded `a` (MCI) and held its impulse counter `impulses`; the sample's interval ends at `imu_t`.
 struct Flown {
     f: Vector3<f64>,
+    q: UnitQuaternion<f64>,
     a: Vector3<f64>,
     impulses: i32,
     imu_t: f64,
@@ -39,7 +40,7 @@ fn run(cfg: &MonitorConfig, n: usize, flown: impl Fn(usize, Vector3<f64>) -> Flo
     for k in 0..n {
         let noise = Vector3::from_fn(|_, _| rng.sample::<f64, _>(StandardNormal)) * SIGMA_1S;
         let s = flown(k, noise);
-        let imu = Some(ImuSample { f: s.f, t: s.imu_t, dt: 1.0 });
+        let imu = Some(ImuSample { f: s.f, q: s.q, t: s.imu_t, dt: 1.0 });
         let health = Health { source: 0, vision: None, radio: None, sigma: Sigma::UNKNOWN, imu };
         let step = Step { t: k as f64, x: &x, xdot: &v, a: s.a, impulses: s.impulses, health: &health };
         if let Some(trip) = m.check(cfg, FAS, CORRIDOR, V_LIMIT, &step) {
@@ -50,11 +51,14 @@ fn run(cfg: &MonitorConfig, n: usize, flown: impl Fn(usize, Vector3<f64>) -> Flo
 }
 
 /// A commanded acceleration that varies (1e-4 m/s², as the final translation's), applied as commanded plus
-/// `extra`, read with the bias and `noise`.
+/// `extra` (body axes: a thruster is fixed on the body), read with the bias and `noise` by a chaser that turns
+/// at 1e-3 rad/s about an oblique axis (one turn in 1.7 h: faster than its LVLH attitude turns in the mission,
+/// so the bias and the stuck thrust, constant in body axes, turn in MCI).
 fn nominal(k: usize, noise: Vector3<f64>, extra: Vector3<f64>) -> Flown {
     let t = k as f64;
     let a = Vector3::new((t / 50.0).sin(), (t / 80.0).cos(), 0.3) * 1e-4;
-    Flown { f: a + extra + BIAS + noise, a, impulses: 0, imu_t: k as f64 }
+    let q = UnitQuaternion::from_scaled_axis(Vector3::new(1.0, -2.0, 2.0) / 3.0 * (1e-3 * t));
+    Flown { f: q.inverse() * a + extra + BIAS + noise, q, a, impulses: 0, imu_t: k as f64 }
 }
 
 /// A thruster stuck on from step 300 (after the 120 s baseline) at 1e-3 and 2e-3 m/s² (the stuck_on cases of
@@ -75,8 +79,9 @@ fn trips_on_a_stuck_thruster_within_the_window() {
 }
 
 /// 20 000 steps (5.6 h) of the bias and the noise at the specified level under a varying command: no trip. Nor
-/// does a constant offset far above the tolerance (3e-3 m/s², e.g. an uncalibrated bias) present from the start:
-/// the baseline absorbs it; the same offset appearing at step 300 trips.
+/// does a constant offset far above the tolerance (3e-3 m/s² in body axes, e.g. an uncalibrated bias) present
+/// from the start, while the chaser turns by 2 rad: the baseline absorbs it; the same offset appearing at step 300
+/// trips.
 #[test]
 fn no_trip_on_bias_and_noise_nor_on_a_constant_offset() {
     let cfg = MonitorConfig::default();
@@ -120,7 +125,7 @@ fn only_samples_of_the_step_are_used() {
 /// The check is listed only with an accelerometer sample; its settings are validated with the parameter named.
 #[test]
 fn applies_with_an_accelerometer_and_validates_its_settings() {
-    let imu = Some(ImuSample { f: Vector3::zeros(), t: 0.0, dt: 1.0 });
+    let imu = Some(ImuSample { f: Vector3::zeros(), q: UnitQuaternion::identity(), t: 0.0, dt: 1.0 });
     assert!(!Monitor::applies(&Health::UNKNOWN).contains(&Check::Thrust));
     assert!(Monitor::applies(&Health { imu, ..Health::UNKNOWN }).contains(&Check::Thrust));
     let bad = MonitorConfig { thrust_tol: 0.0, ..MonitorConfig::default() };
