@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RendezvousGuidance"
-  guid="{0c85befd-e77e-8e78-9cb7-6cc0e9d7b34b}"
+  guid="{98696fa7-f400-8139-8849-6599883a7de8}"
   description="Energy-optimal 6-DOF direct guidance and control (SQP, FER4BP shooting), closed loop on navigation estimates, Colagrossi et al. 2021 sections 3 and 5.1"
   generationTool="cislunar-gnc fmi2 export layer 0.1.0"
   variableNamingConvention="structured">
@@ -882,11 +882,11 @@
     </ScalarVariable>
     <!-- index 206 -->
     <ScalarVariable name="monitor.thrust_tol" valueReference="205" description="thrust check: the accelerometer&apos;s measured minus the commanded acceleration, mean over monitor.thrust_count steps, must stay within this of its baseline (the mean over the earlier armed steps)" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="0.0008"/>
+      <Real unit="m/s2" start="0.0007"/>
     </ScalarVariable>
     <!-- index 207 -->
     <ScalarVariable name="monitor.thrust_base" valueReference="206" description="thrust check: applies once its baseline covers at least this long" causality="parameter" variability="fixed">
-      <Real unit="s" start="120.0"/>
+      <Real unit="s" start="300.0"/>
     </ScalarVariable>
     <!-- index 208 -->
     <ScalarVariable name="monitor.nis_count" valueReference="207" description="consecutive inconsistent vision updates (NIS per dof over monitor.nis_max) that make the estimate untrusted" causality="parameter" variability="fixed">
@@ -898,7 +898,7 @@
     </ScalarVariable>
     <!-- index 210 -->
     <ScalarVariable name="monitor.thrust_count" valueReference="209" description="usable steps (the accelerometer interval is the step, no impulse in it) averaged by the thrust check" causality="parameter" variability="fixed">
-      <Integer start="10" min="1"/>
+      <Integer start="15" min="1"/>
     </ScalarVariable>
     <!-- index 211 -->
     <ScalarVariable name="vis.markers_used" valueReference="210" description="markers used in the last vision update (VisionNavigation markers.used)" causality="input" variability="discrete">

@@ -97,11 +97,12 @@ impl Default for MonitorConfig {
             sigmas: 3.0,
             sigma_frac: 0.5,
             jump_floor: [0.05, 5e-3],
-            // Sized on the AttitudeSensors defaults (readme §Safety monitor, check 7): a 10 s window mean has
-            // 5e-4/√10 = 1.6e-4 m/s² noise per axis, so 8e-4 m/s² is 5σ of it.
-            thrust_tol: 8e-4,
-            thrust_count: 10,
-            thrust_base: 120.0,
+            // Sized on the AttitudeSensors defaults (readme §Safety monitor, check 7): a 15 s window mean has
+            // 5e-4/√15 = 1.3e-4 m/s² noise per axis, a 300 s baseline 2.9e-5, so 7e-4 m/s² is 5.3σ of their
+            // difference (10 s and 8e-4, 5.1σ, tripped once in `harness campaign approach --runs 4`).
+            thrust_tol: 7e-4,
+            thrust_count: 15,
+            thrust_base: 300.0,
         }
     }
 }

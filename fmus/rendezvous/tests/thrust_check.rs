@@ -61,26 +61,26 @@ fn nominal(k: usize, noise: Vector3<f64>, extra: Vector3<f64>) -> Flown {
     Flown { f: q.inverse() * a + extra + BIAS + noise, q, a, impulses: 0, imu_t: k as f64 }
 }
 
-/// A thruster stuck on from step 300 (after the 120 s baseline) at 1e-3 and 2e-3 m/s² (the stuck_on cases of
-/// `harness campaign faults`): the 2e-3 one trips within the 10-step window (its window mean passes 8e-4 m/s²
-/// after 4 s), the 1e-3 one within 13 steps (after 8 s without noise; the window's 1.6e-4 m/s² noise moves it by
-/// a few steps); the detail names the offset and the tolerance.
+/// A thruster stuck on from step 400 (after the 300 s baseline) at 1e-3 and 2e-3 m/s² (the stuck_on cases of
+/// `harness campaign faults`): the 2e-3 one trips within the 15-step window (its window mean passes 7e-4 m/s²
+/// after 5.3 s), the 1e-3 one within 18 steps (after 10.5 s without noise; the window's 1.3e-4 m/s² noise moves
+/// it by a few steps); the detail names the offset and the tolerance.
 #[test]
 fn trips_on_a_stuck_thruster_within_the_window() {
     let cfg = MonitorConfig::default();
     for (mag, within) in [(2e-3, cfg.thrust_count), (1e-3, cfg.thrust_count + 3)] {
         let stuck = Vector3::new(0.6, -0.8, 0.0) * mag;
-        let (k, trip) = run(&cfg, 600, |k, n| nominal(k, n, if k > 300 { stuck } else { Vector3::zeros() }))
+        let (k, trip) = run(&cfg, 700, |k, n| nominal(k, n, if k > 400 { stuck } else { Vector3::zeros() }))
             .unwrap_or_else(|| panic!("{mag}: no trip"));
         assert_eq!(trip.check, Check::Thrust, "{trip:?}");
-        assert!(k > 300 && k <= 300 + within, "{mag}: tripped at step {k}: {}", trip.detail);
-        assert!(trip.detail.contains("monitor.thrust_tol = 0.0008"), "{}", trip.detail);
+        assert!(k > 400 && k <= 400 + within, "{mag}: tripped at step {k}: {}", trip.detail);
+        assert!(trip.detail.contains("monitor.thrust_tol = 0.0007"), "{}", trip.detail);
     }
 }
 
 /// 20 000 steps (5.6 h) of the bias and the noise at the specified level under a varying command: no trip. Nor
 /// does a constant offset far above the tolerance (3e-3 m/s² in body axes, e.g. an uncalibrated bias) present
-/// from the start, while the chaser turns by 2 rad: the baseline absorbs it; the same offset appearing at step 300
+/// from the start, while the chaser turns by 2 rad: the baseline absorbs it; the same offset appearing at step 400
 /// trips.
 #[test]
 fn no_trip_on_bias_and_noise_nor_on_a_constant_offset() {
@@ -88,8 +88,8 @@ fn no_trip_on_bias_and_noise_nor_on_a_constant_offset() {
     assert_eq!(run(&cfg, 20_000, |k, n| nominal(k, n, Vector3::zeros())).map(|(k, t)| (k, t.detail)), None);
     let offset = Vector3::new(0.0, 0.0, 3e-3);
     assert!(run(&cfg, 2_000, |k, n| nominal(k, n, offset)).is_none());
-    let appears = run(&cfg, 2_000, |k, n| nominal(k, n, if k >= 300 { offset } else { Vector3::zeros() }));
-    assert!(matches!(appears, Some((k, Trip { check: Check::Thrust, .. })) if (300..305).contains(&k)), "{appears:?}");
+    let appears = run(&cfg, 2_000, |k, n| nominal(k, n, if k >= 400 { offset } else { Vector3::zeros() }));
+    assert!(matches!(appears, Some((k, Trip { check: Check::Thrust, .. })) if (400..405).contains(&k)), "{appears:?}");
 }
 
 /// A step in which the plant applied an impulse (the guidance's counter held over it changed: an arrival impulse
