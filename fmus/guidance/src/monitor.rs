@@ -4,10 +4,12 @@
 //! sample) and the `monitor.*` outputs.
 
 use cislunar_rendezvous::guidance::Guidance;
-use cislunar_rendezvous::monitor::{Check, ImuSample, MonitorConfig, RadioHealth, VisionHealth, COUNT_NAMES, REAL_NAMES};
-use nalgebra::{UnitQuaternion, Vector3};
+use cislunar_rendezvous::monitor::{
+    Check, ImuSample, MonitorConfig, RadioHealth, VisionHealth, COUNT_NAMES, REAL_NAMES,
+};
 use cislunar_rendezvous::recovery::Sigma;
 use fmi2::{Bool, FmuError, Int, Real, TableBuilder, Values};
+use nalgebra::{UnitQuaternion, Vector3};
 
 /// Value references of the monitor variables.
 #[derive(Debug, Clone)]

@@ -255,7 +255,8 @@ fn radiometric_measurements_inconsistent_with_the_estimate_trip() {
         |per_dof: f64| move |k: usize| if k >= 100 { RadioHealth { nis: 6.0 * per_dof, ..RADIO_OK } } else { RADIO_OK };
     assert_eq!(run_radiometric(300, nis(5.0)).map(|(k, t)| (k, t.check)), Some((102, Check::Ranging)));
     assert_eq!(run_radiometric(300, nis(3.0)), None);
-    let radiometric = Health { source: SOURCE_RADIOMETRIC, vision: None, radio: Some(RADIO_OK), sigma: SIGMA, imu: None };
+    let radiometric =
+        Health { source: SOURCE_RADIOMETRIC, vision: None, radio: Some(RADIO_OK), sigma: SIGMA, imu: None };
     assert!(Monitor::applies(&radiometric).contains(&Check::Ranging));
     assert!(!Monitor::applies(&Health { radio: None, ..radiometric }).contains(&Check::Ranging));
 }
@@ -297,7 +298,8 @@ fn a_blind_camera_in_the_final_translation_is_a_cam_on_the_fallback_then_the_saf
     let mut min_range_in_hold = f64::INFINITY;
     loop {
         let vision = if t < blind_from { healthy(t) } else { healthy(blind_from - 1.0) };
-        let health = Health { source: SOURCE_VISION, vision: Some(vision), radio: None, sigma: Sigma::EXACT, imu: None };
+        let health =
+            Health { source: SOURCE_VISION, vision: Some(vision), radio: None, sigma: Sigma::EXACT, imu: None };
         let mut fallback: State = s;
         let off = fallback.fixed_rows::<3>(idx::X) + Vector3::new(3.0, 4.0, 0.0);
         fallback.fixed_rows_mut::<3>(idx::X).copy_from(&off);
