@@ -191,6 +191,18 @@ pub fn impulse(e: &mut Estimate, dv: &Vector3<f64>, sigma: [f64; 2]) {
     block += q;
 }
 
+/// Re-opens the chaser's covariance after a gate lock-out (readme §Recovery from a gate lock-out): the per-axis
+/// variances `var = [var_r, var_v]` (m², m²/s²) are added to the diagonal of the chaser's position and velocity
+/// blocks, the covariance of an unknown impulse of 1σ √var_v per axis and of the position error √var_r it has
+/// built up. The estimate and every other element of P (the target and the correlations) are kept, so P stays
+/// positive definite and the target's knowledge is not lost.
+pub fn reopen(e: &mut Estimate, var: [f64; 2]) {
+    for a in 0..3 {
+        e.p[(IRC + a, IRC + a)] += var[0];
+        e.p[(IVC + a, IVC + a)] += var[1];
+    }
+}
+
 /// A measurement function expanded about the estimate: its value `h(x̂)`, gradient `H` (row over the 12 states),
 /// and the second-order terms of the Gaussian second-order filter (Jazwinski, *Stochastic Processes and
 /// Filtering Theory*, 1970, §9.3; Gelb, *Applied Optimal Estimation*, 1974, §6.1): the mean shift

@@ -62,6 +62,9 @@ struct Layout {
     init: [[[Real; 3]; 2]; 2],
     var: [Real; 2],
     dv_sigma: [Real; 2],
+    recover_count: Int,
+    recover_var: [Real; 2],
+    recover_factor: Real,
     ground: [[Slot; SLOTS]; 2],
     xlink: Slot,
     u_a: [Real; 3],
@@ -84,6 +87,7 @@ struct Layout {
     rejected_total: Int,
     deferred: Int,
     update_t: Real,
+    recoveries: Int,
     time: Real,
 }
 
@@ -164,6 +168,32 @@ fn build_table() -> (Layout, Vec<Variable>) {
             "1-sigma pointing error of an executed impulse per perpendicular axis (CislunarDynamics exec.sigma_point)",
         ),
     ];
+    let recover_count = t.param_integer(
+        "recover.count",
+        5,
+        "consecutive chaser samples (ground or cross-link) with every gated scalar rejected that re-open the chaser's \
+         covariance (readme: Recovery from a gate lock-out); 0 = never",
+    );
+    let recover_var = [
+        t.param_real(
+            "recover.var_r",
+            100.0,
+            Some("m2"),
+            "variance added to each chaser position component at the first recovery from a gate lock-out",
+        ),
+        t.param_real(
+            "recover.var_v",
+            1e-4,
+            Some("m2/s2"),
+            "variance added to each chaser velocity component at the first recovery from a gate lock-out",
+        ),
+    ];
+    let recover_factor = t.param_real(
+        "recover.factor",
+        10.0,
+        None,
+        "each further recovery with no chaser measurement used since the last one adds this many times more variance",
+    );
     let slot = |t: &mut TableBuilder, p: &str, station: bool| Slot {
         t: t.input_real(&format!("{p}.t"), -1.0, Some("s"), "time tag (reception time, FMU time; -1 = none yet)"),
         station: station.then(|| t.input_integer(&format!("{p}.station"), 0, "station id of the measurement")),
@@ -220,6 +250,10 @@ fn build_table() -> (Layout, Vec<Variable>) {
         "cross-link ranges and rates of the last step not used because the relative geometry makes them nonlinear",
     );
     let update_t = t.output_real("update.t", Some("s"), "time tag of the last measurement used (-1 before the first)");
+    let recoveries = t.output_integer(
+        "recoveries",
+        "recoveries from a gate lock-out since initialisation (chaser covariance re-opened, recover.*)",
+    );
     let time = t.time();
     (
         Layout {
@@ -235,6 +269,9 @@ fn build_table() -> (Layout, Vec<Variable>) {
             init,
             var,
             dv_sigma,
+            recover_count,
+            recover_var,
+            recover_factor,
             ground,
             xlink,
             u_a,
@@ -257,6 +294,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
             rejected_total,
             deferred,
             update_t,
+            recoveries,
             time,
         },
         t.finish(),
@@ -284,6 +322,12 @@ struct Config {
     linearity: f64,
     /// Execution error of an impulse: 1σ relative magnitude and 1σ pointing per perpendicular axis (rad).
     dv_sigma: [f64; 2],
+    /// Recovery from a gate lock-out: consecutive fully gated chaser samples (0: never), and the variances
+    /// [var_r, var_v] then added ([`filter::reopen`]).
+    recover_count: u32,
+    recover_var: [f64; 2],
+    /// Growth of the added variances per further recovery with no chaser scalar used in between.
+    recover_factor: f64,
 }
 
 /// The radiometric navigation model.
@@ -304,6 +348,14 @@ pub struct RadioNavModel {
     report: StepReport,
     rejected_total: u64,
     update_t: f64,
+    /// Consecutive chaser samples whose every gated scalar was rejected (the gate lock-out count).
+    lockout: u32,
+    /// Recoveries from a gate lock-out since initialisation.
+    recoveries: u32,
+    /// Recoveries since a chaser scalar was last used (the variance added grows with it).
+    escalation: u32,
+    /// Since the last recovery, until a cross-link scalar is linear again: the cross-link is not deferred.
+    recovering: bool,
 }
 
 fn error(msg: String) -> FmuError {
@@ -343,6 +395,14 @@ impl RadioNavModel {
         let valid_sigma = positive(l.valid_sigma, "valid.sigma_x")?;
         let linearity = nonneg(l.linearity, "xlink.linearity")?;
         let dv_sigma = [nonneg(l.dv_sigma[0], "dv.sigma_mag")?, nonneg(l.dv_sigma[1], "dv.sigma_point")?];
+        let recover_count = v.integer(l.recover_count);
+        let recover_count = u32::try_from(recover_count)
+            .map_err(|_| error(format!("recover.count = {recover_count}: must be >= 0 (0 = never)")))?;
+        let recover_var = [nonneg(l.recover_var[0], "recover.var_r")?, nonneg(l.recover_var[1], "recover.var_v")?];
+        let recover_factor = v.real(l.recover_factor);
+        if !(recover_factor >= 1.0 && recover_factor.is_finite()) {
+            return Err(error(format!("recover.factor = {recover_factor}: must be finite and >= 1")));
+        }
         let stations = l.stations.read(v)?;
         let sigmas = l.stations.sigmas(v)?;
         for (name, x) in [
@@ -362,6 +422,9 @@ impl RadioNavModel {
             valid_sigma,
             linearity,
             dv_sigma,
+            recover_count,
+            recover_var,
+            recover_factor,
         })
     }
 
@@ -469,6 +532,49 @@ impl RadioNavModel {
         v.set_integer(l.rejected_total, self.rejected_total.min(i32::MAX as u64) as i32);
         v.set_integer(l.deferred, self.report.deferred as i32);
         v.set_real(l.update_t, self.update_t);
+        v.set_integer(l.recoveries, self.recoveries.min(i32::MAX as u32) as i32);
+    }
+
+    /// The gate lock-out watch (readme §Recovery from a gate lock-out), after a chaser sample `m` was processed:
+    /// a sample with a scalar used ends a lock-out, one with a scalar gated and none used extends it, and
+    /// `recover.count` such samples in a row re-open the chaser's covariance ([`filter::reopen`]) by `recover.var_*`
+    /// times `recover.factor` to the number of recoveries since a chaser scalar was last used, logged.
+    fn watch_lockout(
+        &mut self,
+        e: &mut Estimate,
+        m: &Measurement,
+        used: bool,
+        gated: bool,
+        cfg: &Config,
+        ctx: &mut Context,
+    ) {
+        if used {
+            self.lockout = 0;
+            self.escalation = 0;
+        } else if gated {
+            self.lockout += 1;
+        }
+        if cfg.recover_count == 0 || self.lockout < cfg.recover_count {
+            return;
+        }
+        let scale = cfg.recover_factor.powi(self.escalation.min(64) as i32);
+        let var = cfg.recover_var.map(|x| x * scale);
+        self.lockout = 0;
+        self.recoveries += 1;
+        self.escalation += 1;
+        self.recovering = true;
+        filter::reopen(e, var);
+        ctx.log_warning(&format!(
+            "t = {} s: gate lock-out, {} chaser samples in a row rejected by gate.chi2 (the last {}): the chaser's \
+             covariance re-opened by {} m2 and {} m2/s2 per axis (recover.var_* x recover.factor^{}; recovery {})",
+            m.tag,
+            cfg.recover_count,
+            m.describe(),
+            var[0],
+            var[1],
+            self.escalation - 1,
+            self.recoveries
+        ));
     }
 
     /// The filter state (for in-process use and tests).
@@ -498,6 +604,10 @@ impl FmuModel for RadioNavModel {
             report: StepReport::default(),
             rejected_total: 0,
             update_t: -1.0,
+            lockout: 0,
+            recoveries: 0,
+            escalation: 0,
+            recovering: false,
         }
     }
 
@@ -511,6 +621,10 @@ impl FmuModel for RadioNavModel {
         self.report = StepReport::default();
         self.rejected_total = 0;
         self.update_t = -1.0;
+        self.lockout = 0;
+        self.recoveries = 0;
+        self.escalation = 0;
+        self.recovering = false;
         self.write(v);
         Ok(())
     }
@@ -567,6 +681,7 @@ impl FmuModel for RadioNavModel {
             }
             let tag = m.tag.max(e.t);
             predict(&mut e, tag)?;
+            let (mut used, mut gated) = (false, false);
             for (which, what) in measure::COMPONENTS.iter().enumerate() {
                 let s = cfg.models.scalar(m, which);
                 let l = match cfg.models.linearize(m, which, &e) {
@@ -578,7 +693,12 @@ impl FmuModel for RadioNavModel {
                     }
                 };
                 let nonlinear = l.curvature_var.sqrt() > cfg.linearity * s.r.sqrt();
-                if nonlinear {
+                // After a recovery the cross-link is used with its second-order terms until it is linear again
+                // (readme §Recovery from a gate lock-out): the DSN alone cannot see every axis for hours.
+                if !nonlinear && matches!(m.kind, Kind::Crosslink) {
+                    self.recovering = false;
+                }
+                if nonlinear && !self.recovering {
                     report.deferred += 1;
                     if !self.deferring[which] {
                         ctx.log_info(&format!(
@@ -598,11 +718,13 @@ impl FmuModel for RadioNavModel {
                 }
                 match update(&mut e, &s, &l, cfg.gate) {
                     Outcome::Used { nis } => {
+                        used = true;
                         report.used += 1;
                         report.nis += nis;
                         self.update_t = m.tag;
                     }
                     Outcome::Gated { nis } => {
+                        gated = true;
                         report.rejected += 1;
                         ctx.log_warning(&format!(
                             "{} {what} = {}: normalised innovation squared {nis:.3} above gate.chi2 = {}: rejected",
@@ -620,6 +742,9 @@ impl FmuModel for RadioNavModel {
                         ));
                     }
                 }
+            }
+            if m.involves_chaser() {
+                self.watch_lockout(&mut e, m, used, gated, &cfg, ctx);
             }
         }
         predict(&mut e, t1)?;

@@ -36,6 +36,11 @@ pub struct Measurement {
 
 impl Measurement {
     /// The input names of the slot, the station and the time tag, for log messages.
+    /// The chaser is measured: its ground tracking or the cross-link.
+    pub fn involves_chaser(&self) -> bool {
+        !matches!(self.kind, Kind::Ground { craft: 0 })
+    }
+
     pub fn describe(&self) -> String {
         match self.kind {
             Kind::Ground { craft } => format!(
