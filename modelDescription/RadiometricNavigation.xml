@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RadiometricNavigation"
-  guid="{fc81e827-b236-810a-a657-44c96b652ea9}"
+  guid="{0a17066e-3655-8f2b-a0d0-1298dfa0c3d8}"
   description="12-state EKF of the target&apos;s and chaser&apos;s absolute states (FER4BP + SRP) from DSN two-way range and range-rate and the cross-link, with the relative state in MCI and LVLH, Colagrossi et al. 2021 section 5.2.1"
   generationTool="cislunar-gnc fmi2 export layer 0.1.0"
   variableNamingConvention="structured">
@@ -324,7 +324,7 @@
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="recover.count" valueReference="65" description="consecutive chaser samples (ground or cross-link) with every gated scalar rejected that re-open the chaser&apos;s covariance (readme: Recovery from a gate lock-out); 0 = never" causality="parameter" variability="fixed">
+    <ScalarVariable name="recover.count" valueReference="65" description="consecutive chaser ranges (or rates), ground or cross-link, rejected by the gate that re-open the chaser&apos;s covariance (readme: Recovery from a gate lock-out); 0 = never" causality="parameter" variability="fixed">
       <Integer start="5"/>
     </ScalarVariable>
     <!-- index 67 -->

@@ -171,7 +171,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
     let recover_count = t.param_integer(
         "recover.count",
         5,
-        "consecutive chaser samples (ground or cross-link) with every gated scalar rejected that re-open the chaser's \
+        "consecutive chaser ranges (or rates), ground or cross-link, rejected by the gate that re-open the chaser's \
          covariance (readme: Recovery from a gate lock-out); 0 = never",
     );
     let recover_var = [
@@ -348,11 +348,11 @@ pub struct RadioNavModel {
     report: StepReport,
     rejected_total: u64,
     update_t: f64,
-    /// Consecutive chaser samples whose every gated scalar was rejected (the gate lock-out count).
-    lockout: u32,
+    /// Per component (range, rate): consecutive chaser scalars rejected by the gate (the gate lock-out count).
+    lockout: [u32; 2],
     /// Recoveries from a gate lock-out since initialisation.
     recoveries: u32,
-    /// Recoveries since a chaser scalar was last used (the variance added grows with it).
+    /// Recoveries since the last chaser sample with every scalar used (the variance added grows with it).
     escalation: u32,
     /// Since the last recovery, until a cross-link scalar is linear again: the cross-link is not deferred.
     recovering: bool,
@@ -535,40 +535,45 @@ impl RadioNavModel {
         v.set_integer(l.recoveries, self.recoveries.min(i32::MAX as u32) as i32);
     }
 
-    /// The gate lock-out watch (readme §Recovery from a gate lock-out), after a chaser sample `m` was processed:
-    /// a sample with a scalar used ends a lock-out, one with a scalar gated and none used extends it, and
-    /// `recover.count` such samples in a row re-open the chaser's covariance ([`filter::reopen`]) by `recover.var_*`
-    /// times `recover.factor` to the number of recoveries since a chaser scalar was last used, logged.
+    /// The gate lock-out watch (readme §Recovery from a gate lock-out), after a chaser sample `m` was processed
+    /// (`used`, `gated`: its range and its rate): per component, a scalar used ends a lock-out and one gated extends
+    /// it; `recover.count` gated in a row re-open the chaser's covariance ([`filter::reopen`]) by `recover.var_*`
+    /// times `recover.factor` to the number of recoveries since the last sample with every scalar used, logged.
     fn watch_lockout(
         &mut self,
         e: &mut Estimate,
         m: &Measurement,
-        used: bool,
-        gated: bool,
+        used: [bool; 2],
+        gated: [bool; 2],
         cfg: &Config,
         ctx: &mut Context,
     ) {
-        if used {
-            self.lockout = 0;
+        for c in 0..2 {
+            if used[c] {
+                self.lockout[c] = 0;
+            } else if gated[c] {
+                self.lockout[c] += 1;
+            }
+        }
+        if used.iter().any(|u| *u) && !gated.iter().any(|g| *g) {
             self.escalation = 0;
-        } else if gated {
-            self.lockout += 1;
         }
-        if cfg.recover_count == 0 || self.lockout < cfg.recover_count {
+        let Some(c) = (0..2).find(|&c| cfg.recover_count > 0 && self.lockout[c] >= cfg.recover_count) else {
             return;
-        }
+        };
         let scale = cfg.recover_factor.powi(self.escalation.min(64) as i32);
         let var = cfg.recover_var.map(|x| x * scale);
-        self.lockout = 0;
+        self.lockout = [0; 2];
         self.recoveries += 1;
         self.escalation += 1;
         self.recovering = true;
         filter::reopen(e, var);
         ctx.log_warning(&format!(
-            "t = {} s: gate lock-out, {} chaser samples in a row rejected by gate.chi2 (the last {}): the chaser's \
+            "t = {} s: gate lock-out, {} chaser {}s in a row rejected by gate.chi2 (the last {}): the chaser's \
              covariance re-opened by {} m2 and {} m2/s2 per axis (recover.var_* x recover.factor^{}; recovery {})",
             m.tag,
             cfg.recover_count,
+            measure::COMPONENTS[c],
             m.describe(),
             var[0],
             var[1],
@@ -604,7 +609,7 @@ impl FmuModel for RadioNavModel {
             report: StepReport::default(),
             rejected_total: 0,
             update_t: -1.0,
-            lockout: 0,
+            lockout: [0; 2],
             recoveries: 0,
             escalation: 0,
             recovering: false,
@@ -621,7 +626,7 @@ impl FmuModel for RadioNavModel {
         self.report = StepReport::default();
         self.rejected_total = 0;
         self.update_t = -1.0;
-        self.lockout = 0;
+        self.lockout = [0; 2];
         self.recoveries = 0;
         self.escalation = 0;
         self.recovering = false;
@@ -681,7 +686,7 @@ impl FmuModel for RadioNavModel {
             }
             let tag = m.tag.max(e.t);
             predict(&mut e, tag)?;
-            let (mut used, mut gated) = (false, false);
+            let (mut used, mut gated) = ([false; 2], [false; 2]);
             for (which, what) in measure::COMPONENTS.iter().enumerate() {
                 let s = cfg.models.scalar(m, which);
                 let l = match cfg.models.linearize(m, which, &e) {
@@ -718,13 +723,13 @@ impl FmuModel for RadioNavModel {
                 }
                 match update(&mut e, &s, &l, cfg.gate) {
                     Outcome::Used { nis } => {
-                        used = true;
+                        used[which] = true;
                         report.used += 1;
                         report.nis += nis;
                         self.update_t = m.tag;
                     }
                     Outcome::Gated { nis } => {
-                        gated = true;
+                        gated[which] = true;
                         report.rejected += 1;
                         ctx.log_warning(&format!(
                             "{} {what} = {}: normalised innovation squared {nis:.3} above gate.chi2 = {}: rejected",

@@ -247,6 +247,8 @@ fn monte_carlo_nees_is_inside_the_two_sided_chi_square_bounds() {
                 sums[e][1] += r;
             }
         }
+        // A consistent filter never takes its gates for a lock-out (readme §Recovery from a gate lock-out).
+        assert_eq!(s.int("recoveries"), 0, "run {run}");
         let x = Vector3::from(s.get_vec::<3>("est.x")) - truth.s.fixed_rows::<3>(idx::X);
         rel_err.push(x.norm());
     }
@@ -378,6 +380,18 @@ fn bad_parameters_are_rejected_with_the_variable_named() {
         s.set("init.chaser.v[2]", f64::INFINITY);
     })
     .contains("init.chaser.v[2]"));
+    assert!(Sim::init_error(|s| {
+        s.set_int("recover.count", -1);
+    })
+    .contains("recover.count"));
+    assert!(Sim::init_error(|s| {
+        s.set("recover.var_v", -1e-4);
+    })
+    .contains("recover.var_v"));
+    assert!(Sim::init_error(|s| {
+        s.set("recover.factor", 0.5);
+    })
+    .contains("recover.factor"));
 }
 
 /// The regression result: 12 steps of 300 s at the default scene (target and chaser at the defaults, no draw),
@@ -445,4 +459,51 @@ fn a_filter_started_late_predicts_from_its_start_time() {
     let (a, b) = (run(0.0), run(86400.0));
     let rel = (&a - &b).norm() / a.norm();
     assert!(rel < 1e-12, "relative difference {rel}");
+}
+
+/// The relative estimate's error against the truth, each axis within `k` of its 1σ (`sigma.x`, `sigma.xdot`).
+fn relative_within(s: &Sim, truth: &Truth, k: f64) -> bool {
+    let ex = Vector3::from(s.get_vec::<3>("est.x")) - truth.s.fixed_rows::<3>(idx::X);
+    let ev = Vector3::from(s.get_vec::<3>("est.xdot")) - truth.s.fixed_rows::<3>(idx::XDOT);
+    let (sx, sv) = (Vector3::from(s.get_vec::<3>("sigma.x")), Vector3::from(s.get_vec::<3>("sigma.xdot")));
+    (0..3).all(|a| ex[a].abs() <= k * sx[a] && ev[a].abs() <= k * sv[a])
+}
+
+/// A filter pushed off by an impulse it does not know (5 cm/s towards the target at 1 km, as a thruster stuck on
+/// for 50 s at 1e-3 m/s²) is locked out by its χ² gates; the recovery (readme §Recovery from a gate lock-out)
+/// re-opens the chaser's covariance and, 3 h later, the relative estimate is back within its 3σ of the truth
+/// on every axis. With `recover.count` = 0 (no recovery) the same run stays locked out and outside its 3σ.
+#[test]
+fn an_unknown_impulse_is_recovered_after_a_gate_lock_out() {
+    let stations = dsn();
+    let run = |count: i32| {
+        let mut rng = ChaCha8Rng::seed_from_u64(12);
+        let truth = Truth::new([-1000.0, 0.0, 0.0]);
+        let mut s = Sim::default();
+        for (k, who) in CRAFT.iter().enumerate() {
+            let (r, v) = truth.craft(k);
+            s.set_vec(&format!("init.{who}.r"), r.as_slice()).set_vec(&format!("init.{who}.v"), v.as_slice());
+        }
+        s.set_int("recover.count", count);
+        s.init().unwrap();
+        let mut truth = truth;
+        for _ in 0..72 {
+            truth.step(300.0);
+            measure(&mut s, &truth, &stations, &mut rng, true);
+            s.step(300.0).unwrap();
+        }
+        assert!(relative_within(&s, &truth, 3.0), "converged before the impulse");
+        let x = truth.s.fixed_rows::<3>(idx::X).into_owned();
+        let mut v = truth.s.fixed_rows_mut::<3>(idx::XDOT);
+        v -= x.normalize() * 0.05;
+        for _ in 0..180 {
+            truth.step(60.0);
+            measure(&mut s, &truth, &stations, &mut rng, true);
+            s.step(60.0).unwrap();
+        }
+        (s.int("recoveries"), relative_within(&s, &truth, 3.0))
+    };
+    let (recoveries, recovered) = run(5);
+    assert!(recoveries >= 1 && recovered, "recoveries {recoveries}, within 3 sigma: {recovered}");
+    assert_eq!(run(0), (0, false), "without the recovery the filter stays locked out");
 }
