@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RadiometricNavigation"
-  guid="{0a17066e-3655-8f2b-a0d0-1298dfa0c3d8}"
+  guid="{ef058c1a-0ef9-8069-bfaa-f1c310b21529}"
   description="12-state EKF of the target&apos;s and chaser&apos;s absolute states (FER4BP + SRP) from DSN two-way range and range-rate and the cross-link, with the relative state in MCI and LVLH, Colagrossi et al. 2021 section 5.2.1"
   generationTool="cislunar-gnc fmi2 export layer 0.1.0"
   variableNamingConvention="structured">
@@ -329,7 +329,7 @@
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="recover.var_r" valueReference="66" description="variance added to each chaser position component at the first recovery from a gate lock-out" causality="parameter" variability="fixed">
-      <Real unit="m2" start="100.0"/>
+      <Real unit="m2" start="1.0"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="recover.var_v" valueReference="67" description="variance added to each chaser velocity component at the first recovery from a gate lock-out" causality="parameter" variability="fixed">

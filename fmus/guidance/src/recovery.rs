@@ -9,8 +9,8 @@ use fmi2::{Bool, FmuError, Int, Real, TableBuilder, Values};
 /// Value references of the recovery variables.
 #[derive(Debug, Clone)]
 pub struct Vars {
-    /// `retry.dist`, `retry.tof`, `retry.dv_max`.
-    retry: [Real; 3],
+    /// `retry.dist`, `retry.tof`, `retry.dv_max`, `retry.sigma_v`.
+    retry: [Real; 4],
     retry_max: Int,
     /// `dock.gate`, `dock.sigmas`, `dock.tol_pos`, `dock.tol_vel`, `dock.tol_att`.
     gate: [Real; 5],
@@ -40,6 +40,12 @@ impl Vars {
                 r.dv_max,
                 Some("m/s"),
                 "no retry once the delta-v commanded since the first CAM reaches this",
+            ),
+            t.param_real(
+                "retry.sigma_v",
+                r.sigma_v,
+                Some("m/s"),
+                "after a CAM: coast (no thrust) while the estimate's velocity 1-sigma (root-sum-square) exceeds this",
             ),
         ];
         let retry_max = t.param_integer(
@@ -107,9 +113,9 @@ impl Vars {
     pub fn config(&self, v: &Values) -> Result<(RetryConfig, DockGate), FmuError> {
         let max = v.integer(self.retry_max);
         let max = usize::try_from(max).map_err(|_| FmuError::Error(format!("retry.max = {max}: must be ≥ 0")))?;
-        let [dist, tof, dv_max] = v.reals(&self.retry);
+        let [dist, tof, dv_max, sigma_v] = v.reals(&self.retry);
         let [gate, sigmas, pos, vel, att] = v.reals(&self.gate);
-        Ok((RetryConfig { dist, tof, max, dv_max }, DockGate { dist: gate, sigmas, tol: [pos, vel, att] }))
+        Ok((RetryConfig { dist, tof, max, dv_max, sigma_v }, DockGate { dist: gate, sigmas, tol: [pos, vel, att] }))
     }
 
     /// The 1σ of the estimate planned from: the `vis.sigma_*` inputs (√ of the sum of squares of each) for the

@@ -177,7 +177,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
     let recover_var = [
         t.param_real(
             "recover.var_r",
-            100.0,
+            1.0,
             Some("m2"),
             "variance added to each chaser position component at the first recovery from a gate lock-out",
         ),

@@ -621,7 +621,7 @@ impl Guidance {
         self.last_t = Some(t);
         self.cmd.a = Vector3::zeros();
         self.cmd.alpha = Vector3::zeros();
-        if self.stage >= self.cfg.sequence.len() || (self.recovery.is_some() && !self.recover(plant, t, s, precise)) {
+        if self.stage >= self.cfg.sequence.len() || (self.recovery.is_some() && !self.recover(plant, t, s, k)) {
             self.disarm(t);
             return self.cmd;
         }
@@ -882,7 +882,7 @@ impl Guidance {
         self.dv_at_cam.get_or_insert(self.dv_commanded());
         self.monitor.reset();
         self.impulse(-v + away * self.cfg.cam_dv);
-        self.recovery = Some(Recovery { cam_t: t, holding: false, exhausted: false });
+        self.recovery = Some(Recovery { cam_t: t, holding: false, exhausted: false, coasting: false });
         self.hold_since = None;
         self.status = Status::Cam;
         self.plan = None;
@@ -899,10 +899,36 @@ impl Guidance {
     }
 
     /// One step after a CAM: the retreat (shrinking-horizon plans to the safe hold point until `retry.tof` has
-    /// elapsed), then the safe hold (rolling `hold_horizon` plans) and its retry decision. Returns true when a
-    /// retry starts: the caller then flies the final translation's first step.
-    fn recover(&mut self, plant: &Plant, t: f64, s: &State, precise: bool) -> bool {
+    /// elapsed), then the safe hold (rolling `hold_horizon` plans) and its retry decision; both coast while the
+    /// estimate's velocity 1σ is above `retry.sigma_v` ([`RetryConfig::coasts`]). Returns true when a retry
+    /// starts: the caller then flies the final translation's first step.
+    fn recover(&mut self, plant: &Plant, t: f64, s: &State, k: &Knowledge) -> bool {
         let Some(mut r) = self.recovery else { return false };
+        let precise = k.precise;
+        let sigma_v = k.health.sigma.vel;
+        let coast = self.cfg.retry.coasts(sigma_v);
+        if coast != r.coasting {
+            r.coasting = coast;
+            self.recovery = Some(r);
+            // A fresh plan from the re-converged estimate when the flight resumes.
+            self.plan = None;
+            self.last_solve = None;
+            let limit = self.cfg.retry.sigma_v;
+            if coast {
+                self.warn(format!(
+                    "t = {t} s: after the CAM the estimate's velocity 1σ {sigma_v:.3e} m/s > retry.sigma_v = {limit} \
+                     m/s: coasting (no thrust) until it has re-converged"
+                ));
+            } else {
+                self.info(format!(
+                    "t = {t} s: estimate re-converged (velocity 1σ {sigma_v:.3e} m/s ≤ retry.sigma_v = {limit} m/s): \
+                     the retreat and safe hold fly again"
+                ));
+            }
+        }
+        if coast {
+            return false;
+        }
         let remaining = r.cam_t + self.cfg.retry.tof - t;
         if !r.holding && remaining > 0.0 {
             let due = self.replan_due(t) && (self.plan.is_none() || remaining >= self.cfg.min_horizon);

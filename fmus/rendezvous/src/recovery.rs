@@ -23,11 +23,14 @@ pub struct RetryConfig {
     pub max: usize,
     /// ΔV (impulses and ∫|a| dt) that may be spent from the first CAM on before a retry is refused, m/s.
     pub dv_max: f64,
+    /// The retreat and the safe hold coast (no thrust) while the velocity 1σ of the estimate (√trace P_ẋẋ) is
+    /// above this, m/s: a navigation recovering from a gate lock-out is not flown on (readme §Safe hold and retry).
+    pub sigma_v: f64,
 }
 
 impl Default for RetryConfig {
     fn default() -> Self {
-        Self { dist: FAS_RADIUS, tof: 1800.0, max: 2, dv_max: 1.0 }
+        Self { dist: FAS_RADIUS, tof: 1800.0, max: 2, dv_max: 1.0, sigma_v: 0.01 }
     }
 }
 
@@ -59,7 +62,16 @@ impl RetryConfig {
         if !(self.dv_max >= 0.0 && self.dv_max.is_finite()) {
             return Err(GuidanceError::parameter_in("retry.dv_max", self.dv_max, "m/s", "must be finite and ≥ 0"));
         }
+        if !(self.sigma_v > 0.0 && self.sigma_v.is_finite()) {
+            return Err(GuidanceError::parameter_in("retry.sigma_v", self.sigma_v, "m/s", "must be finite and > 0"));
+        }
         Ok(())
+    }
+
+    /// Whether the retreat and the safe hold coast on an estimate of velocity 1σ `sigma_v` (m/s): above
+    /// `retry.sigma_v`. An unknown 1σ (NaN: a source without a covariance) does not coast.
+    pub fn coasts(&self, sigma_v: f64) -> bool {
+        sigma_v > self.sigma_v
     }
 
     /// The decision at a step of the safe hold after `attempts` retries, with `spent` m/s of ΔV commanded since
@@ -100,6 +112,8 @@ pub struct Recovery {
     pub holding: bool,
     /// No retry will be made ([`Decision::Never`], logged once).
     pub exhausted: bool,
+    /// Coasting while the estimate is not precise enough to fly on ([`RetryConfig::coasts`], logged per change).
+    pub coasting: bool,
 }
 
 /// 1σ of the relative estimate: position √trace P_xx (m), velocity √trace P_ẋẋ (m/s), attitude √trace P_θθ (rad).
@@ -217,11 +231,21 @@ mod tests {
     }
 
     #[test]
+    fn the_recovery_coasts_above_its_velocity_sigma_only() {
+        let r = RetryConfig::default();
+        assert!(r.coasts(r.sigma_v * 1.01) && !r.coasts(r.sigma_v) && !r.coasts(0.0));
+        // A source without a covariance (NaN) is flown on, as before the rule.
+        assert!(!r.coasts(f64::NAN));
+    }
+
+    #[test]
     fn bad_settings_are_refused_by_name() {
         let e = RetryConfig { dist: 150.0, ..RetryConfig::default() }.validate(200.0).unwrap_err().to_string();
         assert!(e.contains("retry.dist") && e.contains("outside the FAS"), "{e}");
         assert!(RetryConfig { tof: 0.0, ..RetryConfig::default() }.validate(200.0).is_err());
         assert!(RetryConfig { dv_max: f64::INFINITY, ..RetryConfig::default() }.validate(200.0).is_err());
+        let e = RetryConfig { sigma_v: 0.0, ..RetryConfig::default() }.validate(200.0).unwrap_err().to_string();
+        assert!(e.contains("retry.sigma_v"), "{e}");
         let e = DockGate { tol: [0.05, -1.0, 0.01], ..DockGate::default() }.validate().unwrap_err().to_string();
         assert!(e.contains("dock.tol_vel"), "{e}");
         assert!(DockGate { sigmas: 0.0, ..DockGate::default() }.validate().is_err());
