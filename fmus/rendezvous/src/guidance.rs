@@ -882,7 +882,7 @@ impl Guidance {
         self.dv_at_cam.get_or_insert(self.dv_commanded());
         self.monitor.reset();
         self.impulse(-v + away * self.cfg.cam_dv);
-        self.recovery = Some(Recovery { cam_t: t, holding: false, exhausted: false, coasting: false });
+        self.recovery = Some(Recovery { cam_t: t, retreat_t0: t, holding: false, exhausted: false, coasting: false });
         self.hold_since = None;
         self.status = Status::Cam;
         self.plan = None;
@@ -900,7 +900,8 @@ impl Guidance {
 
     /// One step after a CAM: the retreat (shrinking-horizon plans to the safe hold point until `retry.tof` has
     /// elapsed), then the safe hold (rolling `hold_horizon` plans) and its retry decision; both coast while the
-    /// estimate's velocity 1σ is above `retry.sigma_v` ([`RetryConfig::coasts`]). Returns true when a retry
+    /// estimate's velocity 1σ is above `retry.sigma_v` ([`RetryConfig::coasts`]), and the retreat starts again
+    /// with its full TOF when the flight resumes. Returns true when a retry
     /// starts: the caller then flies the final translation's first step.
     fn recover(&mut self, plant: &Plant, t: f64, s: &State, k: &Knowledge) -> bool {
         let Some(mut r) = self.recovery else { return false };
@@ -909,6 +910,11 @@ impl Guidance {
         let coast = self.cfg.retry.coasts(sigma_v);
         if coast != r.coasting {
             r.coasting = coast;
+            if !coast {
+                // A short remaining TOF would plan a fast arc: the retreat starts again from here.
+                r.retreat_t0 = t;
+                r.holding = false;
+            }
             self.recovery = Some(r);
             // A fresh plan from the re-converged estimate when the flight resumes.
             self.plan = None;
@@ -929,7 +935,7 @@ impl Guidance {
         if coast {
             return false;
         }
-        let remaining = r.cam_t + self.cfg.retry.tof - t;
+        let remaining = r.retreat_t0 + self.cfg.retry.tof - t;
         if !r.holding && remaining > 0.0 {
             let due = self.replan_due(t) && (self.plan.is_none() || remaining >= self.cfg.min_horizon);
             if due {

@@ -106,8 +106,11 @@ impl RetryConfig {
 /// The recovery after a CAM (FMU state): the retreat to the safe hold point (phase 5), then the hold (phase 9).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Recovery {
-    /// Time of the CAM; the retreat arrives at `cam_t + tof`.
+    /// Time of the CAM.
     pub cam_t: f64,
+    /// Start of the retreat, which arrives at `retreat_t0 + tof`: the CAM, or the end of a coast (the retreat
+    /// then starts again with its full TOF from where the coast left the chaser).
+    pub retreat_t0: f64,
     /// The retreat is over: holding the safe hold point.
     pub holding: bool,
     /// No retry will be made ([`Decision::Never`], logged once).

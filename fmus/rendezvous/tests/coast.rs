@@ -15,8 +15,8 @@ use nalgebra::{UnitQuaternion, Vector3};
 
 /// A CAM from the HP3 hold (`hold.max` 60 s without a precise estimate) while the navigation reports a
 /// velocity 1σ of 5 cm/s for 900 s, then 0.1 mm/s: no acceleration is commanded while it is above
-/// `retry.sigma_v`; afterwards every step is flown, and the chaser ends at rest at the safe hold point outside
-/// the FAS.
+/// `retry.sigma_v`; afterwards every step is flown (the retreat starts again with its full TOF), and the chaser
+/// ends at rest at the safe hold point outside the FAS.
 #[test]
 fn the_recovery_coasts_on_a_poor_estimate_and_holds_once_it_has_re_converged() {
     let p = common::plant();
