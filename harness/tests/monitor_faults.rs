@@ -6,15 +6,10 @@
 //! port to port) and, with `retry.max` = 0, the chaser ends there in the safe hold, never having come close to the
 //! target. Slow (about a minute of wall time in release; needs `cargo xtask fmus`).
 
-use serde_json::{json, Value};
-use std::path::PathBuf;
-use std::process::Command;
+mod common;
 
-fn fmu_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu");
-    assert!(d.join("FaultInjection.fmu").is_file(), "{} lacks the FMUs: run `cargo xtask fmus`", d.display());
-    d
-}
+use serde_json::{json, Value};
+use std::process::Command;
 
 /// Start of the dropout: the nominal approach (approach.json, seed 1) passes 50 m of port range at 6312 s; the
 /// test checks that premise on its own trace, which equals the nominal one up to the fault.
@@ -62,7 +57,7 @@ fn a_camera_dropout_at_50_m_is_a_monitor_cam_and_the_chaser_ends_in_the_safe_hol
         .arg("--runs-dir")
         .arg(tmp.path())
         .arg("--fmu-dir")
-        .arg(fmu_dir())
+        .arg(common::fmu_dir())
         .output()
         .unwrap();
     let text = String::from_utf8_lossy(&out.stdout);
