@@ -21,7 +21,7 @@ use cislunar_fmu_params::craft::CraftParams;
 use cislunar_fmu_params::ephemeris_path;
 use cislunar_rendezvous::attitude_hold::AttitudeHold;
 use cislunar_rendezvous::guidance::{estimated_state, Config, Guidance, Knowledge, Phase};
-use cislunar_rendezvous::monitor::{Health, ImuSample};
+use cislunar_rendezvous::monitor::Health;
 use cislunar_rendezvous::nlp::AttitudeForm;
 use cislunar_rendezvous::recovery::Sigma;
 use cislunar_rendezvous::transfer::parse_fractions;
@@ -749,11 +749,12 @@ impl GuidanceModel {
                 next
             }
         };
+        // The estimated chaser attitude (AttitudeSensors chaser.q_est), read where it is used.
+        let chaser_q = || unit(finite(&l.chaser_q, "chaser.q")?, "chaser.q");
         let radiometric = |w_c: &Vector3<f64>| -> Result<State, FmuError> {
             let x = Vector3::from_column_slice(&finite(&l.rad[0], "rad.x")?);
             let xdot = Vector3::from_column_slice(&finite(&l.rad[1], "rad.xdot")?);
-            let q_c = unit(finite(&l.chaser_q, "chaser.q")?, "chaser.q")?;
-            Ok(radiometric_state(&target, &x, &xdot, &q_c, w_c))
+            Ok(radiometric_state(&target, &x, &xdot, &chaser_q()?, w_c))
         };
         let state = match used {
             Source::Vision => {
@@ -771,11 +772,8 @@ impl GuidanceModel {
         // The vision filter's health is checked with either source: a camera lost in the final translation stays
         // a reason for a CAM after the handover to the radiometric estimate.
         let vision = l.monitor.vision(v)?;
-        // The accelerometer sample, with the estimated chaser attitude (AttitudeSensors chaser.q_est).
-        let imu = match l.monitor.imu(v)? {
-            Some(m) => Some(ImuSample { q: from_xyzw(&unit(finite(&l.chaser_q, "chaser.q")?, "chaser.q")?), ..m }),
-            None => None,
-        };
+        // The accelerometer sample, with the estimated chaser attitude.
+        let imu = l.monitor.imu(v, || chaser_q().map(|q| from_xyzw(&q)))?;
         let health = match used {
             Source::Vision => Health { source: used as i32, vision, radio: None, sigma, imu },
             Source::Radiometric => Health {

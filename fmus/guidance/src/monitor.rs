@@ -227,9 +227,13 @@ impl Vars {
         Ok(RadioHealth { nis, nis_dof, rejected })
     }
 
-    /// The accelerometer sample (`imu.*`), its attitude still the identity (the caller sets the estimated one);
-    /// none while `imu.t` < 0 (no sample yet, or the inputs not connected).
-    pub fn imu(&self, v: &Values) -> Result<Option<ImuSample>, FmuError> {
+    /// The accelerometer sample (`imu.*`) with the estimated chaser attitude `q_ib` (read only when there is a
+    /// sample); none while `imu.t` < 0 (no sample yet, or the inputs not connected).
+    pub fn imu(
+        &self,
+        v: &Values,
+        q_ib: impl FnOnce() -> Result<UnitQuaternion<f64>, FmuError>,
+    ) -> Result<Option<ImuSample>, FmuError> {
         let f = v.reals(&self.imu_f);
         if let Some(k) = f.iter().position(|c| !c.is_finite()) {
             return Err(FmuError::Discard(format!(
@@ -244,7 +248,10 @@ impl Vars {
                 return Err(FmuError::Discard(format!("input {name} = {x}: must be finite; holding the last command")));
             }
         }
-        Ok((t >= 0.0).then(|| ImuSample { f: Vector3::from(f), q: UnitQuaternion::identity(), t, dt }))
+        if t < 0.0 {
+            return Ok(None);
+        }
+        Ok(Some(ImuSample { f: Vector3::from(f), q: q_ib()?, t, dt }))
     }
 
     pub fn write(&self, v: &mut Values, g: &Guidance) {
