@@ -14,6 +14,9 @@ pub const AU: f64 = 149_597_870_700.0;
 /// Solar radiation pressure at 1 AU, N/m² (1361 W/m² / c, IAU 2015 nominal solar constant).
 pub const SRP_P0: f64 = 4.54e-6;
 
+/// One standard gravity, m/s² (the unit "g" of accelerometer specifications; 3rd CGPM, 1901).
+pub const G0: f64 = 9.806_65;
+
 /// Mean radius of the Moon, m.
 pub const R_MOON: f64 = 1_737_400.0;
 /// Equatorial radius of the Earth, m (DE421 RE).

@@ -8,8 +8,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};
 
-/// One standard gravity, m/s² (the unit "g" of accelerometer specifications).
-pub const G0: f64 = 9.806_65;
+pub use cislunar::constants::G0;
 
 /// The accelerometer's error model.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]

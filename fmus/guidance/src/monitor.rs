@@ -3,13 +3,14 @@
 //! update time; RadiometricNavigation's 1σ, NIS and rejected measurements; AttitudeSensors' accelerometer
 //! sample) and the `monitor.*` outputs.
 
+use cislunar_fmu_params::imu::ImuVars;
 use cislunar_rendezvous::guidance::Guidance;
 use cislunar_rendezvous::monitor::{
     Check, ImuSample, MonitorConfig, RadioHealth, VisionHealth, COUNT_NAMES, REAL_NAMES,
 };
 use cislunar_rendezvous::recovery::Sigma;
 use fmi2::{Bool, FmuError, Int, Real, TableBuilder, Values};
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::UnitQuaternion;
 
 /// Value references of the monitor variables.
 #[derive(Debug, Clone)]
@@ -27,9 +28,8 @@ pub struct Vars {
     /// `rad.nis`; `rad.nis_dof`, `rad.meas_rejected`.
     rad_nis: Real,
     rad_counts: [Int; 2],
-    /// `imu.f`; `imu.t`, `imu.dt`.
-    imu_f: [Real; 3],
-    imu_times: [Real; 2],
+    /// `imu.f`, `imu.t`, `imu.dt`.
+    imu: ImuVars,
     armed: Bool,
     trips: Int,
     check: Int,
@@ -60,8 +60,6 @@ const REAL_INPUT_NAMES: [&str; 2] = ["vis.nis", "vis.update_t"];
 const RAD_SIGMA_NAMES: [&str; 2] = ["rad.sigma_x", "rad.sigma_xdot"];
 const RAD_NIS_NAME: &str = "rad.nis";
 const RAD_COUNT_NAMES: [&str; 2] = ["rad.nis_dof", "rad.meas_rejected"];
-const IMU_F_NAME: &str = "imu.f";
-const IMU_TIME_NAMES: [&str; 2] = ["imu.t", "imu.dt"];
 
 impl Vars {
     pub fn declare(t: &mut TableBuilder) -> Self {
@@ -139,21 +137,7 @@ impl Vars {
                 "radiometric measurements rejected in the last step (RadiometricNavigation meas.rejected)",
             ),
         ];
-        let imu_f = t.input_reals(
-            IMU_F_NAME,
-            [0.0; 3],
-            Some("m/s2"),
-            "measured specific force, mean over imu.t - imu.dt .. imu.t, chaser axes (AttitudeSensors imu.f)",
-        );
-        let imu_times = [
-            t.input_real(
-                IMU_TIME_NAMES[0],
-                -1.0,
-                Some("s"),
-                "end of the interval of imu.f (AttitudeSensors imu.t; -1: none, the thrust check does not apply)",
-            ),
-            t.input_real(IMU_TIME_NAMES[1], 0.0, Some("s"), "length of the interval of imu.f (AttitudeSensors imu.dt)"),
-        ];
+        let imu = ImuVars::declare(t, "the thrust check does not apply");
         Self {
             reals,
             counts,
@@ -162,8 +146,7 @@ impl Vars {
             rad_sigma,
             rad_nis,
             rad_counts,
-            imu_f,
-            imu_times,
+            imu,
             armed: t.output_boolean("monitor.armed", "the safety monitor was armed at the last step (inside monitor.kos)"),
             trips: t.output_integer("monitor.trips", "safety-monitor trips so far (each a CAM, logged with its values)"),
             check: t.output_integer(
@@ -234,24 +217,11 @@ impl Vars {
         v: &Values,
         q_ib: impl FnOnce() -> Result<UnitQuaternion<f64>, FmuError>,
     ) -> Result<Option<ImuSample>, FmuError> {
-        let f = v.reals(&self.imu_f);
-        if let Some(k) = f.iter().position(|c| !c.is_finite()) {
-            return Err(FmuError::Discard(format!(
-                "input {IMU_F_NAME}[{}] = {}: must be finite; holding the last command",
-                k + 1,
-                f[k]
-            )));
-        }
-        let [t, dt] = v.reals(&self.imu_times);
-        for (x, name) in [t, dt].into_iter().zip(IMU_TIME_NAMES) {
-            if !x.is_finite() {
-                return Err(FmuError::Discard(format!("input {name} = {x}: must be finite; holding the last command")));
-            }
-        }
-        if t < 0.0 {
+        let sample = self.imu.read(v).map_err(|why| FmuError::Discard(format!("{why}; holding the last command")))?;
+        let Some(s) = sample else {
             return Ok(None);
-        }
-        Ok(Some(ImuSample { f: Vector3::from(f), q: q_ib()?, t, dt }))
+        };
+        Ok(Some(ImuSample { f: s.f, q: q_ib()?, t: s.t, dt: s.dt }))
     }
 
     pub fn write(&self, v: &mut Values, g: &Guidance) {

@@ -3,11 +3,13 @@
 //! is in [`cislunar`] and the camera geometry in [`cislunar_vision`]; this crate only maps them to variables.
 //!
 //! - [`craft`]: the spacecraft parameter block (mass, inertia, SRP) of CislunarDynamics and RendezvousGuidance.
+//! - [`imu`]: the accelerometer-sample inputs of RendezvousGuidance and RadiometricNavigation.
 //! - [`rig`]: the stereo-rig and marker parameters of StereoCamera and VisionNavigation.
 //! - [`stations`]: the ground-station list and tracking noise of GroundStations and RadiometricNavigation.
 //! - [`ephemeris_path`]: the ephemeris kernel an FMU loads (its `ephemeris_file` or its resources).
 
 pub mod craft;
+pub mod imu;
 pub mod rig;
 pub mod stations;
 

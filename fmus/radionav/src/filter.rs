@@ -185,10 +185,30 @@ pub fn impulse(e: &mut Estimate, dv: &Vector3<f64>, sigma: [f64; 2]) {
     for a in 0..3 {
         e.x[IVC + a] += dv[a];
     }
-    let outer = dv * dv.transpose();
-    let q = outer * sigma[0].powi(2) + (Matrix3::identity() * dv.norm_squared() - outer) * sigma[1].powi(2);
     let mut block = e.p.fixed_view_mut::<3, 3>(IVC, IVC);
-    block += q;
+    block += execution_covariance(dv, sigma);
+}
+
+/// The covariance of the execution error of an impulse `dv` ([`impulse`]): `σ_m² Δv Δvᵀ + σ_p² (|Δv|² I − Δv Δvᵀ)`.
+pub fn execution_covariance(dv: &Vector3<f64>, sigma: [f64; 2]) -> Matrix3<f64> {
+    let outer = dv * dv.transpose();
+    outer * sigma[0].powi(2) + (Matrix3::identity() * dv.norm_squared() - outer) * sigma[1].powi(2)
+}
+
+/// The burn check's correction (readme §Burn check): the chaser's velocity change at `lead` s before the
+/// estimate's time differed from the one applied by `delta` (MCI), so `v̂_C ← v̂_C + δ` and `r̂_C ← r̂_C + δ·lead`
+/// (first order over the step: the change happened at its start), and the accelerometer's error, white of
+/// variance `var` per axis on δ, is added through the same map, `P ← P + G var Gᵀ` with `G = [lead·I; I]` on the
+/// chaser's position and velocity.
+pub fn correct_burn(e: &mut Estimate, delta: &Vector3<f64>, lead: f64, var: f64) {
+    for a in 0..3 {
+        e.x[IRC + a] += delta[a] * lead;
+        e.x[IVC + a] += delta[a];
+        e.p[(IRC + a, IRC + a)] += lead * lead * var;
+        e.p[(IRC + a, IVC + a)] += lead * var;
+        e.p[(IVC + a, IRC + a)] += lead * var;
+        e.p[(IVC + a, IVC + a)] += var;
+    }
 }
 
 /// Re-opens the chaser's covariance after a gate lock-out (readme §Recovery from a gate lock-out): the per-axis

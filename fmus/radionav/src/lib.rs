@@ -4,20 +4,23 @@
 //! [`cislunar::tracking`]), and from them the relative state in MCI and LVLH. The filter is [`filter`], the
 //! measurement models [`measure`]. Interface, equations and noise sources in this folder's readme.md.
 
+pub mod burn;
 pub mod filter;
 pub mod measure;
 
-use cislunar::constants::DEFAULT_EPOCH;
+use burn::{Pending, Spec};
+use cislunar::constants::{DEFAULT_EPOCH, G0};
 use cislunar::ephemeris::Ephemeris;
 use cislunar::frames::Lvlh;
 use cislunar::plant::{Model, Plant, Switches};
 use cislunar_fmu_params::craft::CraftParams;
 use cislunar_fmu_params::ephemeris_path;
+use cislunar_fmu_params::imu::{ImuVars, Sample};
 use cislunar_fmu_params::stations::StationVars;
 use filter::{update, Dynamics, Estimate, Mat12, Outcome, Vec12};
 use fmi2::{Bool, Context, FmuError, FmuModel, Int, Real, Str, TableBuilder, Values, Variable};
 use measure::{Kind, Measurement, Models};
-use nalgebra::Vector3;
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
@@ -65,11 +68,14 @@ struct Layout {
     recover_count: Int,
     recover_var: [Real; 2],
     recover_factor: Real,
+    burn: [Real; 3],
     ground: [[Slot; SLOTS]; 2],
     xlink: Slot,
     u_a: [Real; 3],
     u_dv: [Real; 3],
     u_dv_count: Int,
+    imu: ImuVars,
+    chaser_q: [Real; 4],
     out_state: [[[Real; 3]; 2]; 2],
     out_sigma: [[[Real; 3]; 2]; 2],
     est_x: [Real; 3],
@@ -88,6 +94,7 @@ struct Layout {
     deferred: Int,
     update_t: Real,
     recoveries: Int,
+    burns: [Int; 3],
     time: Real,
 }
 
@@ -194,6 +201,27 @@ fn build_table() -> (Layout, Vec<Variable>) {
         None,
         "each further recovery with no chaser measurement used since the last one adds this many times more variance",
     );
+    let burn = [
+        t.param_real(
+            "burn.gate",
+            30.0,
+            None,
+            "burn check: chi-square gate (3 degrees of freedom) on the accelerometer's velocity change over an impulse's \
+             step minus the commanded one; beyond it the measured impulse replaces the commanded one (0: off)",
+        ),
+        t.param_real(
+            "burn.sigma_f",
+            30e-6 * G0,
+            Some("m/s2"),
+            "burn check: accelerometer bias 1-sigma per axis, its specification (30 ug: AttitudeSensors accel.bias class)",
+        ),
+        t.param_real(
+            "burn.vrw",
+            0.03 / 60.0,
+            None,
+            "burn check: accelerometer velocity random walk, m/s/sqrt(s), its specification (AttitudeSensors accel.vrw)",
+        ),
+    ];
     let slot = |t: &mut TableBuilder, p: &str, station: bool| Slot {
         t: t.input_real(&format!("{p}.t"), -1.0, Some("s"), "time tag (reception time, FMU time; -1 = none yet)"),
         station: station.then(|| t.input_integer(&format!("{p}.station"), 0, "station id of the measurement")),
@@ -207,6 +235,13 @@ fn build_table() -> (Layout, Vec<Variable>) {
     let u_dv = t.input_reals("u.dv", [0.0; 3], Some("m/s"), "latest commanded chaser impulse, MCI");
     let u_dv_count =
         t.input_integer("u.dv_count", 0, "impulse counter: each change applies u.dv at the start of the next step");
+    let imu = ImuVars::declare(&mut t, "impulses are not checked");
+    let chaser_q = t.input_reals(
+        "chaser.q",
+        [0.0, 0.0, 0.0, 1.0],
+        None,
+        "estimated chaser attitude q_IB at imu.t, scalar last (AttitudeSensors chaser.q_est): turns imu.f into MCI",
+    );
     let out_state = CRAFT.map(|who| {
         [
             t.output_reals(&format!("{who}.r"), Some("m"), "estimated position, MCI"),
@@ -254,6 +289,17 @@ fn build_table() -> (Layout, Vec<Variable>) {
         "recoveries",
         "recoveries from a gate lock-out since initialisation (chaser covariance re-opened, recover.*)",
     );
+    let burns = [
+        t.output_integer("burns.checked", "impulses compared with the accelerometer since initialisation (burn check)"),
+        t.output_integer(
+            "burns.corrected",
+            "impulses whose measured velocity change replaced the commanded one (outside burn.gate)",
+        ),
+        t.output_integer(
+            "burns.unchecked",
+            "impulses applied as commanded with no accelerometer sample of their step (logged with the reason)",
+        ),
+    ];
     let time = t.time();
     (
         Layout {
@@ -272,11 +318,14 @@ fn build_table() -> (Layout, Vec<Variable>) {
             recover_count,
             recover_var,
             recover_factor,
+            burn,
             ground,
             xlink,
             u_a,
             u_dv,
             u_dv_count,
+            imu,
+            chaser_q,
             out_state,
             out_sigma,
             est_x,
@@ -295,6 +344,7 @@ fn build_table() -> (Layout, Vec<Variable>) {
             deferred,
             update_t,
             recoveries,
+            burns,
             time,
         },
         t.finish(),
@@ -328,6 +378,8 @@ struct Config {
     recover_var: [f64; 2],
     /// Growth of the added variances per further recovery with no chaser scalar used in between.
     recover_factor: f64,
+    /// The burn check's accelerometer specification and gate.
+    burn: Spec,
 }
 
 /// The radiometric navigation model.
@@ -356,10 +408,26 @@ pub struct RadioNavModel {
     escalation: u32,
     /// Since the last recovery, until a cross-link scalar is linear again: the cross-link is not deferred.
     recovering: bool,
+    /// The last impulse applied, until the accelerometer sample of its step is seen (burn check).
+    pending: Option<Pending>,
+    /// The `chaser.q` input of the last step (the attitude at the start of the latest accelerometer interval).
+    last_q: [f64; 4],
+    /// Impulses checked, corrected and left unchecked (burn check).
+    burns: [u32; 3],
 }
 
 fn error(msg: String) -> FmuError {
     FmuError::Error(msg)
+}
+
+/// A `chaser.q` input as a unit quaternion, or why it is not one.
+fn unit([x, y, z, w]: [f64; 4]) -> Result<UnitQuaternion<f64>, String> {
+    let q = Quaternion::new(w, x, y, z);
+    if q.norm() > 0.5 && q.norm() < 1.5 {
+        Ok(UnitQuaternion::from_quaternion(q))
+    } else {
+        Err(format!("input chaser.q = {:?}: not a unit quaternion (norm {})", [x, y, z, w], q.norm()))
+    }
 }
 
 impl RadioNavModel {
@@ -403,6 +471,11 @@ impl RadioNavModel {
         if !(recover_factor >= 1.0 && recover_factor.is_finite()) {
             return Err(error(format!("recover.factor = {recover_factor}: must be finite and >= 1")));
         }
+        let burn = Spec {
+            gate: nonneg(l.burn[0], "burn.gate")?,
+            sigma_f: positive(l.burn[1], "burn.sigma_f")?,
+            vrw: nonneg(l.burn[2], "burn.vrw")?,
+        };
         let stations = l.stations.read(v)?;
         let sigmas = l.stations.sigmas(v)?;
         for (name, x) in [
@@ -425,6 +498,7 @@ impl RadioNavModel {
             recover_count,
             recover_var,
             recover_factor,
+            burn,
         })
     }
 
@@ -533,6 +607,9 @@ impl RadioNavModel {
         v.set_integer(l.deferred, self.report.deferred as i32);
         v.set_real(l.update_t, self.update_t);
         v.set_integer(l.recoveries, self.recoveries.min(i32::MAX as u32) as i32);
+        for (vr, n) in l.burns.iter().zip(self.burns) {
+            v.set_integer(*vr, n.min(i32::MAX as u32) as i32);
+        }
     }
 
     /// The gate lock-out watch (readme §Recovery from a gate lock-out), after a chaser sample `m` was processed
@@ -582,6 +659,82 @@ impl RadioNavModel {
         ));
     }
 
+    /// The accelerometer sample and the attitude that turns it into MCI, the mid-interval one as AttitudeSensors
+    /// measures it (half-way from the last step's `chaser.q` to this one's); the reason when there is none.
+    fn imu_sample(&self, v: &Values) -> Result<(Sample, UnitQuaternion<f64>), String> {
+        let l = &self.layout;
+        let s = l.imu.read(v)?.ok_or("no accelerometer sample (imu.t < 0: not connected, or none yet)")?;
+        let [q0, q1] = [self.last_q, v.reals(&l.chaser_q)].map(unit);
+        let (q0, q1) = (q0?, q1?);
+        Ok((s, q0.try_slerp(&q1, 0.5, 1e-12).unwrap_or(q1)))
+    }
+
+    /// The burn check of the pending impulse (readme §Burn check), at filter time `t`: with the sample of its
+    /// step, the measured velocity change is compared with the commanded one and replaces it outside
+    /// `burn.gate`; without it once the step is over, the impulse stays as commanded, counted and logged.
+    fn check_burn(
+        &mut self,
+        e: &mut Estimate,
+        imu: &Result<(Sample, UnitQuaternion<f64>), String>,
+        t: f64,
+        cfg: &Config,
+        ctx: &mut Context,
+    ) {
+        let Some(p) = self.pending else {
+            return;
+        };
+        let why = match imu {
+            Ok((s, q)) if p.matches(s.t, s.dt) => {
+                let measured = q * s.f * s.dt;
+                let c = p.compare(&measured, s.dt, &cfg.burn, cfg.dv_sigma);
+                self.burns[0] += 1;
+                self.pending = None;
+                if c.d2 > cfg.burn.gate {
+                    filter::correct_burn(e, &c.delta, e.t - p.t0, c.var_meas);
+                    self.burns[1] += 1;
+                    let dv = Vector3::from(p.dv);
+                    ctx.log_warning(&format!(
+                        "t = {} s: burn check: the accelerometer measured a velocity change of {:.4} m/s over the \
+                         impulse's step ({} s), the command {:.4} m/s (impulse {:?} m/s and u.a over the step): \
+                         difference {:?} m/s, chi-square {:.1} > burn.gate = {}: the measured impulse replaces the \
+                         commanded one (burns.corrected = {})",
+                        p.t0,
+                        measured.norm(),
+                        s.dt,
+                        (dv + Vector3::from(p.a) * s.dt).norm(),
+                        p.dv,
+                        <[f64; 3]>::from(c.delta),
+                        c.d2,
+                        cfg.burn.gate,
+                        self.burns[1]
+                    ));
+                } else {
+                    ctx.log_info(&format!(
+                        "t = {} s: burn check: impulse {:?} m/s agrees with the accelerometer (chi-square {:.2} <= \
+                         burn.gate = {})",
+                        p.t0, p.dv, c.d2, cfg.burn.gate
+                    ));
+                }
+                return;
+            }
+            _ if t < p.t1 - 1e-9 * p.t1.abs().max(1.0) => return,
+            Ok((s, _)) => format!(
+                "the accelerometer sample covers ({}, {}] s, not the impulse's step ({}, {}] s",
+                s.t - s.dt,
+                s.t,
+                p.t0,
+                p.t1
+            ),
+            Err(why) => why.clone(),
+        };
+        self.pending = None;
+        self.burns[2] += 1;
+        ctx.log_warning(&format!(
+            "t = {} s: burn check: impulse {:?} m/s applied as commanded, not checked: {why} (burns.unchecked = {})",
+            p.t0, p.dv, self.burns[2]
+        ));
+    }
+
     /// The filter state (for in-process use and tests).
     pub fn estimate(&self) -> Option<&Estimate> {
         self.est.as_ref()
@@ -613,6 +766,9 @@ impl FmuModel for RadioNavModel {
             recoveries: 0,
             escalation: 0,
             recovering: false,
+            pending: None,
+            last_q: [0.0, 0.0, 0.0, 1.0],
+            burns: [0; 3],
         }
     }
 
@@ -630,6 +786,9 @@ impl FmuModel for RadioNavModel {
         self.recoveries = 0;
         self.escalation = 0;
         self.recovering = false;
+        self.pending = None;
+        self.last_q = v.reals(&l.chaser_q);
+        self.burns = [0; 3];
         self.write(v);
         Ok(())
     }
@@ -666,9 +825,18 @@ impl FmuModel for RadioNavModel {
         };
         // The filter clock follows the master's; the plant applies an impulse at the start of the step.
         predict(&mut e, t)?;
+        // The burn check (readme §Burn check): the accelerometer sample of an impulse's step arrives in the next
+        // step (Jacobi), or in this one when AttitudeSensors stepped first (Gauss-Seidel): the pending impulse is
+        // checked before and after a new one is applied.
+        let imu = self.imu_sample(v);
+        self.check_burn(&mut e, &imu, t, &cfg, ctx);
         if count != self.dv_count {
             filter::impulse(&mut e, &dv, cfg.dv_sigma);
             self.dv_count = count;
+            if cfg.burn.gate > 0.0 {
+                self.pending = Some(Pending { t0: t, t1: t + h, dv: dv.into(), a: u_a.into() });
+                self.check_burn(&mut e, &imu, t, &cfg, ctx);
+            }
         }
         let t1 = t + h;
         let mut report = StepReport::default();
@@ -753,6 +921,7 @@ impl FmuModel for RadioNavModel {
             }
         }
         predict(&mut e, t1)?;
+        self.last_q = v.reals(&l.chaser_q);
         self.rejected_total += u64::from(report.rejected);
         self.report = report;
         self.est = Some(e);

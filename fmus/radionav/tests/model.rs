@@ -392,6 +392,12 @@ fn bad_parameters_are_rejected_with_the_variable_named() {
         s.set("recover.factor", 0.5);
     })
     .contains("recover.factor"));
+    for (name, x) in [("burn.gate", -1.0), ("burn.sigma_f", 0.0), ("burn.vrw", f64::NAN)] {
+        assert!(Sim::init_error(|s| {
+            s.set(name, x);
+        })
+        .contains(name));
+    }
 }
 
 /// The regression result: 12 steps of 300 s at the default scene (target and chaser at the defaults, no draw),
@@ -506,4 +512,93 @@ fn an_unknown_impulse_is_recovered_after_a_gate_lock_out() {
     let (recoveries, recovered) = run(5);
     assert!(recoveries >= 1 && recovered, "recoveries {recoveries}, within 3 sigma: {recovered}");
     assert_eq!(run(0), (0, false), "without the recovery the filter stays locked out");
+}
+
+/// Where the accelerometer sample of a step reaches the filter (readme §Burn check).
+#[derive(Clone, Copy, PartialEq, Debug)]
+enum Imu {
+    /// Not connected: `imu.t` stays −1.
+    None,
+    /// In the step it covers, as when AttitudeSensors steps first (Gauss-Seidel).
+    SameStep,
+    /// In the step after (Jacobi).
+    NextStep,
+}
+
+/// A filter converged on a chaser 1 km behind the target is told of a 0.5 m/s impulse towards the target
+/// (`u.dv`, `u.dv_count`) at step 0; the truth applies it (`executed`) or not (a missed burn). The accelerometer
+/// (`imu.*`, chaser axes = MCI with the default identity `chaser.q`) measures the truth's non-gravitational
+/// velocity change of each 60 s step: the impulse, or nothing. Returns the filter after `steps` steps.
+fn burn_run(executed: bool, imu: Imu, steps: usize) -> (Sim, Truth) {
+    let stations = dsn();
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    let mut truth = Truth::new([-1000.0, 0.0, 0.0]);
+    let mut s = Sim::default();
+    for (k, who) in CRAFT.iter().enumerate() {
+        let (r, v) = truth.craft(k);
+        s.set_vec(&format!("init.{who}.r"), r.as_slice()).set_vec(&format!("init.{who}.v"), v.as_slice());
+    }
+    s.init().unwrap();
+    for _ in 0..24 {
+        truth.step(300.0);
+        measure(&mut s, &truth, &stations, &mut rng, true);
+        s.step(300.0).unwrap();
+    }
+    let h = 60.0;
+    let x = truth.s.fixed_rows::<3>(idx::X).into_owned();
+    let dv = -x.normalize() * 0.5;
+    s.set_vec("u.dv", dv.as_slice()).set_int("u.dv_count", 1);
+    if executed {
+        let mut v = truth.s.fixed_rows_mut::<3>(idx::XDOT);
+        v += dv;
+    }
+    // Mean specific force of step k (the impulse over its step), as the accelerometer reports it.
+    let f = |k: usize| if executed && k == 0 { dv / h } else { Vector3::zeros() };
+    for k in 0..steps {
+        let t0 = truth.t;
+        truth.step(h);
+        measure(&mut s, &truth, &stations, &mut rng, true);
+        let sample = match imu {
+            Imu::None => None,
+            Imu::SameStep => Some((t0 + h, f(k))),
+            Imu::NextStep => Some((t0, if k == 0 { Vector3::zeros() } else { f(k - 1) })),
+        };
+        if let Some((t, f)) = sample {
+            s.set_vec("imu.f", f.as_slice()).set("imu.t", t).set("imu.dt", h);
+        }
+        s.step(h).unwrap();
+    }
+    (s, truth)
+}
+
+/// The burn check (readme §Burn check). A missed burn the accelerometer shows is corrected at once, whichever
+/// step its sample arrives in: `burns.corrected` 1 and the relative estimate within 3σ of the truth two steps
+/// later, where without the accelerometer the impulse stays as commanded (`burns.unchecked` 1) and the estimate is
+/// many σ off. An executed burn agrees (`burns.checked` 1, none corrected) and leaves every other output
+/// bit-identical to the run without the accelerometer.
+#[test]
+fn a_missed_impulse_is_found_by_the_burn_check() {
+    for imu in [Imu::SameStep, Imu::NextStep] {
+        let (s, truth) = burn_run(false, imu, 2);
+        assert_eq!([s.int("burns.checked"), s.int("burns.corrected"), s.int("burns.unchecked")], [1, 1, 0], "{imu:?}");
+        assert!(relative_within(&s, &truth, 3.0), "{imu:?}: not within 3 sigma after the correction");
+    }
+    let (blind, truth) = burn_run(false, Imu::None, 2);
+    assert_eq!([blind.int("burns.checked"), blind.int("burns.unchecked")], [0, 1]);
+    assert!(!relative_within(&blind, &truth, 3.0), "a missed 0.5 m/s impulse must be many sigma off unchecked");
+
+    let (plain, _) = burn_run(true, Imu::None, 5);
+    for imu in [Imu::SameStep, Imu::NextStep] {
+        let (s, truth) = burn_run(true, imu, 5);
+        assert_eq!([s.int("burns.checked"), s.int("burns.corrected")], [1, 0], "{imu:?}");
+        assert!(relative_within(&s, &truth, 3.0), "{imu:?}");
+        for v in s.vars.iter().filter(|v| v.causality == fmi2::Causality::Output && !v.name.starts_with("burns.")) {
+            let (a, b) = match v.ty {
+                fmi2::VarType::Real => (s.get(&v.name).to_bits(), plain.get(&v.name).to_bits()),
+                fmi2::VarType::Integer => (s.int(&v.name) as u64, plain.int(&v.name) as u64),
+                _ => (s.bool(&v.name) as u64, plain.bool(&v.name) as u64),
+            };
+            assert_eq!(a, b, "{imu:?}: output {} differs from the run without the accelerometer", v.name);
+        }
+    }
 }

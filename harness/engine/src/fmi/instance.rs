@@ -24,7 +24,8 @@ static NEXT_INSTANCE_ID: AtomicU64 = AtomicU64::new(1);
 struct LogEnv {
     sink: unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char),
     log: Mutex<LogBuf>,
-    /// Also print every record to stderr (env var `HARNESS_FMI_LOG` set and not "0").
+    /// Also print every record to stderr (env var `HARNESS_FMI_LOG` set and not "0", which also instantiates
+    /// the FMU with logging on).
     echo: bool,
     instance_name: String,
 }
@@ -125,6 +126,8 @@ impl Instance {
         let c_uri = CString::new(fmu.resource_uri.as_str())
             .map_err(|_| FmiError::new(call, None, "resource URI contains a NUL byte"))?;
         let echo = std::env::var_os("HARNESS_FMI_LOG").is_some_and(|v| v != "0");
+        // Echoing asks for the records, so the FMU is instantiated with logging on.
+        let logging_on = logging_on || echo;
         let env = Box::new(LogEnv { sink: log_sink, log: Mutex::default(), echo, instance_name: name.to_owned() });
         let env = NonNull::from(Box::leak(env));
         let callbacks = Box::new(ffi::Fmi2CallbackFunctions {
