@@ -9,8 +9,8 @@ use fmi2::{Bool, FmuError, Int, Real, TableBuilder, Values};
 /// Value references of the recovery variables.
 #[derive(Debug, Clone)]
 pub struct Vars {
-    /// `retry.dist`, `retry.tof`, `retry.dv_max`, `retry.sigma_v`.
-    retry: [Real; 4],
+    /// `retry.dist`, `retry.tof`, `retry.speed`, `retry.dv_max`, `retry.sigma_v`.
+    retry: [Real; 5],
     retry_max: Int,
     /// `dock.gate`, `dock.sigmas`, `dock.tol_pos`, `dock.tol_vel`, `dock.tol_att`.
     gate: [Real; 5],
@@ -34,7 +34,18 @@ impl Vars {
                 Some("m"),
                 "after a CAM: safe hold point, port-to-port distance along the docking axis (>= fas; default HP3)",
             ),
-            t.param_real("retry.tof", r.tof, Some("s"), "time of flight of the retreat from the CAM to the safe hold"),
+            t.param_real(
+                "retry.tof",
+                r.tof,
+                Some("s"),
+                "time of flight of the retreat from the CAM to the safe hold (at least; see retry.speed)",
+            ),
+            t.param_real(
+                "retry.speed",
+                r.speed,
+                Some("m/s"),
+                "mean speed bound of a retreat: its time of flight is at least the port-distance change over this",
+            ),
             t.param_real(
                 "retry.dv_max",
                 r.dv_max,
@@ -113,9 +124,12 @@ impl Vars {
     pub fn config(&self, v: &Values) -> Result<(RetryConfig, DockGate), FmuError> {
         let max = v.integer(self.retry_max);
         let max = usize::try_from(max).map_err(|_| FmuError::Error(format!("retry.max = {max}: must be ≥ 0")))?;
-        let [dist, tof, dv_max, sigma_v] = v.reals(&self.retry);
+        let [dist, tof, speed, dv_max, sigma_v] = v.reals(&self.retry);
         let [gate, sigmas, pos, vel, att] = v.reals(&self.gate);
-        Ok((RetryConfig { dist, tof, max, dv_max, sigma_v }, DockGate { dist: gate, sigmas, tol: [pos, vel, att] }))
+        Ok((
+            RetryConfig { dist, tof, speed, max, dv_max, sigma_v },
+            DockGate { dist: gate, sigmas, tol: [pos, vel, att] },
+        ))
     }
 
     /// The 1σ of the estimate planned from: the `vis.sigma_*` inputs (√ of the sum of squares of each) for the

@@ -883,7 +883,9 @@ impl Guidance {
         self.dv_at_cam.get_or_insert(self.dv_commanded());
         self.monitor.reset();
         self.impulse(-v + away * self.cfg.cam_dv);
-        self.recovery = Some(Recovery { cam_t: t, retreat_t0: t, holding: false, exhausted: false, coasting: false });
+        let retreat_tof = self.cfg.retry.retreat_tof(self.cfg.docking_error(s).0);
+        self.recovery =
+            Some(Recovery { cam_t: t, retreat_t0: t, retreat_tof, holding: false, exhausted: false, coasting: false });
         self.hold_since = None;
         self.status = Status::Cam;
         self.plan = None;
@@ -894,7 +896,7 @@ impl Guidance {
             "collision-avoidance manoeuvre: {why}; retreat to the safe hold point {} m out along the docking axis \
              by t = {} s",
             self.cfg.retry.dist,
-            t + self.cfg.retry.tof
+            t + retreat_tof
         );
         self.event(t, from, reason, s, &detail);
     }
@@ -914,6 +916,7 @@ impl Guidance {
             if !coast {
                 // A short remaining TOF would plan a fast arc: the retreat starts again from here.
                 r.retreat_t0 = t;
+                r.retreat_tof = self.cfg.retry.retreat_tof(self.cfg.docking_error(s).0);
                 r.holding = false;
             }
             self.recovery = Some(r);
@@ -936,7 +939,7 @@ impl Guidance {
         if coast {
             return false;
         }
-        let remaining = r.retreat_t0 + self.cfg.retry.tof - t;
+        let remaining = r.retreat_t0 + r.retreat_tof - t;
         if !r.holding && remaining > 0.0 {
             let due = self.replan_due(t) && (self.plan.is_none() || remaining >= self.cfg.min_horizon);
             if due {

@@ -17,8 +17,11 @@ use serde::{Deserialize, Serialize};
 pub struct RetryConfig {
     /// Port-to-port distance of the safe hold point along the docking axis, m (default the FAS radius: HP3).
     pub dist: f64,
-    /// Time of flight of the retreat from the CAM to the safe hold point, s.
+    /// Time of flight of the retreat from the CAM to the safe hold point, s (at least; [`Self::retreat_tof`]).
     pub tof: f64,
+    /// Mean speed bound of a retreat, m/s: its time of flight is at least the port-distance change it makes
+    /// over this ([`Self::retreat_tof`]).
+    pub speed: f64,
     /// Final-translation attempts allowed after the first one.
     pub max: usize,
     /// ΔV (impulses and ∫|a| dt) that may be spent from the first CAM on before a retry is refused, m/s.
@@ -30,7 +33,7 @@ pub struct RetryConfig {
 
 impl Default for RetryConfig {
     fn default() -> Self {
-        Self { dist: FAS_RADIUS, tof: 1800.0, max: 2, dv_max: 1.0, sigma_v: 0.01 }
+        Self { dist: FAS_RADIUS, tof: 1800.0, speed: 0.2, max: 2, dv_max: 1.0, sigma_v: 0.01 }
     }
 }
 
@@ -59,6 +62,9 @@ impl RetryConfig {
         if !(self.tof > 0.0 && self.tof.is_finite()) {
             return Err(GuidanceError::parameter_in("retry.tof", self.tof, "s", "must be finite and > 0"));
         }
+        if !(self.speed > 0.0 && self.speed.is_finite()) {
+            return Err(GuidanceError::parameter_in("retry.speed", self.speed, "m/s", "must be finite and > 0"));
+        }
         if !(self.dv_max >= 0.0 && self.dv_max.is_finite()) {
             return Err(GuidanceError::parameter_in("retry.dv_max", self.dv_max, "m/s", "must be finite and ≥ 0"));
         }
@@ -66,6 +72,14 @@ impl RetryConfig {
             return Err(GuidanceError::parameter_in("retry.sigma_v", self.sigma_v, "m/s", "must be finite and > 0"));
         }
         Ok(())
+    }
+
+    /// The time of flight of a retreat that starts at port distance `port_dist` (m): `retry.tof`, or longer when
+    /// the distance to the hold point divided by `retry.speed` is (a CAM in the closing, or the end of a coast that
+    /// left the chaser far out: a fixed TOF would fly back at up to 0.5 m/s from 1.5 km, as in the overburn case
+    /// of `harness campaign faults`). The port-distance change is a lower bound of the path.
+    pub fn retreat_tof(&self, port_dist: f64) -> f64 {
+        self.tof.max((port_dist - self.dist).abs() / self.speed)
     }
 
     /// Whether the retreat and the safe hold coast on an estimate of velocity 1σ `sigma_v` (m/s): above
@@ -108,9 +122,10 @@ impl RetryConfig {
 pub struct Recovery {
     /// Time of the CAM.
     pub cam_t: f64,
-    /// Start of the retreat, which arrives at `retreat_t0 + tof`: the CAM, or the end of a coast (the retreat
-    /// then starts again with its full TOF from where the coast left the chaser).
+    /// Start of the retreat, which arrives at `retreat_t0 + retreat_tof`: the CAM, or the end of a coast (the
+    /// retreat then starts again from where the coast left the chaser), with [`RetryConfig::retreat_tof`] then.
     pub retreat_t0: f64,
+    pub retreat_tof: f64,
     /// The retreat is over: holding the safe hold point.
     pub holding: bool,
     /// No retry will be made ([`Decision::Never`], logged once).
@@ -241,6 +256,18 @@ mod tests {
         assert!(!r.coasts(f64::NAN));
     }
 
+    /// A retreat from inside the FAS keeps `retry.tof` (the hold point is at most the FAS radius away); one from
+    /// 1.7 km (the overburn case's coast) takes 1500 m / `retry.speed` = 7500 s, a mean 0.2 m/s, not 0.83 m/s.
+    #[test]
+    fn a_far_retreat_is_flown_at_most_at_its_mean_speed() {
+        let r = RetryConfig::default();
+        for d in [0.0, 50.0, 200.0, 360.0] {
+            assert_eq!(r.retreat_tof(d), r.tof, "port distance {d} m");
+        }
+        assert_eq!(r.retreat_tof(1700.0), 1500.0 / r.speed);
+        assert!((1700.0 - r.dist) / r.retreat_tof(1700.0) <= r.speed);
+    }
+
     #[test]
     fn bad_settings_are_refused_by_name() {
         let e = RetryConfig { dist: 150.0, ..RetryConfig::default() }.validate(200.0).unwrap_err().to_string();
@@ -249,6 +276,8 @@ mod tests {
         assert!(RetryConfig { dv_max: f64::INFINITY, ..RetryConfig::default() }.validate(200.0).is_err());
         let e = RetryConfig { sigma_v: 0.0, ..RetryConfig::default() }.validate(200.0).unwrap_err().to_string();
         assert!(e.contains("retry.sigma_v"), "{e}");
+        let e = RetryConfig { speed: 0.0, ..RetryConfig::default() }.validate(200.0).unwrap_err().to_string();
+        assert!(e.contains("retry.speed"), "{e}");
         let e = DockGate { tol: [0.05, -1.0, 0.01], ..DockGate::default() }.validate().unwrap_err().to_string();
         assert!(e.contains("dock.tol_vel"), "{e}");
         assert!(DockGate { sigmas: 0.0, ..DockGate::default() }.validate().is_err());
