@@ -1,6 +1,6 @@
 //! `harness campaign faults` (issue 12 acceptance 2–3; docs/faults.md): the mission with FaultInjection
 //! instances and no fault is the mission, bit for bit; a branched case equals the same case flown from t = 0, bit
-//! for bit; and two cases of the matrix are judged as the guidance's safety design says (paper §5.1.3: a CAM "in
+//! for bit; and three cases of the matrix are judged as the guidance's safety design says (paper §5.1.3: a CAM "in
 //! time if any failure occurs"). Slow (about two minutes in release on 2 cores; needs `cargo xtask fmus`).
 
 mod common;
@@ -77,4 +77,42 @@ fn branched_cases_equal_the_cases_from_t0_and_are_judged_safe() {
     for r in results {
         assert_eq!(r["verdict"]["contact_outside_tolerance"], false, "{text}");
     }
+}
+
+/// The missed HP2 braking (1.4 m/s; issue 12 acceptance 2): the accelerometer shows that the impulse did not
+/// happen, RadiometricNavigation's burn check corrects its estimate (fmus/radionav/readme.md §Burn check), the
+/// monitor's consistency check (check 5: the estimate moved 1.4 m/s off its propagation with the commanded
+/// impulse) fires the CAM within 2 s, and the chaser ends held: outside the FAS at ≤ 1 cm/s. Before the burn check
+/// the estimate never re-converged and the chaser drifted 25.7 km out (docs/faults.md §Results).
+#[test]
+fn the_missed_hp2_braking_is_seen_by_the_burn_check_and_held() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(["campaign", "faults", "--name", "m", "--case", "missed_hp2_braking"])
+        .arg("--runs-dir")
+        .arg(tmp.path())
+        .arg("--fmu-dir")
+        .arg(common::fmu_dir())
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "campaign failed:\n{text}\n{}", String::from_utf8_lossy(&out.stderr));
+    let dir = tmp.path().join("m");
+    let s: Value = serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    let r = &s["results"][0];
+    let v = &r["verdict"];
+    assert_eq!(v["pass"], true, "{text}");
+    assert_eq!(v["cam_reason"], "safety monitor on the estimate (CAM)", "{text}");
+    let after = v["cam_t_s"].as_f64().unwrap() - r["fault_t_s"].as_f64().unwrap();
+    assert!((0.0..=2.0).contains(&after), "CAM {after} s after the missed burn:\n{text}");
+    let f = |k: &str| v[k].as_f64().unwrap();
+    assert!(f("final_speed_mps") <= 0.01 && f("final_range_m") > 200.0, "{v}");
+
+    let trace = std::fs::read_to_string(dir.join("cases/missed_hp2_braking/trace.csv")).unwrap();
+    let mut lines = trace.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let last: Vec<f64> = lines.last().unwrap().split(',').map(|x| x.parse().unwrap_or(f64::NAN)).collect();
+    assert_eq!(last[col("rad_burns_corrected")], 1.0, "one impulse corrected by the burn check");
+    assert_eq!(last[col("monitor_check")], 5.0, "the CAM's check");
 }

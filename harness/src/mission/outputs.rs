@@ -8,7 +8,7 @@ use std::path::Path;
 type Res<T> = Result<T, Box<dyn std::error::Error + Send + Sync>>;
 
 /// Column names of `trace.csv`, in the order of [`trace_row`].
-const TRACE: [&str; 38] = [
+const TRACE: [&str; 41] = [
     "t_s",
     "phase",
     "status",
@@ -47,6 +47,9 @@ const TRACE: [&str; 38] = [
     "vis_nees",
     "nav_used",
     "dv_count",
+    "monitor_check",
+    "rad_recoveries",
+    "rad_burns_corrected",
 ];
 
 fn trace_row(s: &super::record::Sample) -> Vec<f64> {
@@ -62,7 +65,7 @@ fn trace_row(s: &super::record::Sample) -> Vec<f64> {
     for n in s.nav {
         r.extend([n.pos_err, n.pos_3sigma, n.vel_err, n.vel_3sigma, n.nees]);
     }
-    r.extend([s.nav_used as f64, s.dv_count as f64]);
+    r.extend([s.nav_used, s.dv_count, s.monitor_check, s.rad_recoveries, s.rad_burns_corrected].map(f64::from));
     r
 }
 

@@ -59,6 +59,12 @@ pub struct Sample {
     /// Guidance's navigation source (`nav.used`: 1 vision, 2 radiometric) and impulse counter (`u.dv_count`).
     pub nav_used: i32,
     pub dv_count: i32,
+    /// The safety monitor's last tripped check (`monitor.check`, 0 none; fmus/guidance/readme.md §Safety monitor).
+    pub monitor_check: i32,
+    /// RadiometricNavigation's gate lock-out recoveries and impulses corrected by its burn check so far
+    /// (`recoveries`, `burns.corrected`).
+    pub rad_recoveries: i32,
+    pub rad_burns_corrected: i32,
     /// ΔV ∫|a| dt of the guidance's current plan (`plan.dv`), m/s.
     pub plan_dv: f64,
 }
@@ -85,6 +91,7 @@ pub struct Probe {
     dyn_real: Vec<u32>,
     rad_real: Vec<u32>,
     rad_cov: Vec<u32>,
+    rad_int: Vec<u32>,
     gui_int: Vec<u32>,
     gui_real: Vec<u32>,
     event_real: Vec<u32>,
@@ -111,7 +118,8 @@ const DYN_REAL: [&str; 17] = [
     "rel.x[2]",
     "rel.x[3]",
 ];
-const GUI_INT: [&str; 5] = ["phase", "status", "nav.used", "u.dv_count", "event.count"];
+const GUI_INT: [&str; 6] = ["phase", "status", "nav.used", "u.dv_count", "monitor.check", "event.count"];
+const RAD_INT: [&str; 2] = ["recoveries", "burns.corrected"];
 const EVENT_REAL: [&str; 7] =
     ["event.t", "event.x[1]", "event.x[2]", "event.x[3]", "event.xdot[1]", "event.xdot[2]", "event.xdot[3]"];
 const EVENT_INT: [&str; 3] = ["event.from", "event.to", "event.reason"];
@@ -138,6 +146,7 @@ impl Probe {
                 "est.xdot[3]",
             ])?,
             rad_cov: plan.fmus[r].vrs(&cov)?,
+            rad_int: plan.fmus[r].vrs(&RAD_INT)?,
             gui_int: plan.fmus[g].vrs(&GUI_INT)?,
             gui_real: plan.fmus[g].vrs(&["plan.dv"])?,
             event_real: plan.fmus[g].vrs(&EVENT_REAL)?,
@@ -155,6 +164,7 @@ impl Probe {
         let vis =
             if sys.is_started(self.vision) { vision(&mut sys.members[self.vision], &truth)? } else { NavSample::NONE };
         let gi = sys.members[self.guidance].inst.get_integer(&self.gui_int)?;
+        let ri = sys.members[self.radionav].inst.get_integer(&self.rad_int)?;
         let plan_dv = sys.members[self.guidance].inst.get_real(&self.gui_real)?[0];
         let v3 = |i: usize| [d[i], d[i + 1], d[i + 2]];
         let DockingErrors { pos, vel, att } = de;
@@ -174,9 +184,12 @@ impl Probe {
             nav: [rad, vis],
             nav_used: gi[2],
             dv_count: gi[3],
+            monitor_check: gi[4],
+            rad_recoveries: ri[0],
+            rad_burns_corrected: ri[1],
             plan_dv,
         };
-        Ok((s, gi[4]))
+        Ok((s, gi[5]))
     }
 
     /// The guidance's latest event, with the truth at this sample.
