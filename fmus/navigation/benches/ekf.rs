@@ -1,6 +1,6 @@
 //! Criterion: one EKF predict (1 s) plus update with 25 markers (issue 4 acceptance 5: median ≤ 20 µs).
 
-use cislunar_navigation::ekf::{xi, Estimate, FilterModel, Mat12, Onboard};
+use cislunar_navigation::ekf::{xi, Estimate, FilterModel, MatN, Onboard};
 use cislunar_vision::{random_markers, StereoRig, PAPER_BOX};
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
@@ -28,6 +28,7 @@ fn bench(c: &mut Criterion) {
         sigma_pix: 1.0,
         q_acc: 7e-14,
         q_alpha: 3e-17,
+        q_thrust_scale: 1e-6,
         gate: 18.47,
     };
     let q_c = UnitQuaternion::from_euler_angles(0.3, -0.2, 0.8);
@@ -44,7 +45,8 @@ fn bench(c: &mut Criterion) {
         v: Vector3::zeros(),
         dq: UnitQuaternion::from_euler_angles(0.01, 0.0, -0.01),
         dw: Vector3::zeros(),
-        p: Mat12::identity() * 1e-4,
+        k: 0.0,
+        p: MatN::identity() * 1e-4,
     };
     // Measurements of a truth close to the estimate (all 25 accepted).
     let a_ci = q_c.inverse().to_rotation_matrix().into_inner();

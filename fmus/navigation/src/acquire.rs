@@ -14,7 +14,7 @@
 //!    (x, θ). While the worst marker's residual |ν|²/σ² at the fix exceeds the filter's χ² gate, that marker is
 //!    dropped and the fix refined again without it (at most 1 marker per pass; a fix needs 3 non-collinear).
 
-use crate::ekf::{Estimate, FilterModel, Mat12, ITH, IX};
+use crate::ekf::{Estimate, FilterModel, MatN, ITH, IX};
 use nalgebra::{Matrix3, SMatrix, SVector, UnitQuaternion, Vector3, Vector4};
 
 /// Fewest markers a fix uses (the pose has 6 dof; three non-collinear points fix it).
@@ -62,7 +62,8 @@ pub fn fix(model: &FilterModel, q_c: &UnitQuaternion<f64>, z: &[Option<[f64; 4]>
         v: Vector3::zeros(),
         dq: UnitQuaternion::from_matrix(&r_tc).inverse(),
         dw: Vector3::zeros(),
-        p: Mat12::zeros(),
+        k: 0.0,
+        p: MatN::zeros(),
     };
     let mut used = ids;
     let info = loop {
@@ -187,7 +188,8 @@ mod tests {
             v: Vector3::zeros(),
             dq: UnitQuaternion::from_euler_angles(0.4, -0.5, 0.3),
             dw: Vector3::zeros(),
-            p: Mat12::zeros(),
+            k: 0.0,
+            p: MatN::zeros(),
         };
         (e, q_c)
     }

@@ -1,31 +1,37 @@
 //! The vision navigation EKF (paper §4.1): state v = [x, ẋ, δq, δω_C] (eq. 25, 13 numbers) with a
-//! **multiplicative attitude error**: the filter carries δq as a unit quaternion and a 12-dimensional error
-//! covariance over e = [δx, δẋ, θ, δ(δω)], where the true relative attitude is `δq = δq̂ ⊗ exp(θ/2)` (θ a small
+//! **multiplicative attitude error**: the filter carries δq as a unit quaternion and a 13-dimensional error
+//! covariance over e = [δx, δẋ, θ, δ(δω), δk], where the true relative attitude is `δq = δq̂ ⊗ exp(θ/2)` (θ a small
 //! rotation in chaser axes). After each update θ is folded into δq̂ (so δq̂ stays unit) and reset to zero.
+//! k is the **thrust scale factor** (readme §Thrust scale factor), an addition to the paper's state: the chaser's
+//! acceleration is `(1 + k) a_C` for the commanded a_C, k a random walk. With `P_kk = 0` and no k process noise
+//! the filter is the paper's 13-state filter (k stays at its initial value, 0).
 //!
 //! - Prediction: eq. (13) without perturbations, `ẍ = Ξ(t) x` with Ξ from eq. (14) (held over a filter step:
 //!   the target's position relative to Earth and Moon is an onboard input), propagated exactly by the matrix
-//!   exponential series, forced by the known commanded acceleration (eq. 15); the relative attitude by
+//!   exponential series, forced by the commanded acceleration scaled by (1 + k) (eq. 15); the relative attitude by
 //!   `δq̇ = ½ δq ⊗ δω_C` and eq. (12) with the chaser's known control torque `n_C = I_C α_C` (α_C the commanded
 //!   angular acceleration, as the plant applies it) and no disturbance torques, RK4, with the target rate
 //!   `ω_T = R_TCᵀ (ω_C − δω_C)` from the onboard gyro rate ω_C.
 //! - Measurement: eqs. (26)–(30) through [`cislunar_vision::StereoRig`] with `ρ_C = R_TC P − ᶜAᴵ x`.
 //! - Update: per-marker χ² gate on the 4-dof innovation, then one batch update of the accepted markers in
-//!   information form (12×12 Cholesky, no 4m×4m inverse).
+//!   information form (13×13 Cholesky, no 4m×4m inverse).
 
 use cislunar_vision::StereoRig;
 use nalgebra::{Matrix3, SMatrix, SVector, UnitQuaternion, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
-pub type Mat12 = SMatrix<f64, 12, 12>;
-pub type Vec12 = SVector<f64, 12>;
+/// Dimension of the error state e = [δx, δẋ, θ, δ(δω), δk].
+pub const N: usize = 13;
+pub type MatN = SMatrix<f64, N, N>;
+pub type VecN = SVector<f64, N>;
 type Mat6 = SMatrix<f64, 6, 6>;
 
-/// Error-state index blocks.
+/// Error-state index blocks, and the index of the thrust scale factor k.
 pub const IX: usize = 0;
 pub const IV: usize = 3;
 pub const ITH: usize = 6;
 pub const IW: usize = 9;
+pub const IK: usize = 12;
 
 fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
     v.cross_matrix()
@@ -80,6 +86,8 @@ pub struct FilterModel {
     /// White-noise acceleration PSD (m²/s³) and angular-acceleration PSD (rad²/s³).
     pub q_acc: f64,
     pub q_alpha: f64,
+    /// Random-walk PSD of the thrust scale factor k (1/s).
+    pub q_thrust_scale: f64,
     /// χ²₄ gate on a marker's normalised innovation squared.
     pub gate: f64,
 }
@@ -93,7 +101,8 @@ pub struct Onboard {
     pub w_c: Vector3<f64>,
     /// Eq. (14) at the target position.
     pub xi: Matrix3<f64>,
-    /// Known commanded chaser acceleration, MCI, held over the step (eq. 15: ẍ = Ξ x + a_C).
+    /// Commanded chaser acceleration, MCI, held over the step (eq. 15: ẍ = Ξ x + a_C, here with a_C scaled by
+    /// the estimated 1 + k).
     pub a_c: Vector3<f64>,
     /// Known commanded chaser angular acceleration α_C, chaser axes, held over the step: the plant adds it to
     /// ω̇_C, i.e. eq. (12) with the control torque n_C = I_C α_C.
@@ -107,7 +116,9 @@ pub struct Estimate {
     pub v: Vector3<f64>,
     pub dq: UnitQuaternion<f64>,
     pub dw: Vector3<f64>,
-    pub p: Mat12,
+    /// Thrust scale factor: the chaser's acceleration is (1 + k) times the commanded one.
+    pub k: f64,
+    pub p: MatN,
 }
 
 /// What an update did.
@@ -188,8 +199,9 @@ impl FilterModel {
 
     /// Propagates the estimate over `dt` and returns the error-state transition matrix: translation by the
     /// exact linear flow `exp(A dt)` of eq. (13), A = [[0, I], [Ξ, 0]] (‖Ξ‖dt² ≪ 1: five series terms are exact
-    /// to round-off); rotation by RK4 on (δq, δω, Φ).
-    pub fn propagate(&self, e: &mut Estimate, ob: &Onboard, dt: f64) -> Mat12 {
+    /// to round-off), forced by (1 + k) a_C, so that Φ's k column is the forced response Γ a_C of the commanded
+    /// acceleration; rotation by RK4 on (δq, δω, Φ); k is constant over the step.
+    pub fn propagate(&self, e: &mut Estimate, ob: &Onboard, dt: f64) -> MatN {
         let mut a = Mat6::zeros();
         a.fixed_view_mut::<3, 3>(0, 3).copy_from(&Matrix3::identity());
         a.fixed_view_mut::<3, 3>(3, 0).copy_from(&ob.xi);
@@ -203,23 +215,26 @@ impl FilterModel {
             gamma += term * (dt / (k + 1) as f64);
         }
         let (dq, dw, phi_r) = self.rot_step(&e.dq, &e.dw, &ob.w_c, &ob.alpha_c, dt);
-        let forced = gamma.fixed_view::<6, 3>(0, 3) * ob.a_c;
-        let xv = phi_t * SVector::<f64, 6>::new(e.x[0], e.x[1], e.x[2], e.v[0], e.v[1], e.v[2]) + forced;
+        let forced_per_k = gamma.fixed_view::<6, 3>(0, 3) * ob.a_c;
+        let xv =
+            phi_t * SVector::<f64, 6>::new(e.x[0], e.x[1], e.x[2], e.v[0], e.v[1], e.v[2]) + forced_per_k * (1.0 + e.k);
         e.x = xv.fixed_rows::<3>(0).into_owned();
         e.v = xv.fixed_rows::<3>(3).into_owned();
         e.dq = dq;
         e.dw = dw;
-        let mut phi = Mat12::zeros();
+        let mut phi = MatN::zeros();
         phi.fixed_view_mut::<6, 6>(0, 0).copy_from(&phi_t);
+        phi.fixed_view_mut::<6, 1>(0, IK).copy_from(&forced_per_k);
         phi.fixed_view_mut::<6, 6>(6, 6).copy_from(&phi_r);
+        phi[(IK, IK)] = 1.0;
         phi
     }
 
     /// Propagates estimate and covariance over `dt`: [`Self::propagate`], then `P = Φ P Φᵀ + Q` with white-noise
-    /// (velocity and rate random walk) Q, then [`bound_attitude_variance`].
+    /// (velocity, rate and thrust-scale random walk) Q, then [`bound_attitude_variance`].
     pub fn predict(&self, e: &mut Estimate, ob: &Onboard, dt: f64) {
         let phi = self.propagate(e, ob, dt);
-        let mut q = Mat12::zeros();
+        let mut q = MatN::zeros();
         for (i0, psd) in [(IX, self.q_acc), (ITH, self.q_alpha)] {
             for k in 0..3 {
                 q[(i0 + k, i0 + k)] = psd * dt * dt * dt / 3.0;
@@ -228,18 +243,19 @@ impl FilterModel {
                 q[(i0 + 3 + k, i0 + 3 + k)] = psd * dt;
             }
         }
+        q[(IK, IK)] = self.q_thrust_scale * dt;
         let p = phi * e.p * phi.transpose() + q;
         e.p = bound_attitude_variance((p + p.transpose()) * 0.5);
     }
 
-    /// Predicted measurement of marker `i` and its 4×12 Jacobian, or `None` if the marker is predicted behind
+    /// Predicted measurement of marker `i` and its 4×13 Jacobian, or `None` if the marker is predicted behind
     /// the camera.
     pub fn predict_marker(
         &self,
         e: &Estimate,
         a_ci: &Matrix3<f64>,
         i: usize,
-    ) -> Option<([f64; 4], SMatrix<f64, 4, 12>)> {
+    ) -> Option<([f64; 4], SMatrix<f64, 4, N>)> {
         let r_tc = cislunar::relative::target_to_chaser(&e.dq);
         let rp = r_tc * self.markers[i];
         let rho = rp - a_ci * e.x;
@@ -248,14 +264,16 @@ impl FilterModel {
             return None;
         }
         let dz = self.rig.d_pixels_d_rho(&rho);
-        let mut h = SMatrix::<f64, 4, 12>::zeros();
+        let mut h = SMatrix::<f64, 4, N>::zeros();
         h.fixed_view_mut::<4, 3>(0, IX).copy_from(&(dz * -a_ci));
         h.fixed_view_mut::<4, 3>(0, ITH).copy_from(&(dz * skew(&rp)));
         Some((self.rig.pixels(&k), h))
     }
 
     /// Measurement update with the stereo pixels of each marker (`None` or non-finite = not valid). If no
-    /// marker is accepted, or the update would not be finite, the estimate is left as predicted.
+    /// marker is accepted, or the update would not be finite, the estimate is left as predicted. A thrust scale
+    /// factor with zero variance (the paper filter: `P0.var_thrust_scale` and `Q.thrust_scale` 0) is known
+    /// exactly: it is left out of the information form and stays as it is.
     pub fn update(&self, e: &mut Estimate, q_c: &UnitQuaternion<f64>, z: &[Option<[f64; 4]>]) -> UpdateReport {
         let a_ci = q_c.inverse().to_rotation_matrix().into_inner();
         let r_inv = 1.0 / (self.sigma_pix * self.sigma_pix);
@@ -294,20 +312,31 @@ impl FilterModel {
         if rep.used == 0 {
             return rep;
         }
-        let mut info = Mat12::zeros();
-        let mut b = Vec12::zeros();
+        let mut info = MatN::zeros();
+        let mut b = VecN::zeros();
         for i in 0..6 {
             b[SEL[i]] = b_r[i];
             for j in 0..6 {
                 info[(SEL[i], SEL[j])] = info_r[(i, j)];
             }
         }
-        let Some(p_inv) = e.p.cholesky().map(|c| c.inverse()) else {
+        // A k known exactly has no row or column in P (its H column is zero too): a unit placeholder makes P
+        // invertible without touching the other states' blocks, and is removed again below.
+        let k_known = e.p[(IK, IK)] == 0.0;
+        let mut p = e.p;
+        if k_known {
+            p[(IK, IK)] = 1.0;
+        }
+        let Some(p_inv) = p.cholesky().map(|c| c.inverse()) else {
             return UpdateReport { gated: rep.gated + rep.used, used: 0, ..rep };
         };
-        let Some(p_new) = (p_inv + info).cholesky().map(|c| c.inverse()) else {
+        let Some(mut p_new) = (p_inv + info).cholesky().map(|c| c.inverse()) else {
             return UpdateReport { gated: rep.gated + rep.used, used: 0, ..rep };
         };
+        if k_known {
+            p_new.row_mut(IK).fill(0.0);
+            p_new.column_mut(IK).fill(0.0);
+        }
         let dx = p_new * b;
         // Woodbury: νᵀ S⁻¹ ν = νᵀR⁻¹ν − bᵀ P⁺ b.
         let nis = nu2 - b.dot(&dx);
@@ -318,6 +347,7 @@ impl FilterModel {
         e.v += dx.fixed_rows::<3>(IV);
         e.dq *= UnitQuaternion::from_scaled_axis(dx.fixed_rows::<3>(ITH).into_owned());
         e.dw += dx.fixed_rows::<3>(IW);
+        e.k += dx[IK];
         e.p = (p_new + p_new.transpose()) * 0.5;
         rep.nis = nis;
         rep.dof = 4 * rep.used;
@@ -329,7 +359,7 @@ impl FilterModel {
 /// larger variance means nothing and, grown without bound over a long coast, overflows): row and column i are
 /// scaled by π/σ_i, a congruence D P D with a positive diagonal D, so P stays symmetric positive semi-definite
 /// and the correlations are kept. A P within the bound is returned unchanged, bit for bit.
-pub fn bound_attitude_variance(mut p: Mat12) -> Mat12 {
+pub fn bound_attitude_variance(mut p: MatN) -> MatN {
     const MAX: f64 = std::f64::consts::PI * std::f64::consts::PI;
     for i in ITH..ITH + 3 {
         let var = p[(i, i)];
@@ -343,13 +373,21 @@ pub fn bound_attitude_variance(mut p: Mat12) -> Mat12 {
 }
 
 impl Estimate {
-    /// Error state e = truth ⊖ estimate: [x − x̂, ẋ − ẋ̂, θ with δq = δq̂ ⊗ exp(θ/2), δω − δω̂].
-    pub fn error(&self, x: &Vector3<f64>, v: &Vector3<f64>, dq: &UnitQuaternion<f64>, dw: &Vector3<f64>) -> Vec12 {
-        let mut e = Vec12::zeros();
+    /// Error state e = truth ⊖ estimate: [x − x̂, ẋ − ẋ̂, θ with δq = δq̂ ⊗ exp(θ/2), δω − δω̂, k − k̂].
+    pub fn error(
+        &self,
+        x: &Vector3<f64>,
+        v: &Vector3<f64>,
+        dq: &UnitQuaternion<f64>,
+        dw: &Vector3<f64>,
+        k: f64,
+    ) -> VecN {
+        let mut e = VecN::zeros();
         e.fixed_rows_mut::<3>(IX).copy_from(&(x - self.x));
         e.fixed_rows_mut::<3>(IV).copy_from(&(v - self.v));
         e.fixed_rows_mut::<3>(ITH).copy_from(&(self.dq.inverse() * dq).scaled_axis());
         e.fixed_rows_mut::<3>(IW).copy_from(&(dw - self.dw));
+        e[IK] = k - self.k;
         e
     }
 }
@@ -381,6 +419,7 @@ pub(crate) mod tests {
             sigma_pix: 1.0,
             q_acc: 1e-12,
             q_alpha: 1e-14,
+            q_thrust_scale: 1e-6,
             gate: 18.47,
         }
     }
@@ -394,7 +433,8 @@ pub(crate) mod tests {
             v: Vector3::new(0.01, -0.02, 0.05),
             dq,
             dw: Vector3::new(0.02, -0.015, 0.01),
-            p: Mat12::identity() * 1e-3,
+            k: 0.05,
+            p: MatN::identity() * 1e-3,
         }
     }
 
@@ -411,12 +451,13 @@ pub(crate) mod tests {
     }
 
     /// Applies an error-state perturbation to an estimate (the inverse of [`Estimate::error`]).
-    fn perturb(e: &Estimate, d: &Vec12) -> Estimate {
+    fn perturb(e: &Estimate, d: &VecN) -> Estimate {
         let mut p = e.clone();
         p.x += d.fixed_rows::<3>(IX);
         p.v += d.fixed_rows::<3>(IV);
         p.dq = e.dq * UnitQuaternion::from_scaled_axis(d.fixed_rows::<3>(ITH).into_owned());
         p.dw += d.fixed_rows::<3>(IW);
+        p.k += d[IK];
         p
     }
 
@@ -430,9 +471,11 @@ pub(crate) mod tests {
         let dt = 2.0;
         m.propagate(&mut e1, &ob0, dt);
         m.propagate(&mut e2, &ob, dt);
-        // |Ξ| dt² ~ 1e-11: the forced response is ½ a dt² and a dt to that order.
-        assert!((e2.x - e1.x - ob.a_c * (0.5 * dt * dt)).norm() < 1e-12);
-        assert!((e2.v - e1.v - ob.a_c * dt).norm() < 1e-12);
+        // |Ξ| dt² ~ 1e-11: the forced response of the executed (1 + k) a is ½ (1 + k) a dt² and (1 + k) a dt to
+        // that order.
+        let a = ob.a_c * (1.0 + e0.k);
+        assert!((e2.x - e1.x - a * (0.5 * dt * dt)).norm() < 1e-12);
+        assert!((e2.v - e1.v - a * dt).norm() < 1e-12);
     }
 
     /// A known α_C changes the predicted δω by α_C dt and δq by the rotation ½ α_C dt² to first order (its
@@ -528,13 +571,13 @@ pub(crate) mod tests {
         let ob = onboard();
         let e = estimate(&ob.q_c);
         let f = m.rot_jacobian(&e.dq, &e.dw, &ob.w_c);
-        let g = |d: &Vec12| {
+        let g = |d: &VecN| {
             let p = perturb(&e, d);
             m.dw_rate(&p.dq, &p.dw, &ob.w_c, &ob.alpha_c)
         };
         for j in 0..6 {
             let h = 1e-6;
-            let mut d = Vec12::zeros();
+            let mut d = VecN::zeros();
             d[ITH + j] = h;
             let fd = (g(&d) - g(&-d)) / (2.0 * h);
             let an = f.fixed_view::<3, 1>(3, j).into_owned();
@@ -542,29 +585,34 @@ pub(crate) mod tests {
         }
     }
 
-    /// Φ against the propagated difference of a perturbed and the nominal estimate (all 12 columns).
+    /// Φ against the propagated difference of a perturbed and the nominal estimate (all 13 columns, with a
+    /// commanded acceleration so that the thrust scale factor's column Γ a_C is non-zero); without one, k is
+    /// decoupled: its column is the unit vector.
     #[test]
     fn transition_matrix_matches_finite_differences_of_the_prediction() {
         let m = model();
-        let ob = onboard();
+        let ob = Onboard { a_c: Vector3::new(2e-4, -1e-4, 3e-4), ..onboard() };
         let e = estimate(&ob.q_c);
         let dt = 1.0;
         let mut nominal = e.clone();
         let phi = m.propagate(&mut nominal, &ob, dt);
-        for j in 0..12 {
-            let h = if j < 6 { 1e-3 } else { 1e-6 };
+        assert!(phi.fixed_view::<6, 1>(0, IK).amax() > 1e-4, "k column {:?}", phi.column(IK));
+        for j in 0..N {
+            let h = if j < 6 || j == IK { 1e-3 } else { 1e-6 };
             let col = |s: f64| {
-                let mut d = Vec12::zeros();
+                let mut d = VecN::zeros();
                 d[j] = s * h;
                 let mut p = perturb(&e, &d);
                 m.propagate(&mut p, &ob, dt);
-                p.error(&nominal.x, &nominal.v, &nominal.dq, &nominal.dw) * -1.0
+                p.error(&nominal.x, &nominal.v, &nominal.dq, &nominal.dw, nominal.k) * -1.0
             };
             let fd = (col(1.0) - col(-1.0)) / (2.0 * h);
             let an = phi.column(j).into_owned();
             // Φ comes from RK4 on Φ̇ = FΦ alongside the state: it agrees to the O(h²) of the differences.
             assert!((fd - an).amax() < 1e-7 * an.amax(), "column {j}: fd {fd:?} vs {an:?}");
         }
+        let phi0 = m.propagate(&mut e.clone(), &onboard(), dt);
+        assert_eq!(phi0.column(IK).into_owned(), VecN::from_fn(|i, _| if i == IK { 1.0 } else { 0.0 }));
     }
 
     #[test]
@@ -575,10 +623,10 @@ pub(crate) mod tests {
         let a_ci = ob.q_c.inverse().to_rotation_matrix().into_inner();
         for i in [0, 7, 24] {
             let (_, h) = m.predict_marker(&e, &a_ci, i).unwrap();
-            for j in 0..12 {
+            for j in 0..N {
                 let step = if j < 6 { 1e-4 } else { 1e-7 };
                 let z = |s: f64| {
-                    let mut d = Vec12::zeros();
+                    let mut d = VecN::zeros();
                     d[j] = s * step;
                     Vector4::from(m.predict_marker(&perturb(&e, &d), &a_ci, i).unwrap().0)
                 };
@@ -596,7 +644,7 @@ pub(crate) mod tests {
         let mut e = estimate(&ob.q_c);
         let a_ci = ob.q_c.inverse().to_rotation_matrix().into_inner();
         // Measurements of a slightly different truth.
-        let mut d = Vec12::zeros();
+        let mut d = VecN::zeros();
         d[IX] = 0.05;
         d[ITH + 1] = 1e-3;
         let truth = perturb(&e, &d);
@@ -608,9 +656,9 @@ pub(crate) mod tests {
             nus.push(Vector4::from(zi.unwrap()) - Vector4::from(zp));
         }
         let n = 4 * hs.len();
-        let big_h = nalgebra::DMatrix::from_fn(n, 12, |r, c| hs[r / 4][(r % 4, c)]);
+        let big_h = nalgebra::DMatrix::from_fn(n, N, |r, c| hs[r / 4][(r % 4, c)]);
         let nu = nalgebra::DVector::from_fn(n, |r, _| nus[r / 4][r % 4]);
-        let p = nalgebra::DMatrix::from_fn(12, 12, |r, c| e.p[(r, c)]);
+        let p = nalgebra::DMatrix::from_fn(N, N, |r, c| e.p[(r, c)]);
         let s = &big_h * &p * big_h.transpose() + nalgebra::DMatrix::identity(n, n);
         let direct = nu.dot(&s.clone().cholesky().unwrap().solve(&nu));
         let k = &p * big_h.transpose() * s.cholesky().unwrap().inverse();
@@ -619,8 +667,8 @@ pub(crate) mod tests {
         let rep = m.update(&mut e, &ob.q_c, &z);
         assert_eq!(rep.used, 25);
         assert!((rep.nis - direct).abs() < 1e-6 * direct, "{} vs {direct}", rep.nis);
-        let dx = e0.error(&e.x, &e.v, &e.dq, &e.dw);
-        for r in 0..12 {
+        let dx = e0.error(&e.x, &e.v, &e.dq, &e.dw, e.k);
+        for r in 0..N {
             assert!(
                 (dx[r] - dx_direct[r]).abs() < 1e-9 * (1.0 + dx_direct.amax()),
                 "row {r}: {} vs {}",

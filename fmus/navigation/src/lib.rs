@@ -1,5 +1,5 @@
-//! VisionNavigation: the 13-state vision-based relative navigation EKF of paper §4 (eqs. 12–14, 25–30) as an
-//! FMI 2.0 Co-Simulation model. The filter is [`ekf`]; the camera geometry and the marker set come from
+//! VisionNavigation: the 13-state vision-based relative navigation EKF of paper §4 (eqs. 12–14, 25–30), with a
+//! thrust scale factor added to the state (readme §Thrust scale factor), as an FMI 2.0 Co-Simulation model. The filter is [`ekf`]; the camera geometry and the marker set come from
 //! [`cislunar_vision`] with the same parameters as the StereoCamera FMU; [`acquire`] is the pose fix from one
 //! stereo frame that (re-)acquires a filter that is not locked. Interface in this folder's readme.md.
 
@@ -13,7 +13,7 @@ use cislunar_fmu_params::craft::declare_inertia;
 use cislunar_fmu_params::ephemeris_path;
 use cislunar_fmu_params::rig::{self, RigVars};
 use cislunar_vision::{marker_checksum, MAX_MARKERS, PIXEL_NAMES};
-use ekf::{Estimate, FilterModel, Mat12, Onboard, UpdateReport, ITH, IV, IW, IX};
+use ekf::{Estimate, FilterModel, MatN, Onboard, UpdateReport, IK, ITH, IV, IW, IX, N};
 use fmi2::{Bool, Context, FmuError, FmuModel, Int, Real, Str, TableBuilder, Values, Variable};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
@@ -30,6 +30,8 @@ struct Layout {
     var: [[Real; 3]; 4],
     q_acc: Real,
     q_alpha: Real,
+    var_k: Real,
+    q_k: Real,
     gate: Real,
     inertia: [[Real; 6]; 2],
     init_x: [Real; 3],
@@ -55,6 +57,8 @@ struct Layout {
     est_dq: [Real; 4],
     est_dw: [Real; 3],
     sig: [[Real; 3]; 4],
+    est_k: Real,
+    sig_k: Real,
     nis: Real,
     nis_dof: Int,
     used: Int,
@@ -62,7 +66,7 @@ struct Layout {
     invalid: Int,
     update_t: Real,
     valid: Bool,
-    /// `cov[i,j]`, 1 ≤ i ≤ j ≤ 12, row by row (see [`cov_index`]).
+    /// `cov[i,j]`, 1 ≤ i ≤ j ≤ 13, row by row (see [`cov_index`]).
     cov: Vec<Real>,
     checksum_in: Int,
     checksum_map: Int,
@@ -106,6 +110,19 @@ fn build_table() -> (Layout, Vec<Variable>) {
     let q_acc = t.param_real("Q.acc", 7e-14, Some("m2/s3"), "process noise: white relative acceleration PSD");
     let q_alpha =
         t.param_real("Q.alpha", 3e-17, Some("rad2/s3"), "process noise: white relative angular acceleration PSD");
+    let var_k = t.param_real(
+        "P0.var_thrust_scale",
+        0.01,
+        None,
+        "initial variance of the thrust scale factor k (acceleration (1 + k) u.a); 0 with Q.thrust_scale 0 = the \
+         paper's 13-state filter (readme: Thrust scale factor)",
+    );
+    let q_k = t.param_real(
+        "Q.thrust_scale",
+        1e-6,
+        Some("1/s"),
+        "process noise: random-walk PSD of the thrust scale factor k",
+    );
     let gate = t.param_real(
         "gate.chi2",
         18.47,
@@ -211,6 +228,12 @@ fn build_table() -> (Layout, Vec<Variable>) {
         ),
         t.output_reals("sigma.dw", Some("rad/s"), "1-sigma of dw_C"),
     ];
+    let est_k = t.output_real(
+        "est.thrust_scale",
+        None,
+        "estimate of the thrust scale factor k: the chaser's acceleration is (1 + k) u.a",
+    );
+    let sig_k = t.output_real("sigma.thrust_scale", None, "1-sigma of the thrust scale factor k");
     let nis = t.output_real("nis", None, "normalised innovation squared of the last update");
     let nis_dof = t.output_integer(
         "nis.dof",
@@ -226,13 +249,13 @@ fn build_table() -> (Layout, Vec<Variable>) {
         "the estimate is usable: an update within valid.age s, position and velocity 1-sigma within valid.sigma_x, \
          valid.sigma_xdot (readme)",
     );
-    let cov = (0..12)
-        .flat_map(|i| (i..12).map(move |j| (i, j)))
+    let cov = (0..N)
+        .flat_map(|i| (i..N).map(move |j| (i, j)))
         .map(|(i, j)| {
             t.output_real(
                 &format!("cov[{},{}]", i + 1, j + 1),
                 cov_unit(i, j),
-                "error-state covariance P[i,j], state order [x, xdot, theta, dw] (readme: State and attitude handling)",
+                "error-state covariance P[i,j], state order [x, xdot, theta, dw, k] (readme: State and attitude handling)",
             )
         })
         .collect();
@@ -308,6 +331,8 @@ fn build_table() -> (Layout, Vec<Variable>) {
             var,
             q_acc,
             q_alpha,
+            var_k,
+            q_k,
             gate,
             inertia,
             init_x,
@@ -333,6 +358,8 @@ fn build_table() -> (Layout, Vec<Variable>) {
             est_dq,
             est_dw,
             sig,
+            est_k,
+            sig_k,
             nis,
             nis_dof,
             used,
@@ -359,21 +386,22 @@ fn build_table() -> (Layout, Vec<Variable>) {
 }
 
 /// Unit of `cov[i,j]` (0-based error-state indices): the product of the units of the blocks x (m), xdot (m/s),
-/// theta (rad), dw (rad/s).
+/// theta (rad), dw (rad/s) and k (dimensionless; `cov[13,13]` has none).
 fn cov_unit(i: usize, j: usize) -> Option<&'static str> {
-    const UNITS: [[&str; 4]; 4] = [
-        ["m2", "m2/s", "m.rad", "m.rad/s"],
-        ["m2/s", "m2/s2", "m.rad/s", "m.rad/s2"],
-        ["m.rad", "m.rad/s", "rad2", "rad2/s"],
-        ["m.rad/s", "m.rad/s2", "rad2/s", "rad2/s2"],
+    const UNITS: [[&str; 5]; 5] = [
+        ["m2", "m2/s", "m.rad", "m.rad/s", "m"],
+        ["m2/s", "m2/s2", "m.rad/s", "m.rad/s2", "m/s"],
+        ["m.rad", "m.rad/s", "rad2", "rad2/s", "rad"],
+        ["m.rad/s", "m.rad/s2", "rad2/s", "rad2/s2", "rad/s"],
+        ["m", "m/s", "rad", "rad/s", ""],
     ];
-    Some(UNITS[i / 3][j / 3])
+    Some(UNITS[i / 3][j / 3]).filter(|u| !u.is_empty())
 }
 
-/// Position of `cov[i+1,j+1]` (0-based i ≤ j < 12) in the row-by-row upper triangle.
+/// Position of `cov[i+1,j+1]` (0-based i ≤ j < 13) in the row-by-row upper triangle.
 pub fn cov_index(i: usize, j: usize) -> usize {
     let (i, j) = (i.min(j), i.max(j));
-    i * 12 - i * (i + 1) / 2 + j
+    i * N - i * (i + 1) / 2 + j
 }
 
 fmi2::variable_table!(Layout, build_table);
@@ -495,13 +523,13 @@ impl std::fmt::Display for Cause {
 }
 
 /// Sum of the three diagonal entries of the block starting at `i0`.
-fn trace3(p: &Mat12, i0: usize) -> f64 {
+fn trace3(p: &MatN, i0: usize) -> f64 {
     (0..3).map(|k| p[(i0 + k, i0 + k)]).sum::<f64>().max(0.0)
 }
 
 impl Reacq {
     /// The covariance bound, checked before an update with at least [`acquire::MIN_MARKERS`] valid markers.
-    fn beyond_bound(&self, p: &Mat12) -> Option<Cause> {
+    fn beyond_bound(&self, p: &MatN) -> Option<Cause> {
         let (sigma_x, sigma_theta) = (trace3(p, IX).sqrt(), trace3(p, ITH).sqrt());
         (sigma_x > self.sigma_x || sigma_theta > self.sigma_theta).then_some(Cause::Covariance { sigma_x, sigma_theta })
     }
@@ -529,15 +557,17 @@ impl Reacq {
     }
 
     /// Replaces the pose of `est` by the fix: x and δq from it, P over (x, θ) its covariance; ẋ and δω stay as
-    /// propagated with their variances raised to at least P0 and no correlations.
+    /// propagated with their variances raised to at least P0 and no correlations; k and its variance stay as
+    /// propagated, with no correlations.
     fn reset(&mut self, est: &mut Estimate, f: &acquire::Fix) {
         const SEL: [usize; 6] = [IX, IX + 1, IX + 2, ITH, ITH + 1, ITH + 2];
-        let mut p = Mat12::zeros();
+        let mut p = MatN::zeros();
         for i in 0..6 {
             for j in 0..6 {
                 p[(SEL[i], SEL[j])] = f.p[(i, j)];
             }
         }
+        p[(IK, IK)] = est.p[(IK, IK)];
         for k in 0..3 {
             p[(IV + k, IV + k)] = est.p[(IV + k, IV + k)].max(self.var0_v[k]);
             p[(IW + k, IW + k)] = est.p[(IW + k, IW + k)].max(self.var0_w[k]);
@@ -626,6 +656,8 @@ impl NavigationModel {
         for (b, i0) in [IX, IV, ITH, IW].iter().enumerate() {
             v.set_reals(&l.sig[b], std::array::from_fn(|k| e.p[(i0 + k, i0 + k)].max(0.0).sqrt()));
         }
+        v.set_real(l.est_k, e.k);
+        v.set_real(l.sig_k, e.p[(IK, IK)].max(0.0).sqrt());
         v.set_real(l.nis, self.report.nis);
         v.set_integer(l.nis_dof, self.report.dof as i32);
         v.set_integer(l.used, self.report.used as i32);
@@ -633,8 +665,8 @@ impl NavigationModel {
         v.set_integer(l.invalid, self.report.invalid as i32);
         v.set_real(l.update_t, self.update_t);
         v.set_boolean(l.valid, self.is_valid(&e.p));
-        for i in 0..12 {
-            for j in i..12 {
+        for i in 0..N {
+            for j in i..N {
                 v.set_real(l.cov[cov_index(i, j)], e.p[(i, j)]);
             }
         }
@@ -650,7 +682,7 @@ impl NavigationModel {
     /// The validity rule (readme §Validity and covariance outputs): a measurement update (≥ 1 marker accepted)
     /// no older than `valid.age` at the filter time, position 1σ √(trace P_xx) ≤ `valid.sigma_x` and velocity 1σ
     /// √(trace P_vv) ≤ `valid.sigma_xdot`.
-    fn is_valid(&self, p: &Mat12) -> bool {
+    fn is_valid(&self, p: &MatN) -> bool {
         let sigma = |i0: usize| (p[(i0, i0)] + p[(i0 + 1, i0 + 1)] + p[(i0 + 2, i0 + 2)]).max(0.0).sqrt();
         self.accepted_t >= 0.0
             && self.t - self.accepted_t <= self.valid_age
@@ -808,7 +840,7 @@ fn instant_index(t: f64, rate: f64) -> i64 {
 impl FmuModel for NavigationModel {
     const MODEL_IDENTIFIER: &'static str = "VisionNavigation";
     const MODEL_NAME: &'static str = "VisionNavigation";
-    const DESCRIPTION: &'static str = "13-state EKF of the chaser-target relative pose from stereo marker pixels (multiplicative attitude error), Colagrossi et al. 2021 section 4";
+    const DESCRIPTION: &'static str = "13-state EKF of the chaser-target relative pose from stereo marker pixels (multiplicative attitude error), Colagrossi et al. 2021 section 4, with a thrust scale factor state";
     const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 100.0, 1.0);
 
     fn variables() -> Vec<Variable> {
@@ -880,6 +912,8 @@ impl FmuModel for NavigationModel {
             return Err(error(format!("epoch = {epoch} s TDB: {e}")));
         }
         let q_alpha = nonneg(l.q_alpha, "Q.alpha")?;
+        let q_thrust_scale = nonneg(l.q_k, "Q.thrust_scale")?;
+        let var_thrust_scale = nonneg(l.var_k, "P0.var_thrust_scale")?;
         let max_latency = nonneg(l.max_latency, "meas.max_latency")?;
         if max_latency * rate >= MAX_KEPT_INSTANTS as f64 {
             return Err(error(format!(
@@ -903,7 +937,8 @@ impl FmuModel for NavigationModel {
         })?;
         let (i_c, i_c_inv) = inertia(v, &l.inertia[0], "chaser")?;
         let (i_t, i_t_inv) = inertia(v, &l.inertia[1], "target")?;
-        let mut p = Mat12::zeros();
+        let mut p = MatN::zeros();
+        p[(IK, IK)] = var_thrust_scale;
         for (b, name) in ["P0.var_x", "P0.var_xdot", "P0.var_q", "P0.var_w"].iter().enumerate() {
             for (k, x) in v.reals(&l.var[b]).into_iter().enumerate() {
                 if !(x > 0.0 && x.is_finite()) {
@@ -927,11 +962,24 @@ impl FmuModel for NavigationModel {
             v: vec3(&l.init_v, "init.xdot")?,
             dq,
             dw: vec3(&l.init_dw, "init.dw")?,
+            k: 0.0,
             p,
         };
         self.checksum = marker_checksum(&markers);
         self.unchecked_warned = false;
-        self.model = Some(FilterModel { rig, markers, i_c, i_t, i_c_inv, i_t_inv, sigma_pix, q_acc, q_alpha, gate });
+        self.model = Some(FilterModel {
+            rig,
+            markers,
+            i_c,
+            i_t,
+            i_c_inv,
+            i_t_inv,
+            sigma_pix,
+            q_acc,
+            q_alpha,
+            q_thrust_scale,
+            gate,
+        });
         self.rate = rate;
         // The filter starts at the FMU's start time, on the system's time axis (docs/fmi.md §Time axis).
         self.t = t0;

@@ -14,12 +14,14 @@ use rand_distr::{Distribution, StandardNormal};
 
 type Sim = fmi2::testing::Sim<NavigationModel>;
 
-/// Truth: chaser closing at 5 cm/s from 80 m along its boresight, relative attitude fixed, no rotation.
+/// Truth: chaser closing at 5 cm/s from 80 m along its boresight, relative attitude fixed, no rotation; and a
+/// constant relative acceleration `a` (zero unless a test thrusts).
 struct Truth {
     q_c: UnitQuaternion<f64>,
     q_t: UnitQuaternion<f64>,
     x0: Vector3<f64>,
     v: Vector3<f64>,
+    a: Vector3<f64>,
 }
 
 impl Truth {
@@ -27,10 +29,13 @@ impl Truth {
         let q_c = UnitQuaternion::from_euler_angles(0.3, -0.2, 0.8);
         let q_t = q_c * UnitQuaternion::from_euler_angles(0.02, 0.01, -0.03).inverse();
         let los = q_c * Vector3::z();
-        Self { q_c, q_t, x0: -los * 80.0, v: los * 0.05 }
+        Self { q_c, q_t, x0: -los * 80.0, v: los * 0.05, a: Vector3::zeros() }
     }
     fn x(&self, t: f64) -> Vector3<f64> {
-        self.x0 + self.v * t
+        self.x0 + self.v * t + self.a * (0.5 * t * t)
+    }
+    fn xdot(&self, t: f64) -> Vector3<f64> {
+        self.v + self.a * t
     }
 }
 
@@ -120,7 +125,7 @@ fn error_state(s: &Sim, truth: &Truth, t: f64) -> SVector<f64, 12> {
     let v = Vector3::from(s.get_vec::<3>("est.xdot"));
     let w = -Vector3::from(s.get_vec::<3>("est.dw"));
     SVector::<f64, 12>::from_iterator(
-        (truth.x(t) - x).iter().chain((truth.v - v).iter()).chain(th.iter()).chain(w.iter()).copied(),
+        (truth.x(t) - x).iter().chain((truth.xdot(t) - v).iter()).chain(th.iter()).chain(w.iter()).copied(),
     )
 }
 
@@ -194,6 +199,69 @@ fn converges_and_is_consistent_on_a_closing_approach() {
     assert!(mean.is_finite() && mean > 0.0, "mean NEES {mean}");
     assert!(all_finite(&s));
     assert_eq!(s.int("reacq.count"), 0, "a locked filter whose markers pass the gate never re-acquires");
+}
+
+/// A closing approach under a commanded acceleration of about 1e-4 m/s² (braking along the line of sight,
+/// with a lateral part) whose execution is 30 % too large: the truth accelerates at 1.3 × `u.a`, the fault of
+/// `harness campaign faults` case `overburn_final_30pc` (docs/faults.md). The NEES over all 13 error states
+/// (with k − k̂, the truth k = 0.3) stays below the χ²₁₃ quantile of 1 − 0.001/500 (Wilson–Hilferty, z = 4.611:
+/// Bonferroni over the 500 samples of t = 101…600 s at 0.1 % in all) and k̂ ends within 3σ of 0.3. The same run
+/// with the state off (`P0.var_thrust_scale` = `Q.thrust_scale` = 0, the paper filter) is confidently wrong:
+/// its 12-state NEES exceeds that bound, so the test can fail.
+#[test]
+fn a_30_percent_overburn_is_tracked_by_the_thrust_scale_factor() {
+    const SAMPLES: usize = 500;
+    let a_cmd = |truth: &Truth| truth.q_c * Vector3::new(2e-5, -3e-5, -1e-4);
+    let run = |on: bool| {
+        let mut truth = Truth::new();
+        truth.a = a_cmd(&truth) * 1.3;
+        let mut s = Sim::default();
+        let x0 = truth.x(0.0) + Vector3::new(0.8, -0.6, 0.5);
+        s.set_vec("init.x", x0.as_slice()).set_vec("init.xdot", (truth.v + Vector3::new(0.1, -0.05, 0.08)).as_slice());
+        let dq = (truth.q_t.inverse() * truth.q_c) * UnitQuaternion::from_euler_angles(0.005, -0.004, 0.006);
+        s.set_vec("init.dq", dq.as_ref().coords.as_slice());
+        if !on {
+            s.set("P0.var_thrust_scale", 0.0).set("Q.thrust_scale", 0.0);
+        }
+        s.init().unwrap();
+        s.set_vec("u.a", a_cmd(&truth).as_slice());
+        let mut rng = ChaCha8Rng::seed_from_u64(31);
+        let mut worst: f64 = 0.0;
+        for k in 1..=100 + SAMPLES {
+            let t = k as f64;
+            let z = measure(&truth, t, &mut rng);
+            s.feed(&truth, t, &z);
+            s.step(1.0).unwrap();
+            if k > 100 {
+                let e = error_state(&s, &truth, t);
+                let nees = if on {
+                    let e13 =
+                        SVector::<f64, 13>::from_iterator(e.iter().copied().chain([0.3 - s.get("est.thrust_scale")]));
+                    e13.dot(&covariance13(&s).cholesky().expect("covariance positive definite").solve(&e13))
+                } else {
+                    e.dot(&covariance(&s).cholesky().expect("covariance positive definite").solve(&e))
+                };
+                worst = worst.max(nees);
+            }
+        }
+        (worst, s)
+    };
+    let bound = chi2_quantile(13.0, 4.611);
+    let (worst_on, s) = run(true);
+    let (k, sigma) = (s.get("est.thrust_scale"), s.get("sigma.thrust_scale"));
+    eprintln!("scale state on: max NEES {worst_on:.2} (bound {bound:.2}), k {k:.4} +- {sigma:.4}");
+    assert!(worst_on < bound, "max NEES {worst_on} with the thrust scale state");
+    assert!((k - 0.3).abs() < 3.0 * sigma && sigma < 0.05, "k {k} +- {sigma}, truth 0.3");
+    assert_eq!(s.int("reacq.count"), 0);
+    let (worst_off, s) = run(false);
+    eprintln!("scale state off: max NEES {worst_off:.2}");
+    assert!(worst_off > bound, "max NEES {worst_off} without the thrust scale state");
+    assert_eq!((s.get("est.thrust_scale"), s.get("sigma.thrust_scale")), (0.0, 0.0));
+}
+
+/// The `cov[i,j]` outputs as the full 13×13 covariance, the thrust scale factor last.
+fn covariance13(s: &Sim) -> SMatrix<f64, 13, 13> {
+    SMatrix::<f64, 13, 13>::from_fn(|i, j| s.get(&format!("cov[{},{}]", i.min(j) + 1, i.max(j) + 1)))
 }
 
 /// Wilson–Hilferty χ² quantile k (1 − 2/(9k) + z √(2/(9k)))³ for the standard normal quantile z (relative error
@@ -333,7 +401,7 @@ fn all_markers_gated_for_reacq_frames_frames_re_acquires() {
         s.step(1.0).unwrap();
     }
     let side = truth.q_c * Vector3::x() * 4.0;
-    let pushed = Truth { q_c: truth.q_c, q_t: truth.q_t, x0: truth.x0 + side, v: truth.v };
+    let pushed = Truth { x0: truth.x0 + side, ..Truth::new() };
     for k in 101..=400 {
         let t = k as f64;
         let z = measure(&pushed, t, &mut rng);
@@ -573,6 +641,14 @@ fn bad_parameters_are_rejected_with_the_variable_named() {
         s.set("Q.acc", f64::NAN);
     })
     .contains("Q.acc"));
+    assert!(Sim::init_error(|s| {
+        s.set("P0.var_thrust_scale", -1e-4);
+    })
+    .contains("P0.var_thrust_scale"));
+    assert!(Sim::init_error(|s| {
+        s.set("Q.thrust_scale", f64::INFINITY);
+    })
+    .contains("Q.thrust_scale"));
     assert!(Sim::init_error(|s| {
         s.set("target.inertia.xx", -1.0);
     })
