@@ -259,6 +259,46 @@ fn a_30_percent_overburn_is_tracked_by_the_thrust_scale_factor() {
     assert_eq!((s.get("est.thrust_scale"), s.get("sigma.thrust_scale")), (0.0, 0.0));
 }
 
+/// Without thrust the thrust scale factor is decoupled and inert: with the state on (defaults) and off
+/// (`P0.var_thrust_scale` = `Q.thrust_scale` = 0, the paper filter) the same 200 frames of the closing approach
+/// give the same estimate and 12×12 covariance to round-off, while k's variance grows by `Q.thrust_scale`·t alone.
+#[test]
+fn without_thrust_the_scale_factor_changes_nothing() {
+    let truth = Truth::new();
+    let run = |on: bool| {
+        let mut s = Sim::default();
+        let x0 = truth.x(0.0) + Vector3::new(0.8, -0.6, 0.5);
+        s.set_vec("init.x", x0.as_slice()).set_vec("init.xdot", (truth.v + Vector3::new(0.1, -0.05, 0.08)).as_slice());
+        s.set_vec("init.dq", (truth.q_t.inverse() * truth.q_c).as_ref().coords.as_slice());
+        if !on {
+            s.set("P0.var_thrust_scale", 0.0).set("Q.thrust_scale", 0.0);
+        }
+        s.init().unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(41);
+        for k in 1..=200 {
+            let z = measure(&truth, k as f64, &mut rng);
+            s.feed(&truth, k as f64, &z);
+            s.step(1.0).unwrap();
+        }
+        s
+    };
+    let (on, off) = (run(true), run(false));
+    let state = |s: &Sim| -> Vec<f64> {
+        let mut v: Vec<f64> = ["est.x", "est.xdot", "est.dw"].iter().flat_map(|n| s.get_vec::<3>(n)).collect();
+        v.extend(s.get_vec::<4>("est.dq"));
+        v
+    };
+    for (a, b) in state(&on).iter().zip(state(&off)) {
+        assert!((a - b).abs() <= 1e-12 * (1.0 + b.abs()), "{a} vs {b}");
+    }
+    let (p_on, p_off) = (covariance(&on), covariance(&off));
+    assert!((p_on - p_off).amax() <= 1e-12 * p_off.amax(), "{:?}", p_on - p_off);
+    assert_eq!(on.get("est.thrust_scale"), 0.0);
+    let var_k = 0.01 + 1e-6 * 200.0;
+    assert!((on.get("sigma.thrust_scale").powi(2) - var_k).abs() < 1e-12, "{}", on.get("sigma.thrust_scale"));
+    assert!((1..=12).all(|i| on.get(&format!("cov[{i},13]")) == 0.0));
+}
+
 /// The `cov[i,j]` outputs as the full 13×13 covariance, the thrust scale factor last.
 fn covariance13(s: &Sim) -> SMatrix<f64, 13, 13> {
     SMatrix::<f64, 13, 13>::from_fn(|i, j| s.get(&format!("cov[{},{}]", i.min(j) + 1, i.max(j) + 1)))
