@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="VisionNavigation"
-  guid="{1c331081-6a63-8dd6-9d42-277fd298f103}"
+  guid="{04c5bcee-8c79-882a-b7c8-45b72a466b24}"
   description="13-state EKF of the chaser-target relative pose from stereo marker pixels (multiplicative attitude error), Colagrossi et al. 2021 section 4, with a thrust scale factor state"
   generationTool="cislunar-gnc fmi2 export layer 0.1.0"
   variableNamingConvention="structured">
@@ -1025,12 +1025,12 @@
       <Real unit="rad2/s3" start="3e-17"/>
     </ScalarVariable>
     <!-- index 233 -->
-    <ScalarVariable name="P0.var_thrust_scale" valueReference="232" description="initial variance of the thrust scale factor k (acceleration (1 + k) u.a); 0 with Q.thrust_scale 0 = the paper&apos;s 13-state filter (readme: Thrust scale factor)" causality="parameter" variability="fixed">
-      <Real start="0.01"/>
+    <ScalarVariable name="P0.var_thrust_scale" valueReference="232" description="initial variance of the thrust scale factor k (acceleration (1 + k) u.a); 0 with Q.thrust_scale 0 (the default) = the paper&apos;s 13-state filter; on: e.g. 0.01 (readme: Thrust scale factor)" causality="parameter" variability="fixed">
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 234 -->
-    <ScalarVariable name="Q.thrust_scale" valueReference="233" description="process noise: random-walk PSD of the thrust scale factor k" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="1e-6"/>
+    <ScalarVariable name="Q.thrust_scale" valueReference="233" description="process noise: random-walk PSD of the thrust scale factor k; on: e.g. 1e-6" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 235 -->
     <ScalarVariable name="gate.chi2" valueReference="234" description="chi-square gate on a marker&apos;s 4-dof normalised innovation (18.47 = 99.9 %)" causality="parameter" variability="fixed">

@@ -82,6 +82,10 @@ struct Layout {
     reacq_count: Int,
 }
 
+/// `P0.var_thrust_scale` (σ = 10 % of the thrust magnitude) and `Q.thrust_scale` (1/s) that switch the thrust
+/// scale factor on (readme §Thrust scale factor; the defaults 0 switch it off).
+pub const THRUST_SCALE_ON: (f64, f64) = (0.01, 1e-6);
+
 /// Eq. (33) as printed, read as variances: σ_ρ² = 1 m², σ_ρ̇² = 0.1 (m/s)², σ_q² = 1e-5, σ_ω² = 0.1 (deg/s)².
 pub const P0_PAPER: [f64; 4] = [1.0, 0.1, 1e-5, 0.1 * (std::f64::consts::PI / 180.0) * (std::f64::consts::PI / 180.0)];
 
@@ -112,16 +116,16 @@ fn build_table() -> (Layout, Vec<Variable>) {
         t.param_real("Q.alpha", 3e-17, Some("rad2/s3"), "process noise: white relative angular acceleration PSD");
     let var_k = t.param_real(
         "P0.var_thrust_scale",
-        0.01,
+        0.0,
         None,
-        "initial variance of the thrust scale factor k (acceleration (1 + k) u.a); 0 with Q.thrust_scale 0 = the \
-         paper's 13-state filter (readme: Thrust scale factor)",
+        "initial variance of the thrust scale factor k (acceleration (1 + k) u.a); 0 with Q.thrust_scale 0 (the \
+         default) = the paper's 13-state filter; on: e.g. 0.01 (readme: Thrust scale factor)",
     );
     let q_k = t.param_real(
         "Q.thrust_scale",
-        1e-6,
+        0.0,
         Some("1/s"),
-        "process noise: random-walk PSD of the thrust scale factor k",
+        "process noise: random-walk PSD of the thrust scale factor k; on: e.g. 1e-6",
     );
     let gate = t.param_real(
         "gate.chi2",

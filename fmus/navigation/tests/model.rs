@@ -4,7 +4,7 @@
 //! input: the errors and the NEES are computed here from the truth the test feeds and the `est.*`, `sigma.*` and
 //! `cov[i,j]` outputs.
 
-use cislunar_navigation::NavigationModel;
+use cislunar_navigation::{NavigationModel, THRUST_SCALE_ON};
 use cislunar_vision::{marker_checksum, random_markers, StereoRig, PAPER_BOX};
 use fmi2::{Context, FmuError, FmuModel, LogKind};
 use nalgebra::{Quaternion, SMatrix, SVector, UnitQuaternion, Vector3};
@@ -206,7 +206,7 @@ fn converges_and_is_consistent_on_a_closing_approach() {
 /// `harness campaign faults` case `overburn_final_30pc` (docs/faults.md). The NEES over all 13 error states
 /// (with k − k̂, the truth k = 0.3) stays below the χ²₁₃ quantile of 1 − 0.001/500 (Wilson–Hilferty, z = 4.611:
 /// Bonferroni over the 500 samples of t = 101…600 s at 0.1 % in all) and k̂ ends within 3σ of 0.3. The same run
-/// with the state off (`P0.var_thrust_scale` = `Q.thrust_scale` = 0, the paper filter) is confidently wrong:
+/// with the state off (the defaults `P0.var_thrust_scale` = `Q.thrust_scale` = 0, the paper filter) is confidently wrong:
 /// its 12-state NEES exceeds that bound, so the test can fail.
 #[test]
 fn a_30_percent_overburn_is_tracked_by_the_thrust_scale_factor() {
@@ -220,8 +220,8 @@ fn a_30_percent_overburn_is_tracked_by_the_thrust_scale_factor() {
         s.set_vec("init.x", x0.as_slice()).set_vec("init.xdot", (truth.v + Vector3::new(0.1, -0.05, 0.08)).as_slice());
         let dq = (truth.q_t.inverse() * truth.q_c) * UnitQuaternion::from_euler_angles(0.005, -0.004, 0.006);
         s.set_vec("init.dq", dq.as_ref().coords.as_slice());
-        if !on {
-            s.set("P0.var_thrust_scale", 0.0).set("Q.thrust_scale", 0.0);
+        if on {
+            s.set("P0.var_thrust_scale", THRUST_SCALE_ON.0).set("Q.thrust_scale", THRUST_SCALE_ON.1);
         }
         s.init().unwrap();
         s.set_vec("u.a", a_cmd(&truth).as_slice());
@@ -259,8 +259,8 @@ fn a_30_percent_overburn_is_tracked_by_the_thrust_scale_factor() {
     assert_eq!((s.get("est.thrust_scale"), s.get("sigma.thrust_scale")), (0.0, 0.0));
 }
 
-/// Without thrust the thrust scale factor is decoupled and inert: with the state on (defaults) and off
-/// (`P0.var_thrust_scale` = `Q.thrust_scale` = 0, the paper filter) the same 200 frames of the closing approach
+/// Without thrust the thrust scale factor is decoupled and inert: with the state on ([`THRUST_SCALE_ON`]) and off
+/// (the defaults `P0.var_thrust_scale` = `Q.thrust_scale` = 0, the paper filter) the same 200 frames of the closing approach
 /// give the same estimate and 12×12 covariance to round-off, while k's variance grows by `Q.thrust_scale`·t alone.
 #[test]
 fn without_thrust_the_scale_factor_changes_nothing() {
@@ -270,8 +270,8 @@ fn without_thrust_the_scale_factor_changes_nothing() {
         let x0 = truth.x(0.0) + Vector3::new(0.8, -0.6, 0.5);
         s.set_vec("init.x", x0.as_slice()).set_vec("init.xdot", (truth.v + Vector3::new(0.1, -0.05, 0.08)).as_slice());
         s.set_vec("init.dq", (truth.q_t.inverse() * truth.q_c).as_ref().coords.as_slice());
-        if !on {
-            s.set("P0.var_thrust_scale", 0.0).set("Q.thrust_scale", 0.0);
+        if on {
+            s.set("P0.var_thrust_scale", THRUST_SCALE_ON.0).set("Q.thrust_scale", THRUST_SCALE_ON.1);
         }
         s.init().unwrap();
         let mut rng = ChaCha8Rng::seed_from_u64(41);
@@ -294,7 +294,7 @@ fn without_thrust_the_scale_factor_changes_nothing() {
     let (p_on, p_off) = (covariance(&on), covariance(&off));
     assert!((p_on - p_off).amax() <= 1e-12 * p_off.amax(), "{:?}", p_on - p_off);
     assert_eq!(on.get("est.thrust_scale"), 0.0);
-    let var_k = 0.01 + 1e-6 * 200.0;
+    let var_k = THRUST_SCALE_ON.0 + THRUST_SCALE_ON.1 * 200.0;
     assert!((on.get("sigma.thrust_scale").powi(2) - var_k).abs() < 1e-12, "{}", on.get("sigma.thrust_scale"));
     assert!((1..=12).all(|i| on.get(&format!("cov[{i},13]")) == 0.0));
 }
