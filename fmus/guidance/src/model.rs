@@ -21,7 +21,7 @@ use cislunar_fmu_params::craft::CraftParams;
 use cislunar_fmu_params::ephemeris_path;
 use cislunar_rendezvous::attitude_hold::AttitudeHold;
 use cislunar_rendezvous::guidance::{estimated_state, Config, Guidance, Knowledge, Phase};
-use cislunar_rendezvous::monitor::Health;
+use cislunar_rendezvous::monitor::{Health, ThrustScale};
 use cislunar_rendezvous::nlp::AttitudeForm;
 use cislunar_rendezvous::recovery::Sigma;
 use cislunar_rendezvous::transfer::parse_fractions;
@@ -63,6 +63,8 @@ struct Layout {
     vis_dq: [Real; 4],
     vis_dw: [Real; 3],
     vis_valid: Bool,
+    vis_thrust_scale: Real,
+    thrust_scale_max: Real,
     rad: [[Real; 3]; 2],
     rad_valid: Bool,
     chaser_q: [Real; 4],
@@ -299,6 +301,20 @@ fn build_table() -> (Layout, Vec<Variable>) {
         "vision estimate of dw_C, chaser axes (VisionNavigation est.dw)",
     );
     let vis_valid = t.input_boolean("vis.valid", false, "the vision estimate is usable (VisionNavigation valid)");
+    let vis_thrust_scale = t.input_real(
+        "vis.thrust_scale",
+        0.0,
+        None,
+        "thrust scale factor k estimated by VisionNavigation (est.thrust_scale): while planning on the vision \
+         estimate, u.a is the wanted acceleration over 1 + k (readme: Thrust calibration)",
+    );
+    let thrust_scale_max = t.param_real(
+        "thrust.scale_max",
+        0.5,
+        None,
+        "vis.thrust_scale is applied clipped to +-this; beyond it the safety monitor's check 8 fires a CAM (a \
+         thruster that far off its command is a fault, not a calibration)",
+    );
     let rad = [
         t.input_reals(
             "rad.x",
@@ -359,6 +375,8 @@ fn build_table() -> (Layout, Vec<Variable>) {
         vis_dq,
         vis_dw,
         vis_valid,
+        vis_thrust_scale,
+        thrust_scale_max,
         rad,
         rad_valid,
         chaser_q,
@@ -522,6 +540,12 @@ struct NavState {
     degraded: i32,
     /// The last step planned on a not-valid source (its start is logged once).
     was_degraded: bool,
+    /// `thrust.scale_max`, and the thrust scale factor the output `u.a` is corrected by (`vis.thrust_scale`
+    /// clipped to ± it while on the vision estimate, else 0); whether the last estimate was clipped (logged per
+    /// change).
+    scale_max: f64,
+    thrust_scale: f64,
+    clipped: bool,
 }
 
 impl Default for NavState {
@@ -534,6 +558,9 @@ impl Default for NavState {
             handover_t: -1.0,
             degraded: 0,
             was_degraded: false,
+            scale_max: 0.5,
+            thrust_scale: 0.0,
+            clipped: false,
         }
     }
 }
@@ -767,6 +794,28 @@ impl GuidanceModel {
             Source::Radiometric => radiometric(&w_c)?,
         };
         let sigma = l.recovery.sigma(v, used == Source::Vision)?;
+        let k = match used {
+            Source::Vision => v.real(l.vis_thrust_scale),
+            Source::Radiometric => 0.0,
+        };
+        if !k.is_finite() {
+            return Err(FmuError::Discard(format!(
+                "input vis.thrust_scale = {k}: must be finite; holding the last command"
+            )));
+        }
+        let max = self.nav.scale_max;
+        let thrust_scale = k.clamp(-max, max);
+        let clipped = thrust_scale != k;
+        if clipped != self.nav.clipped {
+            events.push(if clipped {
+                format!(
+                    "t = {t} s: vis.thrust_scale = {k:.4} outside thrust.scale_max = {max}: u.a corrected by {thrust_scale} \
+                     only"
+                )
+            } else {
+                format!("t = {t} s: vis.thrust_scale = {k:.4} within thrust.scale_max again")
+            });
+        }
         // The safety monitor's view of the estimate, and the radiometric estimate as the fallback of a CAM when the
         // vision estimate is untrusted (when it is valid and finite).
         // The vision filter's health is checked with either source: a camera lost in the final translation stays
@@ -775,13 +824,21 @@ impl GuidanceModel {
         // The accelerometer sample, with the estimated chaser attitude.
         let imu = l.monitor.imu(v, || chaser_q().map(|q| from_xyzw(&q)))?;
         let health = match used {
-            Source::Vision => Health { source: used as i32, vision, radio: None, sigma, imu },
+            Source::Vision => Health {
+                source: used as i32,
+                vision,
+                radio: None,
+                sigma,
+                imu,
+                thrust_scale: Some(ThrustScale { k, max: self.nav.scale_max }),
+            },
             Source::Radiometric => Health {
                 source: used as i32,
                 vision,
                 radio: Some(l.monitor.radio(v)?),
                 sigma: l.monitor.rad_sigma(v)?,
                 imu,
+                thrust_scale: None,
             },
         };
         let fallback = (used == Source::Vision && rad_valid).then(|| radiometric(&w_c).ok()).flatten();
@@ -792,6 +849,8 @@ impl GuidanceModel {
             self.nav.handover_t = t;
         }
         self.nav.used = used;
+        self.nav.thrust_scale = thrust_scale;
+        self.nav.clipped = clipped;
         let valid = match used {
             Source::Vision => vis_valid,
             Source::Radiometric => rad_valid,
@@ -814,7 +873,7 @@ impl GuidanceModel {
     fn write(&self, v: &mut Values, s: &State) {
         let l = &self.layout;
         let g = self.guidance.as_ref().expect("guidance built at initialisation");
-        v.set_reals(&l.u_a, g.cmd.a.into());
+        v.set_reals(&l.u_a, (g.cmd.a / (1.0 + self.nav.thrust_scale)).into());
         v.set_reals(&l.u_alpha, g.cmd.alpha.into());
         v.set_reals(&l.u_dv, g.cmd.dv.into());
         v.set_integer(l.u_dv_count, g.cmd.dv_count);
@@ -916,7 +975,12 @@ impl FmuModel for GuidanceModel {
         self.rates = Rates { tau, ..Rates::default() };
         // Automatic mode starts on the radiometric estimate (far range); the handover rule applies from t = 0.
         let used = if mode == 1 { Source::Vision } else { Source::Radiometric };
-        self.nav = NavState { mode, handover: Handover { range_in, range_out }, used, ..NavState::default() };
+        let scale_max = v.real(l.thrust_scale_max);
+        if !(scale_max > 0.0 && scale_max < 1.0) {
+            return Err(err(format!("thrust.scale_max = {scale_max}: must be in (0, 1)")));
+        }
+        self.nav =
+            NavState { mode, handover: Handover { range_in, range_out }, used, scale_max, ..NavState::default() };
         self.plant = Some(Self::build_plant(v, &l, ctx)?);
         self.guidance = Some(Guidance::new(cfg, 0.0).map_err(guidance_err)?);
         self.advance(v, 0.0, ctx).map_err(|e| match e {

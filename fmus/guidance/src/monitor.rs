@@ -153,7 +153,8 @@ impl Vars {
                 "monitor.check",
                 "last tripped monitor check: 0 none, 1 predicted FAS entry speed, 2 markers not seen, 3 NIS persistently \
                  high, 4 covariance over its bound, 5 estimate inconsistent with the known controls, 6 radiometric \
-                 measurements inconsistent, 7 measured acceleration off the commanded one",
+                 measurements inconsistent, 7 measured acceleration off the commanded one, 8 thrust scale factor \
+                 beyond thrust.scale_max",
             ),
         }
     }
@@ -241,5 +242,6 @@ fn check_id(c: Check) -> i32 {
         Check::Jump => 5,
         Check::Ranging => 6,
         Check::Thrust => 7,
+        Check::Scale => 8,
     }
 }

@@ -127,3 +127,50 @@ fn retry_and_gate_settings_and_sigma_inputs_are_checked_by_name() {
     g.init().unwrap();
     assert_eq!((g.int("retry.count"), g.get("retry.dv_left"), g.bool("retry.exhausted")), (0, 0.7, false));
 }
+
+/// Thrust calibration (readme §Thrust calibration): while planning on the vision estimate the output `u.a` is the
+/// wanted acceleration over 1 + `vis.thrust_scale`, so an actuator that executes (1 + k) `u.a` delivers it; on the
+/// radiometric estimate the scale is not applied; beyond `thrust.scale_max` the correction is clipped and, with
+/// the monitor armed, check 8 fires a CAM; a non-finite scale discards the step naming it.
+#[test]
+fn the_commanded_acceleration_is_corrected_by_the_vision_thrust_scale() {
+    // The closing from 210 m on R-bar at rest (solved on the estimate): some thrust is always commanded against
+    // the relative gravity. `kos` 0 keeps the safety monitor disarmed.
+    let run = |source: i32, k: f64, kos: Option<f64>| {
+        let mut g = Sim::<GuidanceModel>::default();
+        g.set_int("nav.source", source).set_str("phase.sequence", "2").set("tof.phase2", 600.0);
+        g.set_vec("vis.x", &[0.0, 0.0, -210.0]).set_vec("rad.x", &[0.0, 0.0, -210.0]);
+        g.set_bool("vis.valid", true).set_bool("rad.valid", true);
+        if let Some(kos) = kos {
+            g.set("monitor.kos", kos);
+        }
+        g.init().unwrap();
+        g.set("vis.thrust_scale", k);
+        g.step(1.0).map(|_| (g.get_vec::<3>("u.a"), g.int("phase"), g.int("monitor.check")))
+    };
+    let (plain, phase, _) = run(1, 0.0, None).unwrap();
+    assert!(plain.iter().any(|a| *a != 0.0) && phase == 2, "u.a {plain:?}, phase {phase}");
+    let (scaled, _, check) = run(1, 0.3, None).unwrap();
+    assert_eq!(check, 0, "a 30 % scale is a calibration");
+    for i in 0..3 {
+        assert!((scaled[i] * 1.3 - plain[i]).abs() <= 1e-12 * plain[i].abs(), "{scaled:?} vs {plain:?}");
+    }
+    assert_eq!(run(2, 0.3, None).unwrap(), run(2, 0.0, None).unwrap(), "the radiometric source is not scaled");
+    // Thrust all but stopped (the filter tracking dead thrusters, k → −1): armed, check 8 fires the CAM (phase 5);
+    // disarmed, the correction is clipped at −0.5 and the command is not blown up.
+    assert_eq!(run(1, -0.9, None).map(|r| (r.1, r.2)).unwrap(), (5, 8));
+    let (free, _, _) = run(1, 0.0, Some(0.0)).unwrap();
+    let (clipped, _, _) = run(1, -0.9, Some(0.0)).unwrap();
+    for i in 0..3 {
+        assert!((clipped[i] * 0.5 - free[i]).abs() <= 1e-12 * free[i].abs(), "{clipped:?} vs {free:?}");
+    }
+    match run(1, f64::NAN, None) {
+        Err(FmuError::Discard(m)) => assert!(m.contains("vis.thrust_scale"), "{m}"),
+        other => panic!("expected a discard, got {other:?}"),
+    }
+    for bad in [0.0, 1.0] {
+        let mut g = guidance();
+        g.set("thrust.scale_max", bad);
+        assert!(init_error(&mut g).contains(&format!("thrust.scale_max = {bad}")));
+    }
+}

@@ -36,6 +36,9 @@
 //!   usable when the sample's interval is that step, (last step, t], and the plant applied no impulse in it (the
 //!   guidance's impulse counter held over it differs from the one held over the step before: the arrival
 //!   impulse, a TCM; after a CAM the monitor starts afresh, so the step after is not used either);
+//! - [`Check::Scale`]: the thrust scale factor the vision filter estimates (the plant executes (1 + k) `u.a`;
+//!   [`ThrustScale`]), which the guidance corrects its command by, is beyond `thrust.scale_max`: a thruster
+//!   that far off its command (dead: k → −1) is a fault, not a calibration;
 //! - [`Check::Jump`]: the estimate's change over one step differs from the propagation of the last estimate
 //!   with the known controls (the commanded `u.a` held over the step) by more
 //!   than `jump_sigmas` × its 1σ plus the floor `jump_floor` (position m, velocity m/s). The 1σ is the larger of
@@ -255,11 +258,23 @@ pub struct Health {
     pub sigma: Sigma,
     /// The accelerometer's last sample, when its inputs are connected ([`Check::Thrust`]).
     pub imu: Option<ImuSample>,
+    /// The vision filter's thrust scale factor and its bound, when the guidance corrects its command by it
+    /// ([`Check::Scale`]).
+    pub thrust_scale: Option<ThrustScale>,
+}
+
+/// The thrust scale factor k̂ the vision filter estimates (the plant executes (1 + k) `u.a`) and the bound
+/// `thrust.scale_max` beyond which it is a thruster fault, not a calibration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ThrustScale {
+    pub k: f64,
+    pub max: f64,
 }
 
 impl Health {
     /// No navigation health known: only the trajectory checks apply (the truth-fed loops of the tests).
-    pub const UNKNOWN: Health = Health { source: 0, vision: None, radio: None, sigma: Sigma::UNKNOWN, imu: None };
+    pub const UNKNOWN: Health =
+        Health { source: 0, vision: None, radio: None, sigma: Sigma::UNKNOWN, imu: None, thrust_scale: None };
 }
 
 /// A monitor check.
@@ -272,6 +287,7 @@ pub enum Check {
     Covariance,
     Jump,
     Thrust,
+    Scale,
 }
 
 impl Check {
@@ -284,13 +300,14 @@ impl Check {
             Self::Covariance => "covariance over its bound",
             Self::Jump => "estimate inconsistent with the known controls",
             Self::Thrust => "measured acceleration off the commanded one",
+            Self::Scale => "thrust scale factor beyond its bound",
         }
     }
 
     /// The check is on the estimate's trustworthiness (not on the trajectory or the actuators: a thrust fault
     /// leaves the estimate the CAM flies on as good as it was).
     pub fn is_trust(self) -> bool {
-        !matches!(self, Self::Predicted | Self::Thrust)
+        !matches!(self, Self::Predicted | Self::Thrust | Self::Scale)
     }
 }
 
@@ -402,6 +419,9 @@ impl Monitor {
         }
         if health.imu.is_some() {
             c.push(Check::Thrust);
+        }
+        if health.thrust_scale.is_some() {
+            c.push(Check::Scale);
         }
         c
     }
@@ -521,6 +541,15 @@ impl History {
         }
         if thrust.is_some() {
             return thrust;
+        }
+        if let Some(ThrustScale { k, max }) = s.health.thrust_scale.filter(|s| !(s.k.abs() <= s.max)) {
+            return Some(Trip {
+                check: Check::Scale,
+                detail: format!(
+                    "the vision filter's thrust scale factor {k:.4} (the plant executes (1 + k) u.a) is beyond \
+                     thrust.scale_max = ±{max}: the thrusters are far off their command"
+                ),
+            });
         }
         let last = last.filter(|l| l.source == s.health.source && s.health.source != 0 && s.t > l.t)?;
         let dt = s.t - last.t;

@@ -12,7 +12,9 @@ use cislunar_rendezvous::events::Reason;
 use cislunar_rendezvous::guidance::{
     Config, Guidance, Knowledge, Phase, PHASE_CAM, PHASE_SAFE_HOLD, SOURCE_RADIOMETRIC, SOURCE_VISION,
 };
-use cislunar_rendezvous::monitor::{Check, Health, Monitor, MonitorConfig, RadioHealth, Step, Trip, VisionHealth};
+use cislunar_rendezvous::monitor::{
+    Check, Health, Monitor, MonitorConfig, RadioHealth, Step, ThrustScale, Trip, VisionHealth,
+};
 use cislunar_rendezvous::recovery::Sigma;
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -48,7 +50,14 @@ fn run(
             x += v + a * 0.5;
             v += a + bump(k);
         }
-        let health = Health { source: SOURCE_VISION, vision: Some(vision(k)), radio: None, sigma: sigma(k), imu: None };
+        let health = Health {
+            source: SOURCE_VISION,
+            vision: Some(vision(k)),
+            radio: None,
+            sigma: sigma(k),
+            imu: None,
+            thrust_scale: None,
+        };
         let step = Step { t, x: &x, xdot: &v, a, impulses: 0, health: &health };
         if let Some(trip) = m.check(cfg, FAS, CORRIDOR, V_LIMIT, &step) {
             assert_eq!((m.trips, m.tripped), (1, Some(trip.check)));
@@ -236,7 +245,14 @@ fn run_radiometric(n: usize, radio: impl Fn(usize) -> RadioHealth) -> Option<(us
     let mut m = Monitor::default();
     (0..n).find_map(|k| {
         let (x, v) = (dir * (500.0 - 0.05 * k as f64), -dir * 0.05);
-        let health = Health { source: SOURCE_RADIOMETRIC, vision: None, radio: Some(radio(k)), sigma, imu: None };
+        let health = Health {
+            source: SOURCE_RADIOMETRIC,
+            vision: None,
+            radio: Some(radio(k)),
+            sigma,
+            imu: None,
+            thrust_scale: None,
+        };
         let step = Step { t: k as f64, x: &x, xdot: &v, a: Vector3::zeros(), impulses: 0, health: &health };
         m.check(&cfg, FAS, CORRIDOR, V_LIMIT, &step).map(|trip| (k, trip))
     })
@@ -272,8 +288,14 @@ fn radiometric_measurements_inconsistent_with_the_estimate_trip() {
         |per_dof: f64| move |k: usize| if k >= 100 { RadioHealth { nis: 6.0 * per_dof, ..RADIO_OK } } else { RADIO_OK };
     assert_eq!(run_radiometric(300, nis(5.0)).map(|(k, t)| (k, t.check)), Some((102, Check::Ranging)));
     assert_eq!(run_radiometric(300, nis(3.0)), None);
-    let radiometric =
-        Health { source: SOURCE_RADIOMETRIC, vision: None, radio: Some(RADIO_OK), sigma: SIGMA, imu: None };
+    let radiometric = Health {
+        source: SOURCE_RADIOMETRIC,
+        vision: None,
+        radio: Some(RADIO_OK),
+        sigma: SIGMA,
+        imu: None,
+        thrust_scale: None,
+    };
     assert!(Monitor::applies(&radiometric).contains(&Check::Ranging));
     assert!(!Monitor::applies(&Health { radio: None, ..radiometric }).contains(&Check::Ranging));
 }
@@ -298,6 +320,45 @@ fn bad_settings_are_refused_by_name() {
     assert!(MonitorConfig { kos: 0.0, jump_floor: [0.0, 0.0], ..d }.validate().is_ok(), "0 disables");
 }
 
+/// The thrust-scale check: on the nominal history with a healthy vision filter, a thrust scale factor within
+/// `thrust.scale_max` (a 30 % overburn the guidance corrects) never trips; one beyond it (thrusters all but dead,
+/// k → −1) trips at its first step, naming the value; without the input it does not apply.
+#[test]
+fn a_thrust_scale_beyond_its_bound_trips_check_8() {
+    let cfg = MonitorConfig::default();
+    let (x0, v0, a) = nominal();
+    let fly = |k: f64| {
+        let mut m = Monitor::default();
+        let (mut x, mut v) = (x0, v0);
+        for n in 0..100 {
+            if n > 0 {
+                x += v + a * 0.5;
+                v += a;
+            }
+            let health = Health {
+                source: SOURCE_VISION,
+                vision: Some(healthy(n as f64)),
+                radio: None,
+                sigma: SIGMA,
+                imu: None,
+                thrust_scale: Some(ThrustScale { k, max: 0.5 }),
+            };
+            assert!(Monitor::applies(&health).contains(&Check::Scale));
+            let step = Step { t: n as f64, x: &x, xdot: &v, a, impulses: 0, health: &health };
+            if let Some(trip) = m.check(&cfg, FAS, CORRIDOR, V_LIMIT, &step) {
+                return Some((n, trip));
+            }
+        }
+        None
+    };
+    assert!(fly(0.3).is_none() && fly(-0.5).is_none());
+    let (n, trip) = fly(-0.6).unwrap();
+    assert_eq!((n, trip.check), (0, Check::Scale));
+    assert!(trip.detail.contains("-0.6000") && trip.detail.contains("thrust.scale_max"), "{}", trip.detail);
+    assert!(!Check::Scale.is_trust());
+    assert!(!Monitor::applies(&Health { thrust_scale: None, ..Health::UNKNOWN }).contains(&Check::Scale));
+}
+
 /// In closed loop on the plant (the truth is the vision estimate, as the other sequencer tests): the final
 /// translation from HP3; from 600 s on the camera is blind (no marker used). The monitor trips 10 s later with a CAM
 /// flown on the fallback estimate — a radiometric estimate 5 m off the truth —, the retreat ends in the safe hold
@@ -315,8 +376,14 @@ fn a_blind_camera_in_the_final_translation_is_a_cam_on_the_fallback_then_the_saf
     let mut min_range_in_hold = f64::INFINITY;
     loop {
         let vision = if t < blind_from { healthy(t) } else { healthy(blind_from - 1.0) };
-        let health =
-            Health { source: SOURCE_VISION, vision: Some(vision), radio: None, sigma: Sigma::EXACT, imu: None };
+        let health = Health {
+            source: SOURCE_VISION,
+            vision: Some(vision),
+            radio: None,
+            sigma: Sigma::EXACT,
+            imu: None,
+            thrust_scale: None,
+        };
         let mut fallback: State = s;
         let off = fallback.fixed_rows::<3>(idx::X) + Vector3::new(3.0, 4.0, 0.0);
         fallback.fixed_rows_mut::<3>(idx::X).copy_from(&off);

@@ -41,7 +41,7 @@ fn run(cfg: &MonitorConfig, n: usize, flown: impl Fn(usize, Vector3<f64>) -> Flo
         let noise = Vector3::from_fn(|_, _| rng.sample::<f64, _>(StandardNormal)) * SIGMA_1S;
         let s = flown(k, noise);
         let imu = Some(ImuSample { f: s.f, q: s.q, t: s.imu_t, dt: 1.0 });
-        let health = Health { source: 0, vision: None, radio: None, sigma: Sigma::UNKNOWN, imu };
+        let health = Health { source: 0, vision: None, radio: None, sigma: Sigma::UNKNOWN, imu, thrust_scale: None };
         let step = Step { t: k as f64, x: &x, xdot: &v, a: s.a, impulses: s.impulses, health: &health };
         if let Some(trip) = m.check(cfg, FAS, CORRIDOR, V_LIMIT, &step) {
             return Some((k, trip));
