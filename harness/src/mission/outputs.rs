@@ -8,7 +8,7 @@ use std::path::Path;
 type Res<T> = Result<T, Box<dyn std::error::Error + Send + Sync>>;
 
 /// Column names of `trace.csv`, in the order of [`trace_row`].
-const TRACE: [&str; 41] = [
+const TRACE: [&str; 43] = [
     "t_s",
     "phase",
     "status",
@@ -50,6 +50,8 @@ const TRACE: [&str; 41] = [
     "monitor_check",
     "rad_recoveries",
     "rad_burns_corrected",
+    "vis_thrust_scale",
+    "vis_thrust_scale_sigma",
 ];
 
 fn trace_row(s: &super::record::Sample) -> Vec<f64> {
@@ -66,6 +68,7 @@ fn trace_row(s: &super::record::Sample) -> Vec<f64> {
         r.extend([n.pos_err, n.pos_3sigma, n.vel_err, n.vel_3sigma, n.nees]);
     }
     r.extend([s.nav_used, s.dv_count, s.monitor_check, s.rad_recoveries, s.rad_burns_corrected].map(f64::from));
+    r.extend(s.vis_thrust_scale);
     r
 }
 

@@ -65,6 +65,9 @@ pub struct Sample {
     /// (`recoveries`, `burns.corrected`).
     pub rad_recoveries: i32,
     pub rad_burns_corrected: i32,
+    /// VisionNavigation's thrust scale factor estimate and its 1σ (`est.thrust_scale`, `sigma.thrust_scale`; NaN
+    /// before it starts).
+    pub vis_thrust_scale: [f64; 2],
     /// ΔV ∫|a| dt of the guidance's current plan (`plan.dv`), m/s.
     pub plan_dv: f64,
 }
@@ -92,6 +95,7 @@ pub struct Probe {
     rad_real: Vec<u32>,
     rad_cov: Vec<u32>,
     rad_int: Vec<u32>,
+    vis_scale: Vec<u32>,
     gui_int: Vec<u32>,
     gui_real: Vec<u32>,
     event_real: Vec<u32>,
@@ -147,6 +151,7 @@ impl Probe {
             ])?,
             rad_cov: plan.fmus[r].vrs(&cov)?,
             rad_int: plan.fmus[r].vrs(&RAD_INT)?,
+            vis_scale: plan.fmus[v].vrs(&["est.thrust_scale", "sigma.thrust_scale"])?,
             gui_int: plan.fmus[g].vrs(&GUI_INT)?,
             gui_real: plan.fmus[g].vrs(&["plan.dv"])?,
             event_real: plan.fmus[g].vrs(&EVENT_REAL)?,
@@ -163,6 +168,12 @@ impl Probe {
         let rad = self.radiometric(&mut sys.members[self.radionav], &truth)?;
         let vis =
             if sys.is_started(self.vision) { vision(&mut sys.members[self.vision], &truth)? } else { NavSample::NONE };
+        let vis_thrust_scale = if sys.is_started(self.vision) {
+            let k = sys.members[self.vision].inst.get_real(&self.vis_scale)?;
+            [k[0], k[1]]
+        } else {
+            [f64::NAN; 2]
+        };
         let gi = sys.members[self.guidance].inst.get_integer(&self.gui_int)?;
         let ri = sys.members[self.radionav].inst.get_integer(&self.rad_int)?;
         let plan_dv = sys.members[self.guidance].inst.get_real(&self.gui_real)?[0];
@@ -187,6 +198,7 @@ impl Probe {
             monitor_check: gi[4],
             rad_recoveries: ri[0],
             rad_burns_corrected: ri[1],
+            vis_thrust_scale,
             plan_dv,
         };
         Ok((s, gi[5]))
