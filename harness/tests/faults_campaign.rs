@@ -8,7 +8,14 @@ mod common;
 use harness::master::{Plan, SystemSpec};
 use serde_json::Value;
 use std::path::Path;
-use std::process::Command;
+
+/// `harness campaign faults <args>`; its printed summary, after asserting that it succeeded.
+fn campaign(args: &[&str], runs: &Path) -> String {
+    let out = common::harness(&[&["campaign", "faults"], args].concat(), runs);
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert!(out.status.success(), "campaign failed:\n{text}\n{}", String::from_utf8_lossy(&out.stderr));
+    text
+}
 
 #[test]
 fn the_mission_with_fault_instances_and_no_fault_is_the_mission_bit_for_bit() {
@@ -34,17 +41,10 @@ fn the_mission_with_fault_instances_and_no_fault_is_the_mission_bit_for_bit() {
 #[test]
 fn branched_cases_equal_the_cases_from_t0_and_are_judged_safe() {
     let tmp = tempfile::tempdir().unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_harness"))
-        .args(["campaign", "faults", "--name", "f", "--verify"])
-        .args(["--case", "camera_dropout_50m_60s", "--case", "thrusters_dead_final_300s"])
-        .arg("--runs-dir")
-        .arg(tmp.path())
-        .arg("--fmu-dir")
-        .arg(common::fmu_dir())
-        .output()
-        .unwrap();
-    let text = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success(), "campaign failed:\n{text}\n{}", String::from_utf8_lossy(&out.stderr));
+    let text = campaign(
+        &["--name", "f", "--verify", "--case", "camera_dropout_50m_60s", "--case", "thrusters_dead_final_300s"],
+        tmp.path(),
+    );
     let dir: &Path = &tmp.path().join("f");
     for f in ["cases.csv", "summary.json", "matrix.png"] {
         assert!(dir.join(f).is_file(), "{f} missing:\n{text}");
@@ -87,16 +87,7 @@ fn branched_cases_equal_the_cases_from_t0_and_are_judged_safe() {
 #[test]
 fn the_missed_hp2_braking_is_seen_by_the_burn_check_and_held() {
     let tmp = tempfile::tempdir().unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_harness"))
-        .args(["campaign", "faults", "--name", "m", "--case", "missed_hp2_braking"])
-        .arg("--runs-dir")
-        .arg(tmp.path())
-        .arg("--fmu-dir")
-        .arg(common::fmu_dir())
-        .output()
-        .unwrap();
-    let text = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success(), "campaign failed:\n{text}\n{}", String::from_utf8_lossy(&out.stderr));
+    let text = campaign(&["--name", "m", "--case", "missed_hp2_braking"], tmp.path());
     let dir = tmp.path().join("m");
     let s: Value = serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
     let r = &s["results"][0];

@@ -12,15 +12,7 @@ use std::process::Command;
 
 /// `harness run <args>` with the results in `runs` and the built FMUs.
 fn harness_run(args: &[&str], runs: &std::path::Path) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_harness"))
-        .arg("run")
-        .args(args)
-        .arg("--runs-dir")
-        .arg(runs)
-        .arg("--fmu-dir")
-        .arg(common::fmu_dir())
-        .output()
-        .unwrap()
+    common::harness(&[&["run"], args].concat(), runs)
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! Shared by the harness's integration tests (each includes it as `mod common;`).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
 
 /// The product's FMUs, by modelIdentifier.
 const FMUS: [&str; 8] = [
@@ -22,4 +23,18 @@ pub fn fmu_dir() -> PathBuf {
         assert!(d.join(format!("{id}.fmu")).is_file(), "{} lacks {id}.fmu: run `cargo xtask fmus`", d.display());
     }
     d
+}
+
+/// `harness <args> --runs-dir <runs> --fmu-dir <the built FMUs>`, as a user runs the CLI. Not every test binary
+/// that includes this module runs the CLI.
+#[allow(dead_code)]
+pub fn harness(args: &[&str], runs: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_harness"))
+        .args(args)
+        .arg("--runs-dir")
+        .arg(runs)
+        .arg("--fmu-dir")
+        .arg(fmu_dir())
+        .output()
+        .unwrap()
 }
