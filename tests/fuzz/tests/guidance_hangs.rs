@@ -74,7 +74,7 @@ fn trace_line(stderr: &str, index: usize) -> &str {
 fn tumbling_chaser_exit_initialization_returns() {
     // Call 4 is fmi2ExitInitializationMode: its solve stops at the integrator step budget (with a plan that
     // passes the defect acceptance, fmus/rendezvous/tests/bounded.rs), and the call returns.
-    assert_vr("chaser.w[3]", 127);
+    assert_vr("chaser.w[3]", 129);
     let (_, stderr) = replay("guidance_tumbling_chaser.json");
     let exit = trace_line(&stderr, 4);
     assert!(exit.contains("ExitInit") && exit.contains("Ok(())"), "{exit}");
@@ -83,7 +83,7 @@ fn tumbling_chaser_exit_initialization_returns() {
 #[test]
 fn large_attitude_error_exit_initialization_returns_and_logs_the_step_budget() {
     // The solve stops at the step budget without a plan: a warning names the bound, the command stays zero.
-    assert_vr("chaser.q[2]", 122);
+    assert_vr("chaser.q[2]", 124);
     let (_, stderr) = replay("guidance_large_attitude_error.json");
     let exit = trace_line(&stderr, 4);
     assert!(exit.contains("ExitInit") && exit.contains("step budget of the solve spent"), "{exit}");
