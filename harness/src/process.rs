@@ -73,23 +73,28 @@ fn clock_ticks_per_second() -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::time::{Duration, Instant};
+    use std::process::Command;
+    use std::time::Duration;
 
-    /// The CPU time read from /proc grows by about the CPU work done, and not by sleeping.
+    /// The CPU time read from /proc grows by about the CPU work done, and not by sleeping. Measured on children
+    /// of their own (as the fuzzer measures its worker), since the other test threads of this process use CPU
+    /// while it sleeps; `None` once a child is reaped.
     #[test]
     fn cpu_time_counts_work_and_not_sleep() {
-        let me = std::process::id();
-        let t0 = cpu_time(me).expect("own /proc/<pid>/stat");
+        let mut sleeper = Command::new("sleep").arg("10").spawn().expect("sleep");
+        let t0 = cpu_time(sleeper.id()).expect("the sleeper's /proc/<pid>/stat");
         std::thread::sleep(Duration::from_millis(300));
-        let slept = cpu_time(me).unwrap() - t0;
-        let spin = Instant::now();
-        let mut x = 0u64;
-        while spin.elapsed() < Duration::from_millis(400) {
-            x = std::hint::black_box(x.wrapping_mul(6364136223846793005).wrapping_add(1));
-        }
-        let worked = cpu_time(me).unwrap() - t0 - slept;
-        assert!(slept < Duration::from_millis(100), "sleeping 300 ms used {slept:?} of CPU");
-        // On a loaded machine the spinning thread gets less than the whole 400 ms.
+        let slept = cpu_time(sleeper.id()).unwrap() - t0;
+        sleeper.kill().unwrap();
+        sleeper.wait().unwrap();
+        assert_eq!(cpu_time(sleeper.id()), None, "reaped");
+        let mut spinner = Command::new("sh").args(["-c", "while :; do :; done"]).spawn().expect("sh");
+        std::thread::sleep(Duration::from_millis(400));
+        let worked = cpu_time(spinner.id()).unwrap();
+        spinner.kill().unwrap();
+        spinner.wait().unwrap();
+        assert!(slept < Duration::from_millis(50), "sleeping 300 ms used {slept:?} of CPU");
+        // On a loaded machine the spinning child gets less than the whole 400 ms.
         assert!(worked > Duration::from_millis(50) && worked < Duration::from_millis(500), "{worked:?}");
         assert_eq!(cpu_time(u32::MAX), None);
     }
