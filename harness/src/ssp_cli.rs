@@ -148,7 +148,8 @@ fn time_steps(plan: &Plan) -> Result<(), Box<dyn std::error::Error>> {
 }
 
 /// Runs `plan` to its stop and writes `time` and every output (`<component>.<variable>`, Real, Integer and
-/// Boolean, booleans as 0 or 1) after initialisation and after each step, as CSV rows (names with commas quoted).
+/// Boolean, booleans as 0 or 1) after initialisation and after each step, as CSV rows (names with commas quoted);
+/// a component that has not started yet (a start time later than the row's) has empty cells.
 pub fn record<W: Write>(plan: &Plan, out: &mut csv::Writer<W>) -> Result<(), Box<dyn std::error::Error>> {
     let outputs: Vec<Vec<(String, VarType, u32)>> = plan
         .fmus
@@ -172,7 +173,12 @@ pub fn record<W: Write>(plan: &Plan, out: &mut csv::Writer<W>) -> Result<(), Box
     sys.initialize(|_, _| Ok(Vec::new()))?;
     loop {
         let mut row = vec![format!("{:?}", sys.t)];
-        for (m, vars) in sys.members.iter_mut().zip(&outputs) {
+        let started: Vec<bool> = (0..outputs.len()).map(|d| sys.is_started(d)).collect();
+        for ((m, vars), started) in sys.members.iter_mut().zip(&outputs).zip(started) {
+            if !started {
+                row.extend(vars.iter().map(|_| String::new()));
+                continue;
+            }
             let fmi = |source| MasterError::Fmu { fmu: m.name.clone(), t: None, source };
             for (_, ty, vr) in vars {
                 row.push(match ty {

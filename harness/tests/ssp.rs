@@ -302,3 +302,34 @@ fn awkward_values_survive_the_files_bit_for_bit() {
         }
     }
 }
+
+/// `harness ssp run --csv` on a system whose camera and filter start late (as mission.json's and approach.json's
+/// do): up to their start (they start with the step from it) their cells are empty, after it they hold the FMUs'
+/// outputs, and every other component is recorded throughout (before, the first row read the unstarted camera and
+/// the run failed).
+#[test]
+fn ssp_run_records_a_late_component_from_its_start() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(root().join("systems/nav.json")).unwrap();
+    let mut json: serde_json::Value = serde_json::from_str(&text).unwrap();
+    json["stop"] = 20.0.into();
+    for f in ["camera", "navigation"] {
+        json["fmus"][f]["start"] = 10.0.into();
+    }
+    let (system, csv) = (dir.path().join("late.json"), dir.path().join("late.csv"));
+    std::fs::write(&system, json.to_string()).unwrap();
+    let out = common::harness(&["ssp", "run", system.to_str().unwrap(), "--csv", csv.to_str().unwrap()], dir.path());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let mut reader = csv::Reader::from_path(&csv).unwrap();
+    let header = reader.headers().unwrap().clone();
+    let late = |name: &str| name.starts_with("camera.") || name.starts_with("navigation.");
+    assert!(header.iter().any(late) && header.iter().any(|h| h.starts_with("dynamics.")), "{header:?}");
+    let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+    assert_eq!(rows.len(), 21, "after initialisation and after each of the 20 steps");
+    for row in &rows {
+        let t: f64 = row[0].parse().unwrap();
+        for (name, cell) in header.iter().zip(row.iter()).skip(1) {
+            assert_eq!(cell.is_empty(), late(name) && t <= 10.0, "{name} at {t}: '{cell}'");
+        }
+    }
+}
