@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RendezvousGuidance"
-  guid="{f62ffa60-fc68-8727-af20-b1d0d9a05fdb}"
+  guid="{b81d9cb5-f351-8a99-a258-3b3c906cdb13}"
   description="Energy-optimal 6-DOF direct guidance and control (SQP, FER4BP shooting), closed loop on navigation estimates, Colagrossi et al. 2021 sections 3 and 5.1"
   generationTool="cislunar-gnc fmi2 export layer 0.1.0"
   variableNamingConvention="structured">
@@ -898,7 +898,7 @@
     </ScalarVariable>
     <!-- index 210 -->
     <ScalarVariable name="monitor.thrust_tol" valueReference="209" description="thrust check: the accelerometer&apos;s measured minus the commanded acceleration, mean over monitor.thrust_count steps, must stay within this of its baseline (the mean over the earlier armed steps)" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="0.0007"/>
+      <Real unit="m/s2" start="0.00076"/>
     </ScalarVariable>
     <!-- index 211 -->
     <ScalarVariable name="monitor.thrust_base" valueReference="210" description="thrust check: applies once its baseline covers at least this long" causality="parameter" variability="fixed">

@@ -105,10 +105,11 @@ impl Default for MonitorConfig {
             sigmas: 3.0,
             sigma_frac: 0.5,
             jump_floor: [0.05, 5e-3],
-            // Sized on the AttitudeSensors defaults (readme §Safety monitor, check 7): a 15 s window mean has
-            // 5e-4/√15 = 1.3e-4 m/s² noise per axis, a 300 s baseline 2.9e-5, so 7e-4 m/s² is 5.3σ of their
-            // difference (10 s and 8e-4, 5.1σ, tripped once in `harness campaign approach --runs 4`).
-            thrust_tol: 7e-4,
+            // Set from a false-alarm budget on the AttitudeSensors defaults (docs/mission.md §Thruster FDIR false
+            // alarms): a 15 s window mean has 5e-4/√15 = 1.3e-4 m/s² noise per axis, a 300 s baseline 2.9e-5, so
+            // 7.6e-4 m/s² is 5.8σ of their difference; over the ~7500 armed steps of a mission, noise alone trips
+            // it in 7e-4 of missions (budget 1e-3), and a thruster stuck at 1e-3 m/s² in 12 s (median).
+            thrust_tol: 7.6e-4,
             thrust_count: 15,
             thrust_base: 300.0,
         }

@@ -62,8 +62,8 @@ fn nominal(k: usize, noise: Vector3<f64>, extra: Vector3<f64>) -> Flown {
 }
 
 /// A thruster stuck on from step 400 (after the 300 s baseline) at 1e-3 and 2e-3 m/s² (the stuck_on cases of
-/// `harness campaign faults`): the 2e-3 one trips within the 15-step window (its window mean passes 7e-4 m/s²
-/// after 5.3 s), the 1e-3 one within 18 steps (after 10.5 s without noise; the window's 1.3e-4 m/s² noise moves
+/// `harness campaign faults`): the 2e-3 one trips within the 15-step window (its window mean passes 7.6e-4 m/s²
+/// after 5.7 s), the 1e-3 one within 18 steps (after 11.4 s without noise; the window's 1.3e-4 m/s² noise moves
 /// it by a few steps); the detail names the offset and the tolerance.
 #[test]
 fn trips_on_a_stuck_thruster_within_the_window() {
@@ -74,7 +74,7 @@ fn trips_on_a_stuck_thruster_within_the_window() {
             .unwrap_or_else(|| panic!("{mag}: no trip"));
         assert_eq!(trip.check, Check::Thrust, "{trip:?}");
         assert!(k > 400 && k <= 400 + within, "{mag}: tripped at step {k}: {}", trip.detail);
-        assert!(trip.detail.contains("monitor.thrust_tol = 0.0007"), "{}", trip.detail);
+        assert!(trip.detail.contains("monitor.thrust_tol = 0.00076"), "{}", trip.detail);
     }
 }
 
