@@ -235,10 +235,15 @@ fn summarise(cfg: &MissionRun, records: &[RunRecord], wall_s: f64) -> MissionSum
     let res: Vec<&RunResult> = records.iter().map(|r| &r.result).collect();
     let count = |e: End| res.iter().filter(|r| r.end == e).count();
     let dist = |f: &dyn Fn(&RunResult) -> f64| Distribution::of(res.iter().map(|r| f(r)).collect());
+    // Docking errors exist only where the chaser made contact: an aborted run's are its distance from the port at
+    // the end (143 m after a CAM), not a docking error. As in the report's docking table.
+    let contact = |f: &dyn Fn(&RunResult) -> f64| {
+        Distribution::of(res.iter().filter(|r| r.end != End::Aborted).map(|r| f(r)).collect())
+    };
     let criteria = vec![
-        ("docking position error, m".to_string(), judge::DOCK_POS_M, dist(&|r| r.dock_pos_m)),
-        ("docking velocity error, m/s".into(), judge::DOCK_VEL_MPS, dist(&|r| r.dock_vel_mps)),
-        ("docking attitude error, deg".into(), judge::DOCK_ATT_DEG, dist(&|r| r.dock_att_deg)),
+        ("docking position error, m (runs with contact)".to_string(), judge::DOCK_POS_M, contact(&|r| r.dock_pos_m)),
+        ("docking velocity error, m/s (runs with contact)".into(), judge::DOCK_VEL_MPS, contact(&|r| r.dock_vel_mps)),
+        ("docking attitude error, deg (runs with contact)".into(), judge::DOCK_ATT_DEG, contact(&|r| r.dock_att_deg)),
         ("max |v| inside the FAS, m/s".into(), judge::V_MAX_FAS_MPS, dist(&|r| r.max_speed_in_fas_mps)),
         ("exchanged angular momentum, N m s".into(), judge::H_MAX_NMS, dist(&|r| r.h_exchanged_nms)),
         (
@@ -311,4 +316,49 @@ pub fn command(cfg: &MissionRun, fmu_dir: &Path, out: &Path) -> Res<String> {
     let summary = summarise(cfg, &records, start.elapsed().as_secs_f64());
     outputs::write(out, &records, &summary)?;
     Ok(outputs::text(out, &records[0].result, &summary))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A run that ended as `end`, `dock_pos_m` from the port, with every other figure 1.
+    fn record(run: usize, end: End, dock_pos_m: f64) -> RunRecord {
+        let result = RunResult {
+            run,
+            end,
+            reasons: String::new(),
+            t_end_s: 1.0,
+            dock_pos_m,
+            dock_vel_mps: 1.0,
+            dock_att_deg: 1.0,
+            max_speed_in_fas_mps: 1.0,
+            h_exchanged_nms: 1.0,
+            h_mission_nms: 1.0,
+            min_range_before_final_m: 1.0,
+            dv_total_mps: 1.0,
+            phases: Vec::new(),
+            min_range_after_cam_m: None,
+            final_range_m: 1.0,
+            hp2_nav_pos_err_m: 1.0,
+            hp2_nav_vel_err_mps: 1.0,
+            solver_failures: 0,
+            wall_s: 1.0,
+        };
+        RunRecord { samples: Vec::new(), events: Vec::new(), result }
+    }
+
+    /// summary.json's docking criteria count only the runs that made contact; the others count every run.
+    #[test]
+    fn the_docking_criteria_leave_out_aborted_runs() {
+        let cfg = MissionRun { system_file: PathBuf::from("mission.json"), runs: 3, seed: 1, only: None };
+        let records =
+            [record(0, End::Docked, 1e-3), record(1, End::Aborted, 143.0), record(2, End::DockedOutOfTolerance, 0.2)];
+        let s = summarise(&cfg, &records, 1.0);
+        let pos = &s.criteria[0];
+        assert!(pos.0.starts_with("docking position error"), "{}", pos.0);
+        assert_eq!((pos.2.max, pos.2.mean), (0.2, (1e-3 + 0.2) / 2.0));
+        assert_eq!((s.docked, s.docked_out_of_tolerance, s.aborted, s.not_docked.len()), (1, 1, 1, 2));
+        assert_eq!(s.criteria[3].2.max, 1.0, "max |v| in the FAS over every run");
+    }
 }
