@@ -64,11 +64,11 @@ pub fn judge(r: &RunRecord, docked_centre_m: f64, thrust_left: bool) -> Verdict 
     let touched = min_centre < docked_centre_m - judge::DOCK_POS_M;
     // Contact (the guidance reported the final translation done) with every docking error within tolerance; the
     // mission judge's `End` also folds in the FAS speed and the KOS, judged on their own below.
-    let docked = res.end != End::Aborted
+    let docked = res.end.is_contact()
         && res.dock_pos_m <= judge::DOCK_POS_M
         && res.dock_vel_mps <= judge::DOCK_VEL_MPS
         && res.dock_att_deg <= judge::DOCK_ATT_DEG;
-    let contact_outside = touched || (res.end != End::Aborted && !docked);
+    let contact_outside = touched || (res.end.is_contact() && !docked);
     let cam = r.events.iter().find(|e| CAM_REASONS.contains(&e.reason));
     let in_fas = |x: &&Sample| x.phase != CAM_PHASE && range(x) < FAS;
     let max_fas = s.iter().filter(in_fas).map(|x| Vector3::from(x.v_lvlh).norm()).fold(0.0, f64::max);

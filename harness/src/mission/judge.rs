@@ -64,6 +64,14 @@ pub enum End {
     Aborted,
 }
 
+impl End {
+    /// The chaser made contact (docked, within tolerance or not): the run's docking errors are those at the
+    /// contact; an aborted run's are its distance from the port at the end, not a docking.
+    pub fn is_contact(self) -> bool {
+        self != End::Aborted
+    }
+}
+
 /// End-of-run results (a row of `runs.csv`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunResult {

@@ -235,10 +235,10 @@ fn summarise(cfg: &MissionRun, records: &[RunRecord], wall_s: f64) -> MissionSum
     let res: Vec<&RunResult> = records.iter().map(|r| &r.result).collect();
     let count = |e: End| res.iter().filter(|r| r.end == e).count();
     let dist = |f: &dyn Fn(&RunResult) -> f64| Distribution::of(res.iter().map(|r| f(r)).collect());
-    // Docking errors exist only where the chaser made contact: an aborted run's are its distance from the port at
-    // the end (143 m after a CAM), not a docking error. As in the report's docking table.
+    // Docking errors exist only where the chaser made contact (an aborted run's is 143 m after a CAM), as in the
+    // report's docking table.
     let contact = |f: &dyn Fn(&RunResult) -> f64| {
-        Distribution::of(res.iter().filter(|r| r.end != End::Aborted).map(|r| f(r)).collect())
+        Distribution::of(res.iter().filter(|r| r.end.is_contact()).map(|r| f(r)).collect())
     };
     let criteria = vec![
         ("docking position error, m (runs with contact)".to_string(), judge::DOCK_POS_M, contact(&|r| r.dock_pos_m)),

@@ -2,7 +2,7 @@
 //! errors (run 0's, and the mean NEES over the runs on the times every run keeps), the phase events, ΔV and TOF
 //! per phase next to paper Tables 1–2, and the criteria.
 
-use super::judge::{self, End, RunResult};
+use super::judge::{self, RunResult};
 use super::record::{Sample, NEES_DOF};
 use super::{MissionSummary, RunRecord};
 use crate::campaign::stats::nees_bounds;
@@ -145,9 +145,9 @@ pub fn of(records: &[RunRecord], summary: &MissionSummary, event_reason: impl Fn
         })
         .collect();
     let worst = |f: &dyn Fn(&RunResult) -> f64| records.iter().map(|r| f(&r.result)).fold(f64::NEG_INFINITY, f64::max);
-    // Docking errors exist only where there was contact (an aborted run's end state is not a docking).
+    // Docking errors exist only where there was contact (`End::is_contact`).
     let worst_contact = |f: &dyn Fn(&RunResult) -> f64| {
-        records.iter().filter(|r| r.result.end != End::Aborted).map(|r| f(&r.result)).fold(f64::NAN, f64::max)
+        records.iter().filter(|r| r.result.end.is_contact()).map(|r| f(&r.result)).fold(f64::NAN, f64::max)
     };
     let many = records.len() > 1;
     let tag = |s: &str| if many { format!("{s} (worst of {} runs)", records.len()) } else { s.to_string() };
