@@ -830,7 +830,7 @@ impl GuidanceModel {
                 radio: None,
                 sigma,
                 imu,
-                thrust_scale: Some(ThrustScale { k, max: self.nav.scale_max }),
+                thrust_scale: Some(ThrustScale { k, max }),
             },
             Source::Radiometric => Health {
                 source: used as i32,

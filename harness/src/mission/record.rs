@@ -166,13 +166,12 @@ impl Probe {
         let truth = RelativeState::read(&mut sys.members[self.dynamics], "rel")?;
         let de = metrics::docking_errors(&mut sys.members[self.dynamics], &truth, &self.dock)?;
         let rad = self.radiometric(&mut sys.members[self.radionav], &truth)?;
-        let vis =
-            if sys.is_started(self.vision) { vision(&mut sys.members[self.vision], &truth)? } else { NavSample::NONE };
-        let vis_thrust_scale = if sys.is_started(self.vision) {
-            let k = sys.members[self.vision].inst.get_real(&self.vis_scale)?;
-            [k[0], k[1]]
+        let (vis, vis_thrust_scale) = if sys.is_started(self.vision) {
+            let m = &mut sys.members[self.vision];
+            let k = m.inst.get_real(&self.vis_scale)?;
+            (vision(m, &truth)?, [k[0], k[1]])
         } else {
-            [f64::NAN; 2]
+            (NavSample::NONE, [f64::NAN; 2])
         };
         let gi = sys.members[self.guidance].inst.get_integer(&self.gui_int)?;
         let ri = sys.members[self.radionav].inst.get_integer(&self.rad_int)?;
