@@ -33,23 +33,28 @@ class Check:
     steps: int = 7500  # armed 1 s steps per mission
 
 
+def offsets(residuals: np.ndarray, end: np.ndarray, window: int) -> np.ndarray:
+    """The check's statistic |window mean - baseline|, m/s^2, of each run (axis 0) of 1 s `residuals` (runs, steps,
+    3) at each window end in `end` (exclusive: the window is samples [end - window, end), the baseline every
+    sample before it)."""
+    c0 = np.concatenate([np.zeros((residuals.shape[0], 1, 3)), np.cumsum(residuals, axis=1)], axis=1)
+    start = end - window
+    d = (c0[:, end] - c0[:, start]) / window - c0[:, start] / start[None, :, None]
+    return np.linalg.norm(d, axis=2)
+
+
 def worst_offsets(runs: int, check: Check = Check(), seed: int = 1, batch: int = 64) -> np.ndarray:
     """The largest |window mean - baseline| of each of `runs` missions, m/s^2: a run has a false alarm at a
     tolerance below it. Runs are drawn `batch` at a time from one seeded generator, in the order one run at a time
     would draw them, so the result does not depend on `batch`."""
     rng = np.random.default_rng(seed)
-    end = np.arange(check.window, check.steps + 1)  # the window is samples [end - window, end)
-    start = end - check.window
-    ok = start >= check.base
-    start, end = start[ok], end[ok]
+    end = np.arange(check.window, check.steps + 1)
+    end = end[end - check.window >= check.base]  # once the baseline covers `base`
     out = np.empty(runs)
     for r0 in range(0, runs, batch):
         n = min(batch, runs - r0)
-        c = np.cumsum(rng.standard_normal((n, check.steps, 3)) * check.sigma, axis=1)
-        c0 = np.concatenate([np.zeros((n, 1, 3)), c], axis=1)
-        window = (c0[:, end] - c0[:, start]) / check.window
-        baseline = c0[:, start] / start[None, :, None]
-        out[r0 : r0 + n] = np.linalg.norm(window - baseline, axis=2).max(axis=1)
+        noise = rng.standard_normal((n, check.steps, 3)) * check.sigma
+        out[r0 : r0 + n] = offsets(noise, end, check.window).max(axis=1)
     return out
 
 
@@ -62,11 +67,7 @@ def detection_delays(magnitude: float, tol: float, runs: int, check: Check = Che
     steps = fault + 4 * check.window
     r = rng.standard_normal((runs, steps, 3)) * check.sigma
     r[:, fault:, 0] += magnitude
-    c0 = np.concatenate([np.zeros((runs, 1, 3)), np.cumsum(r, axis=1)], axis=1)
-    end = np.arange(fault + 1, steps + 1)
-    start = end - check.window
-    d = (c0[:, end] - c0[:, start]) / check.window - c0[:, start] / start[None, :, None]
-    over = np.linalg.norm(d, axis=2) > tol
+    over = offsets(r, np.arange(fault + 1, steps + 1), check.window) > tol
     return np.where(over.any(axis=1), over.argmax(axis=1) + 1.0, np.inf)
 
 

@@ -18,13 +18,7 @@ fn plan(text: &str) -> Plan {
 
 /// nav.json up to `stop`, with the camera and the filter joining at `start` s.
 fn nav(stop: f64, start: f64) -> Plan {
-    let text = std::fs::read_to_string(campaign::default_system_file()).unwrap();
-    let mut json: serde_json::Value = serde_json::from_str(&text).unwrap();
-    json["stop"] = stop.into();
-    for f in ["camera", "navigation"] {
-        json["fmus"][f]["start"] = start.into();
-    }
-    plan(&json.to_string())
+    plan(&common::late_nav(stop, start).to_string())
 }
 
 /// The Real outputs of an FMU.

@@ -310,14 +310,8 @@ fn awkward_values_survive_the_files_bit_for_bit() {
 #[test]
 fn ssp_run_records_a_late_component_from_its_start() {
     let dir = tempfile::tempdir().unwrap();
-    let text = std::fs::read_to_string(root().join("systems/nav.json")).unwrap();
-    let mut json: serde_json::Value = serde_json::from_str(&text).unwrap();
-    json["stop"] = 20.0.into();
-    for f in ["camera", "navigation"] {
-        json["fmus"][f]["start"] = 10.0.into();
-    }
     let (system, csv) = (dir.path().join("late.json"), dir.path().join("late.csv"));
-    std::fs::write(&system, json.to_string()).unwrap();
+    std::fs::write(&system, common::late_nav(20.0, 10.0).to_string()).unwrap();
     let out = common::harness(&["ssp", "run", system.to_str().unwrap(), "--csv", csv.to_str().unwrap()], dir.path());
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let mut reader = csv::Reader::from_path(&csv).unwrap();

@@ -38,3 +38,16 @@ pub fn harness(args: &[&str], runs: &Path) -> Output {
         .output()
         .unwrap()
 }
+
+/// nav.json (`harness::campaign::default_system_file`) up to `stop`, with the camera and the filter joining at
+/// `start` s, as mission.json's and approach.json's join late.
+#[allow(dead_code)]
+pub fn late_nav(stop: f64, start: f64) -> serde_json::Value {
+    let text = std::fs::read_to_string(harness::campaign::default_system_file()).unwrap();
+    let mut json: serde_json::Value = serde_json::from_str(&text).unwrap();
+    json["stop"] = stop.into();
+    for f in ["camera", "navigation"] {
+        json["fmus"][f]["start"] = start.into();
+    }
+    json
+}
